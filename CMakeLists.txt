@@ -1,0 +1,69 @@
+cmake_minimum_required(VERSION 3.25)
+project(sailforce VERSION 0.1.0 LANGUAGES CXX
+  DESCRIPTION "Plugin-based force-model framework for solar sails in Earth orbit")
+
+# The plugin ABI major: the one place it is set. Bump it when plugin_abi.h, EvalContext,
+# PluginContext, ConfigView, DiagnosticSink or ForceModel's virtuals change (docs/writing-a-plugin.md).
+set(SAILFORCE_FORCE_PLUGIN_ABI 1)
+
+option(SAILFORCE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SAILFORCE_BUILD_BENCHMARKS "Build the Google Benchmark targets (bench/)" OFF)
+option(SAILFORCE_WITH_MPI "Build the MPI sweep runner" OFF)
+option(SAILFORCE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_CXX_VISIBILITY_PRESET hidden)
+set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+include(GNUInstallDirs)
+# Build tree mirrors the install tree: bin/, lib/, lib/sailforce/plugins-<abi>/.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_BINDIR}")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_BUILD_RPATH_USE_ORIGIN ON)
+
+if(SAILFORCE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Boost 1.74 REQUIRED COMPONENTS filesystem)
+find_package(spdlog 1.10 REQUIRED)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ERFA REQUIRED IMPORTED_TARGET erfa)
+find_package(tomlplusplus 3 REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+find_package(Threads REQUIRED)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/core/cmake")
+set(SAILFORCE_PLUGIN_SUBDIR "sailforce/plugins-${SAILFORCE_FORCE_PLUGIN_ABI}")
+set(SAILFORCE_IN_TREE ON)
+include(SailforceForcePlugin)
+
+add_subdirectory(core)
+add_subdirectory(plugins)
+add_subdirectory(apps)
+
+if(SAILFORCE_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+  add_subdirectory(tests)
+endif()
+if(SAILFORCE_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+install(DIRECTORY share/ DESTINATION "${CMAKE_INSTALL_DATADIR}/sailforce")

@@ -1,0 +1,48 @@
+#pragma once
+/* The plugin ABI: one C struct, exported under an alias that carries the ABI major.
+ *
+ * Standard layout; abi_version and info_size come first and never move. The host reads no field
+ * before the check guarding it: alias present, abi_version, info_size, build_id (string equality),
+ * model names, and only then create. Bump SAILFORCE_FORCE_PLUGIN_ABI (top-level CMakeLists.txt,
+ * the one place) when this struct, EvalContext, PluginContext, ConfigView, ConfigNode,
+ * DiagnosticSink or ForceModel's virtual functions change. */
+
+#include <stdint.h>
+
+#ifdef __cplusplus
+namespace sailforce {
+class ForceModel;
+class ConfigView;
+struct PluginContext;
+}  // namespace sailforce
+typedef sailforce::ForceModel* (*sailforce_force_create_fn)(const sailforce::ConfigView&,
+                                                             const sailforce::PluginContext&);
+#else
+typedef void* (*sailforce_force_create_fn)(const void*, const void*);
+#endif
+
+/* One model a plugin provides: its scenario name (lowercase, dotted) and its factory. */
+struct sailforce_force_model_entry {
+  const char* name;
+  sailforce_force_create_fn create;
+};
+
+/* The descriptor each plugin exports. */
+struct sailforce_force_plugin_info {
+  uint32_t abi_version; /* SAILFORCE_FORCE_PLUGIN_ABI the plugin was built against */
+  uint32_t info_size;   /* sizeof(struct sailforce_force_plugin_info) in the plugin */
+  const char* build_id; /* SAILFORCE_BUILD_ID expanded in the plugin's translation unit */
+  const char* plugin_name;
+  const char* plugin_version;
+  const struct sailforce_force_model_entry* models;
+  uint32_t model_count;
+};
+
+#define SAILFORCE_PP_CAT_(a, b) a##b
+#define SAILFORCE_PP_CAT(a, b) SAILFORCE_PP_CAT_(a, b)
+#define SAILFORCE_PP_STR_(a) #a
+#define SAILFORCE_PP_STR(a) SAILFORCE_PP_STR_(a)
+
+/* The exported alias: sailforce_force_plugin_v<ABI>. An old plugin lacks the new alias. */
+#define SAILFORCE_FORCE_PLUGIN_ALIAS SAILFORCE_PP_CAT(sailforce_force_plugin_v, SAILFORCE_FORCE_PLUGIN_ABI)
+#define SAILFORCE_FORCE_PLUGIN_ALIAS_NAME SAILFORCE_PP_STR(SAILFORCE_FORCE_PLUGIN_ALIAS)

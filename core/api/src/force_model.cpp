@@ -1,0 +1,14 @@
+// Key functions of the types that cross the plugin boundary live here, in libsailforce_force_api,
+// so their vtables and type_info exist once (exceptions from plugins are caught by type).
+#include <sailforce/config.hpp>
+#include <sailforce/diagnostics.hpp>
+#include <sailforce/force_model.hpp>
+
+namespace sailforce {
+
+ForceModel::~ForceModel() = default;
+void ForceModel::diagnostics(const EvalContext&, DiagnosticSink&) const {}
+DiagnosticSink::~DiagnosticSink() = default;
+ConfigError::~ConfigError() = default;
+
+}  // namespace sailforce

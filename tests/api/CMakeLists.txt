@@ -1,0 +1,1 @@
+# tests for core/api: add with sailforce_add_gtest()

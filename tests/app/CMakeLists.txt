@@ -1,0 +1,1 @@
+# tests for core/app: add with sailforce_add_gtest()

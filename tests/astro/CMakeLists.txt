@@ -1,0 +1,1 @@
+# tests for core/astro: add with sailforce_add_gtest()

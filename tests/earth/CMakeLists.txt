@@ -1,0 +1,1 @@
+# tests for core/earth: add with sailforce_add_gtest()

@@ -1,0 +1,1 @@
+# tests for core/host: add with sailforce_add_gtest()

@@ -1,0 +1,1 @@
+# tests for core/radiation: add with sailforce_add_gtest()

@@ -1,0 +1,1 @@
+# tests for core/steering: add with sailforce_add_gtest()
