@@ -1,1 +1,7 @@
-# sailprop
+add_executable(sailprop
+  main.cpp
+  commands.cpp)
+target_link_libraries(sailprop PRIVATE sailforce::sailforce CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
+# The built app finds the built plugins at ../lib/sailforce/plugins-<abi> (build tree = install tree).
+add_dependencies(sailprop gravity)
+install(TARGETS sailprop RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -1,1 +1,17 @@
-# host library: being written
+# sailforce::sailforce: the host side (registry, loader, scenario, attitude laws, propagator).
+# Linked by apps and tests, never by plugins. Boost.DLL and toml++ are PRIVATE here.
+add_library(sailforce STATIC
+  src/registry.cpp
+  src/toml_reader.cpp
+  src/scenario.cpp
+  src/attitude.cpp
+  src/environment.cpp
+  src/propagator.cpp
+  src/run.cpp)
+add_library(sailforce::sailforce ALIAS sailforce)
+target_include_directories(sailforce PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>")
+target_link_libraries(sailforce
+  PUBLIC sailforce::force_api sailforce::astro sailforce::radiation sailforce::steering sailforce::earth
+         Eigen3::Eigen spdlog::spdlog nlohmann_json::nlohmann_json fmt::fmt
+  PRIVATE tomlplusplus::tomlplusplus Boost::filesystem ${CMAKE_DL_LIBS})
+target_compile_definitions(sailforce PRIVATE SAILFORCE_SOURCE_SHARE_DIR="${PROJECT_SOURCE_DIR}/share")

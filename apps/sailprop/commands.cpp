@@ -1,0 +1,163 @@
+#include "commands.hpp"
+
+#include <sailforce/host/registry.hpp>
+#include <sailforce/host/run.hpp>
+#include <sailforce/host/scenario.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+
+namespace sailprop {
+namespace fs = std::filesystem;
+using namespace sailforce;
+using namespace sailforce::host;
+
+namespace {
+
+std::atomic<bool> g_stop{false};
+void on_signal(int) { g_stop.store(true); }
+
+void load_plugins(const GlobalOptions& g, PluginRegistry& reg) {
+  reg.load(default_search_path(g.plugin_files, g.plugin_dirs));
+  for (const auto& e : reg.report()) {
+    if (e.ok())
+      g.logger->debug("{}", e.message);
+    else
+      g.logger->warn("{}", e.message);
+  }
+}
+
+class JsonSink final : public DiagnosticSink {
+ public:
+  explicit JsonSink(nlohmann::json& j) : j_(j) {}
+  void scalar(std::string_view k, double v) override { j_[std::string(k)] = v; }
+  void vector(std::string_view k, const Eigen::Vector3d& v) override { j_[std::string(k)] = {v.x(), v.y(), v.z()}; }
+  void text(std::string_view k, std::string_view v) override { j_[std::string(k)] = std::string(v); }
+
+ private:
+  nlohmann::json& j_;
+};
+
+}  // namespace
+
+int cmd_run(const GlobalOptions& g, const fs::path& scenario_file, const fs::path& output_dir) {
+  const Scenario sc = load_scenario(scenario_file);
+  PluginRegistry reg;
+  load_plugins(g, reg);
+  ComposedModels models = compose(sc, reg, g.logger, default_data_dirs());
+  const fs::path out = output_dir.empty() ? fs::path("results") / sc.name : output_dir;
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  RunOptions opt;
+  opt.progress = true;
+  opt.stop = &g_stop;
+  g.logger->info("{}: {} model(s), law {}, {} days, {} at rel_tol {}", sc.name, models.forces.size(),
+                 models.law->name(), sc.propagation.duration_s / 86400.0, sc.propagation.integrator,
+                 sc.propagation.rel_tol);
+  const RunOutcome r = run_scenario(sc, models, out, opt);
+  const auto& j = r.summary;
+  std::printf("%s: %s\n", sc.name.c_str(), r.result.status.c_str());
+  if (!r.result.message.empty()) std::printf("  %s\n", r.result.message.c_str());
+  std::printf("  altitude      %.6f km -> %.6f km (change %+.6f km)\n", j["initial"]["altitude_km"].get<double>(),
+              j["final"]["altitude_km"].get<double>(), j["altitude_change_km"].get<double>());
+  std::printf("  inclination   %.6f deg -> %.6f deg (change %+.6f deg)\n",
+              j["initial"]["inclination_deg"].get<double>(), j["final"]["inclination_deg"].get<double>(),
+              j["inclination_change_deg"].get<double>());
+  std::printf("  steps %lld, evaluations %lld, run time %.2f s\n", r.result.steps, r.result.evaluations,
+              r.result.wall_time_s);
+  std::printf("  wrote %s\n", (out / "summary.json").string().c_str());
+  return r.result.status == "completed" ? 0 : 3;
+}
+
+int cmd_eval(const GlobalOptions& g, const fs::path& scenario_file, bool json) {
+  const Scenario sc = load_scenario(scenario_file);
+  PluginRegistry reg;
+  load_plugins(g, reg);
+  ComposedModels models = compose(sc, reg, g.logger, default_data_dirs());
+  Dynamics dyn(models.forces, *models.law, sc.environment, sc.t0_tt_s, sc.tt_minus_utc_s, 3600.0);
+  const EvalContext ctx = dyn.context(0.0, sc.orbit.state);
+  nlohmann::json out;
+  out["scenario"] = sc.name;
+  out["epoch_utc"] = sc.epoch_utc;
+  out["position_gcrf_km"] = {ctx.r_gcrf_m.x() / 1e3, ctx.r_gcrf_m.y() / 1e3, ctx.r_gcrf_m.z() / 1e3};
+  out["velocity_gcrf_km_s"] = {ctx.v_gcrf_mps.x() / 1e3, ctx.v_gcrf_mps.y() / 1e3, ctx.v_gcrf_mps.z() / 1e3};
+  const Eigen::Vector3d n = ctx.n_hat_gcrf();
+  out["sail_normal_gcrf"] = {n.x(), n.y(), n.z()};
+  out["attitude_law"] = models.law->name();
+  out["sun_fraction"] = ctx.sun_fraction;
+  out["sunlit"] = ctx.sunlit;
+  out["models"] = nlohmann::json::array();
+  Eigen::Vector3d total = Eigen::Vector3d::Zero();
+  for (const auto& f : models.forces) {
+    const Eigen::Vector3d a = f.instance->acceleration_gcrf_mps2(ctx);
+    total += a;
+    nlohmann::json m;
+    m["model"] = f.model;
+    m["plugin"] = f.plugin;
+    m["version"] = f.plugin_version;
+    m["acceleration_gcrf_mps2"] = {a.x(), a.y(), a.z()};
+    m["magnitude_mps2"] = a.norm();
+    nlohmann::json d = nlohmann::json::object();
+    JsonSink sink(d);
+    f.instance->diagnostics(ctx, sink);
+    m["diagnostics"] = d;
+    out["models"].push_back(m);
+    if (!json)
+      std::printf("%-24s a = [% .9e, % .9e, % .9e] m/s^2   |a| = %.9e m/s^2\n", f.model.c_str(), a.x(), a.y(), a.z(),
+                  a.norm());
+  }
+  out["total_acceleration_gcrf_mps2"] = {total.x(), total.y(), total.z()};
+  if (json)
+    std::cout << out.dump(2) << "\n";
+  else
+    std::printf("%-24s a = [% .9e, % .9e, % .9e] m/s^2   |a| = %.9e m/s^2\n", "total", total.x(), total.y(),
+                total.z(), total.norm());
+  return 0;
+}
+
+int cmd_plugins(const GlobalOptions& g, bool json) {
+  PluginRegistry reg;
+  load_plugins(g, reg);
+  const SearchPath sp = default_search_path(g.plugin_files, g.plugin_dirs);
+  if (json) {
+    nlohmann::json out;
+    out["host_build_id"] = host_build_id();
+    out["abi_version"] = SAILFORCE_FORCE_PLUGIN_ABI;
+    out["search_dirs"] = nlohmann::json::array();
+    for (const auto& d : sp.dirs) out["search_dirs"].push_back(d.string());
+    out["files"] = nlohmann::json::array();
+    for (const auto& e : reg.report())
+      out["files"].push_back({{"file", e.file.string()},
+                              {"status", e.ok() ? "loaded" : "refused"},
+                              {"stage", to_string(e.stage)},
+                              {"plugin", e.plugin_name},
+                              {"version", e.plugin_version},
+                              {"abi_version", SAILFORCE_FORCE_PLUGIN_ABI},
+                              {"models", e.models},
+                              {"expected", e.expected},
+                              {"found", e.found},
+                              {"message", e.message}});
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  }
+  std::printf("plugin ABI %d, host build id %s\n", SAILFORCE_FORCE_PLUGIN_ABI, host_build_id().c_str());
+  std::printf("search path:\n");
+  for (const auto& d : sp.dirs) std::printf("  %s\n", d.string().c_str());
+  for (const auto& e : reg.report()) {
+    if (e.ok()) {
+      std::string list;
+      for (const auto& m : e.models) list += (list.empty() ? "" : ", ") + m;
+      std::printf("loaded   %-22s %-8s ABI %d  models: %s\n          %s\n", e.plugin_name.c_str(),
+                  e.plugin_version.c_str(), SAILFORCE_FORCE_PLUGIN_ABI, list.c_str(), e.file.string().c_str());
+    } else {
+      std::printf("refused  %s\n", e.message.c_str());
+    }
+  }
+  if (reg.report().empty()) std::printf("no plugin files found\n");
+  return 0;
+}
+
+}  // namespace sailprop

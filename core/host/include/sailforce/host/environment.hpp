@@ -1,0 +1,50 @@
+#pragma once
+/// \file
+/// The host's environment for one propagation: Sun position, Earth rotation and shadow, cheap to
+/// evaluate at every right-hand-side call.
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace sailforce::host {
+
+/// Environment options ([environment] in a scenario).
+struct EnvironmentSettings {
+  std::string sun_ephemeris = "erfa";      ///< "erfa" (eraEpv00) | "low-precision" (Montenbruck & Gill)
+  std::string earth_rotation = "gmst";     ///< "gmst" | "iau2006" (UT1 ≈ UTC, no polar motion)
+  std::string shadow = "conical";          ///< "conical" (Earth's conical shadow) | "none"
+};
+
+/// Sun position tabulated once per propagation (hourly nodes over the arc, cubic Lagrange
+/// interpolation: < 1e-9 relative error for 1-hour nodes) so that an evaluation costs
+/// nanoseconds instead of a full ephemeris call.
+class SunTable {
+ public:
+  SunTable() = default;
+  /// Tabulates over [t_begin_tt_s, t_end_tt_s] (padded by two nodes each side).
+  SunTable(const std::string& ephemeris, double t_begin_tt_s, double t_end_tt_s, double step_s = 3600.0);
+  /// Earth→Sun vector [m], GCRF.
+  Eigen::Vector3d position_gcrf_m(double t_tt_s) const;
+
+ private:
+  double t0_ = 0.0, step_ = 3600.0;
+  std::vector<Eigen::Vector3d> nodes_;
+};
+
+/// Earth rotation ITRF←GCRF: GMST about z, or the full IAU 2006/2000A matrix (precession-
+/// nutation tabulated at the start of the arc, times the Earth rotation angle).
+class EarthRotation {
+ public:
+  EarthRotation() = default;
+  EarthRotation(const std::string& model, double t_ref_tt_s, double tt_minus_utc_s);
+  Eigen::Matrix3d rot_itrf_from_gcrf(double t_tt_s) const;
+
+ private:
+  bool full_ = false;
+  double tt_minus_utc_s_ = 69.184;
+  Eigen::Matrix3d pn_ = Eigen::Matrix3d::Identity();  // celestial-to-intermediate (CIO based)
+};
+
+}  // namespace sailforce::host

@@ -1,0 +1,107 @@
+#pragma once
+/// \file
+/// Right-hand side, integrators (Boost.Odeint) and event handling.
+
+#include <sailforce/eval_context.hpp>
+#include <sailforce/host/attitude.hpp>
+#include <sailforce/host/environment.hpp>
+#include <sailforce/host/registry.hpp>
+
+#include <array>
+#include <atomic>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace sailforce::host {
+
+using State = std::array<double, 6>;  ///< r [m], v [m/s], GCRF
+
+/// One force model in use, with where it came from (for messages and outputs).
+struct ForceTerm {
+  std::string model;  ///< scenario model name
+  std::string plugin, plugin_version, file, build_id;
+  ModelPtr instance;
+};
+
+/// A model threw or returned a non-finite acceleration: names plugin, model, epoch and state.
+class ForceEvaluationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The equations of motion: Σ model accelerations at (t, r, v), with the attitude from the law.
+class Dynamics {
+ public:
+  Dynamics(const std::vector<ForceTerm>& forces, const AttitudeLaw& law, const EnvironmentSettings& env,
+           double t0_tt_s, double tt_minus_utc_s, double duration_s);
+
+  /// Full evaluation context at time t [s from the start] and state x. Uses the frozen
+  /// shadow/branch modes when set.
+  EvalContext context(double t_s, const State& x) const;
+  AttitudeInput attitude_input(double t_s, const State& x) const;
+  /// dx/dt. Throws ForceEvaluationError.
+  void operator()(const State& x, State& dxdt, double t_s) const;
+
+  /// Continuous shadow function (> 0 sunlit, < 0 inside the penumbra cone) at t, x.
+  double shadow_function(double t_s, const State& x) const;
+  double switching_function(double t_s, const State& x) const;
+  bool law_has_switch() const { return law_.has_switch(); }
+  bool shadow_enabled() const { return env_.shadow != "none"; }
+
+  /// Mode freezing for event-located integration: -1 = decide from geometry.
+  void freeze_sunlit(int sunlit) { frozen_sunlit_ = sunlit; }
+  void freeze_branch(int branch) { frozen_branch_ = branch; }
+
+  double t0_tt_s() const { return t0_tt_s_; }
+  double tt_minus_utc_s() const { return tt_minus_utc_s_; }
+  const std::vector<ForceTerm>& forces() const { return forces_; }
+  const AttitudeLaw& law() const { return law_; }
+
+ private:
+  const std::vector<ForceTerm>& forces_;
+  const AttitudeLaw& law_;
+  EnvironmentSettings env_;
+  double t0_tt_s_, tt_minus_utc_s_;
+  SunTable sun_;
+  EarthRotation earth_;
+  int frozen_sunlit_ = -1;
+  int frozen_branch_ = 0;
+};
+
+/// Integrator settings ([propagation]).
+struct PropagationSettings {
+  std::string integrator = "dp54";  ///< "dp54" (Dormand–Prince 5(4), ode45) | "rkf78" (Fehlberg 7(8))
+  double rel_tol = 1e-12;
+  double abs_tol = 1e-9;            ///< SI: m for position, m/s for velocity (1e-12 km = 1e-9 m)
+  double duration_s = 86400.0;
+  double output_step_s = 60.0;      ///< 0: output at every integrator step
+  double initial_step_s = 10.0;
+  bool shadow_events = false;       ///< locate shadow entry/exit as events (mode frozen per segment)
+  bool switch_events = false;       ///< locate steering-law switches as events
+  long long max_steps = 20'000'000;
+  double min_step_s = 1e-7;
+  double min_altitude_m = 0.0;      ///< below this the run ends with status "impact"
+};
+
+struct PropagationResult {
+  std::string status = "completed";  ///< completed | impact | step_underflow | max_steps | model_error | interrupted
+  std::string message;
+  double t_end_s = 0.0;
+  State x_end{};
+  long long steps = 0;
+  long long evaluations = 0;
+  long long events = 0;
+  double wall_time_s = 0.0;
+};
+
+using OutputCallback = std::function<void(double t_s, const State& x)>;
+
+/// Integrates from t = 0 to duration. Calls `on_output` at t = 0, every output_step_s (by dense
+/// output / interpolation: steps are never clamped to the output grid) and at the end. Never
+/// throws for numerical trouble or model faults: the status says what ended the run.
+PropagationResult propagate(Dynamics& dynamics, const State& x0, const PropagationSettings& settings,
+                            const OutputCallback& on_output, const std::atomic<bool>* stop = nullptr);
+
+}  // namespace sailforce::host

@@ -1,0 +1,58 @@
+#pragma once
+/// \file
+/// Composing a scenario's models by name, running it and writing its outputs.
+
+#include <sailforce/host/attitude.hpp>
+#include <sailforce/host/propagator.hpp>
+#include <sailforce/host/registry.hpp>
+#include <sailforce/host/scenario.hpp>
+
+#include <nlohmann/json.hpp>
+#include <spdlog/logger.h>
+
+#include <atomic>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace sailforce::host {
+
+/// The scenario's models and law, created through the registry.
+struct ComposedModels {
+  std::vector<ForceTerm> forces;
+  std::unique_ptr<AttitudeLaw> law;
+};
+
+/// Creates every [[forces]] model and the attitude law. Throws ConfigError naming the key.
+ComposedModels compose(const Scenario& sc, const PluginRegistry& registry, const std::shared_ptr<spdlog::logger>& log,
+                       const std::vector<std::filesystem::path>& data_dirs);
+
+/// Osculating elements and altitude of a state, for outputs.
+struct StateReport {
+  double a_km, e, i_deg, raan_deg, argp_deg, ta_deg, altitude_km;
+};
+StateReport report_state(const State& x);
+
+struct RunOptions {
+  bool write_files = true;
+  bool progress = false;  ///< progress bar on stderr
+  const std::atomic<bool>* stop = nullptr;
+};
+
+struct RunOutcome {
+  PropagationResult result;
+  nlohmann::json summary;  ///< what summary.json holds
+};
+
+/// Propagates a composed scenario. With write_files, writes trajectory.csv, trajectory.oem and
+/// summary.json into `out_dir` (created), each under a temporary name renamed when complete;
+/// summary.json is written last, so a summary with "status": "completed" means a complete run.
+RunOutcome run_scenario(const Scenario& sc, ComposedModels& models, const std::filesystem::path& out_dir,
+                        const RunOptions& options);
+
+/// Writes `text` to `file` atomically (temporary name + rename).
+void write_file_atomic(const std::filesystem::path& file, const std::string& text);
+
+}  // namespace sailforce::host

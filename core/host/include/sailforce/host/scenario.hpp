@@ -1,0 +1,55 @@
+#pragma once
+/// \file
+/// A scenario file (TOML), parsed and checked once. Keys and units: share/scenarios/README.md.
+
+#include <sailforce/config.hpp>
+#include <sailforce/host/environment.hpp>
+#include <sailforce/host/propagator.hpp>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace sailforce::host {
+
+/// Keplerian elements as written (SI, radians) and the resulting state.
+struct InitialOrbit {
+  bool from_elements = true;
+  double semi_major_axis_m = 0, eccentricity = 0, inclination_rad = 0, raan_rad = 0,
+         arg_perigee_rad = 0, true_anomaly_rad = 0;
+  bool raan_from_ltan = false;
+  double ltan_h = 0;
+  State state{};  ///< GCRF r [m], v [m/s]
+};
+
+struct Scenario {
+  std::filesystem::path file;
+  std::string name;           ///< `name` key, or the file stem
+  ConfigNode root;            ///< owns the whole tree; every view below points into it
+  std::string epoch_utc;      ///< as written
+  double t0_tt_s = 0.0;       ///< TT seconds since J2000
+  double tt_minus_utc_s = 0.0;
+  InitialOrbit orbit;
+  EnvironmentSettings environment;
+  PropagationSettings propagation;
+  struct Output {
+    bool csv = true, oem = true;
+    bool diagnostics = false;  ///< add model diagnostics at each output step? (not yet in CSV)
+  } output;
+
+  ConfigView root_view() const { return ConfigView(&root, ""); }
+  ConfigView spacecraft() const;
+  ConfigView attitude() const;
+  /// The [[forces]] tables, with display paths `forces[i] (model)`.
+  std::vector<ConfigView> forces() const;
+  std::vector<std::string> force_model_names() const;
+};
+
+/// Reads and checks a scenario file: unknown, duplicated, missing, mistyped and out-of-range keys
+/// are ConfigErrors naming the file, the line, the key and the value. Force-model and attitude
+/// keys are checked later by the model and the law themselves.
+Scenario load_scenario(const std::filesystem::path& file);
+/// The same from an already-parsed tree (sweeps build scenarios in memory).
+Scenario scenario_from_tree(ConfigNode root, const std::filesystem::path& file);
+
+}  // namespace sailforce::host

@@ -1,0 +1,165 @@
+#include <sailforce/host/attitude.hpp>
+
+#include <sailforce/constants.hpp>
+#include <sailforce/radiation/optics.hpp>
+#include <sailforce/steering/attitude.hpp>
+#include <sailforce/steering/cone_angle.hpp>
+
+#include <cmath>
+
+namespace sailforce::host {
+namespace {
+
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+Matrix3d frame_for(const Vector3d& n_hat, const AttitudeInput& in) {
+  return steering::rotation_from_normal(n_hat, in.r_gcrf_m);
+}
+
+/// n̂ fixed in GCRF.
+class FixedInertial final : public AttitudeLaw {
+ public:
+  explicit FixedInertial(const ConfigView& cfg) {
+    cfg.allow_only({"law", "normal"});
+    const Vector3d n = cfg.vector3("normal");
+    cfg.require(n.norm() > 1e-12, "normal", "must be a non-zero vector (GCRF components)");
+    n_hat_ = n.normalized();
+  }
+  Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const override { return frame_for(n_hat_, in); }
+  std::string name() const override { return "fixed-inertial"; }
+
+ private:
+  Vector3d n_hat_;
+};
+
+/// n̂ = ŝ: the sail faces the Sun (pitch 0).
+class SunPointing final : public AttitudeLaw {
+ public:
+  explicit SunPointing(const ConfigView& cfg) { cfg.allow_only({"law"}); }
+  Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const override { return frame_for(in.s_hat_gcrf, in); }
+  std::string name() const override { return "sun-pointing"; }
+};
+
+/// Cone angle from the Sun line and clock angle about it, measured from the projection of the
+/// orbit normal ĥ onto the plane ⊥ ŝ (steering::normal_from_cone_clock).
+class FixedPitch final : public AttitudeLaw {
+ public:
+  explicit FixedPitch(const ConfigView& cfg) {
+    cfg.allow_only({"law", "cone_deg", "clock_deg"});
+    const double cone = cfg.number("cone_deg");
+    cfg.require(cone >= 0.0 && cone <= 90.0, "cone_deg", "must be in [0, 90] (the front faces the Sun)");
+    cone_rad_ = cone * kDegToRad;
+    clock_rad_ = cfg.number_or("clock_deg", 0.0) * kDegToRad;
+  }
+  Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const override {
+    const Vector3d h = in.r_gcrf_m.cross(in.v_gcrf_mps).normalized();
+    return frame_for(steering::normal_from_cone_clock(in.s_hat_gcrf, h, cone_rad_, clock_rad_), in);
+  }
+  std::string name() const override { return "fixed-pitch"; }
+
+ private:
+  double cone_rad_ = 0.0, clock_rad_ = 0.0;
+};
+
+/// Shared part of the locally optimal laws: maximise the SRP component along a target q̂
+/// (model.md §9). The optical sail uses the spacecraft's optics; `optimizer = "ideal"` uses the
+/// closed form of the ideal sail.
+class LocallyOptimal : public AttitudeLaw {
+ public:
+  LocallyOptimal(const ConfigView& cfg, const ConfigView& spacecraft, std::initializer_list<std::string_view> extra)
+      : optimizer_(radiation::parse_optical_sail(spacecraft)) {
+    std::vector<std::string> keys = {"law", "optimizer"};
+    for (auto k : extra) keys.emplace_back(k);
+    cfg.allow_only(keys);
+    ideal_ = cfg.choice("optimizer", {"optical", "ideal"}, "optical") == "ideal";
+  }
+
+ protected:
+  Matrix3d steer(const Vector3d& q_hat, const AttitudeInput& in) const {
+    const Vector3d n = ideal_ ? steering::optimal_normal_ideal(in.s_hat_gcrf, q_hat)
+                              : steering::optimal_normal_optical(optimizer_, in.s_hat_gcrf, q_hat);
+    return frame_for(n, in);
+  }
+
+ private:
+  steering::OpticalConeAngleOptimizer optimizer_;
+  bool ideal_ = false;
+};
+
+/// Maximise dE/dt: q̂ = v̂.
+class OrbitRaising final : public LocallyOptimal {
+ public:
+  OrbitRaising(const ConfigView& cfg, const ConfigView& sc) : LocallyOptimal(cfg, sc, {}) {}
+  Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const override {
+    return steer(steering::orbit_raising_target(in.r_gcrf_m, in.v_gcrf_mps), in);
+  }
+  std::string name() const override { return "orbit-raising"; }
+};
+
+/// Maximise |di/dt|: q̂ = ±sign(cos u) ĥ; switches at cos u = 0 (an event when switch_events).
+class InclinationChange final : public LocallyOptimal {
+ public:
+  InclinationChange(const ConfigView& cfg, const ConfigView& sc) : LocallyOptimal(cfg, sc, {"direction"}) {
+    increase_ = cfg.choice("direction", {"increase", "decrease"}, "increase") == "increase";
+  }
+  Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const override {
+    const Vector3d h = in.r_gcrf_m.cross(in.v_gcrf_mps).normalized();
+    const int branch = in.branch != 0 ? in.branch : (switching_function(in) > 0.0 ? 1 : -1);
+    const Vector3d q = (increase_ ? 1.0 : -1.0) * branch * h;
+    return steer(q, in);
+  }
+  bool has_switch() const override { return true; }
+  double switching_function(const AttitudeInput& in) const override {
+    return steering::cos_argument_of_latitude(in.r_gcrf_m, in.v_gcrf_mps);
+  }
+  std::string name() const override { return "inclination-change"; }
+
+ private:
+  bool increase_ = true;
+};
+
+}  // namespace
+
+void AttitudeRegistry::add(const std::string& name, AttitudeFactory factory) {
+  for (auto& [n, f] : laws_)
+    if (n == name) {
+      f = std::move(factory);
+      return;
+    }
+  laws_.emplace_back(name, std::move(factory));
+}
+
+std::vector<std::string> AttitudeRegistry::names() const {
+  std::vector<std::string> out;
+  for (const auto& [n, f] : laws_) out.push_back(n);
+  return out;
+}
+
+std::unique_ptr<AttitudeLaw> AttitudeRegistry::create(const ConfigView& attitude, const ConfigView& spacecraft) const {
+  const std::string law = attitude.text("law");
+  for (const auto& [n, f] : laws_)
+    if (n == law) return f(attitude, spacecraft);
+  std::string list;
+  for (const auto& n : names()) list += (list.empty() ? "" : ", ") + n;
+  std::string rule = "unknown attitude law; valid: " + list;
+  const std::string near = nearest_spelling(law, names());
+  if (!near.empty()) rule += " (did you mean \"" + near + "\"?)";
+  attitude.fail("law", rule);
+}
+
+const AttitudeRegistry& builtin_attitude_laws() {
+  static const AttitudeRegistry reg = [] {
+    AttitudeRegistry r;
+    r.add("fixed-inertial", [](const ConfigView& c, const ConfigView&) { return std::make_unique<FixedInertial>(c); });
+    r.add("sun-pointing", [](const ConfigView& c, const ConfigView&) { return std::make_unique<SunPointing>(c); });
+    r.add("fixed-pitch", [](const ConfigView& c, const ConfigView&) { return std::make_unique<FixedPitch>(c); });
+    r.add("orbit-raising", [](const ConfigView& c, const ConfigView& s) { return std::make_unique<OrbitRaising>(c, s); });
+    r.add("inclination-change",
+          [](const ConfigView& c, const ConfigView& s) { return std::make_unique<InclinationChange>(c, s); });
+    return r;
+  }();
+  return reg;
+}
+
+}  // namespace sailforce::host

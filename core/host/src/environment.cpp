@@ -1,0 +1,52 @@
+#include <sailforce/host/environment.hpp>
+
+#include <sailforce/astro/earth_rotation.hpp>
+#include <sailforce/astro/sun.hpp>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace sailforce::host {
+
+SunTable::SunTable(const std::string& ephemeris, double t_begin_tt_s, double t_end_tt_s, double step_s)
+    : t0_(t_begin_tt_s - 2.0 * step_s), step_(step_s) {
+  const astro::SunEphemeris model =
+      ephemeris == "low-precision" ? astro::SunEphemeris::kMontenbruckGill : astro::SunEphemeris::kErfaEpv00;
+  const int n = static_cast<int>(std::ceil((t_end_tt_s - t_begin_tt_s) / step_s)) + 5;
+  nodes_.reserve(n);
+  for (int i = 0; i < n; ++i) nodes_.push_back(astro::sun_position_gcrf_m(t0_ + i * step_s, model));
+}
+
+Eigen::Vector3d SunTable::position_gcrf_m(double t_tt_s) const {
+  // Cubic Lagrange through the four nodes around t. The Sun moves 0.04°/h: with hourly nodes the
+  // interpolation error is ~(2π h / 1 yr)⁴ ≈ 1e-13 relative.
+  const double u = (t_tt_s - t0_) / step_;
+  int i = static_cast<int>(std::floor(u)) - 1;
+  i = std::clamp(i, 0, static_cast<int>(nodes_.size()) - 4);
+  const double x = u - i;  // in [1, 2) normally
+  const double l0 = -(x - 1) * (x - 2) * (x - 3) / 6.0, l1 = x * (x - 2) * (x - 3) / 2.0,
+               l2 = -x * (x - 1) * (x - 3) / 2.0, l3 = x * (x - 1) * (x - 2) / 6.0;
+  return l0 * nodes_[i] + l1 * nodes_[i + 1] + l2 * nodes_[i + 2] + l3 * nodes_[i + 3];
+}
+
+EarthRotation::EarthRotation(const std::string& model, double t_ref_tt_s, double tt_minus_utc_s)
+    : full_(model == "iau2006"), tt_minus_utc_s_(tt_minus_utc_s) {
+  if (full_) {
+    // Precession-nutation moves < 0.002° over a 10-day arc: tabulate it once at the start, then
+    // rotate by GMST's fast part at each call. PN = R3(−GMST(t_ref)) · full(t_ref).
+    const double theta = astro::gmst_rad(t_ref_tt_s);
+    const Eigen::Matrix3d full = astro::rot_itrf_from_gcrf(t_ref_tt_s, astro::EarthRotationModel::kIau2006);
+    Eigen::Matrix3d r3;
+    r3 << std::cos(theta), std::sin(theta), 0, -std::sin(theta), std::cos(theta), 0, 0, 0, 1;
+    pn_ = r3.transpose() * full;
+  }
+}
+
+Eigen::Matrix3d EarthRotation::rot_itrf_from_gcrf(double t_tt_s) const {
+  const double theta = astro::gmst_rad(t_tt_s);
+  Eigen::Matrix3d r3;
+  r3 << std::cos(theta), std::sin(theta), 0, -std::sin(theta), std::cos(theta), 0, 0, 0, 1;
+  return full_ ? Eigen::Matrix3d(r3 * pn_) : r3;
+}
+
+}  // namespace sailforce::host

@@ -1,0 +1,365 @@
+#include <sailforce/host/propagator.hpp>
+
+#include <sailforce/constants.hpp>
+#include <sailforce/radiation/shadow.hpp>
+
+#include <boost/numeric/odeint.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <memory>
+#include <sstream>
+
+namespace sailforce::host {
+namespace odeint = boost::numeric::odeint;
+
+Dynamics::Dynamics(const std::vector<ForceTerm>& forces, const AttitudeLaw& law, const EnvironmentSettings& env,
+                   double t0_tt_s, double tt_minus_utc_s, double duration_s)
+    : forces_(forces),
+      law_(law),
+      env_(env),
+      t0_tt_s_(t0_tt_s),
+      tt_minus_utc_s_(tt_minus_utc_s),
+      // Pad the table: adaptive steps overshoot the end by up to one step.
+      sun_(env.sun_ephemeris, t0_tt_s - 86400.0, t0_tt_s + duration_s + 86400.0),
+      earth_(env.earth_rotation, t0_tt_s, tt_minus_utc_s) {}
+
+AttitudeInput Dynamics::attitude_input(double t_s, const State& x) const {
+  AttitudeInput in;
+  in.t_tt_s = t0_tt_s_ + t_s;
+  in.r_gcrf_m = {x[0], x[1], x[2]};
+  in.v_gcrf_mps = {x[3], x[4], x[5]};
+  const Eigen::Vector3d r_sun = sun_.position_gcrf_m(in.t_tt_s);
+  in.s_hat_gcrf = (in.r_gcrf_m - r_sun).normalized();
+  in.branch = frozen_branch_;
+  return in;
+}
+
+EvalContext Dynamics::context(double t_s, const State& x) const {
+  EvalContext ctx;
+  ctx.t_tt_s = t0_tt_s_ + t_s;
+  ctx.t_utc_s = ctx.t_tt_s - tt_minus_utc_s_;
+  ctx.r_gcrf_m = {x[0], x[1], x[2]};
+  ctx.v_gcrf_mps = {x[3], x[4], x[5]};
+  ctx.r_sun_gcrf_m = sun_.position_gcrf_m(ctx.t_tt_s);
+  ctx.rot_itrf_from_gcrf = earth_.rot_itrf_from_gcrf(ctx.t_tt_s);
+  if (env_.shadow == "none") {
+    ctx.sun_fraction = 1.0;
+    ctx.sunlit = true;
+  } else {
+    ctx.sun_fraction = radiation::fractional_shadow_factor(ctx.r_gcrf_m, ctx.r_sun_gcrf_m);
+    ctx.sunlit = frozen_sunlit_ >= 0 ? frozen_sunlit_ == 1
+                                     : radiation::shadow_event_function(ctx.r_gcrf_m, ctx.r_sun_gcrf_m) > 0.0;
+  }
+  AttitudeInput in;
+  in.t_tt_s = ctx.t_tt_s;
+  in.r_gcrf_m = ctx.r_gcrf_m;
+  in.v_gcrf_mps = ctx.v_gcrf_mps;
+  in.s_hat_gcrf = (ctx.r_gcrf_m - ctx.r_sun_gcrf_m).normalized();
+  in.branch = frozen_branch_;
+  ctx.rot_gcrf_from_body = law_.rot_gcrf_from_body(in);
+  return ctx;
+}
+
+namespace {
+std::string describe_state(double t_tt_s, const State& x) {
+  std::ostringstream os;
+  os.precision(10);
+  os << "t = " << t_tt_s << " s TT from J2000, r = [" << x[0] << ", " << x[1] << ", " << x[2] << "] m, v = ["
+     << x[3] << ", " << x[4] << ", " << x[5] << "] m/s";
+  return os.str();
+}
+}  // namespace
+
+void Dynamics::operator()(const State& x, State& dxdt, double t_s) const {
+  const EvalContext ctx = context(t_s, x);
+  Eigen::Vector3d a = Eigen::Vector3d::Zero();
+  for (const auto& f : forces_) {
+    Eigen::Vector3d af;
+    try {
+      af = f.instance->acceleration_gcrf_mps2(ctx);
+    } catch (const std::exception& e) {
+      throw ForceEvaluationError("model \"" + f.model + "\" (plugin " + f.plugin + ") threw: " + e.what() + " at " +
+                                 describe_state(ctx.t_tt_s, x));
+    } catch (...) {
+      throw ForceEvaluationError("model \"" + f.model + "\" (plugin " + f.plugin +
+                                 ") threw an unknown exception at " + describe_state(ctx.t_tt_s, x));
+    }
+    if (!af.allFinite())
+      throw ForceEvaluationError("model \"" + f.model + "\" (plugin " + f.plugin +
+                                 ") returned a non-finite acceleration at " + describe_state(ctx.t_tt_s, x));
+    a += af;
+  }
+  dxdt = {x[3], x[4], x[5], a.x(), a.y(), a.z()};
+}
+
+double Dynamics::shadow_function(double t_s, const State& x) const {
+  const Eigen::Vector3d r{x[0], x[1], x[2]};
+  return radiation::shadow_event_function(r, sun_.position_gcrf_m(t0_tt_s_ + t_s));
+}
+
+double Dynamics::switching_function(double t_s, const State& x) const {
+  AttitudeInput in = attitude_input(t_s, x);
+  return law_.switching_function(in);
+}
+
+namespace {
+
+/// Common face of the two integrators: step, interpolate within the last step, restart.
+class Stepper {
+ public:
+  virtual ~Stepper() = default;
+  virtual void initialize(const State& x, double t, double dt) = 0;
+  /// One accepted step; returns false if the step size underflowed.
+  virtual bool do_step(const std::function<void(const State&, State&, double)>& sys) = 0;
+  virtual void calc_state(double t, State& x) const = 0;
+  virtual const State& current_state() const = 0;
+  virtual double current_time() const = 0;
+  virtual double previous_time() const = 0;
+  virtual double current_dt() const = 0;
+};
+
+using Algebra = odeint::runge_kutta_dopri5<State>::algebra_type;
+using Operations = odeint::runge_kutta_dopri5<State>::operations_type;
+// a_x = 1, a_dxdt = 0: tolerance abs + rel·|x| per component, as MATLAB's ode45.
+using Checker = odeint::default_error_checker<double, Algebra, Operations>;
+
+class Dp54 final : public Stepper {
+ public:
+  using Controlled = odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<State>, Checker>;
+  Dp54(double abs_tol, double rel_tol, double min_step) : dense_(Controlled(Checker(abs_tol, rel_tol, 1.0, 0.0))), min_step_(min_step) {}
+  void initialize(const State& x, double t, double dt) override { dense_.initialize(x, t, dt); }
+  bool do_step(const std::function<void(const State&, State&, double)>& sys) override {
+    try {
+      dense_.do_step(std::ref(sys));
+    } catch (const odeint::step_adjustment_error&) {
+      return false;
+    }
+    return dense_.current_time() - dense_.previous_time() >= min_step_;
+  }
+  void calc_state(double t, State& x) const override { dense_.calc_state(t, x); }
+  const State& current_state() const override { return dense_.current_state(); }
+  double current_time() const override { return dense_.current_time(); }
+  double previous_time() const override { return dense_.previous_time(); }
+  double current_dt() const override { return dense_.current_time_step(); }
+
+ private:
+  mutable odeint::dense_output_runge_kutta<Controlled> dense_;
+  double min_step_;
+};
+
+/// Fehlberg 7(8) (odeint's controlled stepper; the 8th-order solution is propagated) with
+/// quintic Hermite interpolation on position (r, v, a at both ends of the step) for output and
+/// event location: O(h⁶) in position, well below the step's own error at these tolerances.
+class Rkf78 final : public Stepper {
+ public:
+  using Controlled = odeint::controlled_runge_kutta<odeint::runge_kutta_fehlberg78<State>, Checker>;
+  Rkf78(double abs_tol, double rel_tol, double min_step) : ctrl_(Checker(abs_tol, rel_tol, 1.0, 0.0)), min_step_(min_step) {}
+  void initialize(const State& x, double t, double dt) override {
+    x1_ = x;
+    t1_ = t;
+    dt_ = dt;
+    have_deriv_ = false;
+  }
+  bool do_step(const std::function<void(const State&, State&, double)>& sys) override {
+    if (!have_deriv_) {
+      sys(x1_, f1_, t1_);
+      have_deriv_ = true;
+    }
+    x0_ = x1_;
+    f0_ = f1_;
+    t0_ = t1_;
+    State x = x1_;
+    double t = t1_;
+    for (int tries = 0; tries < 500; ++tries) {
+      if (std::abs(dt_) < min_step_) return false;
+      if (ctrl_.try_step(std::ref(sys), x, f0_, t, dt_) == odeint::success) {
+        x1_ = x;
+        t1_ = t;
+        sys(x1_, f1_, t1_);
+        return true;
+      }
+    }
+    return false;
+  }
+  void calc_state(double t, State& x) const override {
+    const double h = t1_ - t0_;
+    const double th = h == 0.0 ? 0.0 : (t - t0_) / h;
+    const double t2 = th * th, t3 = t2 * th, t4 = t3 * th, t5 = t4 * th;
+    // Quintic Hermite basis on [0, 1] (value, slope, curvature at each end) and derivatives.
+    const double h0 = 1 - 10 * t3 + 15 * t4 - 6 * t5, h1 = th - 6 * t3 + 8 * t4 - 3 * t5,
+                 h2 = 0.5 * t2 - 1.5 * t3 + 1.5 * t4 - 0.5 * t5, h3 = 0.5 * t3 - t4 + 0.5 * t5,
+                 h4 = -4 * t3 + 7 * t4 - 3 * t5, h5 = 10 * t3 - 15 * t4 + 6 * t5;
+    const double d0 = -30 * t2 + 60 * t3 - 30 * t4, d1 = 1 - 18 * t2 + 32 * t3 - 15 * t4,
+                 d2 = th - 4.5 * t2 + 6 * t3 - 2.5 * t4, d3 = 1.5 * t2 - 4 * t3 + 2.5 * t4,
+                 d4 = -12 * t2 + 28 * t3 - 15 * t4, d5 = 30 * t2 - 60 * t3 + 30 * t4;
+    for (int k = 0; k < 3; ++k) {
+      const double p0 = x0_[k], v0 = x0_[k + 3], a0 = f0_[k + 3];
+      const double p1 = x1_[k], v1 = x1_[k + 3], a1 = f1_[k + 3];
+      x[k] = h0 * p0 + h1 * h * v0 + h2 * h * h * a0 + h3 * h * h * a1 + h4 * h * v1 + h5 * p1;
+      x[k + 3] = h == 0.0 ? v0 : (d0 * p0 + d1 * h * v0 + d2 * h * h * a0 + d3 * h * h * a1 + d4 * h * v1 + d5 * p1) / h;
+    }
+  }
+  const State& current_state() const override { return x1_; }
+  double current_time() const override { return t1_; }
+  double previous_time() const override { return t0_; }
+  double current_dt() const override { return dt_; }
+
+ private:
+  Controlled ctrl_;
+  double min_step_;
+  State x0_{}, x1_{}, f0_{}, f1_{};
+  double t0_ = 0, t1_ = 0, dt_ = 0;
+  bool have_deriv_ = false;
+};
+
+/// Root of g on [a, b] (g(a), g(b) of opposite sign) by the Illinois method; returns the end of
+/// the final bracket on the far side of the crossing, so the new mode holds at the returned t.
+template <class G>
+double locate_crossing(G&& g, double a, double b, double ga, double gb) {
+  for (int it = 0; it < 100 && (b - a) > 1e-9; ++it) {
+    const double c = (a * gb - b * ga) / (gb - ga);
+    const double m = (c <= a || c >= b) ? 0.5 * (a + b) : c;
+    const double gm = g(m);
+    if ((gm > 0) == (gb > 0)) {
+      b = m;
+      gb = gm;
+      ga *= 0.5;
+    } else {
+      a = m;
+      ga = gm;
+      gb *= 0.5;
+    }
+  }
+  return b;
+}
+
+}  // namespace
+
+PropagationResult propagate(Dynamics& dyn, const State& x0, const PropagationSettings& s,
+                            const OutputCallback& on_output, const std::atomic<bool>* stop) {
+  PropagationResult res;
+  const auto wall0 = std::chrono::steady_clock::now();
+  long long evals = 0;
+  const std::function<void(const State&, State&, double)> sys = [&](const State& x, State& dxdt, double t) {
+    ++evals;
+    dyn(x, dxdt, t);
+  };
+  std::unique_ptr<Stepper> st;
+  if (s.integrator == "rkf78")
+    st = std::make_unique<Rkf78>(s.abs_tol, s.rel_tol, s.min_step_s);
+  else
+    st = std::make_unique<Dp54>(s.abs_tol, s.rel_tol, s.min_step_s);
+
+  const double t_end = s.duration_s;
+  const double r_min = kEarthRadius_m + s.min_altitude_m;
+  auto radius = [](const State& x) { return std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]); };
+  const bool shadow_events = s.shadow_events && dyn.shadow_enabled();
+  const bool switch_events = s.switch_events && dyn.law_has_switch();
+  auto sign_of = [](double g) { return g > 0.0 ? 1 : -1; };
+
+  State x = x0;
+  double t = 0.0;
+  if (shadow_events) dyn.freeze_sunlit(dyn.shadow_function(0.0, x0) > 0.0 ? 1 : 0);
+  if (switch_events) dyn.freeze_branch(sign_of(dyn.switching_function(0.0, x0)));
+  long long next_out = 1;
+  auto output_time = [&](long long k) { return static_cast<double>(k) * s.output_step_s; };
+  try {
+    if (on_output) on_output(0.0, x0);
+    if (radius(x0) < r_min) {
+      res.status = "impact";
+      res.message = "initial position is below the minimum altitude";
+      res.x_end = x0;
+      return res;
+    }
+    st->initialize(x0, 0.0, std::min(s.initial_step_s, t_end));
+    bool done = false;
+    while (!done) {
+      if (stop && stop->load(std::memory_order_relaxed)) {
+        res.status = "interrupted";
+        res.message = "stopped by request";
+        break;
+      }
+      if (res.steps >= s.max_steps) {
+        res.status = "max_steps";
+        res.message = "too many steps (" + std::to_string(s.max_steps) + ") before t = " + std::to_string(t_end) + " s";
+        break;
+      }
+      const double t_prev = st->current_time();
+      const State x_prev = st->current_state();
+      if (!st->do_step(sys)) {
+        res.status = "step_underflow";
+        res.message = "step size fell below " + std::to_string(s.min_step_s) + " s at t = " + std::to_string(t_prev) + " s";
+        t = t_prev;
+        x = x_prev;
+        break;
+      }
+      ++res.steps;
+      double t_new = st->current_time();
+      State x_new = st->current_state();
+      // Earliest event in (t_prev, t_new]: impact, shadow boundary, law switch.
+      double t_event = t_new + 1.0;
+      int event_kind = 0;  // 1 impact, 2 shadow, 3 switch
+      auto interp = [&](double tt) {
+        State xi;
+        st->calc_state(tt, xi);
+        return xi;
+      };
+      auto consider = [&](int kind, auto g) {
+        const double ga = g(t_prev, x_prev), gb = g(t_new, x_new);
+        if ((ga > 0.0) == (gb > 0.0)) return;
+        const double tc = locate_crossing([&](double tt) { return g(tt, interp(tt)); }, t_prev, t_new, ga, gb);
+        if (tc < t_event) {
+          t_event = tc;
+          event_kind = kind;
+        }
+      };
+      consider(1, [&](double, const State& xs) { return radius(xs) - r_min; });
+      if (shadow_events) consider(2, [&](double tt, const State& xs) { return dyn.shadow_function(tt, xs); });
+      if (switch_events) consider(3, [&](double tt, const State& xs) { return dyn.switching_function(tt, xs); });
+      const double t_stop = std::min({t_end, t_event});
+      if (s.output_step_s > 0.0) {
+        while (next_out * s.output_step_s < t_stop - 1e-9 * s.output_step_s && output_time(next_out) <= t_new) {
+          if (on_output) on_output(output_time(next_out), interp(output_time(next_out)));
+          ++next_out;
+        }
+      } else if (t_new < t_stop && on_output) {
+        on_output(t_new, x_new);
+      }
+      if (t_end <= t_event && t_new >= t_end) {
+        t = t_end;
+        x = (t_new == t_end) ? x_new : interp(t_end);
+        if (on_output) on_output(t, x);
+        done = true;
+        break;
+      }
+      if (event_kind != 0) {
+        ++res.events;
+        t = t_event;
+        x = interp(t_event);
+        if (event_kind == 1) {
+          res.status = "impact";
+          res.message = "altitude fell below " + std::to_string(s.min_altitude_m / 1000.0) + " km at t = " + std::to_string(t) + " s";
+          if (on_output) on_output(t, x);
+          break;
+        }
+        if (event_kind == 2) dyn.freeze_sunlit(dyn.shadow_function(t, x) > 0.0 ? 1 : 0);
+        if (event_kind == 3) dyn.freeze_branch(sign_of(dyn.switching_function(t, x)));
+        st->initialize(x, t, std::max(st->current_dt(), 1.0));
+      } else {
+        t = t_new;
+        x = x_new;
+      }
+    }
+  } catch (const ForceEvaluationError& e) {
+    res.status = "model_error";
+    res.message = e.what();
+  }
+  res.t_end_s = t;
+  res.x_end = x;
+  res.evaluations = evals;
+  res.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  return res;
+}
+
+}  // namespace sailforce::host

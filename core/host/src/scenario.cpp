@@ -1,0 +1,172 @@
+#include <sailforce/host/scenario.hpp>
+
+#include <sailforce/astro/elements.hpp>
+#include <sailforce/astro/sun.hpp>
+#include <sailforce/astro/time.hpp>
+#include <sailforce/constants.hpp>
+#include <sailforce/host/toml_reader.hpp>
+
+#include <cmath>
+
+namespace sailforce::host {
+
+ConfigView Scenario::spacecraft() const { return root_view().child("spacecraft"); }
+ConfigView Scenario::attitude() const { return root_view().child("attitude"); }
+
+std::vector<ConfigView> Scenario::forces() const {
+  std::vector<ConfigView> out;
+  const ConfigNode* arr = root.find("forces");
+  if (!arr) return out;
+  for (std::size_t i = 0; i < arr->items().size(); ++i) {
+    const ConfigNode& t = arr->items()[i];
+    const ConfigNode* m = t.find("model");
+    const std::string model = (m && m->kind() == ConfigNode::Kind::kString) ? m->as_string() : "?";
+    out.emplace_back(&t, "forces[" + std::to_string(i) + "] (" + model + ")");
+  }
+  return out;
+}
+
+std::vector<std::string> Scenario::force_model_names() const {
+  std::vector<std::string> out;
+  for (const auto& f : forces()) out.push_back(f.text("model"));
+  return out;
+}
+
+namespace {
+
+void parse_epoch(Scenario& sc, const ConfigView& epoch) {
+  if (!epoch.valid()) sc.root_view().fail("epoch", "missing table [epoch] with utc = \"YYYY-MM-DDThh:mm:ss\"");
+  epoch.allow_only({"utc"});
+  sc.epoch_utc = epoch.text("utc");
+  try {
+    sc.t0_tt_s = astro::utc_iso_to_tt_seconds_j2000(sc.epoch_utc);
+  } catch (const std::exception& e) {
+    epoch.fail("utc", e.what());
+  }
+  sc.tt_minus_utc_s = astro::tt_minus_utc_s(sc.t0_tt_s);
+}
+
+void parse_orbit(Scenario& sc, const ConfigView& orbit) {
+  if (!orbit.valid()) sc.root_view().fail("orbit", "missing table [orbit]");
+  InitialOrbit& o = sc.orbit;
+  if (orbit.has("position_km") || orbit.has("velocity_km_s")) {
+    orbit.allow_only({"position_km", "velocity_km_s"});
+    const Eigen::Vector3d r = orbit.vector3("position_km") * 1e3;
+    const Eigen::Vector3d v = orbit.vector3("velocity_km_s") * 1e3;
+    orbit.require(r.norm() > kEarthRadius_m, "position_km", "must be above the Earth's surface (|r| > 6378.1363 km)");
+    o.from_elements = false;
+    o.state = {r.x(), r.y(), r.z(), v.x(), v.y(), v.z()};
+    return;
+  }
+  orbit.allow_only({"semi_major_axis_km", "altitude_km", "eccentricity", "inclination_deg", "raan_deg", "ltan_h",
+                    "arg_perigee_deg", "true_anomaly_deg"});
+  if (orbit.has("semi_major_axis_km") == orbit.has("altitude_km"))
+    orbit.fail("semi_major_axis_km", "give exactly one of semi_major_axis_km or altitude_km (circular-orbit altitude "
+                                     "above the 6378.1363 km sphere)");
+  o.semi_major_axis_m = orbit.has("semi_major_axis_km") ? orbit.number("semi_major_axis_km") * 1e3
+                                                        : kEarthRadius_m + orbit.number("altitude_km") * 1e3;
+  o.eccentricity = orbit.number_or("eccentricity", 0.0);
+  orbit.require(o.eccentricity >= 0.0 && o.eccentricity < 1.0, "eccentricity", "must be in [0, 1) (elliptic orbits)");
+  const char* a_key = orbit.has("semi_major_axis_km") ? "semi_major_axis_km" : "altitude_km";
+  orbit.require(o.semi_major_axis_m * (1.0 - o.eccentricity) > kEarthRadius_m, a_key,
+                "perigee must be above the Earth's surface (a (1 - e) > 6378.1363 km)");
+  const double inc = orbit.number("inclination_deg");
+  orbit.require(inc >= 0.0 && inc <= 180.0, "inclination_deg", "must be in [0, 180]");
+  o.inclination_rad = inc * kDegToRad;
+  if (orbit.has("raan_deg") == orbit.has("ltan_h"))
+    orbit.fail("raan_deg", "give exactly one of raan_deg or ltan_h (local time of the ascending node, hours)");
+  if (orbit.has("ltan_h")) {
+    o.ltan_h = orbit.number("ltan_h");
+    orbit.require(o.ltan_h >= 0.0 && o.ltan_h < 24.0, "ltan_h", "must be in [0, 24)");
+    o.raan_from_ltan = true;
+    o.raan_rad = astro::ltan_to_raan_rad(o.ltan_h, sc.t0_tt_s);
+  } else {
+    o.raan_rad = orbit.number("raan_deg") * kDegToRad;
+  }
+  o.arg_perigee_rad = orbit.number_or("arg_perigee_deg", 0.0) * kDegToRad;
+  o.true_anomaly_rad = orbit.number_or("true_anomaly_deg", 0.0) * kDegToRad;
+  astro::KeplerElements el{o.semi_major_axis_m, o.eccentricity, o.inclination_rad,
+                           o.raan_rad,          o.arg_perigee_rad, o.true_anomaly_rad};
+  const astro::CartesianState cs = astro::elements_to_cartesian(el, kEarthMu_m3ps2);
+  o.state = {cs.r_m.x(), cs.r_m.y(), cs.r_m.z(), cs.v_mps.x(), cs.v_mps.y(), cs.v_mps.z()};
+  const double r0 = cs.r_m.norm();
+  orbit.require(r0 > kEarthRadius_m, "true_anomaly_deg", "initial position is below the Earth's surface");
+}
+
+void parse_propagation(Scenario& sc, const ConfigView& p) {
+  if (!p.valid()) sc.root_view().fail("propagation", "missing table [propagation] (duration_days is required)");
+  p.allow_only({"duration_days", "integrator", "rel_tol", "abs_tol", "output_step_s", "initial_step_s",
+                "shadow_events", "switch_events", "max_steps", "min_step_s", "min_altitude_km"});
+  PropagationSettings& s = sc.propagation;
+  const double days = p.number("duration_days");
+  p.require(days > 0.0 && days <= 3650.0, "duration_days", "must be in (0, 3650]");
+  s.duration_s = days * kSecondsPerDay;
+  s.integrator = p.choice("integrator", {"dp54", "rkf78"}, "dp54");
+  s.rel_tol = p.number_or("rel_tol", 1e-12);
+  p.require(s.rel_tol > 0.0 && s.rel_tol < 1.0, "rel_tol", "must be in (0, 1)");
+  s.abs_tol = p.number_or("abs_tol", 1e-9);
+  p.require(s.abs_tol > 0.0, "abs_tol", "must be > 0 (SI: m and m/s)");
+  s.output_step_s = p.number_or("output_step_s", 60.0);
+  p.require(s.output_step_s >= 0.0, "output_step_s", "must be >= 0 (0: every integrator step)");
+  s.initial_step_s = p.number_or("initial_step_s", 10.0);
+  p.require(s.initial_step_s > 0.0, "initial_step_s", "must be > 0");
+  s.shadow_events = p.boolean_or("shadow_events", false);
+  s.switch_events = p.boolean_or("switch_events", false);
+  s.max_steps = p.integer_or("max_steps", s.max_steps);
+  p.require(s.max_steps > 0, "max_steps", "must be > 0");
+  s.min_step_s = p.number_or("min_step_s", s.min_step_s);
+  p.require(s.min_step_s > 0.0, "min_step_s", "must be > 0");
+  s.min_altitude_m = p.number_or("min_altitude_km", 0.0) * 1e3;
+  p.require(s.min_altitude_m >= 0.0, "min_altitude_km", "must be >= 0");
+}
+
+void parse_environment(Scenario& sc, const ConfigView& e) {
+  if (!e.valid()) return;
+  e.allow_only({"sun_ephemeris", "earth_rotation", "shadow"});
+  sc.environment.sun_ephemeris = e.choice("sun_ephemeris", {"erfa", "low-precision"}, "erfa");
+  sc.environment.earth_rotation = e.choice("earth_rotation", {"gmst", "iau2006"}, "gmst");
+  sc.environment.shadow = e.choice("shadow", {"conical", "none"}, "conical");
+}
+
+}  // namespace
+
+Scenario scenario_from_tree(ConfigNode root, const std::filesystem::path& file) {
+  Scenario sc;
+  sc.file = file;
+  sc.root = std::move(root);
+  const ConfigView top = sc.root_view();
+  top.allow_only({"name", "description", "epoch", "orbit", "spacecraft", "attitude", "forces", "propagation",
+                  "environment", "output"});
+  sc.name = top.text_or("name", file.stem().string());
+  top.require(!sc.name.empty() && sc.name.find('/') == std::string::npos, "name", "must be a non-empty file name");
+  parse_epoch(sc, top.child("epoch"));
+  parse_orbit(sc, top.child("orbit"));
+  if (!top.has("spacecraft")) top.fail("spacecraft", "missing table [spacecraft]");
+  (void)top.child("spacecraft");  // type check
+  if (!top.has("attitude")) top.fail("attitude", "missing table [attitude] with law = \"...\"");
+  (void)top.child("attitude");
+  const ConfigNode* forces = sc.root.find("forces");
+  if (!forces) top.fail("forces", "missing: add at least one [[forces]] table with model = \"...\"");
+  if (forces->kind() != ConfigNode::Kind::kArray) top.fail("forces", "must be an array of tables: write [[forces]]");
+  if (forces->items().empty()) top.fail("forces", "must contain at least one [[forces]] table");
+  for (std::size_t i = 0; i < forces->items().size(); ++i) {
+    const ConfigNode& t = forces->items()[i];
+    const ConfigView v(&t, "forces[" + std::to_string(i) + "]");
+    if (t.kind() != ConfigNode::Kind::kTable) top.fail("forces", "must be an array of tables: write [[forces]]");
+    (void)v.text("model");
+  }
+  parse_propagation(sc, top.child("propagation"));
+  parse_environment(sc, top.child("environment"));
+  if (const ConfigView out = top.child("output"); out.valid()) {
+    out.allow_only({"csv", "oem"});
+    sc.output.csv = out.boolean_or("csv", true);
+    sc.output.oem = out.boolean_or("oem", true);
+  }
+  return sc;
+}
+
+Scenario load_scenario(const std::filesystem::path& file) {
+  return scenario_from_tree(read_toml_file(file), file);
+}
+
+}  // namespace sailforce::host
