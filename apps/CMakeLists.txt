@@ -1,1 +1,2 @@
 add_subdirectory(sailprop)
+add_subdirectory(sailforce-maps)

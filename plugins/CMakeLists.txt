@@ -1,1 +1,4 @@
 add_subdirectory(gravity)
+add_subdirectory(srp_optical)
+add_subdirectory(prp_spherical_optical)
+add_subdirectory(prp_spherical_ideal)

@@ -1,5 +1,12 @@
 add_library(sailforce_earth STATIC
-  src/placeholder.cpp)
+  src/maps.cpp
+  src/insolation.cpp
+  src/map_import.cpp
+  src/zonal_fit.cpp
+  src/knocke.cpp
+  src/flux_config.cpp
+  src/prp_settings.cpp)
 add_library(sailforce::earth ALIAS sailforce_earth)
+set_target_properties(sailforce_earth PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(sailforce_earth PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>")
 target_link_libraries(sailforce_earth PUBLIC sailforce::radiation sailforce::force_api Eigen3::Eigen PRIVATE ZLIB::ZLIB)

@@ -1,1 +1,7 @@
 # tests for core/app: add with sailforce_add_gtest()
+# End to end through the built `sailprop` binary (which finds the built plugins next to it).
+sailforce_add_gtest(test_app_sailprop_e2e SOURCES test_sailprop_e2e.cpp LIBS nlohmann_json::nlohmann_json)
+if(TARGET test_app_sailprop_e2e)
+  target_compile_definitions(test_app_sailprop_e2e PRIVATE SAILPROP_EXECUTABLE="$<TARGET_FILE:sailprop>")
+  add_dependencies(test_app_sailprop_e2e sailprop gravity)
+endif()

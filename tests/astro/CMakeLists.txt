@@ -1,1 +1,5 @@
 # tests for core/astro: add with sailforce_add_gtest()
+sailforce_add_gtest(test_astro_time SOURCES test_time.cpp LIBS sailforce::astro)
+sailforce_add_gtest(test_astro_elements SOURCES test_elements.cpp LIBS sailforce::astro)
+sailforce_add_gtest(test_astro_sun SOURCES test_sun.cpp LIBS sailforce::astro)
+sailforce_add_gtest(test_astro_earth_rotation SOURCES test_earth_rotation.cpp LIBS sailforce::astro)

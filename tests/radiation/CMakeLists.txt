@@ -1,1 +1,5 @@
 # tests for core/radiation: add with sailforce_add_gtest()
+sailforce_add_gtest(test_radiation_flat_plate_srp SOURCES test_flat_plate_srp.cpp LIBS sailforce::radiation)
+sailforce_add_gtest(test_radiation_view_factors SOURCES test_view_factors.cpp LIBS sailforce::radiation)
+sailforce_add_gtest(test_radiation_spherical_prp SOURCES test_spherical_prp.cpp LIBS sailforce::radiation)
+sailforce_add_gtest(test_radiation_shadow SOURCES test_shadow.cpp LIBS sailforce::radiation)

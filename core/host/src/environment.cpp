@@ -10,8 +10,9 @@ namespace sailforce::host {
 
 SunTable::SunTable(const std::string& ephemeris, double t_begin_tt_s, double t_end_tt_s, double step_s)
     : t0_(t_begin_tt_s - 2.0 * step_s), step_(step_s) {
-  const astro::SunEphemeris model =
-      ephemeris == "low-precision" ? astro::SunEphemeris::kMontenbruckGill : astro::SunEphemeris::kErfaEpv00;
+  const astro::SunEphemeris model = ephemeris == "almanac"            ? astro::SunEphemeris::kAlmanac
+                                    : ephemeris == "montenbruck-gill" ? astro::SunEphemeris::kMontenbruckGill
+                                                                      : astro::SunEphemeris::kErfaEpv00;
   const int n = static_cast<int>(std::ceil((t_end_tt_s - t_begin_tt_s) / step_s)) + 5;
   nodes_.reserve(n);
   for (int i = 0; i < n; ++i) nodes_.push_back(astro::sun_position_gcrf_m(t0_ + i * step_s, model));

@@ -113,6 +113,11 @@ class Stepper {
   /// One accepted step; returns false if the step size underflowed.
   virtual bool do_step(const std::function<void(const State&, State&, double)>& sys) = 0;
   virtual void calc_state(double t, State& x) const = 0;
+  /// The state at t in [previous_time, current_time] as accurate as a step of the method, for the
+  /// end state and event restarts (default: the interpolant, when that is as accurate).
+  virtual void exact_state(const std::function<void(const State&, State&, double)>&, double t, State& x) {
+    calc_state(t, x);
+  }
   virtual const State& current_state() const = 0;
   virtual double current_time() const = 0;
   virtual double previous_time() const = 0;
@@ -198,6 +203,18 @@ class Rkf78 final : public Stepper {
       const double p1 = x1_[k], v1 = x1_[k + 3], a1 = f1_[k + 3];
       x[k] = h0 * p0 + h1 * h * v0 + h2 * h * h * a0 + h3 * h * h * a1 + h4 * h * v1 + h5 * p1;
       x[k + 3] = h == 0.0 ? v0 : (d0 * p0 + d1 * h * v0 + d2 * h * h * a0 + d3 * h * h * a1 + d4 * h * v1 + d5 * p1) / h;
+    }
+  }
+  // The velocity of the Hermite interpolant (its derivative) is only O(h⁵), ~1e-6..1e-5 m/s for
+  // 100 s LEO steps, far above the step tolerance: restarting from it (events) or reporting it as
+  // the final state would cost much more than the step's error. Re-step from the start instead.
+  void exact_state(const std::function<void(const State&, State&, double)>& sys, double t, State& x) override {
+    if (t == t1_) {
+      x = x1_;
+    } else if (t == t0_) {
+      x = x0_;
+    } else {
+      ctrl_.stepper().do_step(std::ref(sys), x0_, f0_, t0_, x, t - t0_);
     }
   }
   const State& current_state() const override { return x1_; }
@@ -328,7 +345,10 @@ PropagationResult propagate(Dynamics& dyn, const State& x0, const PropagationSet
       }
       if (t_end <= t_event && t_new >= t_end) {
         t = t_end;
-        x = (t_new == t_end) ? x_new : interp(t_end);
+        if (t_new == t_end)
+          x = x_new;
+        else
+          st->exact_state(sys, t_end, x);
         if (on_output) on_output(t, x);
         done = true;
         break;
@@ -336,7 +356,7 @@ PropagationResult propagate(Dynamics& dyn, const State& x0, const PropagationSet
       if (event_kind != 0) {
         ++res.events;
         t = t_event;
-        x = interp(t_event);
+        st->exact_state(sys, t_event, x);
         if (event_kind == 1) {
           res.status = "impact";
           res.message = "altitude fell below " + std::to_string(s.min_altitude_m / 1000.0) + " km at t = " + std::to_string(t) + " s";

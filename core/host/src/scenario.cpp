@@ -123,7 +123,7 @@ void parse_propagation(Scenario& sc, const ConfigView& p) {
 void parse_environment(Scenario& sc, const ConfigView& e) {
   if (!e.valid()) return;
   e.allow_only({"sun_ephemeris", "earth_rotation", "shadow"});
-  sc.environment.sun_ephemeris = e.choice("sun_ephemeris", {"erfa", "low-precision"}, "erfa");
+  sc.environment.sun_ephemeris = e.choice("sun_ephemeris", {"erfa", "almanac", "montenbruck-gill"}, "erfa");
   sc.environment.earth_rotation = e.choice("earth_rotation", {"gmst", "iau2006"}, "gmst");
   sc.environment.shadow = e.choice("shadow", {"conical", "none"}, "conical");
 }

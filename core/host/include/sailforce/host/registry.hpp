@@ -19,7 +19,12 @@ namespace sailforce::host {
 /// library stays mapped for as long as any object it created lives.
 struct LibraryHoldingDeleter {
   std::shared_ptr<const void> library;  // a boost::dll::shared_library, type-erased
-  void operator()(ForceModel* m) const { delete m; }
+  /// Runs the plugin's destructor while the library is mapped, then drops the handle (reset()
+  /// on a ModelPtr keeps its deleter object, so the handle must be released here).
+  void operator()(ForceModel* m) {
+    delete m;
+    library.reset();
+  }
 };
 using ModelPtr = std::unique_ptr<ForceModel, LibraryHoldingDeleter>;
 

@@ -1,0 +1,328 @@
+#include <sailforce/earth/knocke.hpp>
+
+#include "gauss.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace sailforce::earth {
+namespace {
+
+using detail::gauss_rule;
+
+void check_h(double H, const char* who) {
+  if (!(H > 0.0 && H < 1.0))
+    throw std::invalid_argument(std::string(who) + ": H = R/r = " + std::to_string(H) +
+                                " must be in (0, 1)");
+}
+
+double omega_dt(const KnockeCoefficients& k, double t_utc_s) {
+  const double jd = kJulianDateJ2000 + t_utc_s / kSecondsPerDay;
+  return kTwoPi * (jd - k.epoch_jd_utc) / k.period_days;
+}
+
+// Solid-angle radial weight: dΩ ∝ (x − H)/(1 + H² − 2Hx)^{3/2} dx dψ (x = cos γ, r = 1); its
+// integral over [H, 1] is J0 = (1 − k)/H² = 1/(1 + k).
+double solid_weight(double x, double H) {
+  const double l2 = 1.0 + H * H - 2.0 * H * x;
+  return (x - H) / (l2 * std::sqrt(l2));
+}
+
+// ∫ f(x) w(x) dx over the cap, split at the terminator ring x = sin Ψ, divided by the weight's
+// integral. ring(x, partial) is the azimuth mean (1/2π)∫ a·max(0, cos ζ) dψ of the ring at x:
+// partial = the ring crosses the terminator (x < sin Ψ), else it is fully lit.
+// Quadratic substitutions put the endpoint where the integrand is not analytic in x (the
+// terminator ring: (sΨ − x)^{3/2}; the sub-sail point: √(1 − x²)) at t = 0, where it becomes
+// polynomial in t.
+template <class Ring>
+double cap_radial_average(double H, double sP, double cP, CapWeighting wgt, const Ring& ring) {
+  const auto& g = gauss_rule<32>();
+  const auto weight = [&](double x) { return wgt == CapWeighting::kArea ? 1.0 : solid_weight(x, H); };
+  double sum = 0.0;
+  if (sP > H) {  // rings x ∈ [H, sΨ] cross the terminator; x = sΨ − (sΨ − H) t²
+    const double span = sP - H;
+    for (int i = 0; i < 32; ++i) {
+      const double t = 0.5 * (g.x[i] + 1.0);
+      const double x = sP - span * t * t;
+      sum += 0.5 * g.w[i] * 2.0 * span * t * weight(x) * ring(x, true);
+    }
+  }
+  const double lo = std::max(H, sP);
+  if (cP > 0.0 && lo < 1.0) {  // fully lit rings x ∈ [lo, 1]; x = 1 − (1 − lo) t²
+    const double span = 1.0 - lo;
+    for (int i = 0; i < 32; ++i) {
+      const double t = 0.5 * (g.x[i] + 1.0);
+      const double x = 1.0 - span * t * t;
+      sum += 0.5 * g.w[i] * 2.0 * span * t * weight(x) * ring(x, false);
+    }
+  }
+  const double norm = wgt == CapWeighting::kArea ? 1.0 - H : 1.0 / (1.0 + std::sqrt(1.0 - H * H));
+  return sum / norm;
+}
+
+}  // namespace
+
+std::array<double, 3> knocke_albedo_legendre(const KnockeCoefficients& k, double t_utc_s,
+                                             bool seasonal) {
+  double a1 = k.c0;
+  if (seasonal) {
+    const double w = omega_dt(k, t_utc_s);
+    a1 += k.c1 * std::cos(w) + k.c2 * std::sin(w);
+  }
+  return {k.a0, a1, k.a2};
+}
+
+std::array<double, 3> knocke_emissivity_legendre(const KnockeCoefficients& k, double t_utc_s,
+                                                 bool seasonal) {
+  double e1 = k.k0;
+  if (seasonal) {
+    const double w = omega_dt(k, t_utc_s);
+    e1 += k.k1 * std::cos(w) + k.k2 * std::sin(w);
+  }
+  return {k.e0, e1, k.e2};
+}
+
+double knocke_albedo(const KnockeCoefficients& k, double lat_rad, double t_utc_s, bool seasonal) {
+  const auto c = knocke_albedo_legendre(k, t_utc_s, seasonal);
+  const double s = std::sin(lat_rad);
+  return c[0] + c[1] * s + c[2] * 0.5 * (3 * s * s - 1);
+}
+
+double knocke_emissivity(const KnockeCoefficients& k, double lat_rad, double t_utc_s,
+                         bool seasonal) {
+  const auto c = knocke_emissivity_legendre(k, t_utc_s, seasonal);
+  const double s = std::sin(lat_rad);
+  return c[0] + c[1] * s + c[2] * 0.5 * (3 * s * s - 1);
+}
+
+double cap_legendre_factor(int n, double H, CapWeighting weighting) {
+  check_h(H, "cap_legendre_factor");
+  if (n < 0) throw std::invalid_argument("cap_legendre_factor: negative degree");
+  if (n == 0) return 1.0;
+  if (weighting == CapWeighting::kArea) {
+    if (n == 1) return 0.5 * (1.0 + H);
+    if (n == 2) return 0.5 * H * (1.0 + H);
+    // (1/(1 − H)) ∫_H^1 P_n dx with ∫P_n = (P_{n+1} − P_{n−1})/(2n + 1).
+    return (legendre_p(n - 1, H) - legendre_p(n + 1, H)) / ((2.0 * n + 1.0) * (1.0 - H));
+  }
+  const double k = std::sqrt((1.0 - H) * (1.0 + H));
+  if (n == 1) return ((1.0 + k) + H * (2.0 + k) / (1.0 + k)) / 3.0;
+  if (n == 2) return (1.0 + k) * (4.0 * H - k + 3.0 * (2.0 + k) / ((1.0 + k) * (1.0 + k))) / 10.0;
+  // J_n = ∫ P_n(x(u)) (k² − u²)/(2H² u) d(ln u) over [ln(1 − H), ln k]: entire in ln u.
+  const auto& g = gauss_rule<32>();
+  const double s0 = std::log(1.0 - H), s1 = std::log(k);
+  const double half = 0.5 * (s1 - s0), mid = 0.5 * (s1 + s0);
+  double j = 0.0;
+  for (int i = 0; i < 32; ++i) {
+    const double u = std::exp(mid + half * g.x[i]);
+    const double x = (1.0 + H * H - u * u) / (2.0 * H);
+    j += g.w[i] * legendre_p(n, x) * (k * k - u * u) / (2.0 * H * H * u);
+  }
+  return half * j * (1.0 + k);
+}
+
+double cap_average_p1(double sin_lat_s, double H, CapWeighting w) {
+  return sin_lat_s * cap_legendre_factor(1, H, w);
+}
+
+double cap_average_p2(double sin_lat_s, double H, CapWeighting w) {
+  return 0.5 * (3.0 * sin_lat_s * sin_lat_s - 1.0) * cap_legendre_factor(2, H, w);
+}
+
+double cap_average_pn(int n, double sin_lat_s, double H, CapWeighting w) {
+  return legendre_p(n, sin_lat_s) * cap_legendre_factor(n, H, w);
+}
+
+double cap_average_legendre_series(const std::vector<double>& c, double sin_lat_s, double H,
+                                   CapWeighting w) {
+  double sum = 0.0;
+  for (std::size_t n = 0; n < c.size(); ++n)
+    if (c[n] != 0.0) sum += c[n] * cap_average_pn(static_cast<int>(n), sin_lat_s, H, w);
+  return sum;
+}
+
+double knocke_cap_infrared_wpm2(const KnockeCoefficients& k, double sin_lat_s, double H,
+                                double t_utc_s, double e_sun_wpm2, bool seasonal,
+                                CapWeighting w) {
+  const auto e = knocke_emissivity_legendre(k, t_utc_s, seasonal);
+  return 0.25 * e_sun_wpm2 *
+         (e[0] + e[1] * cap_average_p1(sin_lat_s, H, w) + e[2] * cap_average_p2(sin_lat_s, H, w));
+}
+
+double cap_sun_cosine_average(double psi_rad, double H, CapWeighting weighting) {
+  check_h(H, "cap_sun_cosine_average");
+  const double psi = std::clamp(psi_rad, 0.0, kPi);
+  const double cP = std::cos(psi), sP = std::sin(psi);
+  const double gm = std::acos(H);
+  if (psi <= 0.5 * kPi - gm) return cP * cap_legendre_factor(1, H, weighting);
+  if (psi >= 0.5 * kPi + gm) return 0.0;
+  if (weighting == CapWeighting::kSolidAngle) {
+    const auto ring = [&](double x, bool partial) {
+      const double A = cP * x;
+      if (!partial) return A;
+      const double root = std::sqrt(std::max(0.0, (sP - x) * (sP + x)));  // √(B² − A²)
+      return (A * std::atan2(root, -A) + root) / kPi;
+    };
+    return cap_radial_average(H, sP, cP, weighting, ring);
+  }
+  // Partial branch (model.md §6): here sΨ > H, so every radicand is positive.
+  const double acP = std::abs(cP);
+  const auto phi = [&](double x) {
+    const double root = std::sqrt(std::max(0.0, sP * sP - x * x));
+    return x * root + std::asin(std::min(1.0, x / sP)) +
+           cP * x * x * std::acos(std::clamp(-x * cP / (sP * std::sqrt(1.0 - x * x)), -1.0, 1.0)) -
+           acP * std::atan2(x * acP, root);
+  };
+  const double phi_s = 0.5 * kPi + (cP > 0 ? kPi * cP * sP * sP : 0.0) - acP * 0.5 * kPi;
+  const double lit_core = psi < 0.5 * kPi ? kPi * cP * cP * cP : 0.0;
+  return (lit_core + phi_s - phi(H)) / (kTwoPi * (1.0 - H));
+}
+
+double cap_albedo_cosine_average_exact(const std::vector<double>& a, const Eigen::Vector3d& r_hat,
+                                       const Eigen::Vector3d& sun_hat,
+                                       const Eigen::Vector3d& pole_hat, double H,
+                                       CapWeighting weighting) {
+  check_h(H, "cap_albedo_cosine_average_exact");
+  const Eigen::Vector3d z = r_hat.normalized();
+  const Eigen::Vector3d u = sun_hat.normalized();
+  const double cP = std::clamp(z.dot(u), -1.0, 1.0);
+  Eigen::Vector3d xa = u - cP * z;
+  double sP = xa.norm();
+  if (sP < 1e-12) {  // Sun along ±r̂: any x̂ ⊥ r̂ (the integrand is then axisymmetric in ζ)
+    xa = z.unitOrthogonal();
+    sP = 0.0;
+  } else {
+    xa /= sP;
+  }
+  const Eigen::Vector3d ya = z.cross(xa);
+  const double px = pole_hat.dot(xa), py = pole_hat.dot(ya), pz = pole_hat.dot(z);
+  const int n_full = 2 * static_cast<int>(a.size()) + 8;  // trapezoid exact to degree n_full − 1
+  const auto& g = gauss_rule<16>();
+  const auto ring = [&](double x, bool partial) {
+    const double sg = std::sqrt(std::max(0.0, (1.0 - x) * (1.0 + x)));
+    const double A = cP * x, B = sP * sg;
+    const auto f = [&](double psi) {
+      const double c = std::cos(psi), s = std::sin(psi);
+      return legendre_series(a, px * sg * c + py * sg * s + pz * x) * std::max(0.0, A + B * c);
+    };
+    double mean = 0.0;
+    if (!partial) {
+      for (int j = 0; j < n_full; ++j) mean += f(kTwoPi * j / n_full);
+      return mean / n_full;
+    }
+    const double root = std::sqrt(std::max(0.0, (sP - x) * (sP + x)));  // √(B² − A²)
+    const double psi0 = std::atan2(root, -A);                            // lit for |ψ| < ψ0
+    for (int j = 0; j < 16; ++j) mean += g.w[j] * f(psi0 * g.x[j]);
+    return mean * psi0 / kTwoPi;
+  };
+  return cap_radial_average(H, sP, cP, weighting, ring);
+}
+
+FluxModelKind flux_model_kind_from_name(std::string_view name) {
+  if (name == "knocke") return FluxModelKind::kKnocke;
+  if (name == "constant") return FluxModelKind::kConstant;
+  if (name == "map-zonal") return FluxModelKind::kMapZonal;
+  throw std::invalid_argument("unknown planetary flux model \"" + std::string(name) +
+                              "\" (choose knocke, constant or map-zonal)");
+}
+
+const char* flux_model_kind_name(FluxModelKind kind) {
+  switch (kind) {
+    case FluxModelKind::kKnocke: return "knocke";
+    case FluxModelKind::kConstant: return "constant";
+    case FluxModelKind::kMapZonal: return "map-zonal";
+  }
+  return "?";
+}
+
+void validate_flux_model(const FluxModel& m) {
+  if (!(std::isfinite(m.solar_flux_1au_wpm2) && m.solar_flux_1au_wpm2 > 0.0))
+    throw std::invalid_argument("planetary flux: solar_flux_1au_wpm2 = " +
+                                std::to_string(m.solar_flux_1au_wpm2) + " must be > 0");
+  if (m.kind == FluxModelKind::kKnocke && !(m.knocke.period_days > 0.0))
+    throw std::invalid_argument("planetary flux: Knocke period_days must be > 0");
+  if (m.kind == FluxModelKind::kConstant) {
+    if (!(std::isfinite(m.constant_albedo_wpm2) && m.constant_albedo_wpm2 >= 0.0) ||
+        !(std::isfinite(m.constant_infrared_wpm2) && m.constant_infrared_wpm2 >= 0.0))
+      throw std::invalid_argument("planetary flux \"constant\": albedo and infrared exitances must "
+                                  "be finite and >= 0");
+  }
+  if (m.kind == FluxModelKind::kMapZonal) {
+    if (m.infrared_enabled) {
+      if (!m.zonal_olr)
+        throw std::invalid_argument("planetary flux \"map-zonal\": infrared enabled but no OLR fit");
+      if (m.zonal_olr->units() != "W/m^2")
+        throw std::invalid_argument("planetary flux \"map-zonal\": OLR fit has units \"" +
+                                    m.zonal_olr->units() + "\", expected \"W/m^2\"");
+    }
+    if (m.albedo_enabled) {
+      if (!m.zonal_albedo)
+        throw std::invalid_argument("planetary flux \"map-zonal\": albedo enabled but no albedo fit");
+      if (m.zonal_albedo->quantity() != "albedo")
+        throw std::invalid_argument("planetary flux \"map-zonal\": albedo fit is of quantity \"" +
+                                    m.zonal_albedo->quantity() + "\", expected \"albedo\"");
+    }
+  }
+}
+
+FluxSplit planetary_flux(const FluxModel& m, const Eigen::Vector3d& r_gcrf_m,
+                         const Eigen::Vector3d& r_sun_gcrf_m, double t_utc_s,
+                         const Eigen::Matrix3d* rot_itrf_from_gcrf) {
+  FluxSplit out;
+  if (m.kind == FluxModelKind::kConstant) {
+    if (m.albedo_enabled) out.albedo_wpm2 = m.constant_albedo_wpm2;
+    if (m.infrared_enabled) out.infrared_wpm2 = m.constant_infrared_wpm2;
+    return out;
+  }
+  const double r = r_gcrf_m.norm();
+  if (!(r > kEarthRadius_m))
+    throw std::invalid_argument("planetary_flux: |r| = " + std::to_string(r) +
+                                " m is not above the Earth's surface");
+  const double H = kEarthRadius_m / r;
+  const Eigen::Vector3d r_hat = r_gcrf_m / r;
+  const Eigen::Vector3d pole = rot_itrf_from_gcrf ? Eigen::Vector3d(rot_itrf_from_gcrf->row(2).transpose())
+                                                  : Eigen::Vector3d::UnitZ();
+  const double sin_lat_s = std::clamp(r_hat.dot(pole), -1.0, 1.0);
+  const double d_sun = r_sun_gcrf_m.norm();
+  if (!(d_sun > 0.0)) throw std::invalid_argument("planetary_flux: zero Sun vector");
+  const Eigen::Vector3d sun_hat = r_sun_gcrf_m / d_sun;
+  double e_sun = m.solar_flux_1au_wpm2;
+  if (m.scale_sun_distance) e_sun *= (kAstronomicalUnit_m / d_sun) * (kAstronomicalUnit_m / d_sun);
+
+  std::vector<double> albedo_coeffs;
+  if (m.kind == FluxModelKind::kKnocke) {
+    if (m.infrared_enabled)
+      out.infrared_wpm2 = knocke_cap_infrared_wpm2(m.knocke, sin_lat_s, H, t_utc_s, e_sun,
+                                                   m.knocke_seasonal, m.weighting);
+    if (m.albedo_enabled) {
+      const auto a = knocke_albedo_legendre(m.knocke, t_utc_s, m.knocke_seasonal);
+      albedo_coeffs.assign(a.begin(), a.end());
+    }
+  } else {  // map-zonal
+    if ((m.infrared_enabled && !m.zonal_olr) || (m.albedo_enabled && !m.zonal_albedo))
+      throw std::invalid_argument("planetary_flux: \"map-zonal\" without the needed zonal fit");
+    const double f = fractional_month_from_utc_seconds(t_utc_s);
+    if (m.infrared_enabled)
+      out.infrared_wpm2 = cap_average_legendre_series(
+          m.zonal_olr->coefficients_at(f, m.zonal_time_interpolation), sin_lat_s, H, m.weighting);
+    if (m.albedo_enabled) albedo_coeffs = m.zonal_albedo->coefficients_at(f, m.zonal_time_interpolation);
+  }
+  if (m.albedo_enabled) {
+    if (m.albedo_integration == AlbedoCapIntegration::kExactQuadrature) {
+      out.albedo_wpm2 =
+          e_sun * cap_albedo_cosine_average_exact(albedo_coeffs, r_hat, sun_hat, pole, H, m.weighting);
+    } else {
+      const double psi = std::atan2(r_hat.cross(sun_hat).norm(), r_hat.dot(sun_hat));
+      const double c = cap_sun_cosine_average(psi, H, m.weighting);
+      out.albedo_wpm2 =
+          c == 0.0 ? 0.0 : e_sun * cap_average_legendre_series(albedo_coeffs, sin_lat_s, H, m.weighting) * c;
+    }
+  }
+  return out;
+}
+
+}  // namespace sailforce::earth

@@ -1,0 +1,27 @@
+#include <sailforce/earth/prp_settings.hpp>
+
+namespace sailforce::earth {
+
+SphericalPrpSettings parse_spherical_prp_settings(const ConfigView& cfg, const PluginContext& ctx) {
+  std::vector<std::string> keys = flux_config_keys();
+  keys.emplace_back("model");
+  cfg.allow_only(keys);
+  SphericalPrpSettings s;
+  s.sail = radiation::parse_optical_sail(ctx.spacecraft);
+  s.a_c_mps2 = radiation::parse_characteristic_acceleration_mps2(ctx.spacecraft);
+  s.flux = parse_flux_model(cfg, ctx);
+  return s;
+}
+
+FluxSplit flux_at(const FluxModel& flux, const EvalContext& ctx) {
+  return planetary_flux(flux, ctx.r_gcrf_m, ctx.r_sun_gcrf_m, ctx.t_utc_s, &ctx.rot_itrf_from_gcrf);
+}
+
+void report_flux(const FluxModel& flux, const FluxSplit& s, DiagnosticSink& out) {
+  out.text("flux_model", flux_model_kind_name(flux.kind));
+  out.scalar("flux_albedo_wpm2", s.albedo_wpm2);
+  out.scalar("flux_infrared_wpm2", s.infrared_wpm2);
+  out.scalar("flux_total_wpm2", s.total_wpm2());
+}
+
+}  // namespace sailforce::earth

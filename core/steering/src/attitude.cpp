@@ -1,0 +1,111 @@
+#include <sailforce/constants.hpp>
+#include <sailforce/steering/attitude.hpp>
+
+#include <Eigen/Geometry>
+
+#include <cassert>
+#include <cmath>
+
+namespace sailforce::steering {
+
+namespace {
+constexpr double kParallelTolerance = 1e-12;
+}  // namespace
+
+Eigen::Vector3d perpendicular_unit(const Eigen::Vector3d& u_hat) {
+  const Eigen::Vector3d m = u_hat.cwiseAbs();
+  int axis = 0;
+  if (m.y() < m[axis]) axis = 1;
+  if (m.z() < m[axis]) axis = 2;
+  Eigen::Vector3d e = Eigen::Vector3d::Unit(axis);
+  e -= u_hat[axis] * u_hat;  // (e·û) = û[axis]
+  return e.normalized();     // |e|² = 1 − û[axis]² ≥ 2/3
+}
+
+TargetFrame target_frame(const Eigen::Vector3d& s_hat, const Eigen::Vector3d& q_hat) {
+  const double qn = q_hat.norm();
+  const double c = q_hat.dot(s_hat);
+  Eigen::Vector3d p = q_hat - c * s_hat;
+  // A second projection: for q̂ nearly ∥ ŝ the first leaves an ŝ component comparable to |p|.
+  p -= p.dot(s_hat) * s_hat;
+  const double s = p.norm();
+  if (!(s > kParallelTolerance * qn)) {
+    return {perpendicular_unit(s_hat), c >= 0.0 ? 1.0 : -1.0, 0.0};
+  }
+  const double inv = 1.0 / std::sqrt(c * c + s * s);
+  return {p / s, c * inv, s * inv};
+}
+
+Eigen::Vector3d optimal_normal_ideal(const Eigen::Vector3d& s_hat, const Eigen::Vector3d& q_hat) {
+  const TargetFrame tf = target_frame(s_hat, q_hat);
+  const CosSin cs = ideal_optimal_cone_cos_sin(tf.cos_alpha_tilde, tf.sin_alpha_tilde);
+  return cs.cos * s_hat + cs.sin * tf.p_hat;
+}
+
+OpticalAttitude optimal_attitude_optical(const OpticalConeAngleOptimizer& optimizer,
+                                         const Eigen::Vector3d& s_hat,
+                                         const Eigen::Vector3d& q_hat) {
+  const TargetFrame tf = target_frame(s_hat, q_hat);
+  const double alpha_tilde = std::atan2(tf.sin_alpha_tilde, tf.cos_alpha_tilde);
+  const OpticalConeAngleOptimizer::Result r =
+      optimizer.optimal(alpha_tilde, tf.cos_alpha_tilde, tf.sin_alpha_tilde);
+  return {r.cos_cone * s_hat + r.sin_cone * tf.p_hat, r};
+}
+
+Eigen::Vector3d optimal_normal_optical(const OpticalConeAngleOptimizer& optimizer,
+                                       const Eigen::Vector3d& s_hat,
+                                       const Eigen::Vector3d& q_hat) {
+  return optimal_attitude_optical(optimizer, s_hat, q_hat).n_hat;
+}
+
+Eigen::Vector3d normal_from_cone_clock(const Eigen::Vector3d& s_hat,
+                                       const Eigen::Vector3d& reference_hat, double cone_rad,
+                                       double clock_rad) {
+  assert(cone_rad >= 0.0 && cone_rad <= 0.5 * kPi + 1e-12);
+  const TargetFrame tf = target_frame(s_hat, reference_hat);
+  const Eigen::Vector3d e2 = s_hat.cross(tf.p_hat);
+  const double sc = std::sin(cone_rad);
+  return std::cos(cone_rad) * s_hat + sc * (std::cos(clock_rad) * tf.p_hat +
+                                            std::sin(clock_rad) * e2);
+}
+
+Eigen::Matrix3d rotation_from_normal(const Eigen::Vector3d& n_hat,
+                                     const Eigen::Vector3d& reference) {
+  const Eigen::Vector3d x = target_frame(n_hat, reference).p_hat;
+  Eigen::Matrix3d rot;
+  rot.col(0) = x;
+  rot.col(1) = n_hat.cross(x);
+  rot.col(2) = n_hat;
+  return rot;
+}
+
+Eigen::Vector3d orbit_raising_target(const Eigen::Vector3d& /*r*/, const Eigen::Vector3d& v) {
+  return v.normalized();
+}
+
+namespace {
+struct NodeFrame {
+  Eigen::Vector3d h_hat;
+  double cos_u;
+};
+NodeFrame node_frame(const Eigen::Vector3d& r, const Eigen::Vector3d& v) {
+  const Eigen::Vector3d h_hat = r.cross(v).normalized();
+  Eigen::Vector3d node(-h_hat.y(), h_hat.x(), 0.0);  // ẑ × ĥ
+  const double nn = node.norm();
+  node = nn > kParallelTolerance ? Eigen::Vector3d(node / nn) : Eigen::Vector3d::UnitX();
+  return {h_hat, r.dot(node) / r.norm()};
+}
+}  // namespace
+
+double cos_argument_of_latitude(const Eigen::Vector3d& r, const Eigen::Vector3d& v) {
+  return node_frame(r, v).cos_u;
+}
+
+Eigen::Vector3d inclination_change_target(const Eigen::Vector3d& r, const Eigen::Vector3d& v,
+                                          bool increase) {
+  const NodeFrame nf = node_frame(r, v);
+  const bool positive = (nf.cos_u >= 0.0) == increase;
+  return positive ? nf.h_hat : Eigen::Vector3d(-nf.h_hat);
+}
+
+}  // namespace sailforce::steering
