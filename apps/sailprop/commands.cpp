@@ -3,6 +3,9 @@
 #include <sailforce/host/registry.hpp>
 #include <sailforce/host/run.hpp>
 #include <sailforce/host/scenario.hpp>
+#include <sailforce/host/sweep.hpp>
+
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -158,6 +161,37 @@ int cmd_plugins(const GlobalOptions& g, bool json) {
   }
   if (reg.report().empty()) std::printf("no plugin files found\n");
   return 0;
+}
+
+int cmd_sweep(const GlobalOptions& g, const fs::path& sweep_file, const fs::path& output_dir, int jobs, bool resume) {
+  const SweepSpec spec = load_sweep(sweep_file);
+  PluginRegistry reg;
+  load_plugins(g, reg);
+  SweepOptions opt;
+  opt.output_dir = output_dir.empty() ? fs::path("results") / spec.name : output_dir;
+  opt.jobs = jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  opt.resume = resume;
+  opt.stop = &g_stop;
+  opt.data_dirs = default_data_dirs();
+  std::signal(SIGINT, on_signal);
+  std::signal(SIGTERM, on_signal);
+  const auto cases = expand_cases(spec);
+  g.logger->info("{}: {} cases ({} LTANs x {} dates x {} laws x {} models), {} jobs, output {}", spec.name,
+                 cases.size(), spec.ltan_h.size(), spec.start_utc.size(), spec.laws.size(), spec.models.size(),
+                 opt.jobs, opt.output_dir.string());
+  const SweepOutcome o = run_sweep(spec, reg, g.logger, opt);
+  const auto results = read_case_results(opt.output_dir);
+  std::printf("%s: %zu of %zu cases done (%zu before, %zu now, %zu failed) in %.1f s\n", spec.name.c_str(),
+              results.size(), o.total, o.done_before, o.done_now, o.failed, o.wall_time_s);
+  if (o.interrupted) {
+    std::printf("interrupted: finished cases are saved; complete with --resume\n");
+    return 130;
+  }
+  const std::string table = write_sweep_reports(spec, opt.output_dir, results, o.wall_time_s);
+  std::printf("\nrelative error of each model against %s (Eq. 32), over all LTANs and dates:\n%s", spec.reference.c_str(),
+              table.c_str());
+  std::printf("wrote %s/{cases.csv,errors.csv,summary.json,fig3.svg,fig3.png}\n", opt.output_dir.string().c_str());
+  return o.failed == 0 ? 0 : 3;
 }
 
 }  // namespace sailprop

@@ -20,5 +20,7 @@ struct GlobalOptions {
 int cmd_run(const GlobalOptions& g, const std::filesystem::path& scenario, const std::filesystem::path& output_dir);
 int cmd_eval(const GlobalOptions& g, const std::filesystem::path& scenario, bool json);
 int cmd_plugins(const GlobalOptions& g, bool json);
+int cmd_sweep(const GlobalOptions& g, const std::filesystem::path& sweep, const std::filesystem::path& output_dir,
+              int jobs, bool resume);
 
 }  // namespace sailprop

@@ -29,6 +29,15 @@ int main(int argc, char** argv) {
   auto* plugins = app.add_subcommand("plugins", "List discovered plugins, their models, versions and load failures");
   plugins->add_flag("--json", json, "Print JSON");
 
+  int jobs = 0;
+  bool resume = false;
+  auto* sweep = app.add_subcommand("sweep", "Run a grid of cases (LTAN x start date x law x PRP model) and the "
+                                            "relative error of each model against the reference (paper Fig. 3)");
+  sweep->add_option("sweep", scenario, "Sweep file (TOML)")->required();
+  sweep->add_option("--output,-o", output, "Output directory (default results/<sweep-name>/)");
+  sweep->add_option("--jobs,-j", jobs, "Parallel cases (default: number of cores)")->check(CLI::NonNegativeNumber);
+  sweep->add_flag("--resume", resume, "Complete an interrupted sweep in the same output directory");
+
   CLI11_PARSE(app, argc, argv);
 
   auto sink = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
@@ -39,6 +48,7 @@ int main(int argc, char** argv) {
     if (*run) return sailprop::cmd_run(g, scenario, output);
     if (*eval) return sailprop::cmd_eval(g, scenario, json);
     if (*plugins) return sailprop::cmd_plugins(g, json);
+    if (*sweep) return sailprop::cmd_sweep(g, scenario, output, jobs, resume);
   } catch (const std::exception& e) {
     std::cerr << "sailprop: error: " << e.what() << "\n";
     return 2;
