@@ -1,6 +1,7 @@
 #include <sailforce/config.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <sstream>
 
@@ -14,11 +15,12 @@ std::string position_prefix(const SourcePosition& pos) {
   return out + ": ";
 }
 
+// Shortest text that reads back as the same double, so that a message shows `1e-12` for
+// `1e-12` (17 significant digits would print 9.9999999999999998e-13).
 std::string format_number(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
 }
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {

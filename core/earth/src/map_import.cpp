@@ -251,14 +251,16 @@ CeresMaps convert_ceres_climatology(const std::string& input_dir,
     R.planetary_albedo = sw_w / q_w;
   }
 
-  char desc[128];
-  std::snprintf(desc, sizeof desc,
-                "CERES SYN1deg Ed4A TOA all-sky monthly climatology %04d-%02d..%04d-%02d",
-                o.first_year, o.first_month, o.last_year, o.last_month);
-  MapHeader ho = global_grid_header("olr", "W/m^2", nlat, nlon, 12, std::string(desc) + " OLR");
-  char desc_a[128];
-  std::snprintf(desc_a, sizeof desc_a, "%s; albedo = SW/Q, S0 = %.1f W/m^2", desc, o.s0_wpm2);
-  MapHeader ha = global_grid_header("albedo", "1", nlat, nlon, 12, desc_a);
+  char span[64];
+  std::snprintf(span, sizeof span, "%04d-%02d..%04d-%02d", o.first_year, o.first_month,
+                o.last_year, o.last_month);
+  char s0[32];
+  std::snprintf(s0, sizeof s0, "%.1f", o.s0_wpm2);
+  const std::string desc =
+      std::string("CERES SYN1deg Ed4A TOA all-sky monthly climatology ") + span;
+  MapHeader ho = global_grid_header("olr", "W/m^2", nlat, nlon, 12, desc + " OLR");
+  MapHeader ha = global_grid_header("albedo", "1", nlat, nlon, 12,
+                                    desc + "; albedo = SW/Q, S0 = " + s0 + " W/m^2");
   return CeresMaps{EarthMap(std::move(ho), std::move(olr), input_dir),
                    EarthMap(std::move(ha), std::move(alb), input_dir), rep};
 }
