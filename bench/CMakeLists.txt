@@ -8,3 +8,12 @@ target_link_libraries(bench_radiation PRIVATE sailforce::radiation benchmark::be
 
 add_executable(bench_steering bench_steering.cpp)
 target_link_libraries(bench_steering PRIVATE sailforce::steering benchmark::benchmark)
+
+# The gridded-map PRP: per-evaluation cost at each resolution, with the spherical optical model
+# as the baseline, and the accuracy-against-cost table (gridded_accuracy; docs in its header).
+add_executable(bench_gridded bench_gridded.cpp)
+target_link_libraries(bench_gridded PRIVATE sailforce::earth sailforce::radiation benchmark::benchmark)
+target_compile_definitions(bench_gridded PRIVATE SAILFORCE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_executable(gridded_accuracy gridded_accuracy.cpp)
+target_link_libraries(gridded_accuracy PRIVATE sailforce::earth sailforce::radiation)
+target_compile_definitions(gridded_accuracy PRIVATE SAILFORCE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -1,0 +1,222 @@
+// Cost of one gridded-map PRP evaluation (sailforce::earth::gridded_prp on the shipped CERES OLR
+// and albedo maps, bilinear, linear in time) at several resolutions, against the optical
+// spherical model (Eq. 18 alone, and Eq. 18 with its map-zonal flux, which is what
+// prp.spherical.optical costs in the sweep). Inputs cycle through 64 states at 715 km (random
+// positions, attitudes, Sun directions: both faces towards the Earth, lit and dark caps). After
+// the runs the program prints each benchmark's time as a ratio to the spherical baseline.
+//
+//   bench_gridded --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// (the ratios use the median when repetitions are on). Maps are read from the source tree's
+// share/, or from $SAILFORCE_DATA_DIR.
+
+#include <sailforce/constants.hpp>
+#include <sailforce/earth/gridded_prp.hpp>
+#include <sailforce/earth/knocke.hpp>
+#include <sailforce/earth/maps.hpp>
+#include <sailforce/earth/zonal_fit.hpp>
+#include <sailforce/radiation/optics.hpp>
+#include <sailforce/radiation/spherical_prp.hpp>
+
+#include <benchmark/benchmark.h>
+
+#include <array>
+#include <cstdio>
+#include <cmath>
+#include <cstdlib>
+#include <map>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace sailforce;
+using Eigen::Vector3d;
+
+constexpr std::size_t kCases = 64;  // power of two
+constexpr double kTutc = 727012800.0;  // 2023-01-15T00:00 UTC
+
+struct Inputs {
+  std::array<Vector3d, kCases> r_m, n_hat, sun_hat;
+};
+constexpr std::size_t kOrbitCases = 4096;  // power of two
+struct OrbitInputs {
+  std::vector<Vector3d> r_m, n_hat;
+  Vector3d sun_hat;
+};
+
+Vector3d random_unit(std::mt19937_64& rng) {
+  std::normal_distribution<double> g;
+  return Vector3d(g(rng), g(rng), g(rng)).normalized();
+}
+
+const Inputs& inputs() {
+  static const Inputs in = [] {
+    Inputs v;
+    std::mt19937_64 rng(20240601);
+    for (std::size_t i = 0; i < kCases; ++i) {
+      v.r_m[i] = (kEarthRadius_m + 715e3) * random_unit(rng);
+      v.n_hat[i] = random_unit(rng);
+      v.sun_hat[i] = random_unit(rng);
+    }
+    return v;
+  }();
+  return in;
+}
+
+// States 5 s apart along a 715 km circular polar orbit (5.7 h, several orbits), normal along the
+// velocity tilted 30° towards the zenith: consecutive evaluations see neighbouring map regions,
+// as in a propagation (an integrator step evaluates the model a few times within seconds).
+const OrbitInputs& orbit_inputs() {
+  static const OrbitInputs in = [] {
+    OrbitInputs v;
+    const double a = kEarthRadius_m + 715e3, w = std::sqrt(kEarthMu_m3ps2 / (a * a * a));
+    for (std::size_t i = 0; i < kOrbitCases; ++i) {
+      const double u = w * 5.0 * static_cast<double>(i);
+      const Vector3d rh(std::cos(u), 0.3 * std::sin(u), 0.954 * std::sin(u));
+      const Vector3d vh(-std::sin(u), 0.3 * std::cos(u), 0.954 * std::cos(u));
+      v.r_m.push_back(a * rh.normalized());
+      v.n_hat.push_back((std::cos(0.52) * vh + std::sin(0.52) * rh).normalized());
+    }
+    v.sun_hat = Vector3d(0.5, 0.8, 0.33).normalized();
+    return v;
+  }();
+  return in;
+}
+
+struct Maps {
+  std::unique_ptr<earth::EarthMap> olr, albedo;
+  std::unique_ptr<earth::PairedMonthMap> polr, palb;
+  earth::FluxModel zonal;
+};
+
+const Maps& maps() {
+  static const Maps m = [] {
+    const char* env = std::getenv("SAILFORCE_DATA_DIR");
+    const std::string dir = env ? env : std::string(SAILFORCE_SOURCE_DIR) + "/share";
+    Maps x;
+    x.olr = std::make_unique<earth::EarthMap>(earth::EarthMap::load(dir + "/" + earth::kShippedOlrMap));
+    x.albedo = std::make_unique<earth::EarthMap>(earth::EarthMap::load(dir + "/" + earth::kShippedAlbedoMap));
+    x.polr = std::make_unique<earth::PairedMonthMap>(*x.olr, earth::SpatialInterpolation::kBilinear);
+    x.palb = std::make_unique<earth::PairedMonthMap>(*x.albedo, earth::SpatialInterpolation::kBilinear);
+    x.zonal.kind = earth::FluxModelKind::kMapZonal;
+    x.zonal.zonal_olr = std::make_shared<const earth::ZonalFitSeries>(earth::fit_zonal_series(*x.olr, 2));
+    x.zonal.zonal_albedo = std::make_shared<const earth::ZonalFitSeries>(earth::fit_zonal_series(*x.albedo, 2));
+    return x;
+  }();
+  return m;
+}
+
+const radiation::SailResponse kAcs3 = radiation::sail_response(radiation::optical_preset("acs3"));
+
+void BM_Gridded(benchmark::State& state) {
+  const Maps& m = maps();
+  const Inputs& in = inputs();
+  const earth::GriddedQuadrature q({static_cast<int>(state.range(0)), static_cast<int>(state.range(1))});
+  const earth::MonthBlend blend =
+      earth::month_blend(earth::fractional_month_from_utc_seconds(kTutc), 12, earth::TimeInterpolation::kLinear);
+  earth::GriddedExitance ex;
+  ex.olr = m.polr.get();
+  ex.albedo = m.palb.get();
+  ex.olr_blend = ex.albedo_blend = blend;
+  std::size_t i = 0;
+  long elements = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ & (kCases - 1);
+    ex.sun_hat_gcrf = in.sun_hat[k];
+    const earth::GriddedPrp p = earth::gridded_prp(in.r_m[k], in.n_hat[k], kAcs3, 4.5e-5, ex, q);
+    elements += p.elements;
+    benchmark::DoNotOptimize(p.acceleration_mps2);
+  }
+  state.counters["elements"] = benchmark::Counter(static_cast<double>(elements) / state.iterations());
+}
+BENCHMARK(BM_Gridded)
+    ->ArgNames({"n_beta", "n_psi"})
+    ->Args({8, 16})
+    ->Args({12, 24})
+    ->Args({16, 32})
+    ->Args({24, 48})
+    ->Args({32, 64})
+    ->Args({48, 96});
+
+void BM_GriddedAlongOrbit(benchmark::State& state) {
+  const Maps& m = maps();
+  const OrbitInputs& in = orbit_inputs();
+  const earth::GriddedQuadrature q({static_cast<int>(state.range(0)), static_cast<int>(state.range(1))});
+  const earth::MonthBlend blend =
+      earth::month_blend(earth::fractional_month_from_utc_seconds(kTutc), 12, earth::TimeInterpolation::kLinear);
+  earth::GriddedExitance ex;
+  ex.olr = m.polr.get();
+  ex.albedo = m.palb.get();
+  ex.olr_blend = ex.albedo_blend = blend;
+  ex.sun_hat_gcrf = in.sun_hat;
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ & (kOrbitCases - 1);
+    benchmark::DoNotOptimize(earth::gridded_prp(in.r_m[k], in.n_hat[k], kAcs3, 4.5e-5, ex, q).acceleration_mps2);
+  }
+}
+BENCHMARK(BM_GriddedAlongOrbit)
+    ->ArgNames({"n_beta", "n_psi"})
+    ->Args({8, 16})
+    ->Args({12, 24})
+    ->Args({16, 32})
+    ->Args({24, 48})
+    ->Args({32, 64});
+
+// Eq. 18 alone (the flux given).
+void BM_SphericalOptical(benchmark::State& state) {
+  const Inputs& in = inputs();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ & (kCases - 1);
+    benchmark::DoNotOptimize(radiation::spherical_prp(in.r_m[k], in.n_hat[k], kAcs3, 240.0, 4.5e-5).acceleration_mps2);
+  }
+}
+BENCHMARK(BM_SphericalOptical);
+
+// Eq. 18 with the map-zonal flux S (what one prp.spherical.optical evaluation costs in the sweep).
+void BM_SphericalOpticalMapZonal(benchmark::State& state) {
+  const Maps& m = maps();
+  const Inputs& in = inputs();
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ & (kCases - 1);
+    const double s = earth::planetary_flux(m.zonal, in.r_m[k], 1.496e11 * in.sun_hat[k], kTutc).total_wpm2();
+    benchmark::DoNotOptimize(radiation::spherical_prp(in.r_m[k], in.n_hat[k], kAcs3, s, 4.5e-5).acceleration_mps2);
+  }
+}
+BENCHMARK(BM_SphericalOpticalMapZonal);
+
+// Console output as usual, plus a copy of each run's time for the ratio table.
+class RatioReporter final : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& r : runs) {
+      if (r.run_type == Run::RT_Aggregate && r.aggregate_name != "median") continue;
+      times_ns[r.run_name.function_name + (r.run_name.args.empty() ? "" : "/" + r.run_name.args)] =
+          r.GetAdjustedCPUTime();  // ns (default time unit); CPU time: the machine may be shared
+    }
+  }
+  std::map<std::string, double> times_ns;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  RatioReporter reporter;
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  const auto base = reporter.times_ns.find("BM_SphericalOpticalMapZonal");
+  const auto eq18 = reporter.times_ns.find("BM_SphericalOptical");
+  if (base != reporter.times_ns.end() && eq18 != reporter.times_ns.end()) {
+    std::printf("\n%-36s %12s %14s %12s\n", "benchmark", "ns/eval", "x map-zonal", "x Eq.18");
+    for (const auto& [name, t] : reporter.times_ns)
+      std::printf("%-36s %12.1f %14.1f %12.1f\n", name.c_str(), t, t / base->second, t / eq18->second);
+  }
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,0 +1,164 @@
+// Accuracy against cost of the gridded-map PRP (sailforce::earth::gridded_prp) at 715 km on the
+// shipped CERES maps: for each resolution, the worst and median relative error of |a| and of the
+// vector a against a very fine grid, over geometries spanning the planetary cone angle α⊕
+// (0 … 170°, both faces towards the Earth), the Sun–Earth–sail angle Ψ (cap lit, terminator
+// across the cap, dark) and three sub-sail points, plus the mean time per evaluation.
+//
+//   gridded_accuracy [data_dir]        (default: the source tree's share/)
+//
+// The reference is n_beta = 400, n_psi = 800 (≈ 3e5 elements); the program checks it against
+// n_beta = 300, n_psi = 600 and prints that difference, which bounds the reference's own error.
+// The error is also split by α⊕ class (near 90°, where the two faces' forces nearly cancel and
+// |a| is smallest, against the rest). Times are wall-clock means over the geometry set (which
+// jumps across the globe, so map look-ups miss the cache; bench_gridded has an along-orbit case).
+// GRIDDED_ACCURACY_SMOOTH=1 replaces the maps by smooth fields on the same grid (isolates the
+// effect of the 1° map structure); GRIDDED_ACCURACY_VERBOSE=1 names the worst geometry.
+
+#include <sailforce/constants.hpp>
+#include <sailforce/earth/gridded_prp.hpp>
+#include <sailforce/earth/maps.hpp>
+#include <sailforce/radiation/optics.hpp>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace sailforce;
+using Eigen::Vector3d;
+
+struct Geometry {
+  Vector3d r_m, n_hat, sun_hat;
+  double pca_deg, sun_angle_deg;
+};
+
+// Unit vector at geocentric latitude/longitude [deg].
+Vector3d unit_at(double lat_deg, double lon_deg) {
+  const double la = lat_deg * kDegToRad, lo = lon_deg * kDegToRad;
+  return {std::cos(la) * std::cos(lo), std::cos(la) * std::sin(lo), std::sin(la)};
+}
+
+// Orthonormal pair ⊥ z.
+void perp(const Vector3d& z, Vector3d& x, Vector3d& y) {
+  x = (std::abs(z.z()) < 0.9 ? Vector3d::UnitZ() : Vector3d::UnitX()).cross(z).normalized();
+  y = z.cross(x);
+}
+
+std::vector<Geometry> geometries() {
+  std::vector<Geometry> g;
+  const double r = kEarthRadius_m + 715e3;
+  const double subs[3][2] = {{0.0, 0.0}, {45.0, 100.0}, {-70.0, -60.0}};
+  for (const auto& sp : subs) {
+    const Vector3d rh = unit_at(sp[0], sp[1]);
+    Vector3d x, y;
+    perp(rh, x, y);
+    // α⊕ > 90° is the back face towards the Earth (n̂·r̂ < 0).
+    for (double pca : {0.0, 1.0, 20.0, 45.0, 70.0, 89.0, 90.0, 110.0, 150.0, 179.0}) {
+      const double p = pca * kDegToRad;
+      const Vector3d n = std::cos(p) * rh + std::sin(p) * (0.6 * x + 0.8 * y);
+      for (double psi : {20.0, 80.0, 90.0, 100.0, 125.0}) {
+        const double q = psi * kDegToRad;
+        const Vector3d sun = std::cos(q) * rh + std::sin(q) * x;  // Sun azimuth ≠ n̂ azimuth
+        g.push_back({r * rh, n.normalized(), sun, pca, psi});
+      }
+    }
+  }
+  return g;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string data = argc > 1 ? argv[1] : std::string(SAILFORCE_SOURCE_DIR) + "/share";
+  earth::EarthMap olr = earth::EarthMap::load(data + "/" + earth::kShippedOlrMap);
+  earth::EarthMap alb = earth::EarthMap::load(data + "/" + earth::kShippedAlbedoMap);
+  if (std::getenv("GRIDDED_ACCURACY_SMOOTH")) {  // smooth synthetic fields on the same grid
+    std::vector<double> vo, va;
+    for (int m = 0; m < 12; ++m)
+      for (int i = 0; i < 180; ++i)
+        for (int j = 0; j < 360; ++j) {
+          const double la = (-89.5 + i) * kDegToRad, lo = (-179.5 + j) * kDegToRad;
+          vo.push_back(240 + 40 * std::cos(2 * la) + 15 * std::sin(la) * std::cos(lo - 0.5));
+          va.push_back(0.3 + 0.2 * std::sin(la) * std::sin(la) + 0.05 * std::cos(3 * lo) * std::cos(la));
+        }
+    olr = earth::EarthMap(olr.header(), vo);
+    alb = earth::EarthMap(alb.header(), va);
+  }
+  const earth::PairedMonthMap polr(olr, earth::SpatialInterpolation::kBilinear);
+  const earth::PairedMonthMap palb(alb, earth::SpatialInterpolation::kBilinear);
+  const radiation::SailResponse resp = radiation::sail_response(radiation::optical_preset("acs3"));
+  const double a_c = 4.5e-5;
+
+  // 2023-01-15T00:00 UTC: between the December and January month centres.
+  const double t_utc_s = 727012800.0;
+  const earth::MonthBlend blend = earth::month_blend(earth::fractional_month_from_utc_seconds(t_utc_s), 12,
+                                                     earth::TimeInterpolation::kLinear);
+  const std::vector<Geometry> geo = geometries();
+  auto eval = [&](const Geometry& g, const earth::GriddedQuadrature& q) {
+    earth::GriddedExitance ex;
+    ex.olr = &polr;
+    ex.olr_blend = blend;
+    ex.albedo = &palb;
+    ex.albedo_blend = blend;
+    ex.sun_hat_gcrf = g.sun_hat;
+    return earth::gridded_prp(g.r_m, g.n_hat, resp, a_c, ex, q);
+  };
+
+  const earth::GriddedQuadrature qref({400, 800}), qchk({300, 600});
+  std::vector<Vector3d> ref;
+  double ref_check = 0.0;
+  for (const Geometry& g : geo) {
+    ref.push_back(eval(g, qref).acceleration_mps2);
+    ref_check = std::max(ref_check, (eval(g, qchk).acceleration_mps2 - ref.back()).norm() / ref.back().norm());
+  }
+  std::printf("# %zu geometries at 715 km (alpha_pca 0..179 deg, Sun angle 20..125 deg, 3 sub-sail points),\n",
+              geo.size());
+  std::printf("# %s, bilinear, linear in time; reference n_beta=400 n_psi=800;\n",
+              std::getenv("GRIDDED_ACCURACY_SMOOTH") ? "smooth synthetic fields" : "CERES OLR + albedo");
+  std::printf("# reference check |a(300,600) - a_ref|/|a_ref| max = %.2e\n", ref_check);
+  std::printf("%7s %6s %9s %12s %12s %14s %12s %10s\n", "n_beta", "n_psi", "elements", "max_err|a|",
+              "median|a|", "max|a|,pca!~90", "max_err_vec", "us/eval");
+  const int res[][2] = {{6, 12}, {8, 16}, {12, 24}, {16, 24}, {16, 32}, {20, 40},
+                        {24, 48}, {32, 64}, {48, 96}, {64, 128}};
+  for (const auto& rr : res) {
+    const earth::GriddedQuadrature q({rr[0], rr[1]});
+    std::vector<double> err_mag;
+    double err_vec = 0.0, err_not90 = 0.0;
+    std::size_t worst = 0;
+    long elements = 0;
+    for (std::size_t i = 0; i < geo.size(); ++i) {
+      const earth::GriddedPrp p = eval(geo[i], q);
+      err_mag.push_back(std::abs(p.acceleration_mps2.norm() - ref[i].norm()) / ref[i].norm());
+      if (std::abs(geo[i].pca_deg - 90.0) > 5.0) err_not90 = std::max(err_not90, err_mag.back());
+      const double ev = (p.acceleration_mps2 - ref[i]).norm() / ref[i].norm();
+      if (ev > err_vec) worst = i;
+      err_vec = std::max(err_vec, ev);
+      elements += p.elements;
+    }
+    // Timing: repeat the whole set until ≥ 0.2 s.
+    int reps = 0;
+    double sink = 0.0;
+    const auto t0 = std::chrono::steady_clock::now();
+    double dt = 0.0;
+    do {
+      for (const Geometry& g : geo) sink += eval(g, q).acceleration_mps2.x();
+      ++reps;
+      dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    } while (dt < 0.2);
+    std::sort(err_mag.begin(), err_mag.end());
+    if (std::getenv("GRIDDED_ACCURACY_VERBOSE"))
+      std::printf("  worst: pca %.0f deg, Sun angle %.0f deg, sub-sail %zu\n", geo[worst].pca_deg,
+                  geo[worst].sun_angle_deg, worst / 50);
+    std::printf("%7d %6d %9ld %12.2e %12.2e %14.2e %12.2e %10.2f%s\n", rr[0], rr[1],
+                elements / static_cast<long>(geo.size()), err_mag.back(), err_mag[err_mag.size() / 2],
+                err_not90, err_vec, 1e6 * dt / (reps * static_cast<double>(geo.size())), sink == 0.123 ? " " : "");
+  }
+  return 0;
+}

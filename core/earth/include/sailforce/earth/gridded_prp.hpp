@@ -1,0 +1,152 @@
+#pragma once
+/// \file
+/// Gridded-map planetary radiation pressure (model.md §7): the per-element integrand of §4.1
+/// summed over the visible cap with an exitance that varies over the Earth (OLR map + albedo map ×
+/// E_sun max(0, cos ζ)). This is the reference ("truth") model of the accuracy sweep.
+///
+/// Discretisation (model.md §7, option 2 "Gauss grid"): frame ẑ = r̂, x̂ = in-plane part of n̂
+/// (model.md takes n̂_out; the in-plane part of n̂ itself keeps the node layout continuous when the
+/// faces swap at α⊕ = 90°, and only flips the ψ origin by π otherwise); element P = R(sin β cos ψ, sin β sin ψ, cos β) with central
+/// angle β ∈ [0, γm], γm = acos(R/r), and azimuth ψ. The rings β_i are placed through the sail's
+/// nadir angle η ∈ [0, φ] (sin β = l sin η/R, l = r(cos η − √(H² − sin²η))), so dΩ = sin η dη dψ
+/// exactly. Why not Gauss in β directly: dΩ/dβ ∝ (r cos β − R) sin β/l³ has complex poles at
+/// cos β = (1/H + H)/2, i.e. β ≈ ±0.106i at 715 km, so Gauss in β converges slowly (1e-2 with 8
+/// nodes, 6e-6 with 16, against 2e-6 and 4e-16 in η for a uniform exitance at α⊕ = 0).
+/// The integrand is only piecewise smooth, so the grid is cut at its kinks and each piece gets its
+/// own Gauss–Legendre rule:
+///  - in ψ, at ±ψ0 where the sail plane cuts the ring (cos θ = 0, the lit face changes),
+///    cos ψ0 = ±(r − R cos β) cos α⊕/(R sin β sin α⊕) = ±cot η cot α⊕ (sign of n̂·r̂), and at the
+///    albedo terminator
+///    (cos ζ = 0);
+///  - in η, at the rings where these cuts first appear: η_a = π/2 − α⊕ (sail plane, only when
+///    α⊕ + φ > π/2) and the ring β_t = |π/2 − Ψ| (terminator; Ψ the Sun–Earth–sail angle). The
+///    ring integral has an (η − η_cut)^{3/2} term there, and β(η) a √(φ − η) at the horizon, so
+///    every η segment uses η = e0 + (e1 − e0)(3t² − 2t³), which makes such end-point terms smooth.
+/// Rings with no cut use the periodic trapezoid rule in ψ (spectrally accurate for smooth
+/// periodic integrands; its cos/sin table is precomputed). With a uniform exitance the sum
+/// reproduces Eq. 18 to < 1e-6 at the default resolution (tests/prp_gridded); with the 1° CERES
+/// maps the bilinear interpolant has a kink at every cell edge and the instantaneous error falls
+/// only algebraically (bench/gridded_accuracy.cpp prints the table).
+///
+/// Maps: each month pair (m, m + 1 mod 12) is stored interleaved as float pairs, so one look-up
+/// fetches both months; the shipped maps are 16-bit quantised (steps 2^-7 W/m², 2^-15), which
+/// float represents exactly. Spatial (bilinear/nearest) and time (linear/nearest) interpolation
+/// follow EarthMap::value / month_blend exactly.
+
+#include <sailforce/constants.hpp>
+#include <sailforce/earth/maps.hpp>
+#include <sailforce/radiation/flat_plate.hpp>
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace sailforce::earth {
+
+/// One map prepared for the inner loop: month pairs interleaved as float, interpolation fixed.
+/// Immutable after construction, thread-safe.
+class PairedMonthMap {
+ public:
+  PairedMonthMap(const EarthMap& map, SpatialInterpolation space);
+
+  int nmonths() const { return nmonths_; }
+  SpatialInterpolation spatial_interpolation() const { return space_; }
+  /// Value at a point, months blended by `blend` (blend.month1 must be month0 + 1 mod 12, or
+  /// weight1 = 0, as month_blend() returns). lat_deg ∈ [−90, 90], lon_deg any.
+  double value(double lat_deg, double lon_deg, const MonthBlend& blend) const;
+
+  // Grid for the inlined look-up of the quadrature loop.
+  const float* pair_data(int month0) const { return data_.data() + 2 * cells_ * month0; }
+  int nlat() const { return nlat_; }
+  int nlon() const { return nlon_; }
+  double lat0_deg() const { return lat0_deg_; }
+  double lon0_deg() const { return lon0_deg_; }
+  double inv_dlat_deg() const { return inv_dlat_; }
+  double inv_dlon_deg() const { return inv_dlon_; }
+
+ private:
+  int nlat_, nlon_, nmonths_;
+  long cells_;
+  double lat0_deg_, lon0_deg_, inv_dlat_, inv_dlon_;
+  SpatialInterpolation space_;
+  std::vector<float> data_;  ///< [month0][row][column][2]: value of month0, of month0 + 1
+};
+
+/// Node counts of the quadrature. n_beta Gauss nodes across the cap (in η) and n_psi
+/// azimuth nodes per full ring; when the cap or a ring is cut (file comment) the nodes are shared
+/// out in proportion to the piece lengths (rounded to the nearest integer, at least
+/// kMinNodesPerPiece), then raised to the next order of a fixed ladder (precomputed rules).
+struct GriddedResolution {
+  int n_beta = 16;
+  int n_psi = 32;
+};
+inline constexpr int kMinNodesPerPiece = 6;
+inline constexpr int kMaxBetaNodes = 2000;
+inline constexpr int kMaxPsiNodes = 8000;
+
+/// Everything state-independent: Gauss rules for every order the resolution can use and the
+/// trapezoid cos/sin table. Construct once per model.
+class GriddedQuadrature {
+ public:
+  explicit GriddedQuadrature(GriddedResolution resolution);
+  const GriddedResolution& resolution() const { return res_; }
+
+  struct Rule {
+    std::vector<double> t;  ///< nodes on [0, 1]
+    std::vector<double> w;  ///< weights, sum 1
+  };
+  /// The smallest precomputed order ≥ n (n above the resolution's maximum order gets that order).
+  const Rule& rule_at_least(int n) const {
+    const int last = static_cast<int>(ladder_index_.size()) - 1;
+    return rules_[ladder_index_[n < last ? n : last]];
+  }
+  const std::vector<double>& ring_cos() const { return ring_cos_; }
+  const std::vector<double>& ring_sin() const { return ring_sin_; }
+
+ private:
+  GriddedResolution res_;
+  std::vector<Rule> rules_;
+  std::vector<int> ladder_index_;  ///< n → index into rules_
+  std::vector<double> ring_cos_, ring_sin_;
+};
+
+/// The radiating Earth at one epoch.
+struct GriddedExitance {
+  const PairedMonthMap* olr = nullptr;     ///< OLR [W/m²], used directly as exitance; null: no IR
+  MonthBlend olr_blend;
+  const PairedMonthMap* albedo = nullptr;  ///< albedo coefficient [1]; null: no albedo part
+  MonthBlend albedo_blend;
+  double solar_flux_wpm2 = kSolarFlux1Au_wpm2;  ///< E_sun multiplying the albedo
+  Eigen::Vector3d sun_hat_gcrf = Eigen::Vector3d::UnitX();  ///< unit Earth → Sun direction
+  Eigen::Matrix3d rot_itrf_from_gcrf = Eigen::Matrix3d::Identity();  ///< map frame
+};
+
+/// Result of one evaluation; vectors in GCRF.
+struct GriddedPrp {
+  Eigen::Vector3d acceleration_mps2 = Eigen::Vector3d::Zero();
+  /// Irradiance on a plate facing the Earth (normal −r̂), Σ (M/π) (l̂·r̂) ΔΩ [W/m²]; for a uniform
+  /// exitance M it equals M·H², so irradiance/H² is an equivalent uniform exitance comparable to
+  /// the spherical models' S.
+  double irradiance_albedo_wpm2 = 0.0;
+  double irradiance_infrared_wpm2 = 0.0;
+  double h_ratio = 0.0;   ///< H = R/r
+  double cos_pca = 1.0;   ///< cos α⊕ = |n̂·r̂|
+  double sin_pca = 0.0;   ///< sin α⊕
+  bool front_in = true;   ///< n̂·r̂ ≥ 0
+  int elements = 0;       ///< grid nodes summed
+  int beta_segments = 0;  ///< pieces of the cap's radial range (1 … 3)
+};
+
+/// Gridded PRP acceleration, model.md §7:
+///   a = Σ_k M_k/(π c σ) ΔΩ_k F(l̂_k),  1/(cσ) = a_c/(2 S_sun) (model.md §1),
+///   M_k = OLR(P_k) + a(P_k) E_sun max(0, P̂_k·û_sun),
+/// F the two-sided flat-plate response (flat_plate.hpp: lit face from sign(l̂·n̂), emission along n̂).
+/// - r_gcrf_m: sail position [m], |r| > earth_radius_m (else std::domain_error).
+/// - n_hat_gcrf: unit sail normal.
+/// Not multiplied by the shadow factor. Thread-safe, no allocation.
+GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n_hat_gcrf,
+                       const radiation::SailResponse& response, double a_c_mps2,
+                       const GriddedExitance& exitance, const GriddedQuadrature& quadrature,
+                       double earth_radius_m = kEarthRadius_m);
+
+}  // namespace sailforce::earth

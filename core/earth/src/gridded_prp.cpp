@@ -1,0 +1,455 @@
+#include <sailforce/earth/gridded_prp.hpp>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace sailforce::earth {
+namespace {
+
+constexpr double kHalfPi = 0.5 * kPi;
+constexpr double kSqrt3 = 1.7320508075688772;
+constexpr double kTan15 = 0.2679491924311228;  // tan(π/12)
+
+// The inner loop needs atan2 twice per element (latitude, longitude) and sin/cos of the azimuth
+// nodes of cut rings. libm calls cost 15–40 ns each and block vectorisation; these branch-light
+// polynomial forms are accurate to ≈ 1e-14 rad, far below what a 1° map can resolve.
+
+// atan z for |z| ≤ tan(π/12): Taylor series to z^21 (truncation < 4e-15).
+inline double atan_small(double z) {
+  const double z2 = z * z;
+  double p = 1.0 / 21;
+  p = p * z2 - 1.0 / 19;
+  p = p * z2 + 1.0 / 17;
+  p = p * z2 - 1.0 / 15;
+  p = p * z2 + 1.0 / 13;
+  p = p * z2 - 1.0 / 11;
+  p = p * z2 + 1.0 / 9;
+  p = p * z2 - 1.0 / 7;
+  p = p * z2 + 1.0 / 5;
+  p = p * z2 - 1.0 / 3;
+  p = p * z2 + 1.0;
+  return z * p;
+}
+
+// atan2 by octant reduction to t ∈ [0, 1], then atan t = π/6 + atan((√3 t − 1)/(√3 + t)) for
+// t > tan(π/12).
+inline double fast_atan2(double y, double x) {
+  const double ax = std::abs(x), ay = std::abs(y);
+  const bool swap = ay > ax;
+  const double hi = swap ? ay : ax, lo = swap ? ax : ay;
+  const double t = hi > 0.0 ? lo / hi : 0.0;
+  const bool big = t > kTan15;
+  const double z = big ? (kSqrt3 * t - 1.0) / (kSqrt3 + t) : t;
+  double a = atan_small(z) + (big ? kPi / 6.0 : 0.0);
+  if (swap) a = kHalfPi - a;
+  if (x < 0.0) a = kPi - a;
+  return y < 0.0 ? -a : a;
+}
+
+inline double fast_acos(double x) {
+  x = std::clamp(x, -1.0, 1.0);
+  return fast_atan2(std::sqrt((1.0 - x) * (1.0 + x)), x);
+}
+
+// sin and cos of |x| ≤ ≈ 4: Taylor series of x/4 (|x/4| ≤ 1, truncation < 1e-15 at π/4), then
+// two angle doublings.
+inline void fast_sincos(double x, double& s, double& c) {
+  const double y = 0.25 * x, y2 = y * y;
+  double ps = -1.0 / 1307674368000.0;  // −1/15!
+  ps = ps * y2 + 1.0 / 6227020800.0;
+  ps = ps * y2 - 1.0 / 39916800.0;
+  ps = ps * y2 + 1.0 / 362880.0;
+  ps = ps * y2 - 1.0 / 5040.0;
+  ps = ps * y2 + 1.0 / 120.0;
+  ps = ps * y2 - 1.0 / 6.0;
+  ps = ps * y2 + 1.0;
+  double pc = 1.0 / 20922789888000.0;  // 1/16!
+  pc = pc * y2 - 1.0 / 87178291200.0;
+  pc = pc * y2 + 1.0 / 479001600.0;
+  pc = pc * y2 - 1.0 / 3628800.0;
+  pc = pc * y2 + 1.0 / 40320.0;
+  pc = pc * y2 - 1.0 / 720.0;
+  pc = pc * y2 + 1.0 / 24.0;
+  pc = pc * y2 - 0.5;
+  pc = pc * y2 + 1.0;
+  double sn = y * ps, cs = pc;
+  for (int k = 0; k < 2; ++k) {
+    const double s2 = 2.0 * sn * cs;
+    cs = (cs - sn) * (cs + sn);
+    sn = s2;
+  }
+  s = sn;
+  c = cs;
+}
+
+// Ascending insertion sort of a[0..n) (n ≤ 4 here; std::sort trips -Warray-bounds on such arrays).
+template <std::size_t N>
+inline void sort_small(std::array<double, N>& a, int first, int n) {
+  for (int i = first + 1; i < n; ++i)
+    for (int j = i; j > first && a[j - 1] > a[j]; --j) std::swap(a[j - 1], a[j]);
+}
+
+// Angle reduced to [−π, π].
+inline double wrap_pi(double a) { return a - kTwoPi * std::nearbyint(a / kTwoPi); }
+
+// Gauss–Legendre rule of order n on [0, 1] (Newton on P_n from the usual cosine guess).
+GriddedQuadrature::Rule gauss_rule_01(int n) {
+  GriddedQuadrature::Rule r;
+  r.t.assign(n, 0.5);
+  r.w.assign(n, 1.0);
+  if (n == 1) return r;
+  for (int i = 0; i < (n + 1) / 2; ++i) {
+    double z = std::cos(kPi * (i + 0.75) / (n + 0.5));
+    double dp = 1.0;
+    for (int it = 0; it < 100; ++it) {
+      double p0 = 1.0, p1 = z;
+      for (int k = 2; k <= n; ++k) {
+        const double p2 = ((2 * k - 1) * z * p1 - (k - 1) * p0) / k;
+        p0 = p1;
+        p1 = p2;
+      }
+      dp = n * (z * p1 - p0) / (z * z - 1.0);
+      const double dz = p1 / dp;
+      z -= dz;
+      if (std::abs(dz) < 1e-16) break;
+    }
+    const double w = 1.0 / ((1.0 - z * z) * dp * dp);  // half the [−1, 1] weight
+    r.t[i] = 0.5 * (1.0 - z);
+    r.t[n - 1 - i] = 0.5 * (1.0 + z);
+    r.w[i] = r.w[n - 1 - i] = w;
+  }
+  return r;
+}
+
+// Inlined map look-up, identical in its index rules to EarthMap::value (wrap in longitude,
+// clamp at the outer row centres), with the time blend of the stored month pair.
+struct MapLookup {
+  const float* d = nullptr;
+  double w1 = 0, lat0 = 0, lon0 = 0, inv_dlat = 0, inv_dlon = 0, inv_nlon = 0;
+  int nlat = 0, nlon = 0;
+  bool bilinear = true;
+
+  MapLookup() = default;
+  MapLookup(const PairedMonthMap& m, const MonthBlend& b)
+      : d(m.pair_data(b.month0)),
+        w1(b.weight1),
+        lat0(m.lat0_deg()),
+        lon0(m.lon0_deg()),
+        inv_dlat(m.inv_dlat_deg()),
+        inv_dlon(m.inv_dlon_deg()),
+        inv_nlon(1.0 / m.nlon()),
+        nlat(m.nlat()),
+        nlon(m.nlon()),
+        bilinear(m.spatial_interpolation() == SpatialInterpolation::kBilinear) {}
+
+  double at(long k) const {
+    const double v0 = d[2 * k], v1 = d[2 * k + 1];
+    return v0 + w1 * (v1 - v0);
+  }
+
+  double operator()(double lat_deg, double lon_deg) const {
+    double fr = (lat_deg - lat0) * inv_dlat;
+    double fc = (lon_deg - lon0) * inv_dlon;
+    // lon_deg comes from atan2 ∈ [−180°, 180°], so one conditional wrap suffices; the floor
+    // form handles any other caller.
+    if (fc < 0.0) fc += nlon;
+    if (!(fc >= 0.0 && fc < nlon)) fc -= nlon * std::floor(fc * inv_nlon);  // [0, nlon]
+    if (!bilinear) {
+      fr = std::clamp(fr, -1.0, static_cast<double>(nlat));
+      const int r = std::clamp(static_cast<int>(std::floor(fr + 0.5)), 0, nlat - 1);
+      int c = static_cast<int>(std::floor(fc + 0.5));
+      if (c >= nlon) c -= nlon;
+      return at(static_cast<long>(r) * nlon + c);
+    }
+    fr = std::clamp(fr, 0.0, static_cast<double>(nlat - 1));
+    int r0 = static_cast<int>(fr);
+    if (r0 >= nlat - 1) r0 = nlat > 1 ? nlat - 2 : 0;
+    const int r1 = nlat > 1 ? r0 + 1 : 0;
+    const double wr = nlat > 1 ? fr - r0 : 0.0;
+    int c0 = static_cast<int>(fc);
+    if (c0 >= nlon) c0 = nlon - 1;
+    const int c1 = c0 + 1 == nlon ? 0 : c0 + 1;
+    const double wc = fc - c0;
+    const long a = static_cast<long>(r0) * nlon, b = static_cast<long>(r1) * nlon;
+    return (1.0 - wr) * ((1.0 - wc) * at(a + c0) + wc * at(a + c1)) +
+           wr * ((1.0 - wc) * at(b + c0) + wc * at(b + c1));
+  }
+};
+
+// Per-ring sums of the integrand with the ψ weights (the ring's dΩ/dψ factor applied later).
+struct RingSums {
+  double normal = 0.0;      // Σ w M f_n          (along n̂)
+  double photon_c = 0.0;    // Σ w M f_l cos ψ    (l̂ part, x̂)
+  double photon_s = 0.0;    // Σ w M f_l sin ψ    (l̂ part, ŷ)
+  double photon = 0.0;      // Σ w M f_l          (l̂ part, ẑ)
+  double albedo = 0.0;      // Σ w M_alb
+  double infrared = 0.0;    // Σ w M_IR
+  int nodes = 0;
+};
+
+}  // namespace
+
+// ---------------------------------------------------------------------------------------------
+
+PairedMonthMap::PairedMonthMap(const EarthMap& map, SpatialInterpolation space)
+    : nlat_(map.nlat()),
+      nlon_(map.nlon()),
+      nmonths_(map.nmonths()),
+      cells_(static_cast<long>(map.nlat()) * map.nlon()),
+      lat0_deg_(map.header().lat0_deg),
+      lon0_deg_(map.header().lon0_deg),
+      inv_dlat_(1.0 / map.header().dlat_deg),
+      inv_dlon_(1.0 / map.header().dlon_deg),
+      space_(space),
+      data_(static_cast<std::size_t>(2 * cells_ * nmonths_)) {
+  for (int m = 0; m < nmonths_; ++m) {
+    const double* v0 = map.month_data(m);
+    const double* v1 = map.month_data((m + 1) % nmonths_);
+    float* out = data_.data() + 2 * cells_ * m;
+    for (long k = 0; k < cells_; ++k) {
+      out[2 * k] = static_cast<float>(v0[k]);
+      out[2 * k + 1] = static_cast<float>(v1[k]);
+    }
+  }
+}
+
+double PairedMonthMap::value(double lat_deg, double lon_deg, const MonthBlend& blend) const {
+  if (blend.month0 < 0 || blend.month0 >= nmonths_ ||
+      (blend.weight1 > 0.0 && blend.month1 != (blend.month0 + 1) % nmonths_))
+    throw std::out_of_range("PairedMonthMap: month pair not stored");
+  return MapLookup(*this, blend)(lat_deg, lon_deg);
+}
+
+GriddedQuadrature::GriddedQuadrature(GriddedResolution resolution) : res_(resolution) {
+  if (res_.n_beta < 1 || res_.n_beta > kMaxBetaNodes || res_.n_psi < 3 || res_.n_psi > kMaxPsiNodes)
+    throw std::invalid_argument("gridded PRP: n_beta must be in [1, " + std::to_string(kMaxBetaNodes) +
+                                "], n_psi in [3, " + std::to_string(kMaxPsiNodes) + "]");
+  const int max_order = std::max({res_.n_beta, res_.n_psi, kMinNodesPerPiece});
+  // Every order up to 32, then steps of 12.5 %: few rules to precompute for fine grids, at most
+  // 12.5 % more nodes than asked on a piece.
+  std::vector<int> orders;
+  for (int n = 1; n <= std::min(32, max_order); ++n) orders.push_back(n);
+  while (orders.back() < max_order) orders.push_back(std::min(max_order, (orders.back() * 9 + 7) / 8));
+  ladder_index_.assign(max_order + 1, 0);
+  for (int n = 0, i = 0; n <= max_order; ++n) {
+    while (orders[i] < n) ++i;
+    ladder_index_[n] = i;
+  }
+  for (int n : orders) rules_.push_back(gauss_rule_01(n));
+  ring_cos_.resize(res_.n_psi);
+  ring_sin_.resize(res_.n_psi);
+  for (int j = 0; j < res_.n_psi; ++j) {
+    ring_cos_[j] = std::cos(kTwoPi * j / res_.n_psi);
+    ring_sin_[j] = std::sin(kTwoPi * j / res_.n_psi);
+  }
+}
+
+GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n_hat_gcrf,
+                       const radiation::SailResponse& response, double a_c_mps2,
+                       const GriddedExitance& exitance, const GriddedQuadrature& quadrature,
+                       double earth_radius_m) {
+  const double R = earth_radius_m;
+  const double r = r_gcrf_m.norm();
+  if (!(r > R))
+    throw std::domain_error("gridded PRP: sail at |r| = " + std::to_string(r) +
+                            " m is not above the radiating sphere (R = " + std::to_string(R) + " m)");
+  GriddedPrp out;
+  const double H = R / r;
+  const double k = std::sqrt((r - R) * (r + R)) / r;  // cos φ, factored for H → 1
+  const double gamma_m = std::atan2(k, H);
+  out.h_ratio = H;
+
+  // Cap frame: ẑ = r̂, x̂ along the in-plane part of n̂ itself (not of n̂_out), so the node layout
+  // stays continuous when the sail turns edge-on and the faces swap (n̂·r̂ changes sign); then
+  // l̂·n̂ = lz (n̂·r̂) − ρ sin α⊕ cos ψ with the signed n̂·r̂.
+  const Eigen::Vector3d ez = r_gcrf_m / r;
+  const Eigen::Vector3d& n = n_hat_gcrf;
+  const double n_dot_r = n.dot(ez);
+  out.front_in = n_dot_r >= 0.0;
+  const Eigen::Vector3d in_plane = n - n_dot_r * ez;
+  const double s = std::min(1.0, in_plane.norm());
+  const double c = std::min(1.0, std::abs(n_dot_r));
+  const double ndr = std::clamp(n_dot_r, -1.0, 1.0);
+  out.cos_pca = c;
+  out.sin_pca = s;
+  Eigen::Vector3d ex;
+  if (s > 1e-12) {
+    ex = in_plane / in_plane.norm();
+  } else {  // α⊕ = 0: any x̂ ⊥ r̂ (the sail plane never cuts the cap)
+    const int i = std::abs(ez.x()) < 0.6 ? 0 : (std::abs(ez.y()) < 0.6 ? 1 : 2);
+    Eigen::Vector3d e = Eigen::Vector3d::Zero();
+    e[i] = 1.0;
+    ex = (e - e.dot(ez) * ez).normalized();
+  }
+  const Eigen::Vector3d ey = ez.cross(ex);
+
+  // Sources. The albedo part is skipped when the whole cap is dark (Ψ ≥ π/2 + γm).
+  const Eigen::Vector3d& sun = exitance.sun_hat_gcrf;
+  const double ux = sun.dot(ex), uy = sun.dot(ey), uz = sun.dot(ez);
+  const double sin_psi_sun = std::sqrt(ux * ux + uy * uy);
+  const double psi_sun_rad = std::atan2(uy, ux);                // azimuth of the Sun
+  const double sun_angle_rad = std::atan2(sin_psi_sun, uz);     // Ψ
+  const bool infrared_on = exitance.olr != nullptr;
+  const bool albedo_on = exitance.albedo != nullptr && exitance.solar_flux_wpm2 > 0.0 &&
+                         sun_angle_rad < kHalfPi + gamma_m;
+  const MapLookup olr = infrared_on ? MapLookup(*exitance.olr, exitance.olr_blend) : MapLookup();
+  const MapLookup albedo = albedo_on ? MapLookup(*exitance.albedo, exitance.albedo_blend) : MapLookup();
+  const double e_sun = exitance.solar_flux_wpm2;
+  const Eigen::Matrix3d& rot = exitance.rot_itrf_from_gcrf;
+  const Eigen::Vector3d X = rot * ex, Y = rot * ey, Z = rot * ez;  // cap axes in ITRF
+
+  const radiation::FaceResponse& front = response.front;
+  const radiation::FaceResponse& back = response.back;
+
+  // Rings are placed by the sail's nadir angle η ∈ [0, φ] (file comment), cut where the sail
+  // plane (η_a = π/2 − α⊕, only when α⊕ + φ > π/2) and the terminator (β_t = |π/2 − Ψ|, seen at
+  // tan η_t = H sin β_t/(1 − H cos β_t)) first reach a ring.
+  const double phi = std::atan2(H, k);
+  std::array<double, 4> eta_cut{0.0};
+  int n_cut = 1;
+  const bool plane_cuts = c < H;  // α⊕ + φ > π/2: both faces see the Earth
+  if (plane_cuts) {
+    const double eta_a = std::atan2(c, s);
+    if (eta_a > 0.0 && eta_a < phi) eta_cut[n_cut++] = eta_a;
+  }
+  if (albedo_on) {
+    const double beta_t = std::abs(kHalfPi - sun_angle_rad);
+    const double eta_t = std::atan2(H * std::sin(beta_t), 1.0 - H * std::cos(beta_t));
+    if (beta_t < gamma_m && eta_t > 0.0 && eta_t < phi) eta_cut[n_cut++] = eta_t;
+  }
+  sort_small(eta_cut, 1, n_cut);
+  eta_cut[n_cut] = phi;
+  out.beta_segments = n_cut;
+
+  const GriddedResolution& res = quadrature.resolution();
+  double acc_normal = 0.0, acc_x = 0.0, acc_y = 0.0, acc_z = 0.0, irr_alb = 0.0, irr_ir = 0.0;
+
+  for (int seg = 0; seg < n_cut; ++seg) {
+    const double e0 = eta_cut[seg], len = eta_cut[seg + 1] - e0;
+    if (!(len > 0.0)) continue;
+    const int want = std::max(kMinNodesPerPiece, static_cast<int>(std::lround(res.n_beta * len / phi)));
+    const GriddedQuadrature::Rule& rule_b = quadrature.rule_at_least(want);
+    for (std::size_t ib = 0; ib < rule_b.t.size(); ++ib) {
+      // η = e0 + len (3t² − 2t³): smooth through the (η − η_cut)^{3/2} terms at the cuts and
+      // the √(φ − η) of β(η) at the horizon.
+      const double t = rule_b.t[ib];
+      const double eta = e0 + len * t * t * (3.0 - 2.0 * t);
+      const double w_eta = len * 6.0 * t * (1.0 - t) * rule_b.w[ib];
+      double se, ce;
+      fast_sincos(eta, se, ce);
+      // Line of sight from the sail hits the sphere at distance l; element P = (l sin η cos ψ,
+      // l sin η sin ψ, r − l cos η), so sin β = l sin η/R, cos β = (r − l cos η)/R.
+      const double disc = (H - se) * (H + se);
+      if (!(disc > 0.0) || !(se > 0.0)) continue;
+      const double l = r * (ce - std::sqrt(disc));
+      const double sb = l * se / R, cb = (r - l * ce) / R;
+      const double d_omega = w_eta * se;               // dΩ = sin η dη dψ
+      const double lz = ce, rho = se;                  // l̂ = (−ρ cos ψ, −ρ sin ψ, lz)
+      const double u0 = lz * ndr, u1 = -rho * s;       // l̂·n̂ = u0 + u1 cos ψ
+      const Eigen::Vector3d Xs = sb * X, Ys = sb * Y, Zc = cb * Z;
+      const double za = sb * ux, zb = sb * uy, zc = cb * uz;  // cos ζ = za cos ψ + zb sin ψ + zc
+
+      // Cuts in ψ: sail plane at ±ψ0, terminator at ψ_sun ± ψ_t.
+      std::array<double, 5> psi_cut{};
+      int n_psi_cut = 0;
+      if (plane_cuts && s > 0.0) {
+        const double cos_psi0 = u0 / -u1;
+        if (std::abs(cos_psi0) < 1.0) {
+          const double psi0 = fast_acos(cos_psi0);
+          psi_cut[n_psi_cut++] = psi0;
+          psi_cut[n_psi_cut++] = kTwoPi - psi0;
+        }
+      }
+      bool ring_albedo = albedo_on;
+      if (albedo_on) {
+        const double amp = sb * sin_psi_sun;
+        if (zc <= -amp) {
+          ring_albedo = false;  // ring dark
+        } else if (zc < amp) {
+          const double psi_t = fast_acos(-zc / amp);
+          for (double a : {psi_sun_rad - psi_t, psi_sun_rad + psi_t}) {
+            a -= kTwoPi * std::floor(a / kTwoPi);
+            psi_cut[n_psi_cut++] = a;
+          }
+        }
+      }
+
+      // Node counts per arc are rounded (not ceil'ed): at edge-on the two arcs of a cut ring swap
+      // lengths about π and keep equal counts, so the sum stays continuous there.
+      RingSums sum;
+      const auto node = [&](double cp, double sp, double w) {
+        const double u = u0 + u1 * cp;
+        const radiation::FaceResponse& f = u > 0.0 ? front : back;
+        const double au = std::abs(u);
+        const double fn = (f.specular_normal - f.transversal) * u * au + f.diffuse_normal * u + f.emission * au;
+        const double fl = f.transversal * au;
+        const double cz = za * cp + zb * sp + zc;
+        const bool lit = ring_albedo && cz > 0.0;
+        double m_ir = 0.0, m_alb = 0.0;
+        if (infrared_on || lit) {
+          const double px = cp * Xs.x() + sp * Ys.x() + Zc.x();
+          const double py = cp * Xs.y() + sp * Ys.y() + Zc.y();
+          const double pz = cp * Xs.z() + sp * Ys.z() + Zc.z();
+          const double lat_deg = kRadToDeg * fast_atan2(pz, std::sqrt(px * px + py * py));
+          const double lon_deg = kRadToDeg * fast_atan2(py, px);
+          if (infrared_on) m_ir = olr(lat_deg, lon_deg);
+          if (lit) m_alb = e_sun * cz * albedo(lat_deg, lon_deg);
+        }
+        const double wm = w * (m_ir + m_alb);
+        sum.normal += wm * fn;
+        sum.photon_c += wm * fl * cp;
+        sum.photon_s += wm * fl * sp;
+        sum.photon += wm * fl;
+        sum.albedo += w * m_alb;
+        sum.infrared += w * m_ir;
+      };
+
+      if (n_psi_cut == 0) {  // smooth periodic ring: trapezoid rule
+        const std::vector<double>& cs = quadrature.ring_cos();
+        const std::vector<double>& sn = quadrature.ring_sin();
+        const double w = kTwoPi / res.n_psi;
+        for (int j = 0; j < res.n_psi; ++j) node(cs[j], sn[j], w);
+        sum.nodes = res.n_psi;
+      } else {
+        sort_small(psi_cut, 0, n_psi_cut);
+        psi_cut[n_psi_cut] = psi_cut[0] + kTwoPi;
+        for (int a = 0; a < n_psi_cut; ++a) {
+          const double arc = psi_cut[a + 1] - psi_cut[a];
+          if (!(arc > 0.0)) continue;
+          const int want_psi =
+              std::max(kMinNodesPerPiece, static_cast<int>(std::lround(res.n_psi * arc / kTwoPi)));
+          const GriddedQuadrature::Rule& rule_p = quadrature.rule_at_least(want_psi);
+          const double half = 0.5 * arc;
+          double sm, cm;
+          fast_sincos(wrap_pi(psi_cut[a] + half), sm, cm);
+          for (std::size_t j = 0; j < rule_p.t.size(); ++j) {
+            double sd, cd;
+            fast_sincos(arc * rule_p.t[j] - half, sd, cd);
+            node(cm * cd - sm * sd, sm * cd + cm * sd, arc * rule_p.w[j]);
+          }
+          sum.nodes += static_cast<int>(rule_p.t.size());
+        }
+      }
+      acc_normal += d_omega * sum.normal;
+      acc_x -= d_omega * rho * sum.photon_c;
+      acc_y -= d_omega * rho * sum.photon_s;
+      acc_z += d_omega * lz * sum.photon;
+      irr_alb += d_omega * lz * sum.albedo;
+      irr_ir += d_omega * lz * sum.infrared;
+      out.elements += sum.nodes;
+    }
+  }
+  // Σ M F ΔΩ/(π c σ), 1/(cσ) = a_c/(2 S_sun).
+  const double scale = a_c_mps2 / (2.0 * kSolarFlux1Au_wpm2 * kPi);
+  out.acceleration_mps2 = scale * (acc_normal * n + acc_x * ex + acc_y * ey + acc_z * ez);
+  out.irradiance_albedo_wpm2 = irr_alb / kPi;
+  out.irradiance_infrared_wpm2 = irr_ir / kPi;
+  return out;
+}
+
+}  // namespace sailforce::earth

@@ -1,0 +1,371 @@
+// The gridded-map PRP (sailforce::earth::gridded_prp, model.md §7) against independent
+// computations: Eq. 18 (radiation::spherical_prp) for a uniform exitance, and brute-force sums
+// written here (a fine latitude × longitude midpoint sum over the whole sphere with a visibility
+// test, the §4.1 integrand re-derived with n̂_ill and δ̂, map values from EarthMap::value_at);
+// convergence with resolution; symmetries.
+
+#include <sailforce/constants.hpp>
+#include <sailforce/earth/gridded_prp.hpp>
+#include <sailforce/earth/maps.hpp>
+#include <sailforce/radiation/optics.hpp>
+#include <sailforce/radiation/spherical_prp.hpp>
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <functional>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace sailforce;
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+constexpr double kAc = 4.5e-5;                       // m/s²
+constexpr double kR715 = kEarthRadius_m + 715e3;     // m
+
+Vector3d unit_at(double lat_deg, double lon_deg) {
+  const double la = lat_deg * kDegToRad, lo = lon_deg * kDegToRad;
+  return {std::cos(la) * std::cos(lo), std::cos(la) * std::sin(lo), std::sin(la)};
+}
+
+// A map from a function of (lat, lon) [deg], sampled at the cell centres of an nlat × nlon grid.
+earth::EarthMap make_map(const std::string& quantity, int nlat, int nlon, int nmonths,
+                         const std::function<double(int month, double lat_deg, double lon_deg)>& f) {
+  const earth::MapHeader h =
+      earth::global_grid_header(quantity, quantity == "olr" ? "W/m^2" : "1", nlat, nlon, nmonths);
+  std::vector<double> v;
+  for (int m = 0; m < nmonths; ++m)
+    for (int i = 0; i < nlat; ++i)
+      for (int j = 0; j < nlon; ++j) v.push_back(f(m, h.lat0_deg + i * h.dlat_deg, h.lon0_deg + j * h.dlon_deg));
+  return earth::EarthMap(h, v);
+}
+
+// §4.1 integrand F(l̂) (without S/(π c σ)), written from the n̂_ill / δ̂ form, not flat_plate.hpp.
+Vector3d integrand(const radiation::OpticalSail& sail, const Vector3d& n, const Vector3d& l) {
+  const double ln = l.dot(n);
+  if (ln == 0.0) return Vector3d::Zero();
+  const bool front = ln > 0;
+  const radiation::OpticalSide& f = front ? sail.front : sail.back;
+  const Vector3d n_ill = front ? n : Vector3d(-n);
+  const double ct = std::abs(ln);
+  const double e = sail.front.emissivity + sail.back.emissivity;
+  const double kappa = e > 0 ? (sail.front.emissivity * sail.front.non_lambertian -
+                                sail.back.emissivity * sail.back.non_lambertian) / e
+                             : 0.0;
+  return (1 + f.reflectivity * f.specular_fraction) * ct * ct * n_ill +
+         (1 - f.specular_fraction) * f.reflectivity * f.non_lambertian * ct * n_ill +
+         (1 - f.reflectivity) * kappa * ct * n + (1 - f.reflectivity * f.specular_fraction) * ct * (l - ct * n_ill);
+}
+
+// Brute force: midpoint sum over a step_deg latitude × longitude grid of the whole sphere (the map
+// frame = GCRF rotated by rot), every element with cos ϑ > 0 seen from r. Rows and columns whose
+// cell centres cannot be visible (central angle to the sub-sail point ≥ acos H) are skipped
+// without evaluating them; that only saves time, the visibility test decides.
+// exitance(P_itrf_hat) [W/m²].
+Vector3d brute_force(const radiation::OpticalSail& sail, const Vector3d& r, const Vector3d& n,
+                     const Matrix3d& rot_itrf_from_gcrf, double step_deg,
+                     const std::function<double(const Vector3d& p_itrf_hat)>& exitance) {
+  const double R = kEarthRadius_m, d = step_deg * kDegToRad;
+  const Vector3d r_itrf = rot_itrf_from_gcrf * r, n_itrf = rot_itrf_from_gcrf * n;
+  const double H = R / r.norm();
+  const double lat_r = std::asin(r_itrf.z() / r.norm()), lon_r = std::atan2(r_itrf.y(), r_itrf.x());
+  Vector3d sum = Vector3d::Zero();
+  const int nlat = static_cast<int>(std::lround(180.0 / step_deg)), nlon = 2 * nlat;
+  for (int i = 0; i < nlat; ++i) {
+    const double lat = -kPi / 2 + (i + 0.5) * d;
+    const double cl = std::cos(lat), sl = std::sin(lat);
+    if (std::cos(lat - lat_r) <= H - 1e-9) continue;
+    // Longitudes with P̂·r̂ > H: |Δlon| < acos((H − sin lat sin lat_r)/(cos lat cos lat_r)).
+    const double x = (H - sl * std::sin(lat_r)) / (cl * std::cos(lat_r));
+    int j0 = 0, count = nlon;
+    if (x > -1.0) {
+      const double dl = std::acos(std::min(1.0, x));
+      j0 = static_cast<int>(std::floor((lon_r - dl + kPi) / d)) - 2;
+      count = std::min(nlon, static_cast<int>(std::ceil(2 * dl / d)) + 5);
+    }
+    for (int jj = 0; jj < count; ++jj) {
+      const int j = ((j0 + jj) % nlon + nlon) % nlon;
+      const double lon = -kPi + (j + 0.5) * d;
+      const Vector3d p(cl * std::cos(lon), cl * std::sin(lon), sl);
+      const Vector3d lv = r_itrf - R * p;  // element → sail
+      const double l = lv.norm();
+      const double cos_v = p.dot(lv) / l;
+      if (cos_v <= 0.0) continue;
+      const double m = exitance(p);
+      if (m == 0.0) continue;
+      const double d_omega = cos_v * R * R * cl * d * d / (l * l);
+      sum += m * d_omega * integrand(sail, n_itrf, lv / l);
+    }
+  }
+  return rot_itrf_from_gcrf.transpose() * (kAc / (2.0 * kSolarFlux1Au_wpm2 * kPi) * sum);
+}
+
+double rel(const Vector3d& a, const Vector3d& b) { return (a - b).norm() / b.norm(); }
+
+Matrix3d rot_z(double angle_rad) { return Eigen::AngleAxisd(angle_rad, Vector3d::UnitZ()).toRotationMatrix(); }
+
+struct Fixture {
+  radiation::OpticalSail sail = radiation::optical_preset("acs3");
+  radiation::SailResponse response = radiation::sail_response(sail);
+};
+
+// (a) Uniform OLR, no albedo: Eq. 18 with S = OLR, for random positions and attitudes (both
+// faces towards the Earth), both presets, plus attitudes on and next to the case boundary
+// α⊕ + φ = π/2, at α⊕ = 0 and 90°, and at several altitudes.
+TEST(GriddedPrp, UniformExitanceReproducesEq18) {
+  const earth::EarthMap olr = make_map("olr", 4, 8, 1, [](int, double, double) { return 237.5; });
+  const earth::PairedMonthMap polr(olr, earth::SpatialInterpolation::kBilinear);
+  const earth::GriddedQuadrature q(earth::GriddedResolution{});  // the default resolution
+  earth::GriddedExitance ex;
+  ex.olr = &polr;
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> g;
+  std::uniform_real_distribution<double> alt(300e3, 5000e3);
+  for (const char* preset : {"acs3", "acs3-literal", "ideal"}) {
+    const radiation::SailResponse resp = radiation::sail_response(radiation::optical_preset(preset));
+    double worst = 0.0;
+    int back_in = 0;
+    const auto check = [&](const Vector3d& r, const Vector3d& n) {
+      const Vector3d a = earth::gridded_prp(r, n, resp, kAc, ex, q).acceleration_mps2;
+      const Vector3d b = radiation::spherical_prp(r, n, resp, 237.5, kAc).acceleration_mps2;
+      // Relative to |b|, or to the nadir value where b vanishes (ideal sail at α⊕ = 90°).
+      const double nadir = radiation::spherical_prp(r, r.normalized(), resp, 237.5, kAc).acceleration_mps2.norm();
+      const double e = (a - b).norm() / std::max(b.norm(), 1e-3 * nadir);
+      worst = std::max(worst, e);
+      EXPECT_LT(e, 1e-6) << preset << " r " << r.transpose() << " n " << n.transpose();
+      back_in += n.dot(r) < 0;
+    };
+    for (int i = 0; i < 300; ++i) {
+      const Vector3d rh = Vector3d(g(rng), g(rng), g(rng)).normalized();
+      check((kEarthRadius_m + alt(rng)) * rh, Vector3d(g(rng), g(rng), g(rng)).normalized());
+    }
+    // The boundary α⊕ + φ = π/2 at 715 km (φ = 64.05°) and either side of it, α⊕ = 0, 90°, and
+    // the mirror attitudes (back face in).
+    const double phi = std::asin(kEarthRadius_m / kR715);
+    const Vector3d rh = unit_at(20, 30), x = rh.unitOrthogonal();
+    for (double pca : {0.0, 1e-9, 0.3, 25.0, 89.0, 90.0, 91.0, 120.0, 180.0})
+      for (double sign : {1.0, -1.0}) {
+        const double p = pca * kDegToRad;
+        check(kR715 * rh, sign * (std::cos(p) * rh + std::sin(p) * x));
+      }
+    for (double dp : {-1e-3, -1e-6, 0.0, 1e-6, 1e-3}) {
+      const double p = kPi / 2 - phi + dp;
+      check(kR715 * rh, std::cos(p) * rh + std::sin(p) * x);
+      check(kR715 * rh, -(std::cos(p) * rh + std::sin(p) * x));
+    }
+    EXPECT_GT(back_in, 100);
+    RecordProperty(std::string("worst_rel_") + preset, std::to_string(worst));
+  }
+}
+
+// (b) Uniform albedo and a Sun direction (no OLR) against the brute-force sphere sum, Sun over the
+// cap, across it (terminator through the cap) and behind it (only the cap edge lit), with a
+// rotated map frame.
+TEST(GriddedPrp, UniformAlbedoMatchesBruteForceSphereSum) {
+  Fixture f;
+  const earth::EarthMap alb = make_map("albedo", 2, 4, 1, [](int, double, double) { return 0.3; });
+  const earth::PairedMonthMap palb(alb, earth::SpatialInterpolation::kBilinear);
+  const earth::GriddedQuadrature q(earth::GriddedResolution{});
+  const Matrix3d rot = rot_z(0.7);
+  const Vector3d rh = unit_at(35, -40), x = rh.unitOrthogonal(), y = rh.cross(x);
+  for (double psi_deg : {30.0, 90.0, 105.0}) {
+    const Vector3d sun = std::cos(psi_deg * kDegToRad) * rh + std::sin(psi_deg * kDegToRad) * (0.6 * x + 0.8 * y);
+    for (double pca : {0.0, 45.0, 80.0, 120.0}) {
+      const Vector3d n = std::cos(pca * kDegToRad) * rh + std::sin(pca * kDegToRad) * x;
+      earth::GriddedExitance ex;
+      ex.albedo = &palb;
+      ex.sun_hat_gcrf = sun;
+      ex.rot_itrf_from_gcrf = rot;
+      const Vector3d a = earth::gridded_prp(kR715 * rh, n, f.response, kAc, ex, q).acceleration_mps2;
+      const Vector3d sun_itrf = rot * sun;
+      const Vector3d b = brute_force(f.sail, kR715 * rh, n, rot, 0.05, [&](const Vector3d& p) {
+        return 0.3 * kSolarFlux1Au_wpm2 * std::max(0.0, p.dot(sun_itrf));
+      });
+      EXPECT_LT(rel(a, b), 1e-4) << "Sun angle " << psi_deg << " deg, pca " << pca << " deg";
+    }
+  }
+}
+
+// (b') Non-uniform maps (coarse 10° grid, so the brute force resolves every cell), 12 months
+// blended linearly, a rotated Earth, bilinear and nearest: the look-ups, the time blend and the
+// frame rotation against EarthMap::value_at in the brute-force sum.
+TEST(GriddedPrp, NonUniformMapsMatchBruteForceWithEarthMapLookups) {
+  Fixture f;
+  const auto olr_f = [](int m, double la, double lo) {
+    return 230 + 40 * std::cos(2 * la * kDegToRad) + 20 * std::cos((lo - 30 * m) * kDegToRad) + 3 * m;
+  };
+  const auto alb_f = [](int m, double la, double lo) {
+    return 0.25 + 0.2 * std::abs(std::sin(la * kDegToRad)) + 0.05 * std::sin((2 * lo + 15 * m) * kDegToRad);
+  };
+  const earth::EarthMap olr = make_map("olr", 18, 36, 12, olr_f);
+  const earth::EarthMap alb = make_map("albedo", 18, 36, 12, alb_f);
+  const earth::MonthBlend blend = earth::month_blend(4.2, 12, earth::TimeInterpolation::kLinear);
+  ASSERT_GT(blend.weight1, 0.1);
+  const Matrix3d rot = rot_z(-1.3) * Eigen::AngleAxisd(0.01, Vector3d::UnitX()).toRotationMatrix();
+  const Vector3d rh = unit_at(50, 10), x = rh.unitOrthogonal();
+  const Vector3d sun = (rh + 0.8 * rh.cross(x)).normalized();
+  const Vector3d n = (std::cos(0.5) * rh + std::sin(0.5) * x).normalized();
+  const Vector3d sun_itrf = rot * sun;
+  for (auto space : {earth::SpatialInterpolation::kBilinear, earth::SpatialInterpolation::kNearest}) {
+    const earth::PairedMonthMap polr(olr, space), palb(alb, space);
+    earth::GriddedExitance ex;
+    ex.olr = &polr;
+    ex.olr_blend = blend;
+    ex.albedo = &palb;
+    ex.albedo_blend = blend;
+    ex.sun_hat_gcrf = sun;
+    ex.rot_itrf_from_gcrf = rot;
+    // The nearest-cell field is discontinuous at every cell edge: a finer grid is needed.
+    const earth::GriddedQuadrature q(space == earth::SpatialInterpolation::kBilinear
+                                         ? earth::GriddedResolution{64, 128}
+                                         : earth::GriddedResolution{200, 400});
+    const Vector3d a = earth::gridded_prp(kR715 * rh, n, f.response, kAc, ex, q).acceleration_mps2;
+    const Vector3d b = brute_force(f.sail, kR715 * rh, n, rot, 0.05, [&](const Vector3d& p) {
+      const double lat = std::asin(std::clamp(p.z(), -1.0, 1.0)), lon = std::atan2(p.y(), p.x());
+      return olr.value_at(lat, lon, 4.2, space) +
+             alb.value_at(lat, lon, 4.2, space) * kSolarFlux1Au_wpm2 * std::max(0.0, p.dot(sun_itrf));
+    });
+    EXPECT_LT(rel(a, b), space == earth::SpatialInterpolation::kBilinear ? 1e-4 : 1e-3)
+        << (space == earth::SpatialInterpolation::kBilinear ? "bilinear" : "nearest");
+  }
+}
+
+// PairedMonthMap::value against EarthMap::value_at (float storage of exactly representable data).
+TEST(GriddedPrp, PairedMapLookupEqualsEarthMap) {
+  const earth::EarthMap m = make_map("olr", 18, 36, 12, [](int mo, double la, double lo) {
+    return std::ldexp(std::round((200 + la + 0.3 * lo + 7 * mo) * 128), -7);  // 2^-7 steps
+  });
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> lat(-90, 90), lon(-400, 400), fm(0, 12);
+  for (auto space : {earth::SpatialInterpolation::kBilinear, earth::SpatialInterpolation::kNearest}) {
+    const earth::PairedMonthMap p(m, space);
+    for (auto time : {earth::TimeInterpolation::kLinear, earth::TimeInterpolation::kNearest})
+      for (int i = 0; i < 2000; ++i) {
+        const double la = lat(rng), lo = lon(rng), f = fm(rng);
+        const double expected = m.value_at(la * kDegToRad, lo * kDegToRad, f, space, time);
+        EXPECT_NEAR(p.value(la, lo, earth::month_blend(f, 12, time)), expected, 1e-9 * std::abs(expected));
+      }
+  }
+}
+
+// (c) Convergence. With smooth fields on a 1° grid the error against a fine grid falls with the
+// resolution and the default meets 1e-4; the coarse grids are clearly worse (the test would catch
+// a default that silently stopped converging).
+TEST(GriddedPrp, ErrorDecreasesWithResolutionAndDefaultMeets1e4OnSmoothMaps) {
+  Fixture f;
+  const earth::EarthMap olr = make_map("olr", 180, 360, 1, [](int, double la, double lo) {
+    return 240 + 40 * std::cos(2 * la * kDegToRad) + 15 * std::sin(la * kDegToRad) * std::cos(lo * kDegToRad - 0.5);
+  });
+  const earth::EarthMap alb = make_map("albedo", 180, 360, 1, [](int, double la, double lo) {
+    return 0.3 + 0.2 * std::pow(std::sin(la * kDegToRad), 2) + 0.05 * std::cos(3 * lo * kDegToRad) * std::cos(la * kDegToRad);
+  });
+  const earth::PairedMonthMap polr(olr, earth::SpatialInterpolation::kBilinear),
+      palb(alb, earth::SpatialInterpolation::kBilinear);
+  const earth::GriddedQuadrature fine({300, 600}), def(earth::GriddedResolution{}), coarse({4, 8});
+  double worst_default = 0.0, worst_coarse = 0.0;
+  for (double lat : {0.0, 60.0})
+    for (double pca : {0.0, 30.0, 89.0, 90.0, 135.0})
+      for (double psi : {20.0, 90.0, 110.0}) {
+        const Vector3d rh = unit_at(lat, 25), x = rh.unitOrthogonal();
+        earth::GriddedExitance ex;
+        ex.olr = &polr;
+        ex.albedo = &palb;
+        ex.sun_hat_gcrf = std::cos(psi * kDegToRad) * rh + std::sin(psi * kDegToRad) * rh.cross(x);
+        const Vector3d n = std::cos(pca * kDegToRad) * rh + std::sin(pca * kDegToRad) * x;
+        const Vector3d ref = earth::gridded_prp(kR715 * rh, n, f.response, kAc, ex, fine).acceleration_mps2;
+        const auto err = [&](const earth::GriddedQuadrature& q) {
+          return std::abs(earth::gridded_prp(kR715 * rh, n, f.response, kAc, ex, q).acceleration_mps2.norm() -
+                          ref.norm()) / ref.norm();
+        };
+        worst_default = std::max(worst_default, err(def));
+        worst_coarse = std::max(worst_coarse, err(coarse));
+      }
+  EXPECT_LT(worst_default, 1e-4);
+  EXPECT_GT(worst_coarse, 3.0 * worst_default);
+  RecordProperty("worst_default", std::to_string(worst_default));
+}
+
+// (d) Symmetries. A zonal map, with r̂ and the Sun in the x–z (meridian) plane: mirroring the
+// attitude about that plane mirrors the acceleration. Rotating the whole configuration about the
+// pole (positions, attitude, Sun, and the Earth with it) rotates the acceleration, for any map.
+TEST(GriddedPrp, MirrorAndRotationSymmetries) {
+  Fixture f;
+  const earth::EarthMap olr = make_map("olr", 36, 72, 1, [](int, double la, double) { return 200 + la; });
+  const earth::EarthMap alb = make_map("albedo", 36, 72, 1, [](int, double la, double) { return 0.3 + 0.002 * la; });
+  const earth::PairedMonthMap polr(olr, earth::SpatialInterpolation::kBilinear),
+      palb(alb, earth::SpatialInterpolation::kBilinear);
+  const earth::GriddedQuadrature q(earth::GriddedResolution{});
+  earth::GriddedExitance ex;
+  ex.olr = &polr;
+  ex.albedo = &palb;
+  const Vector3d r = kR715 * unit_at(40, 60);
+  ex.sun_hat_gcrf = unit_at(-20, 240);  // in the meridian plane of r (longitudes 60° and 240°)
+  const Vector3d pole = Vector3d::UnitZ();
+  const Vector3d m_hat = pole.cross(r).normalized();  // normal of the meridian plane
+  const Matrix3d mirror = Matrix3d::Identity() - 2.0 * m_hat * m_hat.transpose();
+  const Vector3d n = Vector3d(0.3, -0.5, 0.8).normalized();
+  const Vector3d a = earth::gridded_prp(r, n, f.response, kAc, ex, q).acceleration_mps2;
+  const Vector3d am = earth::gridded_prp(r, mirror * n, f.response, kAc, ex, q).acceleration_mps2;
+  EXPECT_LT(rel(mirror * am, a), 1e-12);
+
+  // Rotation about the pole, non-zonal map: positions, attitude and Sun turned by Rz(θ) in GCRF,
+  // and the Earth turned with them (rot_itrf_from_gcrf · Rz(θ)ᵀ), gives Rz(θ) a.
+  const earth::EarthMap olr2 = make_map("olr", 36, 72, 1, [](int, double la, double lo) {
+    return 200 + la + 30 * std::sin(lo * kDegToRad);
+  });
+  const earth::PairedMonthMap polr2(olr2, earth::SpatialInterpolation::kBilinear);
+  const Matrix3d earth0 = rot_z(0.4);
+  const Matrix3d turn = rot_z(1.1);
+  earth::GriddedExitance e0 = ex, e1 = ex;
+  e0.olr = e1.olr = &polr2;
+  e0.rot_itrf_from_gcrf = earth0;
+  e1.rot_itrf_from_gcrf = earth0 * turn.transpose();
+  e1.sun_hat_gcrf = turn * ex.sun_hat_gcrf;
+  const Vector3d a0 = earth::gridded_prp(r, n, f.response, kAc, e0, q).acceleration_mps2;
+  const Vector3d a1 = earth::gridded_prp(turn * r, turn * n, f.response, kAc, e1, q).acceleration_mps2;
+  EXPECT_LT(rel(turn.transpose() * a1, a0), 1e-6);  // the grid itself turns, so only to quadrature error
+}
+
+// Continuity where the faces swap (α⊕ through 90°, n̂·r̂ changes sign): the node positions follow
+// n̂ continuously (x̂ from n̂, not n̂_out, which would turn the grid by π) and the two arcs of a cut
+// ring, which swap lengths about π there, keep equal node counts; so on a rough map the
+// acceleration changes by O(ε), not by the quadrature error.
+TEST(GriddedPrp, ContinuousWhenTheSailTurnsEdgeOn) {
+  Fixture f;
+  const earth::EarthMap olr = make_map("olr", 180, 360, 1, [](int, double la, double lo) {
+    return 200 + la + 40 * std::sin(7 * lo * kDegToRad) * std::cos(5 * la * kDegToRad);
+  });
+  const earth::PairedMonthMap polr(olr, earth::SpatialInterpolation::kBilinear);
+  const earth::GriddedQuadrature q(earth::GriddedResolution{});
+  earth::GriddedExitance ex;
+  ex.olr = &polr;
+  const Vector3d rh = unit_at(-30, 75), x = rh.unitOrthogonal();
+  for (double alt_m : {715e3, 5000e3}) {
+    const Vector3d r = (kEarthRadius_m + alt_m) * rh;
+    const auto a_at = [&](double pca) {
+      return earth::gridded_prp(r, std::cos(pca) * rh + std::sin(pca) * x, f.response, kAc, ex, q).acceleration_mps2;
+    };
+    const Vector3d below = a_at(kPi / 2 - 1e-9), above = a_at(kPi / 2 + 1e-9);
+    EXPECT_LT(rel(above, below), 1e-7) << alt_m;
+  }
+}
+
+TEST(GriddedPrp, RejectsPositionInsideTheEarthAndBadResolutions) {
+  Fixture f;
+  const earth::GriddedQuadrature q(earth::GriddedResolution{});
+  earth::GriddedExitance ex;
+  EXPECT_THROW(earth::gridded_prp(Vector3d(1e6, 0, 0), Vector3d::UnitZ(), f.response, kAc, ex, q), std::domain_error);
+  EXPECT_THROW(earth::GriddedQuadrature({0, 32}), std::invalid_argument);
+  EXPECT_THROW(earth::GriddedQuadrature({16, 2}), std::invalid_argument);
+  // No source at all: zero, not NaN.
+  const Vector3d a = earth::gridded_prp(Vector3d(kR715, 0, 0), Vector3d::UnitX(), f.response, kAc, ex, q).acceleration_mps2;
+  EXPECT_EQ(a, Vector3d::Zero());
+}
+
+}  // namespace
