@@ -67,3 +67,30 @@ if(SAILFORCE_BUILD_BENCHMARKS)
 endif()
 
 install(DIRECTORY share/ DESTINATION "${CMAKE_INSTALL_DATADIR}/sailforce")
+
+# --- Installation and the CMake package for plugin authors (docs/writing-a-plugin.md) -----------
+# Installed layout: bin/sailprop, lib/libsailforce_force_api.so*, lib/sailforce/plugins-<abi>/,
+# include/sailforce/ (plugin API only), share/sailforce/, lib/cmake/sailforce/.
+# The host looks for plugins in <bin>/../<libdir>/sailforce/plugins-<abi> (core/host/src/registry.cpp),
+# with <libdir> = CMAKE_INSTALL_LIBDIR compiled in, so any libdir works.
+include(CMakePackageConfigHelpers)
+set(SAILFORCE_CMAKE_INSTALL_DIR "${CMAKE_INSTALL_LIBDIR}/cmake/sailforce")
+# Versions that enter SAILFORCE_BUILD_ID: the package refuses a consumer that would find others
+# (its plugins would be refused at load time with "build id mismatch").
+set(SAILFORCE_BUILT_WITH_EIGEN3 "${Eigen3_VERSION}")
+set(SAILFORCE_BUILT_WITH_SPDLOG "${spdlog_VERSION}")
+set(SAILFORCE_BUILT_WITH_FMT "${fmt_VERSION}")
+install(EXPORT sailforceTargets NAMESPACE sailforce:: DESTINATION "${SAILFORCE_CMAKE_INSTALL_DIR}")
+configure_package_config_file(core/cmake/sailforceConfig.cmake.in
+  "${CMAKE_CURRENT_BINARY_DIR}/sailforceConfig.cmake"
+  INSTALL_DESTINATION "${SAILFORCE_CMAKE_INSTALL_DIR}"
+  PATH_VARS CMAKE_INSTALL_LIBDIR CMAKE_INSTALL_INCLUDEDIR CMAKE_INSTALL_BINDIR CMAKE_INSTALL_DATADIR)
+# SameMajorVersion as asked by find_package(sailforce 0.1); the plugin ABI is checked separately,
+# at load time, by the descriptor (plugin_abi.h).
+write_basic_package_version_file("${CMAKE_CURRENT_BINARY_DIR}/sailforceConfigVersion.cmake"
+  VERSION "${PROJECT_VERSION}" COMPATIBILITY SameMajorVersion)
+install(FILES
+  "${CMAKE_CURRENT_BINARY_DIR}/sailforceConfig.cmake"
+  "${CMAKE_CURRENT_BINARY_DIR}/sailforceConfigVersion.cmake"
+  core/cmake/SailforceForcePlugin.cmake
+  DESTINATION "${SAILFORCE_CMAKE_INSTALL_DIR}")

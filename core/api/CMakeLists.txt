@@ -1,5 +1,6 @@
-# sailforce::force_api: the only library a plugin links. SHARED, so that ForceModel's and
-# ConfigError's vtables and type_info exist once (exceptions caught across plugin borders).
+# sailforce::force_api: the only library a plugin links (through sailforce::plugin_api, below).
+# SHARED, so that ForceModel's and ConfigError's vtables and type_info exist once (exceptions
+# caught across plugin borders).
 add_library(sailforce_force_api SHARED
   src/force_model.cpp
   src/config.cpp
@@ -22,3 +23,28 @@ generate_export_header(sailforce_force_api
   BASE_NAME SAILFORCE_FORCE_API
   EXPORT_MACRO_NAME SAILFORCE_FORCE_API
   EXPORT_FILE_NAME "${CMAKE_CURRENT_BINARY_DIR}/include/sailforce/force_api_export.h")
+
+# sailforce::plugin_api: what plugin authors link (in-tree and from the installed package). An
+# INTERFACE over force_api so that the plugin-facing name can stay while force_api's internals
+# move; it adds the language level the headers are written for.
+add_library(sailforce_plugin_api INTERFACE)
+add_library(sailforce::plugin_api ALIAS sailforce_plugin_api)
+target_link_libraries(sailforce_plugin_api INTERFACE sailforce_force_api)
+target_compile_features(sailforce_plugin_api INTERFACE cxx_std_20)
+
+# The ABI major travels with the exported target, so sailforce_add_force_plugin() can check that
+# the package and the function it was given agree.
+set_target_properties(sailforce_force_api PROPERTIES
+  EXPORT_NAME force_api
+  SAILFORCE_FORCE_PLUGIN_ABI "${SAILFORCE_FORCE_PLUGIN_ABI}"
+  EXPORT_PROPERTIES SAILFORCE_FORCE_PLUGIN_ABI)
+set_target_properties(sailforce_plugin_api PROPERTIES EXPORT_NAME plugin_api)
+
+install(TARGETS sailforce_force_api sailforce_plugin_api EXPORT sailforceTargets
+  LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  INCLUDES DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}")
+# Only the plugin API's headers: host, astro, radiation, ... headers are internal to sailforce.
+install(DIRECTORY include/sailforce DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}"
+  FILES_MATCHING PATTERN "*.hpp" PATTERN "*.h")
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/include/sailforce/force_api_export.h"
+  DESTINATION "${CMAKE_INSTALL_INCLUDEDIR}/sailforce")

@@ -15,4 +15,5 @@ target_link_libraries(sailforce
   PUBLIC sailforce::force_api sailforce::astro sailforce::radiation sailforce::steering sailforce::earth
          Eigen3::Eigen spdlog::spdlog nlohmann_json::nlohmann_json fmt::fmt
   PRIVATE tomlplusplus::tomlplusplus Boost::filesystem Threads::Threads ${CMAKE_DL_LIBS})
-target_compile_definitions(sailforce PRIVATE SAILFORCE_SOURCE_SHARE_DIR="${PROJECT_SOURCE_DIR}/share")
+target_compile_definitions(sailforce PRIVATE SAILFORCE_SOURCE_SHARE_DIR="${PROJECT_SOURCE_DIR}/share"
+  SAILFORCE_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
