@@ -47,11 +47,18 @@ class JsonSink final : public DiagnosticSink {
 }  // namespace
 
 int cmd_run(const GlobalOptions& g, const fs::path& scenario_file, const fs::path& output_dir) {
+  // A run that fails must not leave an earlier run's summary.json claiming success.
+  const auto drop_summary = [](const fs::path& dir) {
+    std::error_code ec;
+    fs::remove(dir / "summary.json", ec);
+  };
+  if (!output_dir.empty()) drop_summary(output_dir);
   const Scenario sc = load_scenario(scenario_file);
+  const fs::path out = output_dir.empty() ? fs::path("results") / sc.name : output_dir;
+  drop_summary(out);
   PluginRegistry reg;
   load_plugins(g, reg);
   ComposedModels models = compose(sc, reg, g.logger, default_data_dirs());
-  const fs::path out = output_dir.empty() ? fs::path("results") / sc.name : output_dir;
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   RunOptions opt;
@@ -95,7 +102,17 @@ int cmd_eval(const GlobalOptions& g, const fs::path& scenario_file, bool json) {
   out["models"] = nlohmann::json::array();
   Eigen::Vector3d total = Eigen::Vector3d::Zero();
   for (const auto& f : models.forces) {
-    const Eigen::Vector3d a = f.instance->acceleration_gcrf_mps2(ctx);
+    Eigen::Vector3d a;
+    nlohmann::json d = nlohmann::json::object();
+    JsonSink sink(d);
+    try {  // a faulty plugin must be named, and a non-std exception must not abort
+      a = f.instance->acceleration_gcrf_mps2(ctx);
+      f.instance->diagnostics(ctx, sink);
+    } catch (const std::exception& e) {
+      throw std::runtime_error("model \"" + f.model + "\" (plugin " + f.plugin + ") threw: " + e.what());
+    } catch (...) {
+      throw std::runtime_error("model \"" + f.model + "\" (plugin " + f.plugin + ") threw an unknown exception");
+    }
     total += a;
     nlohmann::json m;
     m["model"] = f.model;
@@ -103,9 +120,6 @@ int cmd_eval(const GlobalOptions& g, const fs::path& scenario_file, bool json) {
     m["version"] = f.plugin_version;
     m["acceleration_gcrf_mps2"] = {a.x(), a.y(), a.z()};
     m["magnitude_mps2"] = a.norm();
-    nlohmann::json d = nlohmann::json::object();
-    JsonSink sink(d);
-    f.instance->diagnostics(ctx, sink);
     m["diagnostics"] = d;
     out["models"].push_back(m);
     if (!json)
@@ -180,18 +194,7 @@ int cmd_sweep(const GlobalOptions& g, const fs::path& sweep_file, const fs::path
                  cases.size(), spec.ltan_h.size(), spec.start_utc.size(), spec.laws.size(), spec.models.size(),
                  opt.jobs, opt.output_dir.string());
   const SweepOutcome o = run_sweep(spec, reg, g.logger, opt);
-  const auto results = read_case_results(opt.output_dir);
-  std::printf("%s: %zu of %zu cases done (%zu before, %zu now, %zu failed) in %.1f s\n", spec.name.c_str(),
-              results.size(), o.total, o.done_before, o.done_now, o.failed, o.wall_time_s);
-  if (o.interrupted) {
-    std::printf("interrupted: finished cases are saved; complete with --resume\n");
-    return 130;
-  }
-  const std::string table = write_sweep_reports(spec, opt.output_dir, results, o.wall_time_s);
-  std::printf("\nrelative error of each model against %s (Eq. 32), over all LTANs and dates:\n%s", spec.reference.c_str(),
-              table.c_str());
-  std::printf("wrote %s/{cases.csv,errors.csv,summary.json,fig3.svg,fig3.png}\n", opt.output_dir.string().c_str());
-  return o.failed == 0 ? 0 : 3;
+  return finish_sweep(spec, opt.output_dir, o, stdout);
 }
 
 }  // namespace sailprop

@@ -1,3 +1,13 @@
 sailforce_add_gtest(test_sweep SOURCES test_sweep.cpp LIBS sailforce::sailforce nlohmann_json::nlohmann_json)
 add_dependencies(test_sweep sailprop)
 target_compile_definitions(test_sweep PRIVATE SAILPROP_EXE="$<TARGET_FILE:sailprop>")
+
+if(SAILFORCE_WITH_MPI)
+  # sailprop-mpi against the threaded sweep, and a threaded log completed by sailprop-mpi --resume:
+  # the same results apart from run times (scripts/test-mpi.sh runs the same on quick.toml).
+  add_test(NAME sweep_mpi_matches_threads
+    COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/compare_mpi.sh" "$<TARGET_FILE:sailprop>" "$<TARGET_FILE:sailprop-mpi>"
+            "${CMAKE_CURRENT_SOURCE_DIR}/tiny-mpi.toml" "${CMAKE_CURRENT_BINARY_DIR}/mpi" 3)
+  set_tests_properties(sweep_mpi_matches_threads PROPERTIES LABELS "unit;mpi"
+    ENVIRONMENT "MPIRUN=${MPIEXEC_EXECUTABLE}" TIMEOUT 300)
+endif()

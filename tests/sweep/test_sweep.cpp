@@ -141,7 +141,9 @@ TEST(Sweep, KilledSweepResumesToTheUninterruptedResultWithoutDuplicates) {
   std::set<std::string> ids;
   std::ifstream in(out / "cases.jsonl");
   for (std::string line; std::getline(in, line);)
-    if (!line.empty()) EXPECT_TRUE(ids.insert(nlohmann::json::parse(line)["id"].get<std::string>()).second) << line;
+    if (!line.empty()) {
+      EXPECT_TRUE(ids.insert(nlohmann::json::parse(line)["id"].get<std::string>()).second) << line;
+    }
   EXPECT_EQ(ids.size(), full.size());
   auto resumed = read_csv(out / "cases.csv");
   ASSERT_EQ(resumed.size(), full.size());
@@ -169,7 +171,9 @@ TEST(Sweep, QuickSweepEndToEnd) {
     const double v = std::stod(e.at("eps_rel"));
     EXPECT_TRUE(std::isfinite(v)) << e.at("law") << " " << e.at("model");
     EXPECT_GE(v, 0.0);
-    if (e.at("model") == "gridded") EXPECT_EQ(v, 0.0);  // the reference against itself
+    if (e.at("model") == "gridded") {
+      EXPECT_EQ(v, 0.0);  // the reference against itself
+    }
     eps[e.at("law") + "|" + e.at("model") + "|" + e.at("ltan_h")] = v;
   }
   // The paper's headline: neglecting PRP is worse than the optical model (orbit raising, noon).

@@ -186,19 +186,21 @@ ConfigNode case_tree(const SweepSpec& spec, const SweepCase& c) {
 }
 
 json case_json(const CaseResult& r) {
-  return {{"id", r.c.id},
-          {"ltan_h", r.c.ltan_h},
-          {"start_utc", r.c.start_utc},
-          {"law", r.c.law},
-          {"model", r.c.model},
-          {"status", r.status},
-          {"initial_altitude_km", r.initial_altitude_km},
-          {"final_altitude_km", r.final_altitude_km},
-          {"initial_inclination_deg", r.initial_inclination_deg},
-          {"final_inclination_deg", r.final_inclination_deg},
-          {"steps", r.steps},
-          {"evaluations", r.evaluations},
-          {"run_time_s", r.run_time_s}};
+  json j = {{"id", r.c.id},
+            {"ltan_h", r.c.ltan_h},
+            {"start_utc", r.c.start_utc},
+            {"law", r.c.law},
+            {"model", r.c.model},
+            {"status", r.status},
+            {"initial_altitude_km", r.initial_altitude_km},
+            {"final_altitude_km", r.final_altitude_km},
+            {"initial_inclination_deg", r.initial_inclination_deg},
+            {"final_inclination_deg", r.final_inclination_deg},
+            {"steps", r.steps},
+            {"evaluations", r.evaluations},
+            {"run_time_s", r.run_time_s}};
+  if (!r.message.empty()) j["message"] = r.message;
+  return j;
 }
 
 CaseResult case_from_json(const json& j) {
@@ -216,35 +218,15 @@ CaseResult case_from_json(const json& j) {
   r.steps = j.at("steps");
   r.evaluations = j.at("evaluations");
   r.run_time_s = j.at("run_time_s");
+  r.message = j.value("message", "");
   return r;
 }
 
-/// Appends one line and fsyncs: a finished case survives a kill at any later moment.
-class DurableLog {
- public:
-  explicit DurableLog(const fs::path& file) {
-    fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw std::runtime_error(file.string() + ": cannot open for appending");
-  }
-  ~DurableLog() {
-    if (fd_ >= 0) ::close(fd_);
-  }
-  void append(const std::string& line) {
-    std::lock_guard<std::mutex> lock(mu_);
-    const std::string text = line + "\n";
-    std::size_t off = 0;
-    while (off < text.size()) {
-      const ssize_t n = ::write(fd_, text.data() + off, text.size() - off);
-      if (n < 0) throw std::runtime_error("cases.jsonl: write failed");
-      off += static_cast<std::size_t>(n);
-    }
-    ::fsync(fd_);
-  }
+}  // namespace
 
- private:
-  int fd_ = -1;
-  std::mutex mu_;
-};
+std::string case_json_line(const CaseResult& r) { return case_json(r).dump(); }
+
+CaseResult parse_case_line(const std::string& line) { return case_from_json(json::parse(line)); }
 
 std::string spec_fingerprint(const SweepSpec& spec) {
   std::string s = spec.name + "|" + std::to_string(expand_cases(spec).size());
@@ -257,8 +239,6 @@ std::string spec_fingerprint(const SweepSpec& spec) {
   return s;
 }
 
-}  // namespace
-
 std::vector<CaseResult> read_case_results(const fs::path& dir) {
   std::vector<CaseResult> out;
   std::ifstream in(dir / "cases.jsonl");
@@ -267,7 +247,7 @@ std::vector<CaseResult> read_case_results(const fs::path& dir) {
   while (std::getline(in, line)) {
     if (line.empty()) continue;
     try {
-      CaseResult r = case_from_json(json::parse(line));
+      CaseResult r = parse_case_line(line);
       if (seen.insert(r.c.id).second) out.push_back(std::move(r));
     } catch (const std::exception&) {
       // A line cut by a kill mid-write: that case is simply run again.
@@ -279,64 +259,12 @@ std::vector<CaseResult> read_case_results(const fs::path& dir) {
 // ---------------------------------------------------------------------------------------------
 // Running
 
-namespace {
-
-class SweepProgress {
- public:
-  SweepProgress(bool on, std::size_t total, std::size_t before)
-      : on_(on), tty_(::isatty(STDERR_FILENO)), total_(total), before_(before), start_(Clock::now()) {}
-  void finished(std::size_t done_now) {
-    if (!on_) return;
-    std::lock_guard<std::mutex> lock(mu_);
-    const auto now = Clock::now();
-    const double since = std::chrono::duration<double>(now - last_).count();
-    const std::size_t done = before_ + done_now;
-    if (since < (tty_ ? 0.2 : 10.0) && done < total_) return;
-    last_ = now;
-    const double elapsed = std::chrono::duration<double>(now - start_).count();
-    const double rate = done_now / std::max(elapsed, 1e-9);
-    const double eta = rate > 0 ? (total_ - done) / rate : 0.0;
-    const double f = static_cast<double>(done) / total_;
-    if (tty_) {
-      const int width = 30, filled = static_cast<int>(f * width);
-      std::fprintf(stderr, "\r[%s%s] %zu/%zu cases  %.2f cases/s  ETA %s   ", std::string(filled, '#').c_str(),
-                   std::string(width - filled, '.').c_str(), done, total_, rate, format_time(eta).c_str());
-      drawn_ = true;
-    } else {
-      std::fprintf(stderr, "sweep: %zu/%zu cases (%.1f %%), %.2f cases/s, ETA %s\n", done, total_, 100.0 * f, rate,
-                   format_time(eta).c_str());
-    }
-    std::fflush(stderr);
-  }
-  ~SweepProgress() {
-    if (drawn_) std::fprintf(stderr, "\n");
-  }
-
- private:
-  using Clock = std::chrono::steady_clock;
-  static std::string format_time(double s) {
-    const long long t = static_cast<long long>(s);
-    return fmt::format("{}:{:02d}:{:02d}", t / 3600, (t / 60) % 60, t % 60);
-  }
-  bool on_, tty_;
-  std::size_t total_, before_;
-  Clock::time_point start_, last_{};
-  std::mutex mu_;
-  bool drawn_ = false;
-};
-
-}  // namespace
-
-SweepOutcome run_sweep(const SweepSpec& spec, const PluginRegistry& registry, const std::shared_ptr<spdlog::logger>& log,
-                       const SweepOptions& opt) {
-  const auto wall0 = std::chrono::steady_clock::now();
-  SweepOutcome outcome;
-  const fs::path dir = opt.output_dir;
+SweepPlan prepare_sweep_dir(const SweepSpec& spec, const fs::path& dir, bool resume) {
   fs::create_directories(dir);
   const std::string fingerprint = spec_fingerprint(spec);
   const fs::path marker = dir / "sweep.json";
   if (fs::exists(dir / "cases.jsonl") || fs::exists(marker)) {
-    if (!opt.resume)
+    if (!resume)
       throw std::runtime_error(dir.string() + " already holds sweep results; use --resume to complete them or "
                                               "choose another --output");
     std::ifstream in(marker);
@@ -351,75 +279,185 @@ SweepOutcome run_sweep(const SweepSpec& spec, const PluginRegistry& registry, co
   }
   write_file_atomic(marker, json{{"sweep", spec.name}, {"fingerprint", fingerprint}}.dump(2) + "\n");
 
-  std::vector<SweepCase> cases = expand_cases(spec);
-  outcome.total = cases.size();
-  std::vector<CaseResult> results = read_case_results(dir);
+  SweepPlan plan;
+  plan.cases = expand_cases(spec);
+  const std::vector<CaseResult> results = read_case_results(dir);
   std::set<std::string> done_ids;
   for (const auto& r : results) done_ids.insert(r.c.id);
-  outcome.done_before = done_ids.size();
+  plan.done_before = done_ids.size();
   // Rewrite the log without duplicate or cut lines, so appends start on a clean line.
   {
     std::string text;
-    for (const auto& r : results) text += case_json(r).dump() + "\n";
+    for (const auto& r : results) text += case_json_line(r) + "\n";
     write_file_atomic(dir / "cases.jsonl", text);
   }
-  std::vector<SweepCase> todo;
-  for (const auto& c : cases)
-    if (!done_ids.count(c.id)) todo.push_back(c);
-
-  // One composition per (law, model): models are const and thread-safe, so every LTAN and date
-  // shares them (the gridded model loads its twelve monthly maps once).
-  std::map<std::string, ComposedModels> composed;
-  for (const auto& c : todo) {
-    const std::string key = c.law + "|" + c.model;
-    if (composed.count(key)) continue;
-    const Scenario sc = scenario_from_tree(case_tree(spec, c), spec.base_scenario);
-    composed.emplace(key, compose(sc, registry, log, opt.data_dirs));
-  }
+  for (std::size_t i = 0; i < plan.cases.size(); ++i)
+    if (!done_ids.count(plan.cases[i].id)) plan.todo.push_back(i);
   // Expensive models first (the reference is usually the gridded model): better load balance.
-  std::stable_partition(todo.begin(), todo.end(), [&](const SweepCase& c) { return c.model == spec.reference; });
+  std::stable_partition(plan.todo.begin(), plan.todo.end(),
+                        [&](std::size_t i) { return plan.cases[i].model == spec.reference; });
+  return plan;
+}
 
-  DurableLog logfile(dir / "cases.jsonl");
-  SweepProgress progress(opt.progress, outcome.total, outcome.done_before);
-  std::atomic<std::size_t> next{0}, done_now{0}, failed{0};
-  std::mutex err_mu;
-  std::string first_error;
+CaseRunner::CaseRunner(const SweepSpec& spec, const PluginRegistry& registry, std::shared_ptr<spdlog::logger> log,
+                       std::vector<fs::path> data_dirs)
+    : spec_(spec), registry_(registry), log_(std::move(log)), data_dirs_(std::move(data_dirs)) {}
+
+ComposedModels& CaseRunner::models_for(const SweepCase& c) {
+  const std::string key = c.law + "|" + c.model;
+  // Composing under the lock: two threads needing the same model compose it once.
+  std::lock_guard<std::mutex> lock(mu_);
+  auto it = composed_.find(key);
+  if (it == composed_.end()) {
+    const Scenario sc = scenario_from_tree(case_tree(spec_, c), spec_.base_scenario);
+    it = composed_.emplace(key, compose(sc, registry_, log_, data_dirs_)).first;
+  }
+  return it->second;
+}
+
+void CaseRunner::compose_for(const std::vector<SweepCase>& cases) {
+  for (const auto& c : cases) (void)models_for(c);
+}
+
+std::optional<CaseResult> CaseRunner::run(const SweepCase& c, const std::atomic<bool>* stop) {
+  const Scenario sc = scenario_from_tree(case_tree(spec_, c), spec_.base_scenario);
+  ComposedModels& models = models_for(c);
+  RunOptions ro;
+  ro.write_files = false;
+  ro.stop = stop;
+  const RunOutcome r = run_scenario(sc, models, {}, ro);
+  if (r.result.status == "interrupted") return std::nullopt;  // in flight when stopped: not recorded
+  CaseResult cr;
+  cr.c = c;
+  cr.status = r.result.status;
+  cr.initial_altitude_km = r.summary["initial"]["semi_major_axis_km"].get<double>() - kEarthRadius_m / 1e3;
+  cr.final_altitude_km = r.summary["final"]["semi_major_axis_km"].get<double>() - kEarthRadius_m / 1e3;
+  cr.initial_inclination_deg = r.summary["initial"]["inclination_deg"];
+  cr.final_inclination_deg = r.summary["final"]["inclination_deg"];
+  cr.steps = r.result.steps;
+  cr.evaluations = r.result.evaluations;
+  cr.run_time_s = r.result.wall_time_s;
+  if (cr.status != "completed") cr.message = r.result.message;
+  return cr;
+}
+
+SweepProgress::SweepProgress(bool on, std::size_t total, std::size_t before)
+    : on_(on), tty_(::isatty(STDERR_FILENO)), total_(total), before_(before), start_(Clock::now()) {}
+
+namespace {
+std::string format_time(double s) {
+  const long long t = static_cast<long long>(s);
+  return fmt::format("{}:{:02d}:{:02d}", t / 3600, (t / 60) % 60, t % 60);
+}
+}  // namespace
+
+void SweepProgress::finished(std::size_t done_now) {
+  if (!on_) return;
+  std::lock_guard<std::mutex> lock(mu_);
+  const auto now = Clock::now();
+  const double since = std::chrono::duration<double>(now - last_).count();
+  const std::size_t done = before_ + done_now;
+  if (since < (tty_ ? 0.2 : 10.0) && done < total_) return;
+  last_ = now;
+  const double elapsed = std::chrono::duration<double>(now - start_).count();
+  const double rate = done_now / std::max(elapsed, 1e-9);
+  const double eta = rate > 0 ? (total_ - done) / rate : 0.0;
+  const double f = static_cast<double>(done) / total_;
+  if (tty_) {
+    const int width = 30, filled = static_cast<int>(f * width);
+    std::fprintf(stderr, "\r[%s%s] %zu/%zu cases  %.2f cases/s  ETA %s   ", std::string(filled, '#').c_str(),
+                 std::string(width - filled, '.').c_str(), done, total_, rate, format_time(eta).c_str());
+    drawn_ = true;
+  } else {
+    std::fprintf(stderr, "sweep: %zu/%zu cases (%.1f %%), %.2f cases/s, ETA %s\n", done, total_, 100.0 * f, rate,
+                 format_time(eta).c_str());
+  }
+  std::fflush(stderr);
+}
+
+SweepProgress::~SweepProgress() {
+  if (drawn_) std::fprintf(stderr, "\n");
+}
+
+SweepRecorder::SweepRecorder(const fs::path& dir, const SweepPlan& plan, bool progress)
+    : progress_(progress, plan.cases.size(), plan.done_before) {
+  const fs::path file = dir / "cases.jsonl";
+  fd_ = ::open(file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw std::runtime_error(file.string() + ": cannot open for appending");
+}
+
+SweepRecorder::~SweepRecorder() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+CaseResult SweepRecorder::record(const std::string& json_line) {
+  CaseResult r = parse_case_line(json_line);  // a malformed line (from a remote rank) never reaches the log
+  std::lock_guard<std::mutex> lock(mu_);
+  const std::string text = json_line + "\n";
+  std::size_t off = 0;
+  while (off < text.size()) {
+    const ssize_t n = ::write(fd_, text.data() + off, text.size() - off);
+    if (n < 0) throw std::runtime_error("cases.jsonl: write failed");
+    off += static_cast<std::size_t>(n);
+  }
+  ::fsync(fd_);
+  if (r.status != "completed") {
+    ++failed_;
+    if (first_error_.empty()) first_error_ = r.c.id + ": " + r.status + ": " + r.message;
+  }
+  progress_.finished(++done_now_);
+  return r;
+}
+
+void SweepRecorder::failed(const std::string& what) {
+  std::lock_guard<std::mutex> lock(mu_);
+  ++failed_;
+  if (first_error_.empty()) first_error_ = what;
+}
+
+std::size_t SweepRecorder::done_now() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return done_now_;
+}
+
+std::size_t SweepRecorder::failures() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return failed_;
+}
+
+std::string SweepRecorder::first_error() const {
+  std::lock_guard<std::mutex> lock(mu_);
+  return first_error_;
+}
+
+SweepOutcome run_sweep(const SweepSpec& spec, const PluginRegistry& registry, const std::shared_ptr<spdlog::logger>& log,
+                       const SweepOptions& opt) {
+  const auto wall0 = std::chrono::steady_clock::now();
+  const SweepPlan plan = prepare_sweep_dir(spec, opt.output_dir, opt.resume);
+  SweepOutcome outcome;
+  outcome.total = plan.cases.size();
+  outcome.done_before = plan.done_before;
+
+  CaseRunner runner(spec, registry, log, opt.data_dirs);
+  {
+    std::vector<SweepCase> todo;
+    for (std::size_t i : plan.todo) todo.push_back(plan.cases[i]);
+    runner.compose_for(todo);
+  }
+  SweepRecorder recorder(opt.output_dir, plan, opt.progress);
+  std::atomic<std::size_t> next{0};
   const auto worker = [&] {
     while (true) {
       if (opt.stop && opt.stop->load()) return;
       const std::size_t i = next.fetch_add(1);
-      if (i >= todo.size()) return;
-      const SweepCase& c = todo[i];
+      if (i >= plan.todo.size()) return;
+      const SweepCase& c = plan.cases[plan.todo[i]];
       try {
-        const Scenario sc = scenario_from_tree(case_tree(spec, c), spec.base_scenario);
-        ComposedModels& models = composed.at(c.law + "|" + c.model);
-        RunOptions ro;
-        ro.write_files = false;
-        ro.stop = opt.stop;
-        const RunOutcome r = run_scenario(sc, models, {}, ro);
-        if (r.result.status == "interrupted") return;  // in flight when stopped: not recorded
-        CaseResult cr;
-        cr.c = c;
-        cr.status = r.result.status;
-        cr.initial_altitude_km = r.summary["initial"]["semi_major_axis_km"].get<double>() - kEarthRadius_m / 1e3;
-        cr.final_altitude_km = r.summary["final"]["semi_major_axis_km"].get<double>() - kEarthRadius_m / 1e3;
-        cr.initial_inclination_deg = r.summary["initial"]["inclination_deg"];
-        cr.final_inclination_deg = r.summary["final"]["inclination_deg"];
-        cr.steps = r.result.steps;
-        cr.evaluations = r.result.evaluations;
-        cr.run_time_s = r.result.wall_time_s;
-        if (cr.status != "completed") {
-          ++failed;
-          std::lock_guard<std::mutex> lock(err_mu);
-          if (first_error.empty()) first_error = c.id + ": " + r.result.status + ": " + r.result.message;
-        }
-        logfile.append(case_json(cr).dump());
-        ++done_now;
-        progress.finished(done_now.load());
+        const std::optional<CaseResult> r = runner.run(c, opt.stop);
+        if (!r) return;
+        recorder.record(case_json_line(*r));
       } catch (const std::exception& e) {
-        ++failed;
-        std::lock_guard<std::mutex> lock(err_mu);
-        if (first_error.empty()) first_error = c.id + ": " + e.what();
+        recorder.failed(c.id + ": " + e.what());
       }
     }
   };
@@ -427,10 +465,10 @@ SweepOutcome run_sweep(const SweepSpec& spec, const PluginRegistry& registry, co
   std::vector<std::thread> pool;
   for (int j = 0; j < jobs; ++j) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
-  outcome.done_now = done_now.load();
-  outcome.failed = failed.load();
+  outcome.done_now = recorder.done_now();
+  outcome.failed = recorder.failures();
   outcome.interrupted = opt.stop && opt.stop->load();
-  if (!first_error.empty() && log) log->error("first failed case: {}", first_error);
+  if (const std::string e = recorder.first_error(); !e.empty() && log) log->error("first failed case: {}", e);
   outcome.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   return outcome;
 }
@@ -605,6 +643,21 @@ std::string write_sweep_reports(const SweepSpec& spec, const fs::path& dir, cons
     table += "(gnuplot not installed: plots not drawn; fig3.gp and band_*.csv are written)\n";
   }
   return table;
+}
+
+int finish_sweep(const SweepSpec& spec, const fs::path& dir, const SweepOutcome& o, std::FILE* out) {
+  const auto results = read_case_results(dir);
+  std::fprintf(out, "%s: %zu of %zu cases done (%zu before, %zu now, %zu failed) in %.1f s\n", spec.name.c_str(),
+               results.size(), o.total, o.done_before, o.done_now, o.failed, o.wall_time_s);
+  if (o.interrupted) {
+    std::fprintf(out, "interrupted: finished cases are saved; complete with --resume\n");
+    return 130;
+  }
+  const std::string table = write_sweep_reports(spec, dir, results, o.wall_time_s);
+  std::fprintf(out, "\nrelative error of each model against %s (Eq. 32), over all LTANs and dates:\n%s",
+               spec.reference.c_str(), table.c_str());
+  std::fprintf(out, "wrote %s/{cases.csv,errors.csv,summary.json,fig3.svg,fig3.png}\n", dir.string().c_str());
+  return o.failed == 0 ? 0 : 3;
 }
 
 }  // namespace sailforce::host

@@ -5,13 +5,18 @@
 
 #include <sailforce/config.hpp>
 #include <sailforce/host/registry.hpp>
+#include <sailforce/host/run.hpp>
 
 #include <spdlog/logger.h>
 
 #include <atomic>
+#include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -56,6 +61,7 @@ struct CaseResult {
   double initial_inclination_deg = 0, final_inclination_deg = 0;
   long long steps = 0, evaluations = 0;
   double run_time_s = 0;
+  std::string message;  ///< why a case did not complete (empty, and not logged, when it did)
 };
 
 /// Paper Eq. 32: |ϖ_ref,f − ϖ_model,f| / |ϖ_ref,f − ϖ_0|. NaN when the reference did not move.
@@ -64,6 +70,91 @@ double relative_error(double reference_final, double model_final, double initial
 /// The quantity the law's metric uses: "altitude" (orbit-raising, a − R in km) or
 /// "inclination" (inclination-change, deg); other laws: altitude.
 std::string metric_for_law(const std::string& law);
+
+/// One line of cases.jsonl (no newline) and back. The line is also what a remote worker sends
+/// to the coordinator (apps/sailprop-mpi), so both record the very same text.
+std::string case_json_line(const CaseResult& r);
+CaseResult parse_case_line(const std::string& line);  ///< throws on a malformed line
+
+/// Identifies a sweep's definition (its name, grid, the sweep and base-scenario texts): a results
+/// directory, or a remote rank, with another fingerprint belongs to a different sweep.
+std::string spec_fingerprint(const SweepSpec& spec);
+
+/// A results directory made ready to run into, and what is left to run in it.
+struct SweepPlan {
+  std::vector<SweepCase> cases;   ///< expand_cases(spec): the index space every rank shares
+  std::size_t done_before = 0;    ///< distinct cases already in cases.jsonl
+  std::vector<std::size_t> todo;  ///< indices into `cases` not yet done, reference model first
+};
+
+/// Creates DIR, refuses it if it holds results and !resume, or results of another sweep; writes
+/// sweep.json, rewrites cases.jsonl without duplicate or cut lines and lists the cases to run.
+SweepPlan prepare_sweep_dir(const SweepSpec& spec, const std::filesystem::path& dir, bool resume);
+
+/// Runs single cases of a sweep. The models are composed once per law × model and shared by
+/// every thread calling run() (force models are const and thread-safe): the gridded model loads
+/// its twelve monthly maps once per process, not once per case.
+class CaseRunner {
+ public:
+  CaseRunner(const SweepSpec& spec, const PluginRegistry& registry, std::shared_ptr<spdlog::logger> log,
+             std::vector<std::filesystem::path> data_dirs);
+  /// Composes every law × model the given cases need now, so a bad model table fails before
+  /// any case runs (otherwise run() composes on first use).
+  void compose_for(const std::vector<SweepCase>& cases);
+  /// Propagates one case; std::nullopt when `stop` interrupted it (nothing to record). Throws
+  /// when the case cannot be set up (scenario or model error).
+  std::optional<CaseResult> run(const SweepCase& c, const std::atomic<bool>* stop);
+
+ private:
+  ComposedModels& models_for(const SweepCase& c);
+  const SweepSpec& spec_;
+  const PluginRegistry& registry_;
+  std::shared_ptr<spdlog::logger> log_;
+  std::vector<std::filesystem::path> data_dirs_;
+  std::mutex mu_;
+  std::map<std::string, ComposedModels> composed_;  ///< "law|model"; map nodes never move
+};
+
+/// Progress lines on stderr: a bar on a terminal, a line every 10 s otherwise. Thread-safe.
+class SweepProgress {
+ public:
+  SweepProgress(bool on, std::size_t total, std::size_t done_before);
+  ~SweepProgress();
+  void finished(std::size_t done_now);
+
+ private:
+  using Clock = std::chrono::steady_clock;
+  bool on_, tty_;
+  std::size_t total_, before_;
+  Clock::time_point start_, last_{};
+  std::mutex mu_;
+  bool drawn_ = false;
+};
+
+/// The recording side of a run, in one process: appends every finished case to DIR/cases.jsonl
+/// (fsync'ed before record() returns, so it survives a kill at any later moment), counts the
+/// failures and draws the progress. Thread-safe.
+class SweepRecorder {
+ public:
+  SweepRecorder(const std::filesystem::path& dir, const SweepPlan& plan, bool progress);
+  ~SweepRecorder();
+  SweepRecorder(const SweepRecorder&) = delete;
+  SweepRecorder& operator=(const SweepRecorder&) = delete;
+  /// A finished case (any status: a diverged case is a result too); returns it parsed.
+  CaseResult record(const std::string& json_line);
+  /// A case that could not run (an exception): not logged, so --resume tries it again.
+  void failed(const std::string& what);
+  std::size_t done_now() const;
+  std::size_t failures() const;
+  std::string first_error() const;
+
+ private:
+  int fd_ = -1;
+  SweepProgress progress_;
+  mutable std::mutex mu_;
+  std::size_t done_now_ = 0, failed_ = 0;
+  std::string first_error_;
+};
 
 struct SweepOptions {
   std::filesystem::path output_dir;
@@ -80,8 +171,8 @@ struct SweepOutcome {
   double wall_time_s = 0;
 };
 
-/// Runs every case not yet in DIR/cases.jsonl (each finished case is appended and fsync'ed as it
-/// ends), then writes cases.csv, errors.csv, summary.json, the plot files and returns.
+/// Runs every case not yet in DIR/cases.jsonl on a pool of `jobs` threads (each finished case is
+/// appended and fsync'ed as it ends) and returns; finish_sweep() then writes the reports.
 /// Refuses to write into a directory holding another sweep's results unless resuming it.
 SweepOutcome run_sweep(const SweepSpec& spec, const PluginRegistry& registry,
                        const std::shared_ptr<spdlog::logger>& log, const SweepOptions& options);
@@ -93,5 +184,11 @@ std::string write_sweep_reports(const SweepSpec& spec, const std::filesystem::pa
 
 /// Reads the finished cases of a sweep directory (ignores a truncated last line).
 std::vector<CaseResult> read_case_results(const std::filesystem::path& dir);
+
+/// The end of a sweep run, whichever engine ran it (threads or MPI ranks): prints the counts to
+/// `out`; unless interrupted, writes the reports from DIR/cases.jsonl and prints the table.
+/// Returns the exit status: 0, 3 when cases failed, 130 when interrupted.
+int finish_sweep(const SweepSpec& spec, const std::filesystem::path& dir, const SweepOutcome& outcome,
+                 std::FILE* out);
 
 }  // namespace sailforce::host
