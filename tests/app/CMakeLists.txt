@@ -5,3 +5,10 @@ if(TARGET test_app_sailprop_e2e)
   target_compile_definitions(test_app_sailprop_e2e PRIVATE SAILPROP_EXECUTABLE="$<TARGET_FILE:sailprop>")
   add_dependencies(test_app_sailprop_e2e sailprop gravity)
 endif()
+# Plugin faults (tests/bad_plugins, --plugin-dir) and numerical ends of `sailprop run`.
+sailforce_add_gtest(test_app_sailprop_faults SOURCES test_sailprop_faults.cpp LIBS nlohmann_json::nlohmann_json)
+if(TARGET test_app_sailprop_faults)
+  target_compile_definitions(test_app_sailprop_faults PRIVATE SAILPROP_EXECUTABLE="$<TARGET_FILE:sailprop>"
+    SAILFORCE_BAD_PLUGIN_DIR="${SAILFORCE_BAD_PLUGIN_DIR}")
+  add_dependencies(test_app_sailprop_faults sailprop gravity bad_plugins)
+endif()

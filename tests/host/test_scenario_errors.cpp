@@ -9,6 +9,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <functional>
+#include <vector>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -288,6 +292,273 @@ TEST_F(ScenarioErrors, MissingFileIsNamed) {
   } catch (const ConfigError& e) {
     EXPECT_STARTS_WITH(std::string(e.what()), p.string() + ": cannot read");
   }
+}
+
+
+// ---- Issue 7: the remaining kinds of bad input, table-driven. Each case changes the valid base
+// text in one place; the message must start with "FILE:LINE: " of the line that case wrote (or
+// "FILE:" where no line applies) and contain the key, the value and the rule. docs/hardening.md
+// counts these cases.
+struct BadInput {
+  const char* what;
+  std::function<void(Toml&)> edit;
+  std::string line;                 // the line the message points at; empty: "FILE:" only
+  std::vector<std::string> wanted;  // substrings of the message
+  bool compose = false;             // error from compose() (models, law) instead of load_scenario()
+};
+
+// Radiation models need the sail's characteristic acceleration.
+void with_ac(Toml& t) { t.spacecraft += "characteristic_acceleration_mm_s2 = 0.045\n"; }
+
+std::vector<BadInput> bad_inputs(const fs::path& dir) {
+  const std::string orbit_tail = "inclination_deg = 51.6\nraan_deg = 30.0\n";
+  const auto prop = [](const std::string& lines) { return [lines](Toml& t) { t.propagation = "[propagation]\n" + lines; }; };
+  const auto orbit = [orbit_tail](const std::string& lines) {
+    return [lines, orbit_tail](Toml& t) { t.orbit = "[orbit]\n" + lines + orbit_tail; };
+  };
+  const auto env = [](const std::string& lines) { return [lines](Toml& t) { t.propagation += "\n[environment]\n" + lines; }; };
+  const auto sail = [](const std::string& lines) {
+    return [lines](Toml& t) {
+      t.spacecraft = "[spacecraft]\nname = \"sail\"\n" + lines;
+      t.forces += "\n[[forces]]\nmodel = \"srp.optical\"\n";
+    };
+  };
+  const auto prp_map = [](const std::string& file) {
+    return [file](Toml& t) {
+      with_ac(t);
+      t.forces += "\n[[forces]]\nmodel = \"prp.spherical.optical\"\nflux = \"map-zonal\"\nolr_map = \"" + file + "\"\n";
+    };
+  };
+  (void)dir;
+  return {
+      // --- malformed TOML: line and column
+      {"unterminated string", [](Toml& t) { t.top = "name = \"errors\n"; }, "", {":1:", "malformed TOML"}},
+      {"unclosed table header", [](Toml& t) { t.propagation = "[propagation\nduration_days = 1.0\n"; }, "[propagation",
+       {"malformed TOML"}},
+      {"duplicated table", [](Toml& t) { t.propagation += "\n[propagation]\nrel_tol = 1e-11\n"; }, "",
+       {"malformed TOML", "propagation"}},
+      {"key without value", prop("duration_days =\n"), "duration_days =", {"malformed TOML"}},
+      {"bare word value", prop("duration_days = ten\n"), "duration_days = ten", {"malformed TOML"}},
+      // --- wrong types
+      {"bool for a number", prop("duration_days = 1.0\nrel_tol = true\n"), "rel_tol = true",
+       {"propagation: \"rel_tol\" = true: must be a number, found a boolean"}},
+      {"array for a number", prop("duration_days = [1, 2]\n"), "duration_days = [1, 2]",
+       {"\"duration_days\" = [1, 2]: must be a number, found an array"}},
+      {"number for a string", prop("duration_days = 1.0\nintegrator = 5\n"), "integrator = 5",
+       {"\"integrator\" = 5: must be a string, found an integer"}},
+      {"float for an integer", prop("duration_days = 1.0\nmax_steps = 5.5\n"), "max_steps = 5.5",
+       {"\"max_steps\" = 5.5: must be an integer, found a number"}},
+      {"integer for a boolean", prop("duration_days = 1.0\nshadow_events = 1\n"), "shadow_events = 1",
+       {"\"shadow_events\" = 1: must be true or false, found an integer"}},
+      {"number for a table", [](Toml& t) { t.top += "environment = 3\n"; }, "environment = 3",
+       {"\"environment\" = 3: must be a table, found an integer"}},
+      {"string for [[forces]]", [](Toml& t) { t.top += "forces = \"gravity\"\n"; t.forces = ""; }, "forces = \"gravity\"",
+       {"\"forces\" = \"gravity\": must be an array of tables"}},
+      {"empty forces array", [](Toml& t) { t.top += "forces = []\n"; t.forces = ""; }, "forces = []",
+       {"\"forces\" = []: must contain at least one [[forces]] table"}},
+      {"2-vector position", [](Toml& t) { t.orbit = "[orbit]\nposition_km = [7000.0, 0.0]\nvelocity_km_s = [0.0, 7.5, 0.0]\n"; },
+       "position_km = [7000.0, 0.0]", {"orbit: \"position_km\" = [7000, 0]: must be an array of 3 numbers"}},
+      {"nan tolerance", prop("duration_days = 1.0\nabs_tol = nan\n"), "abs_tol = nan",
+       {"\"abs_tol\" = nan: must be a finite number"}},
+      {"infinite duration", prop("duration_days = inf\n"), "duration_days = inf",
+       {"\"duration_days\" = inf: must be a finite number"}},
+      // --- out of range
+      {"negative abs_tol", prop("duration_days = 1.0\nabs_tol = -1e-9\n"), "abs_tol = -1e-9",
+       {"\"abs_tol\" = -1e-09: must be > 0"}},
+      {"zero abs_tol", prop("duration_days = 1.0\nabs_tol = 0.0\n"), "abs_tol = 0.0", {"\"abs_tol\" = 0: must be > 0"}},
+      {"rel_tol of one", prop("duration_days = 1.0\nrel_tol = 1.0\n"), "rel_tol = 1.0", {"\"rel_tol\" = 1: must be in (0, 1)"}},
+      {"duration above ten years", prop("duration_days = 4000.0\n"), "duration_days = 4000.0",
+       {"\"duration_days\" = 4000: must be in (0, 3650]"}},
+      {"negative output step", prop("duration_days = 1.0\noutput_step_s = -60.0\n"), "output_step_s = -60.0",
+       {"\"output_step_s\" = -60: must be >= 0"}},
+      {"zero initial step", prop("duration_days = 1.0\ninitial_step_s = 0.0\n"), "initial_step_s = 0.0",
+       {"\"initial_step_s\" = 0: must be > 0"}},
+      {"zero max_steps", prop("duration_days = 1.0\nmax_steps = 0\n"), "max_steps = 0", {"\"max_steps\" = 0: must be > 0"}},
+      {"negative min_step_s", prop("duration_days = 1.0\nmin_step_s = -1.0\n"), "min_step_s = -1.0",
+       {"\"min_step_s\" = -1: must be > 0"}},
+      {"negative min altitude", prop("duration_days = 1.0\nmin_altitude_km = -5.0\n"), "min_altitude_km = -5.0",
+       {"\"min_altitude_km\" = -5: must be >= 0"}},
+      {"altitude below the surface", orbit("altitude_km = -100.0\n"), "altitude_km = -100.0",
+       {"orbit: \"altitude_km\" = -100: perigee must be above the Earth's surface"}},
+      {"zero altitude", orbit("altitude_km = 0.0\n"), "altitude_km = 0.0", {"\"altitude_km\" = 0: perigee must be above"}},
+      {"both a and altitude", orbit("semi_major_axis_km = 7000.0\naltitude_km = 600.0\n"), "semi_major_axis_km = 7000.0",
+       {"give exactly one of semi_major_axis_km or altitude_km"}},
+      // found by fuzzing (tests/fuzz): values finite in km but not in m, or absurd
+      {"semi-major axis 1e306 km", orbit("semi_major_axis_km = 1e306\n"), "semi_major_axis_km = 1e306",
+       {"orbit: \"semi_major_axis_km\" = 1e+306: must give an orbit within 1e8 km of the Earth"}},
+      {"position 1e306 km", [](Toml& t) { t.orbit = "[orbit]\nposition_km = [1e306, 0.0, 0.0]\nvelocity_km_s = [0.0, 7.5, 0.0]\n"; },
+       "position_km = [1e306, 0.0, 0.0]", {"\"position_km\" = [1e+306, 0, 0]: must be within 1e8 km of the Earth"}},
+      {"velocity above c", [](Toml& t) { t.orbit = "[orbit]\nposition_km = [7000.0, 0.0, 0.0]\nvelocity_km_s = [0.0, 4e5, 0.0]\n"; },
+       "velocity_km_s = [0.0, 4e5, 0.0]", {"\"velocity_km_s\" = [0, 4e+05, 0]: must be below the speed of light"}},
+      {"negative eccentricity", orbit("semi_major_axis_km = 7000.0\neccentricity = -0.1\n"), "eccentricity = -0.1",
+       {"\"eccentricity\" = -0.1: must be in [0, 1)"}},
+      {"position inside the Earth",
+       [](Toml& t) { t.orbit = "[orbit]\nposition_km = [6000.0, 0.0, 0.0]\nvelocity_km_s = [0.0, 7.5, 0.0]\n"; },
+       "position_km = [6000.0, 0.0, 0.0]", {"\"position_km\" = [6000, 0, 0]: must be above the Earth's surface"}},
+      {"negative inclination", [](Toml& t) { t.orbit = "[orbit]\naltitude_km = 700.0\ninclination_deg = -1.0\nltan_h = 6.0\n"; },
+       "inclination_deg = -1.0", {"\"inclination_deg\" = -1: must be in [0, 180]"}},
+      {"ltan of 24 h", [](Toml& t) { t.orbit = "[orbit]\naltitude_km = 700.0\ninclination_deg = 98.0\nltan_h = 24.0\n"; },
+       "ltan_h = 24.0", {"\"ltan_h\" = 24: must be in [0, 24)"}},
+      {"neither raan nor ltan", [](Toml& t) { t.orbit = "[orbit]\naltitude_km = 700.0\ninclination_deg = 98.0\n"; }, "",
+       {"\"raan_deg\"", "give exactly one of raan_deg or ltan_h"}},
+      // --- epochs outside the time scales' validity (UTC 1960-2100)
+      {"epoch before 1960", [](Toml& t) { t.epoch = "[epoch]\nutc = \"1950-06-01T00:00:00\"\n"; },
+       "utc = \"1950-06-01T00:00:00\"", {"epoch: \"utc\" = \"1950-06-01T00:00:00\": ", "1960", "2100"}},
+      {"epoch after 2100", [](Toml& t) { t.epoch = "[epoch]\nutc = \"2150-01-01T00:00:00\"\n"; },
+       "utc = \"2150-01-01T00:00:00\"", {"\"utc\" = \"2150-01-01T00:00:00\"", "1960", "2100"}},
+      {"run ending after 2100",
+       [](Toml& t) {
+         t.epoch = "[epoch]\nutc = \"2100-06-01T00:00:00\"\n";
+         t.propagation = "[propagation]\nduration_days = 365.0\n";
+       },
+       "duration_days = 365.0", {"propagation: \"duration_days\" = 365: the run from 2100-06-01T00:00:00 would end after 2100"}},
+      {"epoch as a number", [](Toml& t) { t.epoch = "[epoch]\nutc = 2023\n"; }, "utc = 2023",
+       {"\"utc\" = 2023: must be a string, found an integer"}},
+      // --- unknown names and keys (with the valid list)
+      {"unknown integrator", prop("duration_days = 1.0\nintegrator = \"rk4\"\n"), "integrator = \"rk4\"",
+       {"\"integrator\" = \"rk4\": must be one of: dp54, rkf78"}},
+      {"unknown sun ephemeris", env("sun_ephemeris = \"de440\"\n"), "sun_ephemeris = \"de440\"",
+       {"environment: \"sun_ephemeris\" = \"de440\": must be one of: erfa, almanac, montenbruck-gill"}},
+      {"unknown shadow model", env("shadow = \"cylindrical\"\n"), "shadow = \"cylindrical\"",
+       {"\"shadow\" = \"cylindrical\": must be one of: conical, none"}},
+      {"unknown earth rotation", env("earth_rotation = \"iau1980\"\n"), "earth_rotation = \"iau1980\"",
+       {"must be one of: gmst, iau2006"}},
+      {"unknown environment key", env("shadows = \"none\"\n"), "shadows = \"none\"",
+       {"environment: \"shadows\" = \"none\": unknown key (did you mean \"shadow\"?)"}},
+      {"unknown epoch key", [](Toml& t) { t.epoch += "tai = \"x\"\n"; }, "tai = \"x\"", {"epoch: \"tai\" = \"x\": unknown key"}},
+      {"unknown output key", [](Toml& t) { t.propagation += "\n[output]\ncsv = true\njson = true\n"; }, "json = true",
+       {"output: \"json\" = true: unknown key; valid keys: csv, oem"}},
+      {"unknown orbit key", orbit("semi_major_axis_km = 7000.0\nmean_anomaly_deg = 10.0\n"), "mean_anomaly_deg = 10.0",
+       {"orbit: \"mean_anomaly_deg\" = 10: unknown key"}},
+      {"unknown top-level key", [](Toml& t) { t.top += "author = \"me\"\n"; }, "author = \"me\"",
+       {"\"author\" = \"me\": unknown key"}},
+      // --- compose(): models, optics, law, data files
+      {"unknown gravity key", [](Toml& t) { t.forces = "[[forces]]\nmodel = \"gravity\"\nj7 = 1e-6\n"; }, "j7 = 1e-6",
+       {"forces[0] (gravity): \"j7\" = 1e-06: unknown key"}, true},
+      {"gravity zonal degree 9", [](Toml& t) { t.forces = "[[forces]]\nmodel = \"gravity\"\nzonal_degree = 9\n"; },
+       "zonal_degree = 9", {"\"zonal_degree\" = 9: must be 0 (point mass) or 2..6"}, true},
+      {"negative mu", [](Toml& t) { t.forces = "[[forces]]\nmodel = \"gravity\"\nmu_km3_s2 = -1.0\n"; }, "mu_km3_s2 = -1.0",
+       {"\"mu_km3_s2\" = -1: must be > 0"}, true},
+      {"reflectivity above one", sail("[spacecraft.optics]\npreset = \"acs3\"\n[spacecraft.optics.front]\nreflectivity = 1.2\n"),
+       "reflectivity = 1.2", {"\"reflectivity\" = 1.2: must be in [0, 1]"}, true},
+      {"negative emissivity", sail("[spacecraft.optics]\n[spacecraft.optics.back]\nemissivity = -0.1\n"),
+       "emissivity = -0.1", {"\"emissivity\" = -0.1: must be in [0, 1]"}, true},
+      {"unknown optics preset", sail("optics = \"mylar\"\n"), "optics = \"mylar\"",
+       {"spacecraft: \"optics\" = \"mylar\": unknown optics preset; valid: ", "acs3", "ideal"}, true},
+      {"unknown optical side key", sail("[spacecraft.optics]\n[spacecraft.optics.front]\nreflectance = 0.9\n"),
+       "reflectance = 0.9", {"\"reflectance\" = 0.9: unknown key; valid keys: reflectivity, specular_fraction"}, true},
+      {"zero characteristic acceleration", sail("characteristic_acceleration_mm_s2 = 0.0\n"),
+       "characteristic_acceleration_mm_s2 = 0.0", {"\"characteristic_acceleration_mm_s2\" = 0: must be > 0"}, true},
+      {"unknown spacecraft key", [](Toml& t) { t.spacecraft += "colour = \"silver\"\n"; }, "colour = \"silver\"",
+       {"spacecraft: \"colour\" = \"silver\": unknown key"}, true},
+      {"unknown srp key", [](Toml& t) { with_ac(t); t.forces += "\n[[forces]]\nmodel = \"srp.optical\"\nshadow = \"soft\"\n"; },
+       "shadow = \"soft\"", {"forces[1] (srp.optical): \"shadow\" = \"soft\": must be one of: "}, true},
+      {"unknown flux model", [](Toml& t) { with_ac(t); t.forces += "\n[[forces]]\nmodel = \"prp.spherical.ideal\"\nflux = \"ceres\"\n"; },
+       "flux = \"ceres\"", {"forces[1] (prp.spherical.ideal): \"flux\" = \"ceres\": must be one of: knocke, constant, map-zonal"},
+       true},
+      {"constant flux out of range",
+       [](Toml& t) {
+         with_ac(t);
+         t.forces += "\n[[forces]]\nmodel = \"prp.spherical.ideal\"\nflux = \"constant\"\nalbedo_W_m2 = -1.0\ninfrared_W_m2 = 230.0\n";
+       },
+       "albedo_W_m2 = -1.0", {"\"albedo_W_m2\" = -1: must be in [0, 2000)"}, true},
+      {"map file missing", prp_map("no-such-map.sfmap.gz"), "olr_map = \"no-such-map.sfmap.gz\"",
+       {"forces[1] (prp.spherical.optical): \"olr_map\" = \"no-such-map.sfmap.gz\": file not found; searched: "}, true},
+      {"map file is a directory", prp_map("."), "olr_map = \".\"", {"\"olr_map\" = \".\": file not found"}, true},
+      {"map file truncated gzip", prp_map("truncated.sfmap.gz"), "olr_map = \"truncated.sfmap.gz\"",
+       {"\"olr_map\" = \"truncated.sfmap.gz\": ", "truncated.sfmap.gz: corrupt or truncated gzip stream"}, true},
+      {"map file too short", prp_map("short.sfmap"), "olr_map = \"short.sfmap\"",
+       {"short.sfmap: file too short for the 256-byte header"}, true},
+      {"map file not a map", prp_map("text.sfmap"), "olr_map = \"text.sfmap\"",
+       {"text.sfmap: not a sailforce map (magic \"SAILFMAP\" missing)"}, true},
+      {"map payload truncated", prp_map("cut.sfmap"), "olr_map = \"cut.sfmap\"",
+       {"cut.sfmap: wrong dimensions: payload has "}, true},
+      {"unknown attitude key", [](Toml& t) { t.attitude = "[attitude]\nlaw = \"sun-pointing\"\ncone_deg = 10.0\n"; },
+       "cone_deg = 10.0", {"attitude: \"cone_deg\" = 10: unknown key"}, true},
+      {"unknown model with valid list", [](Toml& t) { t.forces = "[[forces]]\nmodel = \"drag\"\n"; }, "model = \"drag\"",
+       {"\"model\" = \"drag\": unknown model; available: ", "gravity", "prp.spherical.ideal", "prp.spherical.optical",
+        "srp.optical"},
+       true},
+  };
+}
+
+// Data files of the map cases, made from the shipped OLR map: truncated gzip, a short file, a
+// text file, and a decompressed map with its payload cut.
+void write_bad_maps(const fs::path& dir) {
+  const fs::path shipped = fs::path(SAILFORCE_SOURCE_DIR) / "share" / "maps" / "ceres_syn1deg_ed4a_olr_monthly_1deg.sfmap.gz";
+  std::ifstream in(shipped, std::ios::binary);
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  const std::string gz = buf.str();
+  ASSERT_GT(gz.size(), 4096u) << shipped;
+  std::ofstream(dir / "truncated.sfmap.gz", std::ios::binary) << gz.substr(0, gz.size() / 2);
+  std::ofstream(dir / "short.sfmap", std::ios::binary) << "SAILFMAP";
+  std::ofstream(dir / "text.sfmap", std::ios::binary) << std::string(300, 'x');
+  // A valid 1 x 1 annual float32 header (share/maps/README.md) with 2 of its 4 payload bytes.
+  std::string h(256, '\0');
+  auto u32 = [&](std::size_t at, std::uint32_t v) { for (int i = 0; i < 4; ++i) h[at + i] = static_cast<char>(v >> (8 * i)); };
+  auto f64 = [&](std::size_t at, double v) {
+    std::uint64_t u;
+    std::memcpy(&u, &v, 8);
+    for (int i = 0; i < 8; ++i) h[at + i] = static_cast<char>(u >> (8 * i));
+  };
+  h.replace(0, 8, "SAILFMAP");
+  u32(8, 1), u32(12, 256), u32(16, 1), u32(20, 1), u32(24, 1), u32(28, 1);
+  f64(32, 0.0), f64(40, 180.0), f64(48, 0.0), f64(56, 360.0);
+  h.replace(80, 3, "olr");
+  h.replace(112, 5, "W/m^2");
+  std::ofstream(dir / "cut.sfmap", std::ios::binary) << h << std::string(2, '\0');
+}
+
+TEST_F(ScenarioErrors, EveryBadInputNamesFileLineKeyValueAndRule) {
+  write_bad_maps(dir_);
+  const auto cases = bad_inputs(dir_);
+  int checked = 0;
+  for (const BadInput& c : cases) {
+    SCOPED_TRACE(c.what);
+    Toml t;
+    c.edit(t);
+    const std::string msg = c.compose ? compose_error(t.text()) : load_error(t.text());
+    if (c.line.empty())
+      EXPECT_STARTS_WITH(msg, file_.string() + ":");
+    else
+      EXPECT_STARTS_WITH(msg, file_.string() + ":" + std::to_string(line_of(last_text_, c.line)) + ":");
+    for (const auto& w : c.wanted) EXPECT_CONTAINS(msg, w);
+    ++checked;
+  }
+  RecordProperty("bad_inputs", checked);
+  EXPECT_GE(checked, 60);
+}
+
+TEST_F(ScenarioErrors, EmptyFileSaysWhatIsMissing) {
+  const std::string msg = load_error("");
+  EXPECT_STARTS_WITH(msg, file_.string() + ":");
+  EXPECT_CONTAINS(msg, "\"epoch\": missing table [epoch]");
+}
+
+TEST_F(ScenarioErrors, BinaryJunkIsMalformedTomlNotACrash) {
+  const std::string msg = load_error(std::string("\x00\xff\xfe[[\x01", 6));
+  EXPECT_STARTS_WITH(msg, file_.string() + ":1:");
+  EXPECT_CONTAINS(msg, "malformed TOML");
+}
+
+// The safety net of propagate(): an exception that is not a model's (here the Earth rotation past
+// 2100, reached only by bypassing the load-time check) ends the run with a status, not an escape.
+TEST_F(ScenarioErrors, ExceptionDuringTheRunIsAStatusNotAnEscape) {
+  Toml t;
+  t.epoch = "[epoch]\nutc = \"2100-12-20T00:00:00\"\n";
+  t.propagation = "[propagation]\nduration_days = 1.0\n";
+  auto sc = load_scenario(write(t.text()));
+  sc.propagation.duration_s = 30 * 86400.0;  // past 2100-12-31: refused at load (see above)
+  auto models = sailforce::host::compose(sc, *registry_, nullptr, {});
+  sailforce::host::RunOptions opt;
+  opt.write_files = false;
+  const auto out = sailforce::host::run_scenario(sc, models, dir_ / "out", opt);
+  EXPECT_EQ(out.result.status, "error") << out.result.message;
+  EXPECT_CONTAINS(out.result.message, "1960");
+  EXPECT_GT(out.result.t_end_s, 86400.0);
+  EXPECT_LT(out.result.t_end_s, 13 * 86400.0);
+  EXPECT_EQ(out.summary.at("status"), "error");
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include <sailforce/host/propagator.hpp>
 
+#include <sailforce/astro/time.hpp>
 #include <sailforce/constants.hpp>
 #include <sailforce/radiation/shadow.hpp>
 
@@ -65,8 +66,22 @@ namespace {
 std::string describe_state(double t_tt_s, const State& x) {
   std::ostringstream os;
   os.precision(10);
-  os << "t = " << t_tt_s << " s TT from J2000, r = [" << x[0] << ", " << x[1] << ", " << x[2] << "] m, v = ["
-     << x[3] << ", " << x[4] << ", " << x[5] << "] m/s";
+  os << "epoch ";
+  try {
+    os << astro::tt_seconds_to_utc_iso(t_tt_s, 3) << " (";
+  } catch (const std::exception&) {
+    os << "(outside 1960-2100, ";
+  }
+  os << "t = " << t_tt_s << " s TT from J2000), r = [" << x[0] << ", " << x[1] << ", " << x[2]
+     << "] m (|r| = " << std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) << " m), v = [" << x[3] << ", "
+     << x[4] << ", " << x[5] << "] m/s";
+  return os.str();
+}
+
+std::string describe_vector(const Eigen::Vector3d& a) {
+  std::ostringstream os;
+  os.precision(10);
+  os << "[" << a.x() << ", " << a.y() << ", " << a.z() << "] m/s^2";
   return os.str();
 }
 }  // namespace
@@ -86,8 +101,8 @@ void Dynamics::operator()(const State& x, State& dxdt, double t_s) const {
                                  ") threw an unknown exception at " + describe_state(ctx.t_tt_s, x));
     }
     if (!af.allFinite())
-      throw ForceEvaluationError("model \"" + f.model + "\" (plugin " + f.plugin +
-                                 ") returned a non-finite acceleration at " + describe_state(ctx.t_tt_s, x));
+      throw ForceEvaluationError("model \"" + f.model + "\" (plugin " + f.plugin + ") returned a non-finite acceleration " +
+                                 describe_vector(af) + " at " + describe_state(ctx.t_tt_s, x));
     a += af;
   }
   dxdt = {x[3], x[4], x[5], a.x(), a.y(), a.z()};
@@ -374,6 +389,11 @@ PropagationResult propagate(Dynamics& dyn, const State& x0, const PropagationSet
   } catch (const ForceEvaluationError& e) {
     res.status = "model_error";
     res.message = e.what();
+  } catch (const std::exception& e) {
+    // Not a model: the environment (time scales, Earth rotation), the attitude law or the
+    // output callback. Still a status, never an escape that would lose the partial result.
+    res.status = "error";
+    res.message = std::string(e.what()) + " (after t = " + std::to_string(t) + " s)";
   }
   res.t_end_s = t;
   res.x_end = x;

@@ -91,7 +91,8 @@ SearchPath default_search_path(const std::vector<fs::path>& extra_files,
   for (auto& d : split_path_list(std::getenv("SAILFORCE_PLUGIN_PATH"))) sp.dirs.push_back(d);
   const fs::path here = program_dir();
   if (!here.empty())
-    sp.dirs.push_back(here / ".." / "lib" / "sailforce" /
+    // The build tree mirrors the install tree, so one relative path serves both (bin/ → <libdir>/).
+    sp.dirs.push_back(here / ".." / SAILFORCE_LIBDIR / "sailforce" /
                       ("plugins-" + std::to_string(SAILFORCE_FORCE_PLUGIN_ABI)));
   return sp;
 }
@@ -290,15 +291,16 @@ ModelPtr PluginRegistry::create(const std::string& name, const ConfigView& cfg, 
   } catch (const ConfigError&) {
     throw;
   } catch (const std::exception& e) {
-    throw ConfigError(cfg.path() + ": model \"" + name + "\" (plugin " + provider_entry.plugin_name + ", " +
-                      provider_entry.file.string() + ") failed to initialise: " + e.what());
+    // fail_table(): "FILE:LINE: forces[i] (model): ..." (the table's own position, if any).
+    cfg.fail_table("model \"" + name + "\" (plugin " + provider_entry.plugin_name + ", " +
+                   provider_entry.file.string() + ") failed to initialise: " + e.what());
   } catch (...) {
-    throw ConfigError(cfg.path() + ": model \"" + name + "\" (plugin " + provider_entry.plugin_name +
-                      ") failed to initialise with an unknown exception");
+    cfg.fail_table("model \"" + name + "\" (plugin " + provider_entry.plugin_name + ", " +
+                   provider_entry.file.string() + ") failed to initialise with an unknown (non-std) exception");
   }
   if (!raw)
-    throw ConfigError(cfg.path() + ": model \"" + name + "\" (plugin " + provider_entry.plugin_name +
-                      ") factory returned null");
+    cfg.fail_table("model \"" + name + "\" (plugin " + provider_entry.plugin_name + ", " +
+                   provider_entry.file.string() + ") factory returned null");
   return ModelPtr(raw, LibraryHoldingDeleter{m.library});
 }
 

@@ -110,6 +110,12 @@ class ProgressBar {
 }  // namespace
 
 RunOutcome run_scenario(const Scenario& sc, ComposedModels& models, const fs::path& out_dir, const RunOptions& opt) {
+  if (opt.write_files) {
+    // A previous summary would claim success for the files this run replaces; remove it before
+    // anything can fail half-way (a killed run then leaves no summary at all).
+    std::error_code ec;
+    fs::remove(out_dir / "summary.json", ec);
+  }
   Dynamics dyn(models.forces, *models.law, sc.environment, sc.t0_tt_s, sc.tt_minus_utc_s, sc.propagation.duration_s);
   std::string csv, oem_lines;
   if (opt.write_files) {
@@ -182,9 +188,6 @@ RunOutcome run_scenario(const Scenario& sc, ComposedModels& models, const fs::pa
 
   if (opt.write_files) {
     fs::create_directories(out_dir);
-    // A previous summary would claim success for files we are about to replace.
-    std::error_code ec;
-    fs::remove(out_dir / "summary.json", ec);
     if (sc.output.csv) write_file_atomic(out_dir / "trajectory.csv", csv);
     if (sc.output.oem) {
       std::string oem;

@@ -34,6 +34,9 @@ std::vector<std::string> Scenario::force_model_names() const {
 
 namespace {
 
+constexpr double kMaxOrbitRadius_m = 1e11;        // 1e8 km
+constexpr double kSpeedOfLight_mps = 299792458.0;
+
 void parse_epoch(Scenario& sc, const ConfigView& epoch) {
   if (!epoch.valid()) sc.root_view().fail("epoch", "missing table [epoch] with utc = \"YYYY-MM-DDThh:mm:ss\"");
   epoch.allow_only({"utc"});
@@ -54,6 +57,9 @@ void parse_orbit(Scenario& sc, const ConfigView& orbit) {
     const Eigen::Vector3d r = orbit.vector3("position_km") * 1e3;
     const Eigen::Vector3d v = orbit.vector3("velocity_km_s") * 1e3;
     orbit.require(r.norm() > kEarthRadius_m, "position_km", "must be above the Earth's surface (|r| > 6378.1363 km)");
+    // Bounds that keep the state finite and meaningful (1e8 km: 65 times the Earth's Hill sphere).
+    orbit.require(r.norm() < kMaxOrbitRadius_m, "position_km", "must be within 1e8 km of the Earth (|r| < 1e8 km)");
+    orbit.require(v.norm() < kSpeedOfLight_mps, "velocity_km_s", "must be below the speed of light");
     o.from_elements = false;
     o.state = {r.x(), r.y(), r.z(), v.x(), v.y(), v.z()};
     return;
@@ -65,6 +71,8 @@ void parse_orbit(Scenario& sc, const ConfigView& orbit) {
                                      "above the 6378.1363 km sphere)");
   o.semi_major_axis_m = orbit.has("semi_major_axis_km") ? orbit.number("semi_major_axis_km") * 1e3
                                                         : kEarthRadius_m + orbit.number("altitude_km") * 1e3;
+  orbit.require(o.semi_major_axis_m < kMaxOrbitRadius_m, orbit.has("semi_major_axis_km") ? "semi_major_axis_km" : "altitude_km",
+                "must give an orbit within 1e8 km of the Earth (a < 1e8 km)");
   o.eccentricity = orbit.number_or("eccentricity", 0.0);
   orbit.require(o.eccentricity >= 0.0 && o.eccentricity < 1.0, "eccentricity", "must be in [0, 1) (elliptic orbits)");
   const char* a_key = orbit.has("semi_major_axis_km") ? "semi_major_axis_km" : "altitude_km";
@@ -87,7 +95,12 @@ void parse_orbit(Scenario& sc, const ConfigView& orbit) {
   o.true_anomaly_rad = orbit.number_or("true_anomaly_deg", 0.0) * kDegToRad;
   astro::KeplerElements el{o.semi_major_axis_m, o.eccentricity, o.inclination_rad,
                            o.raan_rad,          o.arg_perigee_rad, o.true_anomaly_rad};
-  const astro::CartesianState cs = astro::elements_to_cartesian(el, kEarthMu_m3ps2);
+  astro::CartesianState cs;
+  try {
+    cs = astro::elements_to_cartesian(el, kEarthMu_m3ps2);
+  } catch (const std::exception& e) {
+    orbit.fail_table(std::string("elements give no valid state: ") + e.what());
+  }
   o.state = {cs.r_m.x(), cs.r_m.y(), cs.r_m.z(), cs.v_mps.x(), cs.v_mps.y(), cs.v_mps.z()};
   const double r0 = cs.r_m.norm();
   orbit.require(r0 > kEarthRadius_m, "true_anomaly_deg", "initial position is below the Earth's surface");
@@ -101,6 +114,15 @@ void parse_propagation(Scenario& sc, const ConfigView& p) {
   const double days = p.number("duration_days");
   p.require(days > 0.0 && days <= 3650.0, "duration_days", "must be in (0, 3650]");
   s.duration_s = days * kSecondsPerDay;
+  // UTC, leap seconds and the Earth rotation cover UTC years 1960-2100: so must the whole arc,
+  // with a day's margin for the last step's overshoot (else the run would fail half-way).
+  try {
+    (void)astro::tt_seconds_to_utc_iso(sc.t0_tt_s + s.duration_s + kSecondsPerDay, 0);
+  } catch (const std::exception&) {
+    p.fail("duration_days", "the run from " + sc.epoch_utc +
+                                " would end after 2100-12-30, outside the UTC years 1960-2100 that the time scales "
+                                "and the Earth rotation cover");
+  }
   s.integrator = p.choice("integrator", {"dp54", "rkf78"}, "dp54");
   s.rel_tol = p.number_or("rel_tol", 1e-12);
   p.require(s.rel_tol > 0.0 && s.rel_tol < 1.0, "rel_tol", "must be in (0, 1)");

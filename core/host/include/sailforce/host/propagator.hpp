@@ -86,7 +86,10 @@ struct PropagationSettings {
 };
 
 struct PropagationResult {
-  std::string status = "completed";  ///< completed | impact | step_underflow | max_steps | model_error | interrupted
+  /// completed | impact | step_underflow | max_steps | model_error (a model threw or returned
+  /// NaN/Inf: the message names model, plugin, epoch and state) | error (anything else that
+  /// threw during the run, e.g. an epoch outside the time scales) | interrupted
+  std::string status = "completed";
   std::string message;
   double t_end_s = 0.0;
   State x_end{};
