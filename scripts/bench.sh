@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Builds the Google Benchmark targets (build-bench/, Release) and prints, for every benchmark,
+# the median of REPS repetitions and its ratio to a baseline measured in the same command: the
+# flat-plate SRP evaluation (BM_Srp), the cheapest force evaluation we have. Ratios, not absolute
+# times, are what to compare between runs on these shared, noisy machines.
+#   scripts/bench.sh                 all benchmarks, 7 repetitions
+#   REPS=15 scripts/bench.sh Gridded only benchmarks whose name matches the regex "Gridded"
+# Then the peak memory of a gridded-model propagation (GNU time, max resident set size).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+REPS="${REPS:-7}"
+FILTER="${1:-.}"
+BUILD_DIR="${BENCH_BUILD_DIR:-build-bench}"
+command -v python3 >/dev/null || { apt-get update -qq && apt-get install -y -qq python3 >/dev/null; }
+[[ -x /usr/bin/time ]] || { apt-get update -qq && apt-get install -y -qq time >/dev/null; }
+BUILD_DIR="$BUILD_DIR" CMAKE_ARGS="-DSAILFORCE_BUILD_BENCHMARKS=ON -DSAILFORCE_BUILD_TESTS=OFF" bash scripts/setup.sh
+
+out="$(mktemp -d)"
+trap 'rm -rf "$out"' EXIT
+# The baseline runs in the same command, before and after the others (noise drifts over time).
+"$BUILD_DIR/bin/bench_radiation" --benchmark_filter='^BM_Srp$' --benchmark_repetitions="$REPS" \
+  --benchmark_format=json >"$out/base0.json" 2>/dev/null
+for b in "$BUILD_DIR"/bin/bench_*; do
+  "$b" --benchmark_filter="$FILTER" --benchmark_repetitions="$REPS" --benchmark_format=json \
+    >"$out/$(basename "$b").json" 2>/dev/null
+done
+"$BUILD_DIR/bin/bench_radiation" --benchmark_filter='^BM_Srp$' --benchmark_repetitions="$REPS" \
+  --benchmark_format=json >"$out/base1.json" 2>/dev/null
+
+python3 - "$out" <<'EOF'
+import json, pathlib, statistics, sys
+d = pathlib.Path(sys.argv[1])
+def medians(path):
+    runs = {}
+    for b in json.loads(path.read_text())["benchmarks"]:
+        if b.get("run_type") == "aggregate":
+            continue
+        scale = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}[b["time_unit"]]
+        runs.setdefault(b["run_name"], []).append(b["real_time"] * scale)
+    return {k: statistics.median(v) for k, v in runs.items()}
+base = statistics.median([*medians(d / "base0.json").values(), *medians(d / "base1.json").values()])
+print(f"baseline BM_Srp median {base:.1f} ns (before and after the others)")
+print(f"{'benchmark':58s} {'median':>12s} {'x baseline':>11s}")
+for f in sorted(d.glob("bench_*.json")):
+    for name, ns in medians(f).items():
+        t = f"{ns/1e3:.2f} us" if ns >= 1e3 else f"{ns:.1f} ns"
+        print(f"{f.stem + ':' + name:58s} {t:>12s} {ns/base:11.1f}")
+EOF
+
+# Peak memory of one propagation with the gridded model (1 day to keep it short).
+if [[ -f share/scenarios/acs3-orbit-raising-gridded.toml ]]; then
+  tmp="$out/mem.toml"
+  sed 's/^duration_days *=.*/duration_days = 1.0/' share/scenarios/acs3-orbit-raising-gridded.toml >"$tmp"
+  [[ -x build/bin/sailprop ]] || bash scripts/setup.sh
+  /usr/bin/time -v build/bin/sailprop --log-level warn run "$tmp" -o "$out/mem" 2>"$out/time.txt" >/dev/null
+  grep -E "Maximum resident|Elapsed" "$out/time.txt" | sed 's/^\s*/gridded 1-day run: /'
+fi
