@@ -1,5 +1,7 @@
 #include <sailforce/earth/gridded_prp.hpp>
 
+#include "gauss.hpp"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -97,31 +99,16 @@ inline void sort_small(std::array<double, N>& a, int first, int n) {
 // Angle reduced to [−π, π].
 inline double wrap_pi(double a) { return a - kTwoPi * std::nearbyint(a / kTwoPi); }
 
-// Gauss–Legendre rule of order n on [0, 1] (Newton on P_n from the usual cosine guess).
+// Gauss–Legendre rule of order n on [0, 1]: the [−1, 1] rule mapped by t = (1 + x)/2.
 GriddedQuadrature::Rule gauss_rule_01(int n) {
   GriddedQuadrature::Rule r;
   r.t.assign(n, 0.5);
   r.w.assign(n, 1.0);
   if (n == 1) return r;
-  for (int i = 0; i < (n + 1) / 2; ++i) {
-    double z = std::cos(kPi * (i + 0.75) / (n + 0.5));
-    double dp = 1.0;
-    for (int it = 0; it < 100; ++it) {
-      double p0 = 1.0, p1 = z;
-      for (int k = 2; k <= n; ++k) {
-        const double p2 = ((2 * k - 1) * z * p1 - (k - 1) * p0) / k;
-        p0 = p1;
-        p1 = p2;
-      }
-      dp = n * (z * p1 - p0) / (z * z - 1.0);
-      const double dz = p1 / dp;
-      z -= dz;
-      if (std::abs(dz) < 1e-16) break;
-    }
-    const double w = 1.0 / ((1.0 - z * z) * dp * dp);  // half the [−1, 1] weight
-    r.t[i] = 0.5 * (1.0 - z);
-    r.t[n - 1 - i] = 0.5 * (1.0 + z);
-    r.w[i] = r.w[n - 1 - i] = w;
+  detail::gauss_legendre(n, r.t.data(), r.w.data());
+  for (int i = 0; i < n; ++i) {
+    r.t[i] = 0.5 * (1.0 + r.t[i]);
+    r.w[i] *= 0.5;
   }
   return r;
 }
