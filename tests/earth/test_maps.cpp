@@ -316,6 +316,22 @@ TEST(MapLoader, InMemoryMapsAreValidatedToo) {
                std::runtime_error);
 }
 
+TEST(MapLoader, FirstColumnFarOutsideOneTurnIsRefused) {
+  // Found by the map fuzzer: lon0 = 1e87 passed the coverage checks and broke the look-up.
+  MapHeader h = global_grid_header("olr", "W/m^2", 18, 36, 1);
+  h.lon0_deg = 1e87;
+  try {
+    EarthMap(h, std::vector<double>(18 * 36, 240.0), "far-map");
+    FAIL() << "no error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("far-map"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("lon0"), std::string::npos) << e.what();
+  }
+  h.lon0_deg = 355.0;  // a first column at 355 deg east is a valid way to say -5 deg
+  const EarthMap ok(h, std::vector<double>(18 * 36, 240.0), "east-map");
+  EXPECT_DOUBLE_EQ(ok.value(0.1, 2.0, 0), 240.0);
+}
+
 TEST(MapInterpolation, CellCentresReturnTheCellValue) {
   const EarthMap m = random_map("field", "", 18, 36, 12, -5.0, 5.0);
   for (int mo : {0, 7, 11})

@@ -96,6 +96,12 @@ void validate_header(const MapHeader& h, const std::string& origin) {
        << " deg does not cover 360 deg of longitude";
     fail(origin, os.str());
   }
+  // A first column far outside one turn would make the look-up's index arithmetic lose all
+  // precision (found by the map fuzzer: lon0 = 1e87 gave an out-of-range int conversion).
+  if (!(std::abs(h.lon0_deg) <= 360.0)) {
+    os << "first column at lon0 = " << h.lon0_deg << " deg: must be within [-360, 360] deg";
+    fail(origin, os.str());
+  }
   if (h.quantity.empty() || h.quantity.size() >= kQuantityLen)
     fail(origin, "quantity name \"" + h.quantity + "\" must have 1-31 characters");
   if (h.units.size() >= kUnitsLen) fail(origin, "units \"" + h.units + "\" longer than 15");
@@ -402,7 +408,8 @@ double EarthMap::value(double lat_rad, double lon_rad, int month, SpatialInterpo
   // Fractional indices: row r at lat0 + r·dlat, column c at lon0 + c·dlon.
   double fr = std::clamp((lat_deg - h.lat0_deg) / h.dlat_deg, -1.0, static_cast<double>(h.nlat));
   double fc = (lon_deg - h.lon0_deg) / h.dlon_deg;
-  fc -= h.nlon * std::floor(fc / h.nlon);  // [0, nlon)
+  fc -= h.nlon * std::floor(fc / h.nlon);  // [0, nlon) up to rounding
+  fc = std::clamp(fc, 0.0, static_cast<double>(h.nlon));
   const double* m = month_data(month);
   if (mode == SpatialInterpolation::kNearest) {
     const int r = std::clamp(static_cast<int>(std::lround(fr)), 0, h.nlat - 1);
