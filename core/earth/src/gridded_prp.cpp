@@ -19,16 +19,14 @@ constexpr double kTan15 = 0.2679491924311228;  // tan(π/12)
 
 // The inner loop needs atan2 twice per element (latitude, longitude) and sin/cos of the azimuth
 // nodes of cut rings. libm calls cost 15–40 ns each and block vectorisation; these branch-light
-// polynomial forms are accurate to ≈ 1e-14 rad, far below what a 1° map can resolve.
+// polynomial forms are accurate to ≈ 2e-10 rad (atan2) and 1e-15 (sin, cos), far below what a 1°
+// map can resolve.
 
-// atan z for |z| ≤ tan(π/12): Taylor series to z^21 (truncation < 4e-15).
+// atan z for |z| ≤ tan(π/12): Taylor series to z^13 (truncation < 2e-10 rad = 1e-8°, a millionth
+// of the maps' 1° cell).
 inline double atan_small(double z) {
   const double z2 = z * z;
-  double p = 1.0 / 21;
-  p = p * z2 - 1.0 / 19;
-  p = p * z2 + 1.0 / 17;
-  p = p * z2 - 1.0 / 15;
-  p = p * z2 + 1.0 / 13;
+  double p = 1.0 / 13;
   p = p * z2 - 1.0 / 11;
   p = p * z2 + 1.0 / 9;
   p = p * z2 - 1.0 / 7;
@@ -134,6 +132,11 @@ struct MapLookup {
         nlon(m.nlon()),
         bilinear(m.spatial_interpolation() == SpatialInterpolation::kBilinear) {}
 
+  bool same_grid(const MapLookup& o) const {
+    return nlat == o.nlat && nlon == o.nlon && lat0 == o.lat0 && lon0 == o.lon0 && inv_dlat == o.inv_dlat &&
+           inv_dlon == o.inv_dlon;
+  }
+
   double at(long k) const {
     const double v0 = d[2 * k], v1 = d[2 * k + 1];
     return v0 + w1 * (v1 - v0);
@@ -178,6 +181,160 @@ struct RingSums {
   double infrared = 0.0;    // Σ w M_IR
   int nodes = 0;
 };
+
+// The ring's nodes are processed in batches of kBatch, in three passes, so that the arithmetic
+// runs as SIMD loops: A (vector) element position → latitude and longitude; B (scalar) the map
+// look-ups, whose loads are data-dependent; C (vector) the two-sided face response summed with the
+// weights. On x86-64 GCC builds the vector passes are also compiled for x86-64-v3 (AVX2 + FMA) and
+// the loader picks that clone on CPUs that have it (ifunc); other builds use the baseline ISA.
+constexpr int kBatch = 64;
+
+struct NodeBatch {
+  alignas(64) double cp[kBatch];   // cos ψ
+  alignas(64) double sp[kBatch];   // sin ψ
+  alignas(64) double w[kBatch];    // ψ weight
+  alignas(64) double lat[kBatch];  // [deg]
+  alignas(64) double lon[kBatch];  // [deg]
+  alignas(64) double wm[kBatch];   // w·M [W/m²]
+  alignas(64) double m_ir[kBatch];   // OLR [W/m²]
+  alignas(64) double m_alb[kBatch];  // albedo coefficient, then E_sun max(0, cos ζ) a [W/m²]
+};
+
+// Element P = cp·xs + sp·ys + zc (unit vector, ITRF) of one ring.
+struct RingGeometry {
+  double xs[3], ys[3], zc[3];
+};
+
+// Both faces' coefficients, picked per node by the sign of l̂·n̂.
+struct FacePair {
+  radiation::FaceResponse front, back;
+};
+
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
+    !defined(SAILFORCE_NO_SIMD_CLONES)
+#define SAILFORCE_SIMD_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define SAILFORCE_SIMD_CLONES
+#endif
+
+// Pass A.
+SAILFORCE_SIMD_CLONES void element_lat_lon_deg(const RingGeometry& g, int n, const double* __restrict cp,
+                                                const double* __restrict sp, double* __restrict lat_deg,
+                                                double* __restrict lon_deg) {
+#pragma omp simd
+  for (int i = 0; i < n; ++i) {
+    const double px = cp[i] * g.xs[0] + sp[i] * g.ys[0] + g.zc[0];
+    const double py = cp[i] * g.xs[1] + sp[i] * g.ys[1] + g.zc[1];
+    const double pz = cp[i] * g.xs[2] + sp[i] * g.ys[2] + g.zc[2];
+    lat_deg[i] = kRadToDeg * fast_atan2(pz, std::sqrt(px * px + py * py));
+    lon_deg[i] = kRadToDeg * fast_atan2(py, px);
+  }
+}
+
+// Bilinear cells of a batch for one map: corner index k (row r0, column c0), the column step to
+// the next corner (1, or 1 − nlon across the seam) and the weights; the same index rules as
+// MapLookup (wrap in longitude, clamp at the outer row centres). The integer clamps keep every
+// index inside the grid whatever the input (a NaN converts to INT_MIN, clamped to 0).
+struct CellBatch {
+  alignas(64) int k[kBatch];
+  alignas(64) int dc[kBatch];
+  alignas(64) double wr[kBatch];
+  alignas(64) double wc[kBatch];
+};
+
+SAILFORCE_SIMD_CLONES void bilinear_cells(const MapLookup& m, int n, const double* __restrict lat_deg,
+                                           const double* __restrict lon_deg, CellBatch& out) {
+  const double last_row = m.nlat - 1;
+  const int max_r0 = m.nlat > 1 ? m.nlat - 2 : 0;
+  const double has_rows = m.nlat > 1 ? 1.0 : 0.0;
+  const double nlon = m.nlon;
+#pragma omp simd
+  for (int i = 0; i < n; ++i) {
+    const double fr = std::clamp((lat_deg[i] - m.lat0) * m.inv_dlat, 0.0, last_row);
+    double fc = (lon_deg[i] - m.lon0) * m.inv_dlon;
+    fc -= nlon * std::floor(fc * m.inv_nlon);  // [0, nlon]
+    const int r0 = std::clamp(static_cast<int>(fr), 0, max_r0);
+    const int c0 = std::clamp(static_cast<int>(fc), 0, m.nlon - 1);
+    out.k[i] = r0 * m.nlon + c0;
+    out.dc[i] = c0 + 1 == m.nlon ? 1 - m.nlon : 1;
+    out.wr[i] = has_rows * (fr - r0);
+    out.wc[i] = fc - c0;
+  }
+}
+
+// Pass B on the vector path: M_IR and the lit albedo exitance E_sun max(0, cos ζ) a of a batch.
+SAILFORCE_SIMD_CLONES void bilinear_values(const MapLookup& m, const CellBatch& c, int n, double* __restrict v) {
+  const long drow = m.nlat > 1 ? m.nlon : 0;
+#pragma omp simd
+  for (int i = 0; i < n; ++i) {
+    const long a = c.k[i], b = a + drow, dc = c.dc[i];
+    const double wr = c.wr[i], wc = c.wc[i];
+    v[i] = (1.0 - wr) * ((1.0 - wc) * m.at(a) + wc * m.at(a + dc)) + wr * ((1.0 - wc) * m.at(b) + wc * m.at(b + dc));
+  }
+}
+
+// w·M per node, and the irradiance sums; the albedo part only where the element is lit.
+SAILFORCE_SIMD_CLONES void weigh_exitance(int n, bool infrared_on, bool albedo_on, double e_sun, double za,
+                                           double zb, double zc, const double* __restrict cp,
+                                           const double* __restrict sp, const double* __restrict w,
+                                           NodeBatch& b, RingSums& sum) {
+  const double alb_on = albedo_on ? e_sun : 0.0;
+  double s_ir = 0.0, s_alb = 0.0;
+#pragma omp simd reduction(+ : s_ir, s_alb)
+  for (int i = 0; i < n; ++i) {
+    const double cz = std::max(0.0, za * cp[i] + zb * sp[i] + zc);
+    const double m_ir = infrared_on ? b.m_ir[i] : 0.0;
+    const double m_alb = albedo_on ? alb_on * cz * b.m_alb[i] : 0.0;
+    s_ir += w[i] * m_ir;
+    s_alb += w[i] * m_alb;
+    b.wm[i] = w[i] * (m_ir + m_alb);
+  }
+  sum.infrared += s_ir;
+  sum.albedo += s_alb;
+}
+
+// Nodes of one cut arc: ψ = ψ_mid + arc (t − 1/2), by the angle sum from the mid-point's cos/sin.
+SAILFORCE_SIMD_CLONES void arc_nodes(double cm, double sm, double arc, const double* __restrict t,
+                                      const double* __restrict wt, int n, double* __restrict cp,
+                                      double* __restrict sp, double* __restrict w) {
+#pragma omp simd
+  for (int j = 0; j < n; ++j) {
+    double sd, cd;
+    fast_sincos(arc * (t[j] - 0.5), sd, cd);
+    cp[j] = cm * cd - sm * sd;
+    sp[j] = sm * cd + cm * sd;
+    w[j] = arc * wt[j];
+  }
+}
+
+// Pass C: Σ wm f_n, Σ wm f_l (cos ψ, sin ψ, 1) with l̂·n̂ = u0 + u1 cos ψ.
+SAILFORCE_SIMD_CLONES void accumulate_response(const FacePair& faces, double u0, double u1, int n,
+                                                const double* __restrict cp, const double* __restrict sp,
+                                                const double* __restrict wm, RingSums& sum) {
+  const radiation::FaceResponse& f = faces.front;
+  const radiation::FaceResponse& b = faces.back;
+  double s_normal = 0.0, s_c = 0.0, s_s = 0.0, s_l = 0.0;
+#pragma omp simd reduction(+ : s_normal, s_c, s_s, s_l)
+  for (int i = 0; i < n; ++i) {
+    const double u = u0 + u1 * cp[i];
+    const bool lit_front = u > 0.0;
+    const double quad = lit_front ? f.specular_normal - f.transversal : b.specular_normal - b.transversal;
+    const double diff = lit_front ? f.diffuse_normal : b.diffuse_normal;
+    const double emis = lit_front ? f.emission : b.emission;
+    const double trans = lit_front ? f.transversal : b.transversal;
+    const double au = std::abs(u);
+    const double fn = quad * u * au + diff * u + emis * au;
+    const double fl = trans * au * wm[i];
+    s_normal += wm[i] * fn;
+    s_c += fl * cp[i];
+    s_s += fl * sp[i];
+    s_l += fl;
+  }
+  sum.normal += s_normal;
+  sum.photon_c += s_c;
+  sum.photon_s += s_s;
+  sum.photon += s_l;
+}
 
 }  // namespace
 
@@ -287,11 +444,16 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
   const MapLookup olr = infrared_on ? MapLookup(*exitance.olr, exitance.olr_blend) : MapLookup();
   const MapLookup albedo = albedo_on ? MapLookup(*exitance.albedo, exitance.albedo_blend) : MapLookup();
   const double e_sun = exitance.solar_flux_wpm2;
+  // Bilinear look-ups take the vector cell pass; OLR and albedo on one grid share its result.
+  const bool cells_vectorised = (!infrared_on || olr.bilinear) && (!albedo_on || albedo.bilinear);
+  const bool shared_cells = infrared_on && albedo_on && olr.same_grid(albedo);
+  // Scratch of the batches, zeroed once so a pass that is off reads zeros, not stale stack.
+  NodeBatch batch{};
+  CellBatch cells_ir{}, cells_alb{};
   const Eigen::Matrix3d& rot = exitance.rot_itrf_from_gcrf;
   const Eigen::Vector3d X = rot * ex, Y = rot * ey, Z = rot * ez;  // cap axes in ITRF
 
-  const radiation::FaceResponse& front = response.front;
-  const radiation::FaceResponse& back = response.back;
+  const FacePair faces{response.front, response.back};
 
   // Rings are placed by the sail's nadir angle η ∈ [0, φ] (file comment), cut where the sail
   // plane (η_a = π/2 − α⊕, only when α⊕ + φ > π/2) and the terminator (β_t = |π/2 − Ψ|, seen at
@@ -369,42 +531,41 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
       // Node counts per arc are rounded (not ceil'ed): at edge-on the two arcs of a cut ring swap
       // lengths about π and keep equal counts, so the sum stays continuous there.
       RingSums sum;
-      const auto node = [&](double cp, double sp, double w) {
-        const double u = u0 + u1 * cp;
-        const radiation::FaceResponse& f = u > 0.0 ? front : back;
-        const double au = std::abs(u);
-        const double fn = (f.specular_normal - f.transversal) * u * au + f.diffuse_normal * u + f.emission * au;
-        const double fl = f.transversal * au;
-        const double cz = za * cp + zb * sp + zc;
-        const bool lit = ring_albedo && cz > 0.0;
-        double m_ir = 0.0, m_alb = 0.0;
-        if (infrared_on || lit) {
-          const double px = cp * Xs.x() + sp * Ys.x() + Zc.x();
-          const double py = cp * Xs.y() + sp * Ys.y() + Zc.y();
-          const double pz = cp * Xs.z() + sp * Ys.z() + Zc.z();
-          const double lat_deg = kRadToDeg * fast_atan2(pz, std::sqrt(px * px + py * py));
-          const double lon_deg = kRadToDeg * fast_atan2(py, px);
-          if (infrared_on) m_ir = olr(lat_deg, lon_deg);
-          if (lit) m_alb = e_sun * cz * albedo(lat_deg, lon_deg);
+      if (!infrared_on && !ring_albedo) continue;  // nothing radiates on this ring
+      const RingGeometry geom{{Xs.x(), Xs.y(), Xs.z()}, {Ys.x(), Ys.y(), Ys.z()}, {Zc.x(), Zc.y(), Zc.z()}};
+      // Pass B of the batch (file comment at NodeBatch): the map look-ups, scalar.
+      const auto flush = [&](const double* cp, const double* sp, const double* w, int n) {
+        element_lat_lon_deg(geom, n, cp, sp, batch.lat, batch.lon);
+        if (cells_vectorised) {
+          if (infrared_on) {
+            bilinear_cells(olr, n, batch.lat, batch.lon, cells_ir);
+            bilinear_values(olr, cells_ir, n, batch.m_ir);
+          }
+          if (ring_albedo) {
+            if (!shared_cells) bilinear_cells(albedo, n, batch.lat, batch.lon, cells_alb);
+            bilinear_values(albedo, shared_cells ? cells_ir : cells_alb, n, batch.m_alb);
+          }
+        } else {
+          for (int i = 0; i < n; ++i) {
+            if (infrared_on) batch.m_ir[i] = olr(batch.lat[i], batch.lon[i]);
+            if (ring_albedo) batch.m_alb[i] = albedo(batch.lat[i], batch.lon[i]);
+          }
         }
-        const double wm = w * (m_ir + m_alb);
-        sum.normal += wm * fn;
-        sum.photon_c += wm * fl * cp;
-        sum.photon_s += wm * fl * sp;
-        sum.photon += wm * fl;
-        sum.albedo += w * m_alb;
-        sum.infrared += w * m_ir;
+        weigh_exitance(n, infrared_on, ring_albedo, e_sun, za, zb, zc, cp, sp, w, batch, sum);
+        accumulate_response(faces, u0, u1, n, cp, sp, batch.wm, sum);
+        sum.nodes += n;
       };
 
-      if (n_psi_cut == 0) {  // smooth periodic ring: trapezoid rule
-        const std::vector<double>& cs = quadrature.ring_cos();
-        const std::vector<double>& sn = quadrature.ring_sin();
-        const double w = kTwoPi / res.n_psi;
-        for (int j = 0; j < res.n_psi; ++j) node(cs[j], sn[j], w);
-        sum.nodes = res.n_psi;
+      if (n_psi_cut == 0) {  // smooth periodic ring: trapezoid rule on the precomputed table
+        const double* cs = quadrature.ring_cos().data();
+        const double* sn = quadrature.ring_sin().data();
+        std::fill_n(batch.w, kBatch, kTwoPi / res.n_psi);
+        for (int j0 = 0; j0 < res.n_psi; j0 += kBatch)
+          flush(cs + j0, sn + j0, batch.w, std::min(kBatch, res.n_psi - j0));
       } else {
         sort_small(psi_cut, 0, n_psi_cut);
         psi_cut[n_psi_cut] = psi_cut[0] + kTwoPi;
+        int filled = 0;
         for (int a = 0; a < n_psi_cut; ++a) {
           const double arc = psi_cut[a + 1] - psi_cut[a];
           if (!(arc > 0.0)) continue;
@@ -414,13 +575,20 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
           const double half = 0.5 * arc;
           double sm, cm;
           fast_sincos(wrap_pi(psi_cut[a] + half), sm, cm);
-          for (std::size_t j = 0; j < rule_p.t.size(); ++j) {
-            double sd, cd;
-            fast_sincos(arc * rule_p.t[j] - half, sd, cd);
-            node(cm * cd - sm * sd, sm * cd + cm * sd, arc * rule_p.w[j]);
+          const int n_arc = static_cast<int>(rule_p.t.size());
+          for (int j0 = 0; j0 < n_arc;) {
+            if (filled == kBatch) {
+              flush(batch.cp, batch.sp, batch.w, filled);
+              filled = 0;
+            }
+            const int take = std::min(kBatch - filled, n_arc - j0);
+            arc_nodes(cm, sm, arc, rule_p.t.data() + j0, rule_p.w.data() + j0, take, batch.cp + filled,
+                      batch.sp + filled, batch.w + filled);
+            filled += take;
+            j0 += take;
           }
-          sum.nodes += static_cast<int>(rule_p.t.size());
         }
+        if (filled > 0) flush(batch.cp, batch.sp, batch.w, filled);
       }
       acc_normal += d_omega * sum.normal;
       acc_x -= d_omega * rho * sum.photon_c;
