@@ -15,3 +15,7 @@ target_link_libraries(sailforce_earth PUBLIC sailforce::radiation sailforce::for
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(sailforce_earth PRIVATE -fopenmp-simd)
 endif()
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  # Clang reports each pragma'd loop it leaves scalar (it does so at -O1, the fuzz build).
+  target_compile_options(sailforce_earth PRIVATE -Wno-pass-failed)
+endif()
