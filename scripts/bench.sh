@@ -11,8 +11,9 @@ cd "$(dirname "$0")/.."
 REPS="${REPS:-7}"
 FILTER="${1:-.}"
 BUILD_DIR="${BENCH_BUILD_DIR:-build-bench}"
-command -v python3 >/dev/null || { apt-get update -qq && apt-get install -y -qq python3 >/dev/null; }
-[[ -x /usr/bin/time ]] || { apt-get update -qq && apt-get install -y -qq time >/dev/null; }
+# shellcheck source=scripts/lib/apt.sh
+source scripts/lib/apt.sh
+ensure_packages bench python3 time
 BUILD_DIR="$BUILD_DIR" CMAKE_ARGS="-DSAILFORCE_BUILD_BENCHMARKS=ON -DSAILFORCE_BUILD_TESTS=OFF" bash scripts/setup.sh
 
 out="$(mktemp -d)"

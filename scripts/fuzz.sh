@@ -13,20 +13,14 @@ SECONDS_PER_TARGET="${FUZZ_SECONDS:-60}"
 BUILD_DIR="${FUZZ_BUILD_DIR:-build-fuzz}"
 TARGETS=(${FUZZ_TARGETS:-fuzz_scenario fuzz_map})
 
-SUDO=""
-[[ $(id -u) -ne 0 ]] && SUDO="sudo"
-if ! command -v clang++ >/dev/null 2>&1; then
-  echo "fuzz: installing clang"
-  $SUDO apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq clang >/dev/null
-fi
+# shellcheck source=scripts/lib/apt.sh
+source scripts/lib/apt.sh
+command -v clang++ >/dev/null 2>&1 || install_packages fuzz clang
 # libFuzzer's runtime comes with compiler-rt (libclang-rt-N-dev); some installs lack it.
 probe=$(mktemp -d)
 echo 'extern "C" int LLVMFuzzerTestOneInput(const unsigned char*, unsigned long) { return 0; }' > "$probe/p.cpp"
 if ! clang++ -fsanitize=fuzzer,address "$probe/p.cpp" -o "$probe/p" >/dev/null 2>&1; then
-  echo "fuzz: installing the libFuzzer runtime (libclang-rt-dev)"
-  $SUDO apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq libclang-rt-dev >/dev/null
+  install_packages fuzz libclang-rt-dev  # the libFuzzer runtime
 fi
 rm -rf "$probe"
 

@@ -14,18 +14,9 @@ cd "$(dirname "$0")/.."
 t0=$SECONDS
 
 # The base toolchain and libraries are scripts/setup.sh's; only MPI is added here.
-PACKAGES=(libopenmpi-dev openmpi-bin)
-missing=()
-for p in "${PACKAGES[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if ((${#missing[@]})); then
-  echo "test-mpi: installing ${missing[*]}"
-  SUDO=""
-  [[ $(id -u) -ne 0 ]] && SUDO="sudo"
-  $SUDO apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
-fi
+# shellcheck source=scripts/lib/apt.sh
+source scripts/lib/apt.sh
+ensure_packages test-mpi libopenmpi-dev openmpi-bin
 
 BUILD_DIR="${BUILD_DIR:-build-mpi}"
 cmake -S . -B "$BUILD_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSAILFORCE_WITH_MPI=ON >/dev/null
