@@ -125,8 +125,10 @@ int main(int argc, char** argv) {
   std::printf("# reference check |a(300,600) - a_ref|/|a_ref| max = %.2e\n", ref_check);
   std::printf("%7s %6s %9s %12s %12s %14s %12s %10s\n", "n_beta", "n_psi", "elements", "max_err|a|",
               "median|a|", "max|a|,pca!~90", "max_err_vec", "us/eval");
-  const int res[][2] = {{6, 12}, {8, 16}, {12, 24}, {16, 24}, {16, 32}, {20, 40},
-                        {24, 48}, {32, 64}, {48, 96}, {64, 128}};
+  // n_psi = 2 n_beta (the default's ratio) and 4 n_beta: at 715 km the outer rings are ~3 times
+  // longer than the cap is wide, so the azimuth needs more nodes than the radius.
+  const int res[][2] = {{6, 12}, {8, 16}, {8, 32}, {12, 24}, {12, 48}, {16, 24}, {16, 32}, {16, 64}, {20, 40},
+                        {24, 48}, {24, 96}, {32, 64}, {32, 128}, {48, 96}, {64, 128}};
   for (const auto& rr : res) {
     const earth::GriddedQuadrature q({rr[0], rr[1]});
     std::vector<double> err_mag;

@@ -15,22 +15,14 @@
 #include <string>
 #include <vector>
 
-#ifndef SAILFORCE_TEST_PLUGIN_DIR
-#error "SAILFORCE_TEST_PLUGIN_DIR must name the directory of the built gravity plugin"
-#endif
+#include "host_test_support.hpp"
 
 namespace {
 
-using sailforce::ConfigNode;
-using sailforce::ConfigView;
-using sailforce::host::State;
+using namespace sailforce::test;
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
-constexpr double kMu_m3ps2 = 398600.4415e9;
 constexpr double kRe_m = 6378.1363e3;
 constexpr double kJ2 = 1.08263e-3;  // the paper's J2 (model.md §1)
-constexpr double kDay_s = 86400.0;
 
 std::string sci(double v) {
   char buf[32];

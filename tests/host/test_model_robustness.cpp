@@ -329,9 +329,10 @@ TEST(GriddedModel, FiniteOnTheWholeGridAndContinuousAcrossCaseBoundaries) {
   const std::unique_ptr<Built> fine = build_or_fail({"prp.gridded", "prp.gridded", {}, "acs3", true});
   if (!fine) return;
   EXPECT_GT(sweep_is_finite(*fine, 0) + shadow_boundaries_are_finite(*fine), 3000);
-  // 2. at its default resolution (16 x 32) the node layout changes at edge-on, where the faces
-  //    swap: a jump of up to ~2.5 % of |a| (5000 km) that vanishes with resolution; bounded here
-  //    so that it cannot grow unnoticed (docs/hardening.md, findings);
+  // 2. at its default resolution (16 x 32) its quadrature error swings within ~1e-4 rad of the
+  //    boundary alpha + phi = pi/2, where the sail-plane cut nears the horizon: up to ~2 % of |a|
+  //    over one grid step at 5000 km, continuous on a finer scale and gone with resolution;
+  //    bounded here so that it cannot grow unnoticed (docs/hardening.md, findings);
   const std::vector<double> alts = {150, 715, 5000, 35786, 100000};
   continuity_checks(*fine, 0, alts, 3, 0.05);
   // 3. at 64 x 128 nodes it is continuous across both boundaries by the same rule as the

@@ -17,21 +17,12 @@
 #include <string>
 #include <vector>
 
-#ifndef SAILFORCE_TEST_PLUGIN_DIR
-#error "SAILFORCE_TEST_PLUGIN_DIR must name the directory of the built gravity plugin"
-#endif
+#include "host_test_support.hpp"
 
 namespace {
 
-using sailforce::ConfigNode;
-using sailforce::ConfigView;
-using sailforce::host::State;
+using namespace sailforce::test;
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDeg = kPi / 180.0;
-// μ written into the model's settings (mu_km3_s2), so the test does not rely on the plugin default.
-constexpr double kMu_m3ps2 = 398600.4415e9;
-constexpr double kDay_s = 86400.0;
 constexpr double kTt0_s = 727012869.184;  // 2023-01-15T00:00:00 UTC as TT s since J2000 (any epoch works)
 
 // ---------------------------------------------------------------------------------------------
