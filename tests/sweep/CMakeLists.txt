@@ -11,3 +11,8 @@ if(SAILFORCE_WITH_MPI)
   set_tests_properties(sweep_mpi_matches_threads PROPERTIES LABELS "unit;mpi"
     ENVIRONMENT "MPIRUN=${MPIEXEC_EXECUTABLE}" TIMEOUT 300)
 endif()
+
+# One start date of the paper's grid against the paper's figures: minutes, so label `long`.
+sailforce_add_gtest(test_sweep_paper SOURCES test_sweep_paper.cpp LABELS long)
+add_dependencies(test_sweep_paper sailprop)
+target_compile_definitions(test_sweep_paper PRIVATE SAILPROP_EXE="$<TARGET_FILE:sailprop>")

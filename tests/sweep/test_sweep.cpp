@@ -2,6 +2,8 @@
 // mid-run then resumed giving the same result set as an uninterrupted one.
 #include <sailforce/host/sweep.hpp>
 
+#include "sweep_test_support.hpp"
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -19,48 +21,10 @@
 #include <sstream>
 #include <thread>
 
-namespace fs = std::filesystem;
 using sailforce::host::relative_error;
+using namespace sailforce::test;
 
 namespace {
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("sailforce_test_sweep_" + name + "_" + std::to_string(::getpid()));
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
-
-int run(const std::string& cmd) {
-  const int rc = std::system(cmd.c_str());
-  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
-}
-
-std::size_t count_lines(const fs::path& f) {
-  std::ifstream in(f);
-  std::size_t n = 0;
-  std::string line;
-  while (std::getline(in, line)) n += line.empty() ? 0 : 1;
-  return n;
-}
-
-std::vector<std::map<std::string, std::string>> read_csv(const fs::path& f) {
-  std::ifstream in(f);
-  std::string line;
-  std::getline(in, line);
-  std::vector<std::string> head;
-  std::stringstream hs(line);
-  for (std::string c; std::getline(hs, c, ',');) head.push_back(c);
-  std::vector<std::map<std::string, std::string>> rows;
-  while (std::getline(in, line)) {
-    std::stringstream ls(line);
-    std::map<std::string, std::string> row;
-    std::size_t i = 0;
-    for (std::string c; std::getline(ls, c, ',') && i < head.size(); ++i) row[head[i]] = c;
-    rows.push_back(row);
-  }
-  return rows;
-}
 
 // A small sweep on the paper's base scenario: analytic models only, one day, so it runs in seconds.
 fs::path write_small_sweep(const fs::path& dir) {
