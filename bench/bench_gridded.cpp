@@ -108,18 +108,23 @@ const Maps& maps() {
   return m;
 }
 
+// Both shipped maps, bilinear, blended for kTutc (the Sun direction is set per case).
+earth::GriddedExitance shipped_exitance(const Maps& m) {
+  earth::GriddedExitance ex;
+  ex.olr = m.polr.get();
+  ex.albedo = m.palb.get();
+  ex.olr_blend = ex.albedo_blend =
+      earth::month_blend(earth::fractional_month_from_utc_seconds(kTutc), 12, earth::TimeInterpolation::kLinear);
+  return ex;
+}
+
 const radiation::SailResponse kAcs3 = radiation::sail_response(radiation::optical_preset("acs3"));
 
 void BM_Gridded(benchmark::State& state) {
   const Maps& m = maps();
   const Inputs& in = inputs();
   const earth::GriddedQuadrature q({static_cast<int>(state.range(0)), static_cast<int>(state.range(1))});
-  const earth::MonthBlend blend =
-      earth::month_blend(earth::fractional_month_from_utc_seconds(kTutc), 12, earth::TimeInterpolation::kLinear);
-  earth::GriddedExitance ex;
-  ex.olr = m.polr.get();
-  ex.albedo = m.palb.get();
-  ex.olr_blend = ex.albedo_blend = blend;
+  earth::GriddedExitance ex = shipped_exitance(m);
   std::size_t i = 0;
   long elements = 0;
   for (auto _ : state) {
@@ -144,12 +149,7 @@ void BM_GriddedAlongOrbit(benchmark::State& state) {
   const Maps& m = maps();
   const OrbitInputs& in = orbit_inputs();
   const earth::GriddedQuadrature q({static_cast<int>(state.range(0)), static_cast<int>(state.range(1))});
-  const earth::MonthBlend blend =
-      earth::month_blend(earth::fractional_month_from_utc_seconds(kTutc), 12, earth::TimeInterpolation::kLinear);
-  earth::GriddedExitance ex;
-  ex.olr = m.polr.get();
-  ex.albedo = m.palb.get();
-  ex.olr_blend = ex.albedo_blend = blend;
+  earth::GriddedExitance ex = shipped_exitance(m);
   ex.sun_hat_gcrf = in.sun_hat;
   std::size_t i = 0;
   for (auto _ : state) {

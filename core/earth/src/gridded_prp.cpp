@@ -182,10 +182,10 @@ struct RingSums {
   int nodes = 0;
 };
 
-// The ring's nodes are processed in batches of kBatch, in three passes, so that the arithmetic
-// runs as SIMD loops: A (vector) element position → latitude and longitude; B (scalar) the map
-// look-ups, whose loads are data-dependent; C (vector) the two-sided face response summed with the
-// weights. On x86-64 GCC builds the vector passes are also compiled for x86-64-v3 (AVX2 + FMA) and
+// The ring's nodes are processed in batches of kBatch, in passes that each run as one SIMD loop:
+// element position → latitude and longitude; bilinear cells (indices, weights) of each map; the
+// month-blended map values (a gather); w·M with the lit albedo factor; the two-sided face response
+// summed with the weights. Nearest-cell maps take a scalar look-up instead of the middle two. On x86-64 GCC builds the vector passes are also compiled for x86-64-v3 (AVX2 + FMA) and
 // the loader picks that clone on CPUs that have it (ifunc); other builds use the baseline ISA.
 constexpr int kBatch = 64;
 
@@ -273,18 +273,17 @@ SAILFORCE_SIMD_CLONES void bilinear_values(const MapLookup& m, const CellBatch& 
   }
 }
 
-// w·M per node, and the irradiance sums; the albedo part only where the element is lit.
-SAILFORCE_SIMD_CLONES void weigh_exitance(int n, bool infrared_on, bool albedo_on, double e_sun, double za,
-                                           double zb, double zc, const double* __restrict cp,
-                                           const double* __restrict sp, const double* __restrict w,
-                                           NodeBatch& b, RingSums& sum) {
-  const double alb_on = albedo_on ? e_sun : 0.0;
+// w·M per node, and the irradiance sums; the albedo part only where the element is lit
+// (m_ir and m_alb hold zeros for a source that is off).
+SAILFORCE_SIMD_CLONES void weigh_exitance(int n, double e_sun, double za, double zb, double zc,
+                                           const double* __restrict cp, const double* __restrict sp,
+                                           const double* __restrict w, NodeBatch& b, RingSums& sum) {
   double s_ir = 0.0, s_alb = 0.0;
 #pragma omp simd reduction(+ : s_ir, s_alb)
   for (int i = 0; i < n; ++i) {
     const double cz = std::max(0.0, za * cp[i] + zb * sp[i] + zc);
-    const double m_ir = infrared_on ? b.m_ir[i] : 0.0;
-    const double m_alb = albedo_on ? alb_on * cz * b.m_alb[i] : 0.0;
+    const double m_ir = b.m_ir[i];
+    const double m_alb = e_sun * cz * b.m_alb[i];
     s_ir += w[i] * m_ir;
     s_alb += w[i] * m_alb;
     b.wm[i] = w[i] * (m_ir + m_alb);
@@ -447,9 +446,9 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
   // Bilinear look-ups take the vector cell pass; OLR and albedo on one grid share its result.
   const bool cells_vectorised = (!infrared_on || olr.bilinear) && (!albedo_on || albedo.bilinear);
   const bool shared_cells = infrared_on && albedo_on && olr.same_grid(albedo);
-  // Scratch of the batches, zeroed once so a pass that is off reads zeros, not stale stack.
-  NodeBatch batch{};
-  CellBatch cells_ir{}, cells_alb{};
+  // Scratch of the batches: every pass writes what the next one reads (no zeroing needed).
+  NodeBatch batch;
+  CellBatch cells_ir, cells_alb;
   const Eigen::Matrix3d& rot = exitance.rot_itrf_from_gcrf;
   const Eigen::Vector3d X = rot * ex, Y = rot * ey, Z = rot * ez;  // cap axes in ITRF
 
@@ -533,9 +532,11 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
       RingSums sum;
       if (!infrared_on && !ring_albedo) continue;  // nothing radiates on this ring
       const RingGeometry geom{{Xs.x(), Xs.y(), Xs.z()}, {Ys.x(), Ys.y(), Ys.z()}, {Zc.x(), Zc.y(), Zc.z()}};
-      // Pass B of the batch (file comment at NodeBatch): the map look-ups, scalar.
+      // The passes of one batch (file comment at NodeBatch).
       const auto flush = [&](const double* cp, const double* sp, const double* w, int n) {
         element_lat_lon_deg(geom, n, cp, sp, batch.lat, batch.lon);
+        if (!infrared_on) std::fill_n(batch.m_ir, n, 0.0);
+        if (!ring_albedo) std::fill_n(batch.m_alb, n, 0.0);
         if (cells_vectorised) {
           if (infrared_on) {
             bilinear_cells(olr, n, batch.lat, batch.lon, cells_ir);
@@ -545,13 +546,13 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
             if (!shared_cells) bilinear_cells(albedo, n, batch.lat, batch.lon, cells_alb);
             bilinear_values(albedo, shared_cells ? cells_ir : cells_alb, n, batch.m_alb);
           }
-        } else {
+        } else {  // nearest-cell maps: the scalar look-up
           for (int i = 0; i < n; ++i) {
             if (infrared_on) batch.m_ir[i] = olr(batch.lat[i], batch.lon[i]);
             if (ring_albedo) batch.m_alb[i] = albedo(batch.lat[i], batch.lon[i]);
           }
         }
-        weigh_exitance(n, infrared_on, ring_albedo, e_sun, za, zb, zc, cp, sp, w, batch, sum);
+        weigh_exitance(n, e_sun, za, zb, zc, cp, sp, w, batch, sum);
         accumulate_response(faces, u0, u1, n, cp, sp, batch.wm, sum);
         sum.nodes += n;
       };
