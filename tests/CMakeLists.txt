@@ -21,6 +21,7 @@ endfunction()
 
 add_subdirectory(bad_plugins)
 add_subdirectory(loader)
+add_subdirectory(io)
 add_subdirectory(api)
 add_subdirectory(astro)
 add_subdirectory(radiation)

@@ -10,7 +10,7 @@ add_library(sailforce_earth STATIC
 add_library(sailforce::earth ALIAS sailforce_earth)
 set_target_properties(sailforce_earth PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(sailforce_earth PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>")
-target_link_libraries(sailforce_earth PUBLIC sailforce::radiation sailforce::force_api Eigen3::Eigen PRIVATE ZLIB::ZLIB)
+target_link_libraries(sailforce_earth PUBLIC sailforce::radiation sailforce::force_api Eigen3::Eigen PRIVATE ZLIB::ZLIB sailforce::io)
 # `#pragma omp simd` in the gridded quadrature's vector passes (no OpenMP runtime is linked).
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(sailforce_earth PRIVATE -fopenmp-simd)

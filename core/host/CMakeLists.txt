@@ -12,7 +12,7 @@ add_library(sailforce STATIC
 add_library(sailforce::sailforce ALIAS sailforce)
 target_include_directories(sailforce PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>")
 target_link_libraries(sailforce
-  PUBLIC sailforce::force_api sailforce::astro sailforce::radiation sailforce::steering sailforce::earth
+  PUBLIC sailforce::io sailforce::force_api sailforce::astro sailforce::radiation sailforce::steering sailforce::earth
          Eigen3::Eigen spdlog::spdlog nlohmann_json::nlohmann_json fmt::fmt
   PRIVATE tomlplusplus::tomlplusplus Boost::filesystem Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(sailforce PRIVATE SAILFORCE_SOURCE_SHARE_DIR="${PROJECT_SOURCE_DIR}/share"

@@ -1,4 +1,5 @@
 #include <sailforce/host/run.hpp>
+#include <sailforce/io/files.hpp>
 
 #include <sailforce/astro/elements.hpp>
 #include <sailforce/astro/time.hpp>
@@ -53,17 +54,7 @@ StateReport report_state(const State& x) {
           (cs.r_m.norm() - kEarthRadius_m) / 1e3};
 }
 
-void write_file_atomic(const fs::path& file, const std::string& text) {
-  const fs::path tmp = file.string() + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error(tmp.string() + ": cannot write");
-    out << text;
-    out.flush();
-    if (!out) throw std::runtime_error(tmp.string() + ": write failed (disk full?)");
-  }
-  fs::rename(tmp, file);
-}
+void write_file_atomic(const fs::path& file, const std::string& text) { io::write_file_atomic(file, text); }
 
 namespace {
 

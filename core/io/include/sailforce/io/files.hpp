@@ -1,0 +1,91 @@
+#pragma once
+/// \file
+/// Reading and writing files a user names, treating each one as hostile: inputs
+/// must be regular files of bounded size (a FIFO, a device or a directory is
+/// refused without blocking), outputs are written to an exclusively created
+/// temporary in the target folder and renamed, so a planted symlink is never
+/// followed and a failed write never destroys the previous file.
+
+#include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+namespace sailforce::io {
+
+/// A file that cannot be read or written; what() names the file and the reason.
+class FileError : public std::runtime_error {
+public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Size limits for text inputs (scenario, sweep, table files). Generous for any
+/// real file and small enough that /dev/zero or a mistaken multi-gigabyte file
+/// cannot exhaust memory.
+inline constexpr std::size_t kMaxTextFileBytes = 16u << 20; // 16 MiB
+
+/// An input file opened without blocking (O_NONBLOCK, so a FIFO cannot hang the
+/// open) and checked to be a regular file. Closes on destruction.
+class InputFile {
+public:
+  /// Opens `path` (symlinks to regular files are followed). Throws FileError
+  /// naming `what` (e.g. "scenario") and the path if it does not exist, is not
+  /// a regular file, or cannot be opened.
+  InputFile(const std::filesystem::path &path, std::string_view what);
+  ~InputFile();
+  InputFile(const InputFile &) = delete;
+  InputFile &operator=(const InputFile &) = delete;
+
+  int fd() const { return fd_; }
+  std::uint64_t size_bytes() const { return size_; }
+  const std::filesystem::path &path() const { return path_; }
+
+  /// Reads up to n bytes at the current position; returns the count (0 at end).
+  /// Throws on error.
+  std::size_t read_some(void *buf, std::size_t n);
+  /// Reads the whole file, refusing files larger than max_bytes (checked before
+  /// and while reading, so a file that grows is refused too).
+  std::string read_all(std::size_t max_bytes);
+
+private:
+  std::filesystem::path path_;
+  std::string what_;
+  int fd_ = -1;
+  std::uint64_t size_ = 0;
+};
+
+/// Reads a whole regular file of at most max_bytes (see InputFile).
+std::string read_regular_file(const std::filesystem::path &path,
+                              std::size_t max_bytes, std::string_view what);
+
+/// Writes `bytes` to `file` atomically: a temporary created exclusively
+/// (mkstemp: O_EXCL, never following a link) in the same folder, written,
+/// flushed to disk, then renamed over `file`. On any failure (full disk, ...)
+/// the temporary is removed, `file` is left as it was, and a FileError names
+/// the file and the reason.
+void write_file_atomic(const std::filesystem::path &file,
+                       std::string_view bytes);
+
+/// Removes `file` if it exists (a file or a symlink; never follows a link,
+/// never a folder). Throws FileError if it exists and cannot be removed.
+void remove_if_exists(const std::filesystem::path &file);
+
+/// An exclusive advisory lock (flock) on `dir/.lock`, held for the object's
+/// lifetime, so two processes cannot write into one output folder at once. The
+/// lock file is created exclusively or opened without following a link.
+class DirLock {
+public:
+  /// Throws FileError if another process holds the lock (naming the folder) or
+  /// the lock file cannot be created.
+  explicit DirLock(const std::filesystem::path &dir);
+  ~DirLock();
+  DirLock(const DirLock &) = delete;
+  DirLock &operator=(const DirLock &) = delete;
+
+private:
+  int fd_ = -1;
+};
+
+} // namespace sailforce::io
