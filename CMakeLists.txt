@@ -67,6 +67,9 @@ if(SAILFORCE_BUILD_BENCHMARKS)
 endif()
 
 install(DIRECTORY share/ DESTINATION "${CMAKE_INSTALL_DATADIR}/sailforce")
+# Documentation and the licence, as a distribution would place them (share/doc/sailforce).
+install(FILES README.md LICENSE DESTINATION "${CMAKE_INSTALL_DOCDIR}")
+install(DIRECTORY docs/ DESTINATION "${CMAKE_INSTALL_DOCDIR}")
 
 # --- Installation and the CMake package for plugin authors (docs/writing-a-plugin.md) -----------
 # Installed layout: bin/sailprop, lib/libsailforce_force_api.so*, lib/sailforce/plugins-<abi>/,
@@ -94,3 +97,6 @@ install(FILES
   "${CMAKE_CURRENT_BINARY_DIR}/sailforceConfigVersion.cmake"
   core/cmake/SailforceForcePlugin.cmake
   DESTINATION "${SAILFORCE_CMAKE_INSTALL_DIR}")
+# The same plugin API for builds without CMake: pkg-config sailforce-plugin-api.
+configure_file(core/cmake/sailforce-plugin-api.pc.in "${CMAKE_CURRENT_BINARY_DIR}/sailforce-plugin-api.pc" @ONLY)
+install(FILES "${CMAKE_CURRENT_BINARY_DIR}/sailforce-plugin-api.pc" DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig")

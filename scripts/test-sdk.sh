@@ -68,6 +68,17 @@ for f in bin/sailprop lib/libsailforce_force_api.so "lib/libsailforce_force_api.
   "lib/sailforce/plugins-$ABI/libsailforce_force_gravity.so" share/sailforce/scenarios/two-body-leo.toml; do
   [[ -e "$PREFIX/$f" ]] || fail "installed tree lacks $f"
 done
+for f in share/doc/sailforce/LICENSE share/doc/sailforce/README.md share/doc/sailforce/writing-a-plugin.md \
+  lib/pkgconfig/sailforce-plugin-api.pc; do
+  [[ -e "$PREFIX/$f" ]] || fail "installed tree lacks $f"
+done
+# pkg-config must resolve the plugin API from the prefix alone (it needs pkg-config itself).
+if command -v pkg-config >/dev/null; then
+  pc_flags="$(PKG_CONFIG_PATH="$PREFIX/lib/pkgconfig" pkg-config --cflags --libs sailforce-plugin-api)" ||
+    fail "pkg-config cannot resolve sailforce-plugin-api from $PREFIX/lib/pkgconfig"
+  [[ "$pc_flags" == *"-I$PREFIX/include"* && "$pc_flags" == *"-lsailforce_force_api"* ]] ||
+    fail "pkg-config flags do not point into the prefix: $pc_flags"
+fi
 [[ ! -e "$PREFIX/include/sailforce/host" ]] || fail "host headers must not be installed (plugins see only the API)"
 # The installed app must run on the installed library, not on the build tree's.
 api_lib="$(ldd "$PREFIX/bin/sailprop" | awk '/libsailforce_force_api/ {print $3}')"
