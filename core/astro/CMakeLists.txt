@@ -1,6 +1,7 @@
 add_library(sailforce_astro STATIC
   src/earth_rotation.cpp
   src/elements.cpp
+  src/mean_elements.cpp
   src/sun.cpp
   src/time.cpp)
 add_library(sailforce::astro ALIAS sailforce_astro)
