@@ -3,3 +3,4 @@ sailforce_add_gtest(test_radiation_flat_plate_srp SOURCES test_flat_plate_srp.cp
 sailforce_add_gtest(test_radiation_view_factors SOURCES test_view_factors.cpp LIBS sailforce::radiation)
 sailforce_add_gtest(test_radiation_spherical_prp SOURCES test_spherical_prp.cpp LIBS sailforce::radiation)
 sailforce_add_gtest(test_radiation_shadow SOURCES test_shadow.cpp LIBS sailforce::radiation)
+sailforce_add_gtest(test_radiation_eclipse_events SOURCES test_eclipse_events.cpp LIBS sailforce::radiation)
