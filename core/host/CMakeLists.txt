@@ -5,6 +5,7 @@ add_library(sailforce STATIC
   src/toml_reader.cpp
   src/scenario.cpp
   src/attitude.cpp
+  src/attitude_table.cpp
   src/environment.cpp
   src/propagator.cpp
   src/run.cpp
