@@ -1,8 +1,7 @@
-// libFuzzer target: TOML text → scenario load, as `sailprop run` does before it
-// loads plugins (read_toml_text + scenario_from_tree), then the parts of
-// compose() that need no plugin: the attitude law and the sail optics. The
-// documented failure is sailforce::ConfigError; anything else escaping (another
-// exception, a crash, a sanitizer report) is a finding.
+// libFuzzer target: TOML text → scenario load, as `sailprop run` does before it loads plugins
+// (read_toml_text + scenario_from_tree), then the parts of compose() that need no plugin: the
+// attitude law and the sail optics. The documented failure is sailforce::ConfigError; anything
+// else escaping (another exception, a crash, a sanitizer report) is a finding.
 #include <sailforce/config.hpp>
 #include <sailforce/host/attitude.hpp>
 #include <sailforce/host/scenario.hpp>
@@ -14,29 +13,21 @@
 #include <cstdint>
 #include <string_view>
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data,
-                                      std::size_t size) {
-  const std::string_view text(reinterpret_cast<const char *>(data), size);
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  const std::string_view text(reinterpret_cast<const char*>(data), size);
   try {
-    sailforce::ConfigNode root =
-        sailforce::host::read_toml_text(text, "fuzz.toml");
-    const sailforce::host::Scenario sc =
-        sailforce::host::scenario_from_tree(std::move(root), "fuzz.toml");
+    sailforce::ConfigNode root = sailforce::host::read_toml_text(text, "fuzz.toml");
+    const sailforce::host::Scenario sc = sailforce::host::scenario_from_tree(std::move(root), "fuzz.toml");
     // A scenario that loads must be one a run can start from.
     for (double v : sc.orbit.state)
-      if (!std::isfinite(v))
-        __builtin_trap();
-    if (!(sc.propagation.duration_s > 0.0))
-      __builtin_trap();
-    const auto law = sailforce::host::builtin_attitude_laws().create(
-        sc.attitude(), sc.spacecraft(),
-        {sc.t0_tt_s, sc.propagation.duration_s});
+      if (!std::isfinite(v)) __builtin_trap();
+    if (!(sc.propagation.duration_s > 0.0)) __builtin_trap();
+    const auto law = sailforce::host::builtin_attitude_laws().create(sc.attitude(), sc.spacecraft(),
+                                                                     {sc.t0_tt_s, sc.propagation.duration_s});
     (void)sailforce::radiation::parse_optical_sail(sc.spacecraft());
-    if (sc.spacecraft().has("characteristic_acceleration_mm_s2") ||
-        sc.spacecraft().has("mass_kg"))
-      (void)sailforce::radiation::parse_characteristic_acceleration_mps2(
-          sc.spacecraft());
-  } catch (const sailforce::ConfigError &) {
+    if (sc.spacecraft().has("characteristic_acceleration_mm_s2") || sc.spacecraft().has("mass_kg"))
+      (void)sailforce::radiation::parse_characteristic_acceleration_mps2(sc.spacecraft());
+  } catch (const sailforce::ConfigError&) {
     // the documented outcome for bad input
   }
   return 0;

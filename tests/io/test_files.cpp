@@ -6,10 +6,10 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <sys/wait.h>
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <sys/wait.h>
 
 namespace fs = std::filesystem;
 using sailforce::io::FileError;
@@ -17,8 +17,7 @@ using sailforce::io::FileError;
 namespace {
 
 fs::path fresh_dir(const std::string &name) {
-  const fs::path d = fs::temp_directory_path() / ("sailforce_io_" + name + "_" +
-                                                  std::to_string(::getpid()));
+  const fs::path d = fs::temp_directory_path() / ("sailforce_io_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
@@ -38,26 +37,22 @@ std::string message_of(const std::function<void()> &f) {
   return "";
 }
 
-} // namespace
+}  // namespace
 
 TEST(IoFiles, ReadsARegularFileWhole) {
   const fs::path d = fresh_dir("read");
   std::ofstream(d / "a.txt") << "hello\nworld\n";
-  EXPECT_EQ(sailforce::io::read_regular_file(d / "a.txt", 100, "scenario"),
-            "hello\nworld\n");
+  EXPECT_EQ(sailforce::io::read_regular_file(d / "a.txt", 100, "scenario"), "hello\nworld\n");
 }
 
 TEST(IoFiles, RefusesAFileOverTheLimitNamingTheLimit) {
   const fs::path d = fresh_dir("big");
   std::ofstream(d / "a.txt") << std::string(1000, 'x');
-  const std::string m = message_of(
-      [&] { sailforce::io::read_regular_file(d / "a.txt", 999, "scenario"); });
+  const std::string m = message_of([&] { sailforce::io::read_regular_file(d / "a.txt", 999, "scenario"); });
   EXPECT_NE(m.find("too large"), std::string::npos) << m;
   EXPECT_NE(m.find("999"), std::string::npos) << m;
   EXPECT_NE(m.find("a.txt"), std::string::npos) << m;
-  EXPECT_EQ(
-      sailforce::io::read_regular_file(d / "a.txt", 1000, "scenario").size(),
-      1000u);
+  EXPECT_EQ(sailforce::io::read_regular_file(d / "a.txt", 1000, "scenario").size(), 1000u);
 }
 
 TEST(IoFiles, RefusesAFifoWithoutBlocking) {
@@ -65,24 +60,16 @@ TEST(IoFiles, RefusesAFifoWithoutBlocking) {
   ASSERT_EQ(::mkfifo((d / "p").c_str(), 0600), 0);
   // A reader that opened the FIFO in blocking mode would hang here with no
   // writer.
-  const std::string m = message_of(
-      [&] { sailforce::io::read_regular_file(d / "p", 100, "scenario"); });
+  const std::string m = message_of([&] { sailforce::io::read_regular_file(d / "p", 100, "scenario"); });
   EXPECT_NE(m.find("FIFO"), std::string::npos) << m;
 }
 
 TEST(IoFiles, RefusesDevicesAndDirectories) {
-  EXPECT_NE(message_of([] {
-              sailforce::io::read_regular_file("/dev/zero", 100, "map");
-            }).find("character device"),
+  EXPECT_NE(message_of([] { sailforce::io::read_regular_file("/dev/zero", 100, "map"); }).find("character device"),
             std::string::npos);
   const fs::path d = fresh_dir("dir");
-  EXPECT_NE(message_of([&] {
-              sailforce::io::read_regular_file(d, 100, "map");
-            }).find("directory"),
-            std::string::npos);
-  EXPECT_NE(message_of([&] {
-              sailforce::io::read_regular_file(d / "missing", 100, "map");
-            }).find("no such file"),
+  EXPECT_NE(message_of([&] { sailforce::io::read_regular_file(d, 100, "map"); }).find("directory"), std::string::npos);
+  EXPECT_NE(message_of([&] { sailforce::io::read_regular_file(d / "missing", 100, "map"); }).find("no such file"),
             std::string::npos);
 }
 
@@ -90,8 +77,7 @@ TEST(IoFiles, FollowsASymlinkToARegularFileForReading) {
   const fs::path d = fresh_dir("link");
   std::ofstream(d / "a.txt") << "abc";
   fs::create_symlink(d / "a.txt", d / "l.txt");
-  EXPECT_EQ(sailforce::io::read_regular_file(d / "l.txt", 100, "scenario"),
-            "abc");
+  EXPECT_EQ(sailforce::io::read_regular_file(d / "l.txt", 100, "scenario"), "abc");
 }
 
 TEST(IoFiles, AtomicWriteReplacesAndLeavesNoTemporary) {
@@ -99,8 +85,7 @@ TEST(IoFiles, AtomicWriteReplacesAndLeavesNoTemporary) {
   sailforce::io::write_file_atomic(d / "out.json", "one");
   sailforce::io::write_file_atomic(d / "out.json", "two");
   EXPECT_EQ(slurp(d / "out.json"), "two");
-  EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator()),
-            1);
+  EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator()), 1);
 }
 
 TEST(IoFiles, AtomicWriteNeverFollowsAPlantedLink) {
@@ -120,8 +105,7 @@ TEST(IoFiles, AFailedWriteKeepsThePreviousFile) {
   sailforce::io::write_file_atomic(d / "map.bin", "good map");
   // /dev/full as the folder cannot hold a temporary; a missing folder neither:
   // the old file stays.
-  const std::string m = message_of(
-      [&] { sailforce::io::write_file_atomic(d / "nodir" / "map.bin", "x"); });
+  const std::string m = message_of([&] { sailforce::io::write_file_atomic(d / "nodir" / "map.bin", "x"); });
   EXPECT_NE(m.find("cannot create a temporary"), std::string::npos) << m;
   EXPECT_EQ(slurp(d / "map.bin"), "good map");
 }
@@ -133,7 +117,7 @@ TEST(IoFiles, RemoveIfExistsRemovesALinkNotItsTarget) {
   sailforce::io::remove_if_exists(d / "summary.json");
   EXPECT_FALSE(fs::exists(fs::symlink_status(d / "summary.json")));
   EXPECT_EQ(slurp(d / "victim"), "precious");
-  sailforce::io::remove_if_exists(d / "summary.json"); // absent: fine
+  sailforce::io::remove_if_exists(d / "summary.json");  // absent: fine
 }
 
 TEST(IoFiles, DirLockIsExclusiveAcrossProcesses) {
@@ -149,8 +133,7 @@ TEST(IoFiles, DirLockIsExclusiveAcrossProcesses) {
         sailforce::io::DirLock again(d);
         _exit(0);
       } catch (const FileError &e) {
-        _exit(std::string(e.what()).find("in use") != std::string::npos ? 7
-                                                                        : 1);
+        _exit(std::string(e.what()).find("in use") != std::string::npos ? 7 : 1);
       }
     }
     int status = 0;
@@ -158,5 +141,5 @@ TEST(IoFiles, DirLockIsExclusiveAcrossProcesses) {
     ASSERT_TRUE(WIFEXITED(status));
     EXPECT_EQ(WEXITSTATUS(status), 7);
   }
-  sailforce::io::DirLock after(d); // released with the first
+  sailforce::io::DirLock after(d);  // released with the first
 }

@@ -17,16 +17,13 @@ TEST(IoProcess, FindsProgramsOnPath) {
 }
 
 TEST(IoProcess, ArgumentsAreNeverInterpretedByAShell) {
-  const fs::path d = fs::temp_directory_path() /
-                     ("sailforce_proc_" + std::to_string(::getpid()));
+  const fs::path d = fs::temp_directory_path() / ("sailforce_proc_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   // Each hostile string is one argument of `echo`: nothing is executed, nothing
   // is created.
   const std::string hostile = "x'; touch PWNED; echo '";
-  EXPECT_EQ(run_program({"echo", hostile, "$(touch PWNED2)", "`touch PWNED3`"},
-                        d, d / "log.txt"),
-            0);
+  EXPECT_EQ(run_program({"echo", hostile, "$(touch PWNED2)", "`touch PWNED3`"}, d, d / "log.txt"), 0);
   EXPECT_FALSE(fs::exists(d / "PWNED"));
   EXPECT_FALSE(fs::exists(d / "PWNED2"));
   EXPECT_FALSE(fs::exists(d / "PWNED3"));
@@ -37,8 +34,7 @@ TEST(IoProcess, ArgumentsAreNeverInterpretedByAShell) {
 }
 
 TEST(IoProcess, RunsInTheGivenFolderAndReportsStatus) {
-  const fs::path d = fs::temp_directory_path() /
-                     ("sailforce_proc2_" + std::to_string(::getpid()));
+  const fs::path d = fs::temp_directory_path() / ("sailforce_proc2_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   EXPECT_EQ(run_program({"pwd"}, d, d / "log.txt"), 0);

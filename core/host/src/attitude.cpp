@@ -15,175 +15,147 @@ namespace {
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
-Matrix3d frame_for(const Vector3d &n_hat, const AttitudeInput &in) {
+Matrix3d frame_for(const Vector3d& n_hat, const AttitudeInput& in) {
   return steering::rotation_from_normal(n_hat, in.r_gcrf_m);
 }
 
 /// n̂ fixed in GCRF.
 class FixedInertial final : public AttitudeLaw {
-public:
-  explicit FixedInertial(const ConfigView &cfg) {
+ public:
+  explicit FixedInertial(const ConfigView& cfg) {
     cfg.allow_only({"law", "normal"});
     const Vector3d n = cfg.vector3("normal");
-    cfg.require(n.norm() > 1e-12, "normal",
-                "must be a non-zero vector (GCRF components)");
+    cfg.require(n.norm() > 1e-12, "normal", "must be a non-zero vector (GCRF components)");
     n_hat_ = n.normalized();
   }
-  Matrix3d rot_gcrf_from_body(const AttitudeInput &in) const override {
-    return frame_for(n_hat_, in);
-  }
+  Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const override { return frame_for(n_hat_, in); }
   std::string name() const override { return "fixed-inertial"; }
 
-private:
+ private:
   Vector3d n_hat_;
 };
 
 /// n̂ = ŝ: the sail faces the Sun (pitch 0).
 class SunPointing final : public AttitudeLaw {
-public:
-  explicit SunPointing(const ConfigView &cfg) { cfg.allow_only({"law"}); }
-  Matrix3d rot_gcrf_from_body(const AttitudeInput &in) const override {
-    return frame_for(in.s_hat_gcrf, in);
-  }
+ public:
+  explicit SunPointing(const ConfigView& cfg) { cfg.allow_only({"law"}); }
+  Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const override { return frame_for(in.s_hat_gcrf, in); }
   std::string name() const override { return "sun-pointing"; }
 };
 
-/// Cone angle from the Sun line and clock angle about it, measured from the
-/// projection of the orbit normal ĥ onto the plane ⊥ ŝ
-/// (steering::normal_from_cone_clock).
+/// Cone angle from the Sun line and clock angle about it, measured from the projection of the
+/// orbit normal ĥ onto the plane ⊥ ŝ (steering::normal_from_cone_clock).
 class FixedPitch final : public AttitudeLaw {
-public:
-  explicit FixedPitch(const ConfigView &cfg) {
+ public:
+  explicit FixedPitch(const ConfigView& cfg) {
     cfg.allow_only({"law", "cone_deg", "clock_deg"});
     const double cone = cfg.number("cone_deg");
-    cfg.require(cone >= 0.0 && cone <= 90.0, "cone_deg",
-                "must be in [0, 90] (the front faces the Sun)");
+    cfg.require(cone >= 0.0 && cone <= 90.0, "cone_deg", "must be in [0, 90] (the front faces the Sun)");
     cone_rad_ = cone * kDegToRad;
     clock_rad_ = cfg.number_or("clock_deg", 0.0) * kDegToRad;
   }
-  Matrix3d rot_gcrf_from_body(const AttitudeInput &in) const override {
+  Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const override {
     const Vector3d h = in.r_gcrf_m.cross(in.v_gcrf_mps).normalized();
-    return frame_for(steering::normal_from_cone_clock(in.s_hat_gcrf, h,
-                                                      cone_rad_, clock_rad_),
-                     in);
+    return frame_for(steering::normal_from_cone_clock(in.s_hat_gcrf, h, cone_rad_, clock_rad_), in);
   }
   std::string name() const override { return "fixed-pitch"; }
 
-private:
+ private:
   double cone_rad_ = 0.0, clock_rad_ = 0.0;
 };
 
-/// Shared part of the locally optimal laws: maximise the SRP component along a
-/// target q̂ (model.md §9). The optical sail uses the spacecraft's optics;
-/// `optimizer = "ideal"` uses the closed form of the ideal sail.
+/// Shared part of the locally optimal laws: maximise the SRP component along a target q̂
+/// (model.md §9). The optical sail uses the spacecraft's optics; `optimizer = "ideal"` uses the
+/// closed form of the ideal sail.
 class LocallyOptimal : public AttitudeLaw {
-public:
-  LocallyOptimal(const ConfigView &cfg, const ConfigView &spacecraft,
-                 std::initializer_list<std::string_view> extra)
+ public:
+  LocallyOptimal(const ConfigView& cfg, const ConfigView& spacecraft, std::initializer_list<std::string_view> extra)
       : optimizer_(radiation::parse_optical_sail(spacecraft)) {
     std::vector<std::string> keys = {"law", "optimizer"};
-    for (auto k : extra)
-      keys.emplace_back(k);
+    for (auto k : extra) keys.emplace_back(k);
     cfg.allow_only(keys);
-    ideal_ =
-        cfg.choice("optimizer", {"optical", "ideal"}, "optical") == "ideal";
+    ideal_ = cfg.choice("optimizer", {"optical", "ideal"}, "optical") == "ideal";
   }
 
-protected:
-  Matrix3d steer(const Vector3d &q_hat, const AttitudeInput &in) const {
-    const Vector3d n =
-        ideal_ ? steering::optimal_normal_ideal(in.s_hat_gcrf, q_hat)
-               : steering::optimal_normal_optical(optimizer_, in.s_hat_gcrf,
-                                                  q_hat);
+ protected:
+  Matrix3d steer(const Vector3d& q_hat, const AttitudeInput& in) const {
+    const Vector3d n = ideal_ ? steering::optimal_normal_ideal(in.s_hat_gcrf, q_hat)
+                              : steering::optimal_normal_optical(optimizer_, in.s_hat_gcrf, q_hat);
     return frame_for(n, in);
   }
 
-private:
+ private:
   steering::OpticalConeAngleOptimizer optimizer_;
   bool ideal_ = false;
 };
 
 /// Maximise dE/dt: q̂ = v̂.
 class OrbitRaising final : public LocallyOptimal {
-public:
-  OrbitRaising(const ConfigView &cfg, const ConfigView &sc)
-      : LocallyOptimal(cfg, sc, {}) {}
-  Matrix3d rot_gcrf_from_body(const AttitudeInput &in) const override {
-    return steer(steering::orbit_raising_target(in.r_gcrf_m, in.v_gcrf_mps),
-                 in);
+ public:
+  OrbitRaising(const ConfigView& cfg, const ConfigView& sc) : LocallyOptimal(cfg, sc, {}) {}
+  Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const override {
+    return steer(steering::orbit_raising_target(in.r_gcrf_m, in.v_gcrf_mps), in);
   }
   std::string name() const override { return "orbit-raising"; }
 };
 
-/// Maximise |di/dt|: q̂ = ±sign(cos u) ĥ; switches at cos u = 0 (an event when
-/// switch_events).
+/// Maximise |di/dt|: q̂ = ±sign(cos u) ĥ; switches at cos u = 0 (an event when switch_events).
 class InclinationChange final : public LocallyOptimal {
-public:
-  InclinationChange(const ConfigView &cfg, const ConfigView &sc)
-      : LocallyOptimal(cfg, sc, {"direction"}) {
-    increase_ = cfg.choice("direction", {"increase", "decrease"}, "increase") ==
-                "increase";
+ public:
+  InclinationChange(const ConfigView& cfg, const ConfigView& sc) : LocallyOptimal(cfg, sc, {"direction"}) {
+    increase_ = cfg.choice("direction", {"increase", "decrease"}, "increase") == "increase";
   }
-  Matrix3d rot_gcrf_from_body(const AttitudeInput &in) const override {
+  Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const override {
     const Vector3d h = in.r_gcrf_m.cross(in.v_gcrf_mps).normalized();
-    const int branch =
-        in.branch != 0 ? in.branch : (switching_function(in) > 0.0 ? 1 : -1);
+    const int branch = in.branch != 0 ? in.branch : (switching_function(in) > 0.0 ? 1 : -1);
     const Vector3d q = (increase_ ? 1.0 : -1.0) * branch * h;
     return steer(q, in);
   }
   bool has_switch() const override { return true; }
-  double switching_function(const AttitudeInput &in) const override {
+  double switching_function(const AttitudeInput& in) const override {
     return steering::cos_argument_of_latitude(in.r_gcrf_m, in.v_gcrf_mps);
   }
   std::string name() const override { return "inclination-change"; }
 
-private:
+ private:
   bool increase_ = true;
 };
 
-/// The attitude from a table file (attitude_table.hpp): cone/clock in the
-/// fixed-pitch convention or a GCRF normal, interpolated in time. The table
-/// must cover the whole run.
+/// The attitude from a table file (attitude_table.hpp): cone/clock in the fixed-pitch convention or
+/// a GCRF normal, interpolated in time. The table must cover the whole run.
 class Table final : public AttitudeLaw {
-public:
-  Table(const ConfigView &cfg, const AttitudeRunInfo &run)
-      : t0_tt_s_(run.t0_tt_s) {
+ public:
+  Table(const ConfigView& cfg, const AttitudeRunInfo& run) : t0_tt_s_(run.t0_tt_s) {
     cfg.allow_only({"law", "file", "interpolation"});
     std::filesystem::path file = cfg.text("file");
     const std::filesystem::path scenario = cfg.position().file;
-    if (file.is_relative() && !scenario.empty())
-      file = scenario.parent_path() / file;
+    if (file.is_relative() && !scenario.empty()) file = scenario.parent_path() / file;
     table_ = read_attitude_table(file, run.t0_tt_s);
-    table_.interpolation = cfg.choice("interpolation", {"linear", "previous"},
-                                      "linear") == "previous"
+    table_.interpolation = cfg.choice("interpolation", {"linear", "previous"}, "linear") == "previous"
                                ? AttitudeTable::Interpolation::kPrevious
                                : AttitudeTable::Interpolation::kLinear;
     const double first = table_.t_s.front(), last = table_.t_s.back();
     cfg.require(first <= 0.0 && last >= run.duration_s, "file",
-                "the table covers t = [" + std::to_string(first) + ", " +
-                    std::to_string(last) +
-                    "] s from the epoch, but the run needs [0, " +
-                    std::to_string(run.duration_s) + "] s");
+                "the table covers t = [" + std::to_string(first) + ", " + std::to_string(last) +
+                    "] s from the epoch, but the run needs [0, " + std::to_string(run.duration_s) + "] s");
   }
-  Matrix3d rot_gcrf_from_body(const AttitudeInput &in) const override {
+  Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const override {
     const Vector3d v = table_.at(in.t_tt_s - t0_tt_s_);
-    if (table_.kind == AttitudeTable::Kind::kNormalGcrf)
-      return frame_for(v, in);
+    if (table_.kind == AttitudeTable::Kind::kNormalGcrf) return frame_for(v, in);
     const Vector3d h = in.r_gcrf_m.cross(in.v_gcrf_mps).normalized();
-    return frame_for(
-        steering::normal_from_cone_clock(in.s_hat_gcrf, h, v.x(), v.y()), in);
+    return frame_for(steering::normal_from_cone_clock(in.s_hat_gcrf, h, v.x(), v.y()), in);
   }
   std::string name() const override { return "table"; }
 
-private:
+ private:
   double t0_tt_s_;
   AttitudeTable table_;
 };
 
-} // namespace
+}  // namespace
 
-void AttitudeRegistry::add(const std::string &name, AttitudeFactory factory) {
-  for (auto &[n, f] : laws_)
+void AttitudeRegistry::add(const std::string& name, AttitudeFactory factory) {
+  for (auto& [n, f] : laws_)
     if (n == name) {
       f = std::move(factory);
       return;
@@ -193,50 +165,37 @@ void AttitudeRegistry::add(const std::string &name, AttitudeFactory factory) {
 
 std::vector<std::string> AttitudeRegistry::names() const {
   std::vector<std::string> out;
-  for (const auto &[n, f] : laws_)
-    out.push_back(n);
+  for (const auto& [n, f] : laws_) out.push_back(n);
   return out;
 }
 
-std::unique_ptr<AttitudeLaw>
-AttitudeRegistry::create(const ConfigView &attitude,
-                         const ConfigView &spacecraft,
-                         const AttitudeRunInfo &run) const {
+std::unique_ptr<AttitudeLaw> AttitudeRegistry::create(const ConfigView& attitude, const ConfigView& spacecraft,
+                                                      const AttitudeRunInfo& run) const {
   const std::string law = attitude.text("law");
-  for (const auto &[n, f] : laws_)
-    if (n == law)
-      return f(attitude, spacecraft, run);
+  for (const auto& [n, f] : laws_)
+    if (n == law) return f(attitude, spacecraft, run);
   std::string list;
-  for (const auto &n : names())
-    list += (list.empty() ? "" : ", ") + n;
+  for (const auto& n : names()) list += (list.empty() ? "" : ", ") + n;
   std::string rule = "unknown attitude law; valid: " + list;
   const std::string near = nearest_spelling(law, names());
-  if (!near.empty())
-    rule += " (did you mean \"" + near + "\"?)";
+  if (!near.empty()) rule += " (did you mean \"" + near + "\"?)";
   attitude.fail("law", rule);
 }
 
-const AttitudeRegistry &builtin_attitude_laws() {
+const AttitudeRegistry& builtin_attitude_laws() {
   static const AttitudeRegistry reg = [] {
     AttitudeRegistry r;
-    using C = const ConfigView &;
-    using R = const AttitudeRunInfo &;
-    r.add("fixed-inertial",
-          [](C c, C, R) { return std::make_unique<FixedInertial>(c); });
-    r.add("sun-pointing",
-          [](C c, C, R) { return std::make_unique<SunPointing>(c); });
-    r.add("fixed-pitch",
-          [](C c, C, R) { return std::make_unique<FixedPitch>(c); });
-    r.add("orbit-raising",
-          [](C c, C s, R) { return std::make_unique<OrbitRaising>(c, s); });
-    r.add("inclination-change", [](C c, C s, R) {
-      return std::make_unique<InclinationChange>(c, s);
-    });
-    r.add("table",
-          [](C c, C, R run) { return std::make_unique<Table>(c, run); });
+    using C = const ConfigView&;
+    using R = const AttitudeRunInfo&;
+    r.add("fixed-inertial", [](C c, C, R) { return std::make_unique<FixedInertial>(c); });
+    r.add("sun-pointing", [](C c, C, R) { return std::make_unique<SunPointing>(c); });
+    r.add("fixed-pitch", [](C c, C, R) { return std::make_unique<FixedPitch>(c); });
+    r.add("orbit-raising", [](C c, C s, R) { return std::make_unique<OrbitRaising>(c, s); });
+    r.add("inclination-change", [](C c, C s, R) { return std::make_unique<InclinationChange>(c, s); });
+    r.add("table", [](C c, C, R run) { return std::make_unique<Table>(c, run); });
     return r;
   }();
   return reg;
 }
 
-} // namespace sailforce::host
+}  // namespace sailforce::host

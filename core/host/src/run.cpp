@@ -18,11 +18,10 @@
 namespace sailforce::host {
 namespace fs = std::filesystem;
 
-ComposedModels compose(const Scenario &sc, const PluginRegistry &registry,
-                       const std::shared_ptr<spdlog::logger> &log,
-                       const std::vector<fs::path> &data_dirs) {
+ComposedModels compose(const Scenario& sc, const PluginRegistry& registry, const std::shared_ptr<spdlog::logger>& log,
+                       const std::vector<fs::path>& data_dirs) {
   ComposedModels out;
-  for (const ConfigView &f : sc.forces()) {
+  for (const ConfigView& f : sc.forces()) {
     const std::string model = f.text("model");
     PluginContext ctx;
     ctx.logger = log ? log->clone(model) : nullptr;
@@ -33,7 +32,7 @@ ComposedModels compose(const Scenario &sc, const PluginRegistry &registry,
     ForceTerm term;
     term.model = model;
     term.instance = registry.create(model, f, ctx);
-    if (const LoadEntry *e = registry.provider(model)) {
+    if (const LoadEntry* e = registry.provider(model)) {
       term.plugin = e->plugin_name;
       term.plugin_version = e->plugin_version;
       term.file = e->file.string();
@@ -41,41 +40,29 @@ ComposedModels compose(const Scenario &sc, const PluginRegistry &registry,
     }
     out.forces.push_back(std::move(term));
   }
-  out.law = builtin_attitude_laws().create(
-      sc.attitude(), sc.spacecraft(),
-      AttitudeRunInfo{sc.t0_tt_s, sc.propagation.duration_s});
-  // Validate the spacecraft table once even if no radiation model reads it
-  // (unknown keys).
-  sc.spacecraft().allow_only({"name", "optics",
-                              "characteristic_acceleration_mm_s2", "mass_kg",
-                              "sail_area_m2"});
+  out.law = builtin_attitude_laws().create(sc.attitude(), sc.spacecraft(),
+                                          AttitudeRunInfo{sc.t0_tt_s, sc.propagation.duration_s});
+  // Validate the spacecraft table once even if no radiation model reads it (unknown keys).
+  sc.spacecraft().allow_only({"name", "optics", "characteristic_acceleration_mm_s2", "mass_kg", "sail_area_m2"});
   return out;
 }
 
-StateReport report_state(const State &x) {
+StateReport report_state(const State& x) {
   astro::CartesianState cs{{x[0], x[1], x[2]}, {x[3], x[4], x[5]}};
-  const astro::KeplerElements el =
-      astro::cartesian_to_elements(cs, kEarthMu_m3ps2);
-  return {el.semi_major_axis_m / 1e3,
-          el.eccentricity,
-          el.inclination_rad * kRadToDeg,
-          el.raan_rad * kRadToDeg,
-          el.arg_perigee_rad * kRadToDeg,
-          el.true_anomaly_rad * kRadToDeg,
+  const astro::KeplerElements el = astro::cartesian_to_elements(cs, kEarthMu_m3ps2);
+  return {el.semi_major_axis_m / 1e3, el.eccentricity,          el.inclination_rad * kRadToDeg,
+          el.raan_rad * kRadToDeg,    el.arg_perigee_rad * kRadToDeg, el.true_anomaly_rad * kRadToDeg,
           (cs.r_m.norm() - kEarthRadius_m) / 1e3};
 }
 
-void write_file_atomic(const fs::path &file, const std::string &text) {
-  io::write_file_atomic(file, text);
-}
+void write_file_atomic(const fs::path& file, const std::string& text) { io::write_file_atomic(file, text); }
 
 namespace {
 
-nlohmann::json elements_json(const State &x) {
+nlohmann::json elements_json(const State& x) {
   const StateReport r = report_state(x);
-  return {{"semi_major_axis_km", r.a_km},  {"eccentricity", r.e},
-          {"inclination_deg", r.i_deg},    {"raan_deg", r.raan_deg},
-          {"arg_perigee_deg", r.argp_deg}, {"true_anomaly_deg", r.ta_deg},
+  return {{"semi_major_axis_km", r.a_km}, {"eccentricity", r.e},       {"inclination_deg", r.i_deg},
+          {"raan_deg", r.raan_deg},       {"arg_perigee_deg", r.argp_deg}, {"true_anomaly_deg", r.ta_deg},
           {"altitude_km", r.altitude_km}};
 }
 
@@ -87,108 +74,84 @@ std::string now_utc_iso() {
 }
 
 class ProgressBar {
-public:
-  ProgressBar(bool on, double total_s)
-      : on_(on && ::isatty(STDERR_FILENO)), total_(total_s) {}
+ public:
+  ProgressBar(bool on, double total_s) : on_(on && ::isatty(STDERR_FILENO)), total_(total_s) {}
   void update(double t_s) {
-    if (!on_)
-      return;
+    if (!on_) return;
     const auto now = std::chrono::steady_clock::now();
-    if (now - last_ < std::chrono::milliseconds(200) && t_s < total_)
-      return;
+    if (now - last_ < std::chrono::milliseconds(200) && t_s < total_) return;
     last_ = now;
     const double f = std::clamp(t_s / total_, 0.0, 1.0);
     const int width = 40, filled = static_cast<int>(f * width);
-    std::fprintf(stderr, "\r[%s%s] %5.1f %%  day %.2f of %.2f",
-                 std::string(filled, '#').c_str(),
-                 std::string(width - filled, '.').c_str(), 100.0 * f,
-                 t_s / 86400.0, total_ / 86400.0);
+    std::fprintf(stderr, "\r[%s%s] %5.1f %%  day %.2f of %.2f", std::string(filled, '#').c_str(),
+                 std::string(width - filled, '.').c_str(), 100.0 * f, t_s / 86400.0, total_ / 86400.0);
     std::fflush(stderr);
     drawn_ = true;
   }
   ~ProgressBar() {
-    if (drawn_)
-      std::fprintf(stderr, "\n");
+    if (drawn_) std::fprintf(stderr, "\n");
   }
 
-private:
+ private:
   bool on_;
   double total_;
   bool drawn_ = false;
   std::chrono::steady_clock::time_point last_{};
 };
 
-} // namespace
+}  // namespace
 
-RunOutcome run_scenario(const Scenario &sc, ComposedModels &models,
-                        const fs::path &out_dir, const RunOptions &opt) {
+RunOutcome run_scenario(const Scenario& sc, ComposedModels& models, const fs::path& out_dir, const RunOptions& opt) {
   if (opt.write_files) {
-    // A previous summary would claim success for the files this run replaces;
-    // remove it before anything can fail half-way (a killed run then leaves no
-    // summary at all).
+    // A previous summary would claim success for the files this run replaces; remove it before
+    // anything can fail half-way (a killed run then leaves no summary at all).
     std::error_code ec;
     fs::remove(out_dir / "summary.json", ec);
   }
-  Dynamics dyn(models.forces, *models.law, sc.environment, sc.t0_tt_s,
-               sc.tt_minus_utc_s, sc.propagation.duration_s);
+  Dynamics dyn(models.forces, *models.law, sc.environment, sc.t0_tt_s, sc.tt_minus_utc_s, sc.propagation.duration_s);
   std::string csv, oem_lines;
   if (opt.write_files) {
     csv.reserve(1 << 20);
-    csv += "epoch_utc,t_s,x_km,y_km,z_km,vx_km_s,vy_km_s,vz_km_s,a_km,e,i_deg,"
-           "raan_deg,argp_deg,ta_deg,altitude_km\n";
+    csv += "epoch_utc,t_s,x_km,y_km,z_km,vx_km_s,vy_km_s,vz_km_s,a_km,e,i_deg,raan_deg,argp_deg,ta_deg,altitude_km\n";
   }
   ProgressBar bar(opt.progress, sc.propagation.duration_s);
   double last_t = -1.0;
-  const auto on_output = [&](double t, const State &x) {
+  const auto on_output = [&](double t, const State& x) {
     bar.update(t);
-    if (!opt.write_files || t == last_t)
-      return;
+    if (!opt.write_files || t == last_t) return;
     last_t = t;
     const std::string epoch = astro::tt_seconds_to_utc_iso(sc.t0_tt_s + t, 3);
     const StateReport r = report_state(x);
     if (sc.output.csv)
-      csv +=
-          fmt::format("{},{:.3f},{:.9f},{:.9f},{:.9f},{:.12f},{:.12f},{:.12f},{"
-                      ":.9f},{:.10e},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f}\n",
-                      epoch, t, x[0] / 1e3, x[1] / 1e3, x[2] / 1e3, x[3] / 1e3,
-                      x[4] / 1e3, x[5] / 1e3, r.a_km, r.e, r.i_deg, r.raan_deg,
-                      r.argp_deg, r.ta_deg, r.altitude_km);
+      csv += fmt::format("{},{:.3f},{:.9f},{:.9f},{:.9f},{:.12f},{:.12f},{:.12f},{:.9f},{:.10e},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f}\n",
+                         epoch, t, x[0] / 1e3, x[1] / 1e3, x[2] / 1e3, x[3] / 1e3, x[4] / 1e3, x[5] / 1e3, r.a_km, r.e,
+                         r.i_deg, r.raan_deg, r.argp_deg, r.ta_deg, r.altitude_km);
     if (sc.output.oem)
-      oem_lines +=
-          fmt::format("{} {:.9f} {:.9f} {:.9f} {:.12f} {:.12f} {:.12f}\n",
-                      epoch, x[0] / 1e3, x[1] / 1e3, x[2] / 1e3, x[3] / 1e3,
-                      x[4] / 1e3, x[5] / 1e3);
+      oem_lines += fmt::format("{} {:.9f} {:.9f} {:.9f} {:.12f} {:.12f} {:.12f}\n", epoch, x[0] / 1e3, x[1] / 1e3,
+                               x[2] / 1e3, x[3] / 1e3, x[4] / 1e3, x[5] / 1e3);
   };
   RunOutcome out;
-  out.result =
-      propagate(dyn, sc.orbit.state, sc.propagation, on_output, opt.stop);
-  const PropagationResult &res = out.result;
+  out.result = propagate(dyn, sc.orbit.state, sc.propagation, on_output, opt.stop);
+  const PropagationResult& res = out.result;
 
   nlohmann::json j;
   j["scenario"] = sc.name;
   j["scenario_file"] = sc.file.filename().string();
   j["status"] = res.status;
-  if (!res.message.empty())
-    j["message"] = res.message;
+  if (!res.message.empty()) j["message"] = res.message;
   j["epoch_utc"] = sc.epoch_utc;
-  j["final_epoch_utc"] =
-      astro::tt_seconds_to_utc_iso(sc.t0_tt_s + res.t_end_s, 3);
+  j["final_epoch_utc"] = astro::tt_seconds_to_utc_iso(sc.t0_tt_s + res.t_end_s, 3);
   j["duration_requested_days"] = sc.propagation.duration_s / 86400.0;
   j["duration_done_days"] = res.t_end_s / 86400.0;
   j["initial"] = elements_json(sc.orbit.state);
   j["final"] = elements_json(res.x_end);
-  j["altitude_change_km"] = j["final"]["altitude_km"].get<double>() -
-                            j["initial"]["altitude_km"].get<double>();
+  j["altitude_change_km"] = j["final"]["altitude_km"].get<double>() - j["initial"]["altitude_km"].get<double>();
   j["semi_major_axis_change_km"] =
-      j["final"]["semi_major_axis_km"].get<double>() -
-      j["initial"]["semi_major_axis_km"].get<double>();
-  j["inclination_change_deg"] = j["final"]["inclination_deg"].get<double>() -
-                                j["initial"]["inclination_deg"].get<double>();
-  j["final_state_gcrf"] = {
-      {"position_km",
-       {res.x_end[0] / 1e3, res.x_end[1] / 1e3, res.x_end[2] / 1e3}},
-      {"velocity_km_s",
-       {res.x_end[3] / 1e3, res.x_end[4] / 1e3, res.x_end[5] / 1e3}}};
+      j["final"]["semi_major_axis_km"].get<double>() - j["initial"]["semi_major_axis_km"].get<double>();
+  j["inclination_change_deg"] =
+      j["final"]["inclination_deg"].get<double>() - j["initial"]["inclination_deg"].get<double>();
+  j["final_state_gcrf"] = {{"position_km", {res.x_end[0] / 1e3, res.x_end[1] / 1e3, res.x_end[2] / 1e3}},
+                           {"velocity_km_s", {res.x_end[3] / 1e3, res.x_end[4] / 1e3, res.x_end[5] / 1e3}}};
   j["integrator"] = {{"name", sc.propagation.integrator},
                      {"rel_tol", sc.propagation.rel_tol},
                      {"abs_tol_si", sc.propagation.abs_tol},
@@ -201,7 +164,7 @@ RunOutcome run_scenario(const Scenario &sc, ComposedModels &models,
   j["attitude_law"] = models.law->name();
   j["optics_preset"] = radiation::parse_optical_sail(sc.spacecraft()).preset;
   nlohmann::json plugins = nlohmann::json::array();
-  for (const auto &f : models.forces)
+  for (const auto& f : models.forces)
     plugins.push_back({{"model", f.model},
                        {"plugin", f.plugin},
                        {"version", f.plugin_version},
@@ -217,8 +180,7 @@ RunOutcome run_scenario(const Scenario &sc, ComposedModels &models,
 
   if (opt.write_files) {
     fs::create_directories(out_dir);
-    if (sc.output.csv)
-      write_file_atomic(out_dir / "trajectory.csv", csv);
+    if (sc.output.csv) write_file_atomic(out_dir / "trajectory.csv", csv);
     if (sc.output.oem) {
       std::string oem;
       oem += "CCSDS_OEM_VERS = 2.0\n";
@@ -231,14 +193,10 @@ RunOutcome run_scenario(const Scenario &sc, ComposedModels &models,
       oem += "CENTER_NAME = EARTH\n";
       oem += "REF_FRAME = GCRF\n";
       oem += "TIME_SYSTEM = UTC\n";
-      oem +=
-          "START_TIME = " + astro::tt_seconds_to_utc_iso(sc.t0_tt_s, 3) + "\n";
-      oem += "STOP_TIME = " +
-             astro::tt_seconds_to_utc_iso(sc.t0_tt_s + res.t_end_s, 3) + "\n";
+      oem += "START_TIME = " + astro::tt_seconds_to_utc_iso(sc.t0_tt_s, 3) + "\n";
+      oem += "STOP_TIME = " + astro::tt_seconds_to_utc_iso(sc.t0_tt_s + res.t_end_s, 3) + "\n";
       oem += "META_STOP\n\n";
-      oem += "COMMENT position km, velocity km/s; propagated by sailprop "
-             "(scenario " +
-             sc.name + ")\n";
+      oem += "COMMENT position km, velocity km/s; propagated by sailprop (scenario " + sc.name + ")\n";
       oem += oem_lines;
       write_file_atomic(out_dir / "trajectory.oem", oem);
     }
@@ -247,4 +205,4 @@ RunOutcome run_scenario(const Scenario &sc, ComposedModels &models,
   return out;
 }
 
-} // namespace sailforce::host
+}  // namespace sailforce::host

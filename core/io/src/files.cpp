@@ -16,65 +16,52 @@ namespace {
 
 std::string errno_text(int e) { return std::strerror(e); }
 
-[[noreturn]] void fail(const fs::path &p, std::string_view what,
-                       const std::string &why) {
+[[noreturn]] void fail(const fs::path &p, std::string_view what, const std::string &why) {
   throw FileError(std::string(what) + " " + p.string() + ": " + why);
 }
 
 const char *kind_of(mode_t m) {
-  if (S_ISDIR(m))
-    return "a directory";
-  if (S_ISFIFO(m))
-    return "a FIFO (named pipe)";
-  if (S_ISCHR(m))
-    return "a character device";
-  if (S_ISBLK(m))
-    return "a block device";
-  if (S_ISSOCK(m))
-    return "a socket";
+  if (S_ISDIR(m)) return "a directory";
+  if (S_ISFIFO(m)) return "a FIFO (named pipe)";
+  if (S_ISCHR(m)) return "a character device";
+  if (S_ISBLK(m)) return "a block device";
+  if (S_ISSOCK(m)) return "a socket";
   return "not a regular file";
 }
 
-} // namespace
+}  // namespace
 
-InputFile::InputFile(const fs::path &path, std::string_view what)
-    : path_(path), what_(what) {
+InputFile::InputFile(const fs::path &path, std::string_view what) : path_(path), what_(what) {
   // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer
   // forever.
   fd_ = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
   if (fd_ < 0) {
     const int e = errno;
-    fail(path_, what_,
-         e == ENOENT ? "no such file" : "cannot open: " + errno_text(e));
+    fail(path_, what_, e == ENOENT ? "no such file" : "cannot open: " + errno_text(e));
   }
   struct stat st {};
   if (::fstat(fd_, &st) != 0 || !S_ISREG(st.st_mode)) {
     const mode_t m = st.st_mode;
     ::close(fd_);
     fd_ = -1;
-    fail(path_, what_,
-         std::string("not a regular file (it is ") + kind_of(m) + ")");
+    fail(path_, what_, std::string("not a regular file (it is ") + kind_of(m) + ")");
   }
   size_ = static_cast<std::uint64_t>(st.st_size);
   // Back to blocking reads: a regular file never blocks, but some filesystems
   // dislike O_NONBLOCK.
   const int flags = ::fcntl(fd_, F_GETFL);
-  if (flags >= 0)
-    (void)::fcntl(fd_, F_SETFL, flags & ~O_NONBLOCK);
+  if (flags >= 0) (void)::fcntl(fd_, F_SETFL, flags & ~O_NONBLOCK);
 }
 
 InputFile::~InputFile() {
-  if (fd_ >= 0)
-    ::close(fd_);
+  if (fd_ >= 0) ::close(fd_);
 }
 
 std::size_t InputFile::read_some(void *buf, std::size_t n) {
   for (;;) {
     const ssize_t got = ::read(fd_, buf, n);
-    if (got >= 0)
-      return static_cast<std::size_t>(got);
-    if (errno == EINTR)
-      continue;
+    if (got >= 0) return static_cast<std::size_t>(got);
+    if (errno == EINTR) continue;
     fail(path_, what_, "read failed: " + errno_text(errno));
   }
 }
@@ -82,50 +69,38 @@ std::size_t InputFile::read_some(void *buf, std::size_t n) {
 std::string InputFile::read_all(std::size_t max_bytes) {
   auto too_big = [&](std::uint64_t n) {
     fail(path_, what_,
-         "file too large (" + std::to_string(n) + " bytes; the limit is " +
-             std::to_string(max_bytes) + " bytes)");
+         "file too large (" + std::to_string(n) + " bytes; the limit is " + std::to_string(max_bytes) + " bytes)");
   };
-  if (size_ > max_bytes)
-    too_big(size_);
+  if (size_ > max_bytes) too_big(size_);
   std::string out;
   out.resize(static_cast<std::size_t>(size_));
   std::size_t have = 0;
   for (;;) {
     if (have == out.size()) {
-      if (out.size() >= max_bytes + 1)
-        too_big(out.size());
-      out.resize(std::min<std::size_t>(
-          max_bytes + 1, std::max<std::size_t>(4096, out.size() * 2)));
+      if (out.size() >= max_bytes + 1) too_big(out.size());
+      out.resize(std::min<std::size_t>(max_bytes + 1, std::max<std::size_t>(4096, out.size() * 2)));
     }
     const std::size_t got = read_some(out.data() + have, out.size() - have);
-    if (got == 0)
-      break;
+    if (got == 0) break;
     have += got;
-    if (have > max_bytes)
-      too_big(have);
+    if (have > max_bytes) too_big(have);
   }
   out.resize(have);
   return out;
 }
 
-std::string read_regular_file(const fs::path &path, std::size_t max_bytes,
-                              std::string_view what) {
+std::string read_regular_file(const fs::path &path, std::size_t max_bytes, std::string_view what) {
   InputFile f(path, what);
   return f.read_all(max_bytes);
 }
 
 void write_file_atomic(const fs::path &file, std::string_view bytes) {
-  const fs::path dir =
-      file.has_parent_path() ? file.parent_path() : fs::path(".");
-  std::string templ =
-      (dir / ("." + file.filename().string() + ".XXXXXX")).string();
+  const fs::path dir = file.has_parent_path() ? file.parent_path() : fs::path(".");
+  std::string templ = (dir / ("." + file.filename().string() + ".XXXXXX")).string();
   // mkstemp creates the file with O_CREAT|O_EXCL: a link planted under any name
   // cannot be followed, and two writers never share a temporary.
   const int fd = ::mkostemp(templ.data(), O_CLOEXEC);
-  if (fd < 0)
-    fail(file, "output",
-         "cannot create a temporary in " + dir.string() + ": " +
-             errno_text(errno));
+  if (fd < 0) fail(file, "output", "cannot create a temporary in " + dir.string() + ": " + errno_text(errno));
   auto abandon = [&](const std::string &why) {
     ::close(fd);
     ::unlink(templ.c_str());
@@ -136,17 +111,14 @@ void write_file_atomic(const fs::path &file, std::string_view bytes) {
   while (left > 0) {
     const ssize_t n = ::write(fd, p, left);
     if (n < 0) {
-      if (errno == EINTR)
-        continue;
+      if (errno == EINTR) continue;
       abandon("write failed: " + errno_text(errno));
     }
     p += n;
     left -= static_cast<std::size_t>(n);
   }
-  if (::fchmod(fd, 0644) != 0)
-    abandon("cannot set permissions: " + errno_text(errno));
-  if (::fsync(fd) != 0)
-    abandon("write failed: " + errno_text(errno));
+  if (::fchmod(fd, 0644) != 0) abandon("cannot set permissions: " + errno_text(errno));
+  if (::fsync(fd) != 0) abandon("write failed: " + errno_text(errno));
   if (::close(fd) != 0) {
     ::unlink(templ.c_str());
     fail(file, "output", "write failed: " + errno_text(errno));
@@ -154,38 +126,32 @@ void write_file_atomic(const fs::path &file, std::string_view bytes) {
   if (::rename(templ.c_str(), file.c_str()) != 0) {
     const int e = errno;
     ::unlink(templ.c_str());
-    fail(file, "output",
-         "cannot rename the temporary into place: " + errno_text(e));
+    fail(file, "output", "cannot rename the temporary into place: " + errno_text(e));
   }
 }
 
 void remove_if_exists(const fs::path &file) {
-  if (::unlink(file.c_str()) == 0 || errno == ENOENT)
-    return;
+  if (::unlink(file.c_str()) == 0 || errno == ENOENT) return;
   fail(file, "output", "cannot remove the previous file: " + errno_text(errno));
 }
 
 DirLock::DirLock(const fs::path &dir) {
   const fs::path lock = dir / ".lock";
   fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
-  if (fd_ < 0)
-    fail(lock, "lock file", "cannot open: " + errno_text(errno));
+  if (fd_ < 0) fail(lock, "lock file", "cannot open: " + errno_text(errno));
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     const int e = errno;
     ::close(fd_);
     fd_ = -1;
     if (e == EWOULDBLOCK)
-      throw FileError(
-          "output folder " + dir.string() +
-          " is in use by another process (a sweep running there holds " +
-          lock.string() + ")");
+      throw FileError("output folder " + dir.string() + " is in use by another process (a sweep running there holds " +
+                      lock.string() + ")");
     fail(lock, "lock file", "cannot lock: " + errno_text(e));
   }
 }
 
 DirLock::~DirLock() {
-  if (fd_ >= 0)
-    ::close(fd_); // closing releases the flock
+  if (fd_ >= 0) ::close(fd_);  // closing releases the flock
 }
 
-} // namespace sailforce::io
+}  // namespace sailforce::io

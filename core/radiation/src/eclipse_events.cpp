@@ -8,49 +8,41 @@ namespace sailforce::radiation {
 
 std::string_view to_string(EclipseEventKind kind) {
   switch (kind) {
-  case EclipseEventKind::kPenumbraEntry:
-    return "penumbra_entry";
-  case EclipseEventKind::kUmbraEntry:
-    return "umbra_entry";
-  case EclipseEventKind::kUmbraExit:
-    return "umbra_exit";
-  case EclipseEventKind::kPenumbraExit:
-    return "penumbra_exit";
+    case EclipseEventKind::kPenumbraEntry:
+      return "penumbra_entry";
+    case EclipseEventKind::kUmbraEntry:
+      return "umbra_entry";
+    case EclipseEventKind::kUmbraExit:
+      return "umbra_exit";
+    case EclipseEventKind::kPenumbraExit:
+      return "penumbra_exit";
   }
   return "unknown";
 }
 
-Eigen::Vector3d hermite_position_m(double t0, const Eigen::Vector3d &r0,
-                                   const Eigen::Vector3d &v0, double t1,
-                                   const Eigen::Vector3d &r1,
-                                   const Eigen::Vector3d &v1, double t) {
+Eigen::Vector3d hermite_position_m(double t0, const Eigen::Vector3d &r0, const Eigen::Vector3d &v0, double t1,
+                                   const Eigen::Vector3d &r1, const Eigen::Vector3d &v1, double t) {
   const double h = t1 - t0;
   const double s = (t - t0) / h;
   const double s2 = s * s, s3 = s2 * s;
-  return (2 * s3 - 3 * s2 + 1) * r0 + (s3 - 2 * s2 + s) * h * v0 +
-         (-2 * s3 + 3 * s2) * r1 + (s3 - s2) * h * v1;
+  return (2 * s3 - 3 * s2 + 1) * r0 + (s3 - 2 * s2 + s) * h * v0 + (-2 * s3 + 3 * s2) * r1 + (s3 - s2) * h * v1;
 }
 
-EclipseLocator::EclipseLocator(
-    std::function<Eigen::Vector3d(double)> sun_gcrf_m)
-    : sun_(std::move(sun_gcrf_m)) {}
+EclipseLocator::EclipseLocator(std::function<Eigen::Vector3d(double)> sun_gcrf_m) : sun_(std::move(sun_gcrf_m)) {}
 
-EclipseLocator::Sample EclipseLocator::make(double t, const Eigen::Vector3d &r,
-                                            const Eigen::Vector3d &v) const {
+EclipseLocator::Sample EclipseLocator::make(double t, const Eigen::Vector3d &r, const Eigen::Vector3d &v) const {
   const Eigen::Vector3d s = sun_(t);
   return {t, r, v, shadow_event_function(r, s), umbra_event_function(r, s)};
 }
 
-void EclipseLocator::add_sample(double t_s, const Eigen::Vector3d &r_gcrf_m,
-                                const Eigen::Vector3d &v_gcrf_mps) {
+void EclipseLocator::add_sample(double t_s, const Eigen::Vector3d &r_gcrf_m, const Eigen::Vector3d &v_gcrf_mps) {
   const Sample s = make(t_s, r_gcrf_m, v_gcrf_mps);
   if (!have_) {
     first_ = last_ = s;
     have_ = true;
     return;
   }
-  if (!(s.t > last_.t))
-    return; // repeated instant (a run's last sample may repeat an output time)
+  if (!(s.t > last_.t)) return;  // repeated instant (a run's last sample may repeat an output time)
   scan(last_, s);
   last_ = s;
 }
@@ -59,11 +51,9 @@ void EclipseLocator::add_sample(double t_s, const Eigen::Vector3d &r_gcrf_m,
 // shorter than the sample spacing (a grazing pass) is still bracketed; each
 // bracket is bisected to 1e-6 s.
 void EclipseLocator::scan(const Sample &a, const Sample &b) {
-  const int pieces =
-      std::max(1, static_cast<int>(std::ceil((b.t - a.t) / 5.0)));
+  const int pieces = std::max(1, static_cast<int>(std::ceil((b.t - a.t) / 5.0)));
   auto at = [&](double t) {
-    return make(t, hermite_position_m(a.t, a.r, a.v, b.t, b.r, b.v, t),
-                Eigen::Vector3d::Zero());
+    return make(t, hermite_position_m(a.t, a.r, a.v, b.t, b.r, b.v, t), Eigen::Vector3d::Zero());
   };
   Sample lo = a;
   for (int k = 1; k <= pieces; ++k) {
@@ -73,11 +63,9 @@ void EclipseLocator::scan(const Sample &a, const Sample &b) {
       EclipseEventKind kind;
     };
     std::vector<Found> found;
-    auto locate = [&](double Sample::*g, EclipseEventKind entry,
-                      EclipseEventKind exit) {
+    auto locate = [&](double Sample::*g, EclipseEventKind entry, EclipseEventKind exit) {
       const double g0 = lo.*g, g1 = hi.*g;
-      if ((g0 > 0) == (g1 > 0))
-        return;
+      if ((g0 > 0) == (g1 > 0)) return;
       double t0 = lo.t, t1 = hi.t, v0 = g0;
       while (t1 - t0 > 1e-6) {
         const double tm = 0.5 * (t0 + t1);
@@ -89,53 +77,44 @@ void EclipseLocator::scan(const Sample &a, const Sample &b) {
       }
       found.push_back({0.5 * (t0 + t1), g0 > 0 ? entry : exit});
     };
-    locate(&Sample::g_pen, EclipseEventKind::kPenumbraEntry,
-           EclipseEventKind::kPenumbraExit);
-    locate(&Sample::g_umb, EclipseEventKind::kUmbraEntry,
-           EclipseEventKind::kUmbraExit);
-    std::sort(found.begin(), found.end(),
-              [](const Found &x, const Found &y) { return x.t < y.t; });
-    for (const auto &f : found)
-      events_.push_back({f.t, f.kind});
+    locate(&Sample::g_pen, EclipseEventKind::kPenumbraEntry, EclipseEventKind::kPenumbraExit);
+    locate(&Sample::g_umb, EclipseEventKind::kUmbraEntry, EclipseEventKind::kUmbraExit);
+    std::sort(found.begin(), found.end(), [](const Found &x, const Found &y) { return x.t < y.t; });
+    for (const auto &f : found) events_.push_back({f.t, f.kind});
     lo = hi;
   }
 }
 
 EclipseTotals EclipseLocator::totals() const {
   EclipseTotals out;
-  if (!have_)
-    return out;
+  if (!have_) return out;
   bool in_shadow = first_.g_pen <= 0, in_umbra = first_.g_umb <= 0;
   double shadow_since = first_.t, umbra_since = first_.t;
   for (const auto &e : events_) {
     switch (e.kind) {
-    case EclipseEventKind::kPenumbraEntry:
-      ++out.penumbra_entries;
-      in_shadow = true;
-      shadow_since = e.t_s;
-      break;
-    case EclipseEventKind::kPenumbraExit:
-      if (in_shadow)
-        out.time_in_shadow_s += e.t_s - shadow_since;
-      in_shadow = false;
-      break;
-    case EclipseEventKind::kUmbraEntry:
-      ++out.umbra_entries;
-      in_umbra = true;
-      umbra_since = e.t_s;
-      break;
-    case EclipseEventKind::kUmbraExit:
-      if (in_umbra)
-        out.time_in_umbra_s += e.t_s - umbra_since;
-      in_umbra = false;
-      break;
+      case EclipseEventKind::kPenumbraEntry:
+        ++out.penumbra_entries;
+        in_shadow = true;
+        shadow_since = e.t_s;
+        break;
+      case EclipseEventKind::kPenumbraExit:
+        if (in_shadow) out.time_in_shadow_s += e.t_s - shadow_since;
+        in_shadow = false;
+        break;
+      case EclipseEventKind::kUmbraEntry:
+        ++out.umbra_entries;
+        in_umbra = true;
+        umbra_since = e.t_s;
+        break;
+      case EclipseEventKind::kUmbraExit:
+        if (in_umbra) out.time_in_umbra_s += e.t_s - umbra_since;
+        in_umbra = false;
+        break;
     }
   }
-  if (in_shadow)
-    out.time_in_shadow_s += last_.t - shadow_since;
-  if (in_umbra)
-    out.time_in_umbra_s += last_.t - umbra_since;
+  if (in_shadow) out.time_in_shadow_s += last_.t - shadow_since;
+  if (in_umbra) out.time_in_umbra_s += last_.t - umbra_since;
   return out;
 }
 
-} // namespace sailforce::radiation
+}  // namespace sailforce::radiation

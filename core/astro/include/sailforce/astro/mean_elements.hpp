@@ -19,13 +19,10 @@ namespace sailforce::astro {
 /// Averages over the window [t_start_s, t_end_s].
 struct MeanElements {
   double semi_major_axis_m = 0.0;
-  double eccentricity =
-      0.0; ///< |⟨e vector⟩|: the mean of (e cos ω, e sin ω) in the node frame
-  double inclination_rad = 0.0; ///< ⟨i⟩
-  double raan_rad =
-      0.0; ///< ⟨Ω⟩ (unwrapped over the window), wrapped to [0, 2π)
-  double arg_perigee_rad =
-      0.0; ///< atan2 of the mean eccentricity vector, [0, 2π)
+  double eccentricity = 0.0;     ///< |⟨e vector⟩|: the mean of (e cos ω, e sin ω) in the node frame
+  double inclination_rad = 0.0;  ///< ⟨i⟩
+  double raan_rad = 0.0;         ///< ⟨Ω⟩ (unwrapped over the window), wrapped to [0, 2π)
+  double arg_perigee_rad = 0.0;  ///< atan2 of the mean eccentricity vector, [0, 2π)
   double t_start_s = 0.0, t_end_s = 0.0;
 };
 
@@ -43,10 +40,8 @@ double orbital_period_s(double semi_major_axis_m, double mu_m3ps2);
 /// Accuracy: for a smooth trajectory sampled at h ≤ T/60 the trapezoidal error
 /// is below (2π · 2h/T)²/12 ≈ 1e-3 of the short-period amplitude (≈ 10 m in a
 /// for J2 at 715 km).
-std::optional<MeanElements>
-mean_elements_over(std::span<const double> t_s,
-                   std::span<const CartesianState> states, double t_start_s,
-                   double t_end_s, double mu_m3ps2);
+std::optional<MeanElements> mean_elements_over(std::span<const double> t_s, std::span<const CartesianState> states,
+                                               double t_start_s, double t_end_s, double mu_m3ps2);
 
 /// Mean elements over the first orbital period after t_s.front() (at_end =
 /// false) or the last one before t_s.back() (at_end = true). The window's
@@ -54,9 +49,8 @@ mean_elements_over(std::span<const double> t_s,
 /// iteration from the osculating a at the window's first sample (the draconitic
 /// period differs from it by O(J2) ≈ 1e-3 relative, a residual of a few metres
 /// in a).
-std::optional<MeanElements>
-mean_elements_one_period(std::span<const double> t_s,
-                         std::span<const CartesianState> states, bool at_end,
-                         double mu_m3ps2);
+std::optional<MeanElements> mean_elements_one_period(std::span<const double> t_s,
+                                                     std::span<const CartesianState> states, bool at_end,
+                                                     double mu_m3ps2);
 
-} // namespace sailforce::astro
+}  // namespace sailforce::astro

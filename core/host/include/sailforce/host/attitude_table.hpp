@@ -29,10 +29,8 @@ struct AttitudeTable {
   enum class Interpolation { kLinear, kPrevious };
   Kind kind = Kind::kConeClock;
   Interpolation interpolation = Interpolation::kLinear;
-  std::vector<double>
-      t_s; ///< strictly increasing, seconds from the scenario epoch
-  std::vector<Eigen::Vector3d>
-      values; ///< (cone_rad, clock_rad, 0) or a unit normal
+  std::vector<double> t_s;              ///< strictly increasing, seconds from the scenario epoch
+  std::vector<Eigen::Vector3d> values;  ///< (cone_rad, clock_rad, 0) or a unit normal
   std::filesystem::path file;
 
   /// The value at t_s (clamped to the ends within 1e-6 s; the caller checks
@@ -47,7 +45,6 @@ struct AttitudeTable {
 /// do not increase strictly, a cone angle outside [0, 90] deg, a zero normal,
 /// or fewer than two rows. `epoch_tt_s` converts `epoch_utc` rows (TT seconds
 /// since J2000 of the scenario epoch).
-AttitudeTable read_attitude_table(const std::filesystem::path &file,
-                                  double epoch_tt_s);
+AttitudeTable read_attitude_table(const std::filesystem::path &file, double epoch_tt_s);
 
-} // namespace sailforce::host
+}  // namespace sailforce::host

@@ -17,19 +17,19 @@ namespace sailforce::io {
 
 /// A file that cannot be read or written; what() names the file and the reason.
 class FileError : public std::runtime_error {
-public:
+ public:
   using std::runtime_error::runtime_error;
 };
 
 /// Size limits for text inputs (scenario, sweep, table files). Generous for any
 /// real file and small enough that /dev/zero or a mistaken multi-gigabyte file
 /// cannot exhaust memory.
-inline constexpr std::size_t kMaxTextFileBytes = 16u << 20; // 16 MiB
+inline constexpr std::size_t kMaxTextFileBytes = 16u << 20;  // 16 MiB
 
 /// An input file opened without blocking (O_NONBLOCK, so a FIFO cannot hang the
 /// open) and checked to be a regular file. Closes on destruction.
 class InputFile {
-public:
+ public:
   /// Opens `path` (symlinks to regular files are followed). Throws FileError
   /// naming `what` (e.g. "scenario") and the path if it does not exist, is not
   /// a regular file, or cannot be opened.
@@ -49,7 +49,7 @@ public:
   /// and while reading, so a file that grows is refused too).
   std::string read_all(std::size_t max_bytes);
 
-private:
+ private:
   std::filesystem::path path_;
   std::string what_;
   int fd_ = -1;
@@ -57,16 +57,14 @@ private:
 };
 
 /// Reads a whole regular file of at most max_bytes (see InputFile).
-std::string read_regular_file(const std::filesystem::path &path,
-                              std::size_t max_bytes, std::string_view what);
+std::string read_regular_file(const std::filesystem::path &path, std::size_t max_bytes, std::string_view what);
 
 /// Writes `bytes` to `file` atomically: a temporary created exclusively
 /// (mkstemp: O_EXCL, never following a link) in the same folder, written,
 /// flushed to disk, then renamed over `file`. On any failure (full disk, ...)
 /// the temporary is removed, `file` is left as it was, and a FileError names
 /// the file and the reason.
-void write_file_atomic(const std::filesystem::path &file,
-                       std::string_view bytes);
+void write_file_atomic(const std::filesystem::path &file, std::string_view bytes);
 
 /// Removes `file` if it exists (a file or a symlink; never follows a link,
 /// never a folder). Throws FileError if it exists and cannot be removed.
@@ -76,7 +74,7 @@ void remove_if_exists(const std::filesystem::path &file);
 /// lifetime, so two processes cannot write into one output folder at once. The
 /// lock file is created exclusively or opened without following a link.
 class DirLock {
-public:
+ public:
   /// Throws FileError if another process holds the lock (naming the folder) or
   /// the lock file cannot be created.
   explicit DirLock(const std::filesystem::path &dir);
@@ -84,8 +82,8 @@ public:
   DirLock(const DirLock &) = delete;
   DirLock &operator=(const DirLock &) = delete;
 
-private:
+ private:
   int fd_ = -1;
 };
 
-} // namespace sailforce::io
+}  // namespace sailforce::io

@@ -20,8 +20,7 @@ std::optional<std::string> file_component_problem(std::string_view name);
 /// Why `text` cannot go into a one-line text field (OEM header values, log
 /// labels), or nullopt: no control characters (newline, carriage return, tab,
 /// ...), at most max_bytes.
-std::optional<std::string> single_line_problem(std::string_view text,
-                                               std::size_t max_bytes = 200);
+std::optional<std::string> single_line_problem(std::string_view text, std::size_t max_bytes = 200);
 
 /// One CSV field (RFC 4180): returned as is when it has no comma, quote, CR or
 /// LF; otherwise quoted with inner quotes doubled.
@@ -34,7 +33,6 @@ std::string gnuplot_string(std::string_view text);
 
 /// `text` cut to at most max_bytes for an error message, with "... (N bytes)"
 /// appended when cut (never splits a UTF-8 sequence).
-std::string clip_for_message(std::string_view text,
-                             std::size_t max_bytes = 200);
+std::string clip_for_message(std::string_view text, std::size_t max_bytes = 200);
 
-} // namespace sailforce::io
+}  // namespace sailforce::io

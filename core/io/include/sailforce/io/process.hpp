@@ -19,8 +19,7 @@ std::optional<std::filesystem::path> find_program(const std::string &program);
 /// in folder `cwd`, standard input from /dev/null, standard output and error
 /// appended to `log_file`, and waits for it. Returns its exit status (0 =
 /// success), 127 if it could not be started, 128 + N if killed by signal N.
-int run_program(const std::vector<std::string> &argv,
-                const std::filesystem::path &cwd,
+int run_program(const std::vector<std::string> &argv, const std::filesystem::path &cwd,
                 const std::filesystem::path &log_file);
 
-} // namespace sailforce::io
+}  // namespace sailforce::io

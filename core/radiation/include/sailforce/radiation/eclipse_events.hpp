@@ -16,50 +16,43 @@
 
 namespace sailforce::radiation {
 
-enum class EclipseEventKind {
-  kPenumbraEntry,
-  kUmbraEntry,
-  kUmbraExit,
-  kPenumbraExit
-};
+enum class EclipseEventKind { kPenumbraEntry, kUmbraEntry, kUmbraExit, kPenumbraExit };
 
 /// `penumbra_entry`, `umbra_entry`, `umbra_exit`, `penumbra_exit`.
 std::string_view to_string(EclipseEventKind kind);
 
 struct EclipseEvent {
-  double t_s; ///< seconds from the run's start
+  double t_s;  ///< seconds from the run's start
   EclipseEventKind kind;
 };
 
 /// Totals over [first sample, last sample].
 struct EclipseTotals {
-  int penumbra_entries = 0; ///< entries into the shadow (the penumbra cone)
+  int penumbra_entries = 0;  ///< entries into the shadow (the penumbra cone)
   int umbra_entries = 0;
-  double time_in_shadow_s = 0.0; ///< inside the penumbra cone (umbra included)
+  double time_in_shadow_s = 0.0;  ///< inside the penumbra cone (umbra included)
   double time_in_umbra_s = 0.0;
 };
 
 /// Feed it the samples of a run in time order; it finds the events between each
 /// pair.
 class EclipseLocator {
-public:
+ public:
   /// sun_gcrf_m(t_s): Earth → Sun vector [m] at t_s seconds from the start.
   explicit EclipseLocator(std::function<Eigen::Vector3d(double)> sun_gcrf_m);
 
-  void add_sample(double t_s, const Eigen::Vector3d &r_gcrf_m,
-                  const Eigen::Vector3d &v_gcrf_mps);
+  void add_sample(double t_s, const Eigen::Vector3d &r_gcrf_m, const Eigen::Vector3d &v_gcrf_mps);
 
   const std::vector<EclipseEvent> &events() const { return events_; }
   EclipseTotals totals() const;
 
-private:
+ private:
   struct Sample {
     double t;
     Eigen::Vector3d r, v;
     double g_pen, g_umb;
   };
-  Sample make(double t, const Eigen::Vector3d &r,
-              const Eigen::Vector3d &v) const;
+  Sample make(double t, const Eigen::Vector3d &r, const Eigen::Vector3d &v) const;
   void scan(const Sample &a, const Sample &b);
 
   std::function<Eigen::Vector3d(double)> sun_;
@@ -69,9 +62,7 @@ private:
 };
 
 /// Cubic Hermite position at t ∈ [t0, t1] from (r, v) at both ends.
-Eigen::Vector3d hermite_position_m(double t0, const Eigen::Vector3d &r0,
-                                   const Eigen::Vector3d &v0, double t1,
-                                   const Eigen::Vector3d &r1,
-                                   const Eigen::Vector3d &v1, double t);
+Eigen::Vector3d hermite_position_m(double t0, const Eigen::Vector3d &r0, const Eigen::Vector3d &v0, double t1,
+                                   const Eigen::Vector3d &r1, const Eigen::Vector3d &v1, double t);
 
-} // namespace sailforce::radiation
+}  // namespace sailforce::radiation
