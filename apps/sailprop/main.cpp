@@ -1,18 +1,84 @@
 // sailprop: propagate solar-sail trajectories with force models composed by name from plugins.
 #include "commands.hpp"
 
+#include <sailforce/config.hpp>
+
 #include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
 #include <iostream>
+#include <string>
+#include <vector>
+
+namespace {
+
+/// Results go to stdout through buffers: a full disk or a closed file shows only when they are
+/// flushed, so a command whose output was lost must not exit 0.
+int check_stdout(int rc) {
+  // The first failing flush sets errno (std::cout writes through stdout's buffer); keep that one.
+  errno = 0;
+  std::cout.flush();
+  int err = errno;
+  const bool flush_failed = std::fflush(stdout) != 0;
+  if (err == 0) err = errno;
+  if (!flush_failed && !std::ferror(stdout) && std::cout) return rc;
+  std::cerr << "sailprop: error: cannot write the results to standard output: "
+            << (err ? std::strerror(err) : "write error") << "\n";
+  return rc != 0 ? rc : 2;
+}
+
+/// A word from the command line, quoted and cut so that a huge argument does not flood the message.
+std::string quoted(const std::string& word) {
+  constexpr std::size_t kMax = 64;
+  if (word.size() <= kMax) return "\"" + word + "\"";
+  return "\"" + word.substr(0, kMax) + "...\" (" + std::to_string(word.size()) + " characters)";
+}
+
+/// CLI11 alone says "A subcommand is required" for `sailprop frobnicate`: name the word instead.
+/// Called when no subcommand was given or words were left over at the top level.
+int usage_error(const CLI::App& app) {
+  std::vector<std::string> names;
+  std::string valid;
+  for (const auto* sub : app.get_subcommands({})) {
+    names.push_back(sub->get_name());
+    valid += (valid.empty() ? "" : ", ") + sub->get_name();
+  }
+  const auto extras = app.remaining();
+  // Without a subcommand, the first word that is not an option is the one meant as a subcommand
+  // (CLI11 lists the leftovers in no helpful order: `sailprop plugns --json` gives --json first).
+  const auto word = std::find_if(extras.begin(), extras.end(), [](const std::string& a) { return a.rfind('-', 0) != 0; });
+  if (app.get_subcommands().empty() && word != extras.end()) {
+    const std::string near = sailforce::nearest_spelling(*word, names);
+    std::cerr << "sailprop: error: unknown subcommand " << quoted(*word) << "; valid: " << valid
+              << (near.empty() ? "" : " (did you mean \"" + near + "\"?)") << "\n";
+  } else if (extras.empty()) {
+    std::cerr << "sailprop: error: a subcommand is required; valid: " << valid << "\n";
+  } else if (extras.front().rfind('-', 0) == 0) {
+    std::cerr << "sailprop: error: unknown option " << quoted(extras.front()) << "; see sailprop --help\n";
+  } else {
+    std::cerr << "sailprop: error: unexpected argument " << quoted(extras.front()) << "\n";
+  }
+  return 2;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"sailprop: solar-sail propagation with plugin force models (gravity, SRP, planetary radiation pressure)"};
-  app.require_subcommand(1);
+  // At most one subcommand; none, or a word that is none, is reported by usage_error().
+  app.require_subcommand(0, 1);
   sailprop::GlobalOptions g;
-  app.add_option("--plugin-dir", g.plugin_dirs, "Directory to search for force plugins (repeatable; searched first)");
-  app.add_option("--plugin", g.plugin_files, "Load this plugin file (repeatable; before any directory)");
+  // One value per occurrence: otherwise a vector option swallows the words after it, and
+  // `sailprop --plugin-dir D plugns` would take the misspelled subcommand for a directory.
+  app.add_option("--plugin-dir", g.plugin_dirs, "Directory to search for force plugins (repeatable; searched first)")
+      ->allow_extra_args(false);
+  app.add_option("--plugin", g.plugin_files, "Load this plugin file (repeatable; before any directory)")
+      ->allow_extra_args(false);
   app.add_option("--log-level", g.log_level, "Log level: trace, debug, info, warn, error, off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}));
 
@@ -38,20 +104,29 @@ int main(int argc, char** argv) {
   sweep->add_option("--jobs,-j", jobs, "Parallel cases (default: number of cores)")->check(CLI::NonNegativeNumber);
   sweep->add_flag("--resume", resume, "Complete an interrupted sweep in the same output directory");
 
-  CLI11_PARSE(app, argc, argv);
+  // Extras are kept at the top level only, so that usage_error() can name an unknown subcommand;
+  // each subcommand still refuses its own (allow_extras is inherited when a subcommand is added).
+  app.allow_extras();
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return check_stdout(app.exit(e));  // --help is printed to stdout
+  }
+  if (app.get_subcommands().empty() || !app.remaining().empty()) return usage_error(app);
 
   auto sink = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
   g.logger = std::make_shared<spdlog::logger>("sailprop", sink);
   g.logger->set_level(spdlog::level::from_str(g.log_level));
   g.logger->set_pattern("[%l] %n: %v");
+  int rc = 1;
   try {
-    if (*run) return sailprop::cmd_run(g, scenario, output);
-    if (*eval) return sailprop::cmd_eval(g, scenario, json);
-    if (*plugins) return sailprop::cmd_plugins(g, json);
-    if (*sweep) return sailprop::cmd_sweep(g, scenario, output, jobs, resume);
+    if (*run) rc = sailprop::cmd_run(g, scenario, output);
+    if (*eval) rc = sailprop::cmd_eval(g, scenario, json);
+    if (*plugins) rc = sailprop::cmd_plugins(g, json);
+    if (*sweep) rc = sailprop::cmd_sweep(g, scenario, output, jobs, resume);
   } catch (const std::exception& e) {
     std::cerr << "sailprop: error: " << e.what() << "\n";
-    return 2;
+    rc = 2;
   }
-  return 1;
+  return check_stdout(rc);
 }

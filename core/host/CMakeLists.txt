@@ -2,6 +2,7 @@
 # Linked by apps and tests, never by plugins. Boost.DLL and toml++ are PRIVATE here.
 add_library(sailforce STATIC
   src/registry.cpp
+  src/elf_check.cpp
   src/toml_reader.cpp
   src/scenario.cpp
   src/attitude.cpp

@@ -12,3 +12,10 @@ if(TARGET test_app_sailprop_faults)
     SAILFORCE_BAD_PLUGIN_DIR="${SAILFORCE_BAD_PLUGIN_DIR}")
   add_dependencies(test_app_sailprop_faults sailprop gravity bad_plugins)
 endif()
+# Command-line messages, damaged plugin folders (under an address-space limit), output to /dev/full.
+sailforce_add_gtest(test_app_sailprop_cli SOURCES test_sailprop_cli.cpp LIBS nlohmann_json::nlohmann_json)
+if(TARGET test_app_sailprop_cli)
+  target_compile_definitions(test_app_sailprop_cli PRIVATE SAILPROP_EXECUTABLE="$<TARGET_FILE:sailprop>"
+    SAILFORCE_BAD_PLUGIN_DIR="${SAILFORCE_BAD_PLUGIN_DIR}")
+  add_dependencies(test_app_sailprop_cli sailprop gravity bad_plugins)
+endif()

@@ -127,10 +127,12 @@ TEST(Loader, UnresolvedSymbolIsRefusedAtOpenWithDlerror) {
   EXPECT_NE(e->message.find("sailforce_test_symbol_that_does_not_exist"), std::string::npos) << e->message;
 }
 
-TEST(Loader, TextFileWithPluginNameIsRefusedAtOpen) {
+TEST(Loader, TextFileWithPluginNameIsRefusedAtFileCheck) {
+  // Refused before dlopen() sees it (tests/loader/test_damaged_plugins.cpp has the other cases).
   const LoadEntry* e = entry_for(bad_registry(), "junk");
   ASSERT_NE(e, nullptr);
-  EXPECT_EQ(e->stage, LoadStage::kOpen);
+  EXPECT_EQ(e->stage, LoadStage::kFileCheck);
+  EXPECT_NE(e->message.find("file check: not an ELF file"), std::string::npos) << e->message;
   expect_names_file(*e);
 }
 

@@ -1,10 +1,9 @@
 #include <sailforce/host/registry.hpp>
 
 #include <sailforce/build_id.hpp>
+#include <sailforce/host/elf_check.hpp>
 #include <sailforce/plugin_abi.h>
 
-#include <vector>  // before boost/dll/library_info.hpp (Boost 1.74)
-#include <boost/dll/library_info.hpp>
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
 
@@ -25,6 +24,7 @@ namespace fs = std::filesystem;
 
 const char* to_string(LoadStage stage) {
   switch (stage) {
+    case LoadStage::kFileCheck: return "file check";
     case LoadStage::kOpen: return "open";
     case LoadStage::kEntryPoint: return "entry point";
     case LoadStage::kAbiVersion: return "abi version";
@@ -153,9 +153,12 @@ const LoadEntry& PluginRegistry::load_file(const fs::path& file_in, int tier) {
   fs::path file = fs::weakly_canonical(file_in, ec);
   if (ec) file = file_in;
   entry.file = file;
+  // A link in a plugin folder is named as found there, with what it points to.
+  const std::string shown =
+      fs::is_symlink(file_in, ec) ? file_in.string() + " (link to " + file.string() + ")" : file.string();
   auto finish = [&](LoadStage stage, std::string message) -> const LoadEntry& {
     entry.stage = stage;
-    entry.message = entry.file.string() + ": " + to_string(stage) + ": " + message;
+    entry.message = shown + ": " + to_string(stage) + ": " + message;
     report_.push_back(std::move(entry));
     impl_->tiers.push_back(tier);
     return report_.back();
@@ -166,7 +169,9 @@ const LoadEntry& PluginRegistry::load_file(const fs::path& file_in, int tier) {
     return kSkipped;
   }
   impl_->seen.insert(file);
-  if (!fs::is_regular_file(file, ec)) return finish(LoadStage::kOpen, "no such file");
+  if (!fs::exists(file, ec)) return finish(LoadStage::kOpen, "no such file");
+  // dlopen() trusts the file's headers (a truncated copy dies with SIGBUS): check them first.
+  if (std::string why = check_plugin_file(file); !why.empty()) return finish(LoadStage::kFileCheck, why);
 
   auto lib = std::make_shared<boost::dll::shared_library>();
   boost::dll::fs::error_code lec;
@@ -183,18 +188,10 @@ const LoadEntry& PluginRegistry::load_file(const fs::path& file_in, int tier) {
     return finish(LoadStage::kOpen, "cannot load: " + why);
   }
   if (!lib->has(SAILFORCE_FORCE_PLUGIN_ALIAS_NAME)) {
-    std::string found = "none";
-    try {
-      boost::dll::library_info info(file);
-      std::vector<std::string> aliases;
-      for (const auto& s : info.symbols())
-        if (s.rfind("sailforce_force_plugin_v", 0) == 0) aliases.push_back(s);
-      if (!aliases.empty()) {
-        found.clear();
-        for (const auto& a : aliases) found += (found.empty() ? "" : ", ") + a;
-      }
-    } catch (const std::exception&) {
-    }
+    // Our own bounded reader, not boost::dll::library_info (which trusts section sizes).
+    std::string found;
+    for (const auto& a : exported_symbols(file, "sailforce_force_plugin_v")) found += (found.empty() ? "" : ", ") + a;
+    if (found.empty()) found = "none";
     entry.expected = SAILFORCE_FORCE_PLUGIN_ALIAS_NAME;
     entry.found = found;
     std::string msg = "no entry point: expected symbol " + entry.expected + ", found " + found;

@@ -28,8 +28,19 @@ struct LibraryHoldingDeleter {
 };
 using ModelPtr = std::unique_ptr<ForceModel, LibraryHoldingDeleter>;
 
-/// How far loading one file got.
-enum class LoadStage { kOpen, kEntryPoint, kAbiVersion, kInfoSize, kBuildId, kModelName, kDuplicate, kLoaded };
+/// How far loading one file got. kFileCheck: refused before dlopen (not a regular file, or a
+/// damaged or foreign ELF file; see elf_check.hpp).
+enum class LoadStage {
+  kFileCheck,
+  kOpen,
+  kEntryPoint,
+  kAbiVersion,
+  kInfoSize,
+  kBuildId,
+  kModelName,
+  kDuplicate,
+  kLoaded
+};
 const char* to_string(LoadStage stage);
 
 /// One line of the load report.
