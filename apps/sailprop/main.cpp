@@ -51,7 +51,8 @@ int usage_error(const CLI::App& app) {
   const auto extras = app.remaining();
   // Without a subcommand, the first word that is not an option is the one meant as a subcommand
   // (CLI11 lists the leftovers in no helpful order: `sailprop plugns --json` gives --json first).
-  const auto word = std::find_if(extras.begin(), extras.end(), [](const std::string& a) { return a.rfind('-', 0) != 0; });
+  const auto is_word = [](const std::string& a) { return a.rfind('-', 0) != 0; };
+  const auto word = std::find_if(extras.begin(), extras.end(), is_word);
   if (app.get_subcommands().empty() && word != extras.end()) {
     const std::string near = sailforce::nearest_spelling(*word, names);
     std::cerr << "sailprop: error: unknown subcommand " << quoted(*word) << "; valid: " << valid

@@ -209,6 +209,7 @@ class DamagedPlugin : public ::testing::Test {
 TEST_F(DamagedPlugin, EachDamagedFileIsRefusedBeforeDlopenAndTheOthersLoad) {
   const auto cases = damaged_cases();
   EXPECT_GE(cases.size(), 35u);
+  RecordProperty("damaged_inputs", static_cast<int>(cases.size()));
   for (std::size_t k = 0; k < cases.size(); ++k) {
     const Case& c = cases[k];
     SCOPED_TRACE(c.label);

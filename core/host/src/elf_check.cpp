@@ -32,8 +32,8 @@ constexpr std::uint16_t kHostMachine = EM_S390;
 constexpr std::uint16_t kHostMachine = EM_NONE;  // unknown host: the machine is left to dlopen
 #endif
 
-// A shared object has a dozen program headers and a few dozen sections; these
-// bounds only keep a junk header from making us read megabytes of tables.
+// A shared object has a dozen program headers and a few dozen sections; these bounds only keep a
+// junk header from making us read megabytes of tables.
 constexpr std::uint16_t kMaxSegments = 1024;
 constexpr std::uint64_t kMaxDynamicBytes = 1 << 20;
 
@@ -47,8 +47,7 @@ struct Fd {
 
 std::string str(std::uint64_t v) { return std::to_string(v); }
 
-/// Reads exactly `n` bytes at `offset`; the caller has checked that they lie
-/// inside the file.
+/// Reads exactly `n` bytes at `offset`; the caller has checked that they lie inside the file.
 bool read_at(int fd, void* buf, std::size_t n, std::uint64_t offset) {
   auto* p = static_cast<char*>(buf);
   while (n > 0) {
@@ -62,8 +61,7 @@ bool read_at(int fd, void* buf, std::size_t n, std::uint64_t offset) {
   return true;
 }
 
-/// End of [offset, offset + length) when it lies within `size` bytes, without
-/// overflow.
+/// End of [offset, offset + length) when it lies within `size` bytes, without overflow.
 std::optional<std::uint64_t> end_within(std::uint64_t offset, std::uint64_t length, std::uint64_t size) {
   if (offset > size || length > size - offset) return std::nullopt;
   return offset + length;
@@ -131,8 +129,8 @@ std::string check_header(const Elf64_Ehdr& h, std::uint64_t size) {
   return "";
 }
 
-/// The section header table: only after the segments, so that a cut file is reported by the
-/// first segment it cuts (the table is usually at the very end).
+/// The section header table: only after the segments, so that a cut file is reported by the first
+/// segment it cuts (the table is usually at the very end).
 std::string check_section_table(const Elf64_Ehdr& h, std::uint64_t size) {
   if (h.e_shnum == 0) {
     if (h.e_shoff != 0)
@@ -176,8 +174,7 @@ std::string check_segments(const std::vector<Elf64_Phdr>& ph, std::uint64_t size
   return "";
 }
 
-/// Whether [vaddr, vaddr + length) lies in the file-backed part of one PT_LOAD
-/// segment.
+/// Whether [vaddr, vaddr + length) lies in the file-backed part of one PT_LOAD segment.
 bool in_loaded_file(const std::vector<Elf64_Phdr>& ph, std::uint64_t vaddr, std::uint64_t length) {
   for (const auto& p : ph)
     if (p.p_type == PT_LOAD && vaddr >= p.p_vaddr && vaddr - p.p_vaddr <= p.p_filesz &&
@@ -186,9 +183,8 @@ bool in_loaded_file(const std::vector<Elf64_Phdr>& ph, std::uint64_t vaddr, std:
   return false;
 }
 
-/// The loader reads the dynamic table and what its entries point to from the
-/// mapped segments: each such address (with its size where the table gives one)
-/// must lie in file-backed memory.
+/// The loader reads the dynamic table and what its entries point to from the mapped segments: each
+/// such address (with its size where the table gives one) must lie in file-backed memory.
 std::string check_dynamic(int fd, const std::vector<Elf64_Phdr>& ph) {
   const Elf64_Phdr* dyn = nullptr;
   std::size_t index = 0;
@@ -234,8 +230,7 @@ std::string check_dynamic(int fd, const std::vector<Elf64_Phdr>& ph) {
     const std::uint64_t length = p.size_tag == DT_NULL ? 1 : value(p.size_tag).value_or(0);
     if (!in_loaded_file(ph, *addr, length))
       return std::string("dynamic entry ") + p.name + " (address " + str(*addr) + ", " + str(length) +
-             " bytes) does not lie inside the file-backed part of a PT_LOAD "
-             "segment";
+             " bytes) does not lie inside the file-backed part of a PT_LOAD segment";
   }
   const std::uint64_t strsz = value(DT_STRSZ).value_or(0);
   for (const auto& d : table) {
@@ -248,8 +243,8 @@ std::string check_dynamic(int fd, const std::vector<Elf64_Phdr>& ph) {
   return "";
 }
 
-/// The string at `offset` of a string table section (a name), at most 64
-/// characters; "" when the offset is out of range.
+/// The string at `offset` of a string table section (a name), at most 64 characters; "" when the
+/// offset is out of range.
 std::string bounded_string(int fd, const Elf64_Shdr& names, std::uint32_t offset) {
   if (offset >= names.sh_size) return "";
   char buf[65] = {};
@@ -301,8 +296,7 @@ const char* file_kind(mode_t mode) {
   return "not a regular file";
 }
 
-/// Opens without blocking (a FIFO) and refuses what is not a regular file; sets
-/// `size`.
+/// Opens without blocking (a FIFO) and refuses what is not a regular file; sets `size`.
 std::string open_regular(const std::filesystem::path& file, Fd& fd, std::uint64_t& size) {
   fd.fd = ::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
   if (fd.fd < 0) return std::string("cannot open: ") + std::strerror(errno);
@@ -343,8 +337,11 @@ std::string check_elf(int fd, std::uint64_t size) {
   return check_sections(fd, h, sh, size);
 }
 
-std::string check_plugin_file(const std::filesystem::path& file) {
-  Fd fd;
+namespace {
+
+/// check_plugin_file() on a descriptor that stays open, so that what is read next is the file that
+/// was checked.
+std::string open_and_check(const std::filesystem::path& file, Fd& fd) {
   std::uint64_t size = 0;
   if (std::string why = open_regular(file, fd, size); !why.empty()) return why;
   if (size == 0) return "empty file (0 bytes)";
@@ -353,18 +350,23 @@ std::string check_plugin_file(const std::filesystem::path& file) {
   return check_elf(fd.fd, size);
 }
 
+}  // namespace
+
+std::string check_plugin_file(const std::filesystem::path& file) {
+  Fd fd;
+  return open_and_check(file, fd);
+}
+
 std::vector<std::string> exported_symbols(const std::filesystem::path& file, std::string_view prefix,
                                           std::size_t max_names) {
   std::vector<std::string> out;
   Fd fd;
-  std::uint64_t size = 0;
-  if (!open_regular(file, fd, size).empty() || !check_elf(fd.fd, size).empty()) return out;
+  if (!open_and_check(file, fd).empty()) return out;
   Elf64_Ehdr h{};
   if (!read_at(fd.fd, &h, sizeof h, 0) || h.e_shnum == 0) return out;
   std::vector<Elf64_Shdr> sh(h.e_shnum);
   if (!read_at(fd.fd, sh.data(), sh.size() * sizeof(Elf64_Shdr), h.e_shoff)) return out;
-  // check_elf() has put every table and its string table (sh_link) inside the
-  // file.
+  // check_elf() has put every table and its string table (sh_link) inside the file.
   for (const auto& s : sh) {
     if (s.sh_type != SHT_DYNSYM) continue;
     const Elf64_Shdr& strtab = sh[s.sh_link];
