@@ -47,18 +47,24 @@ class JsonSink final : public DiagnosticSink {
 }  // namespace
 
 int cmd_run(const GlobalOptions& g, const fs::path& scenario_file, const fs::path& output_dir) {
-  // A run that fails must not leave an earlier run's summary.json claiming success.
-  const auto drop_summary = [](const fs::path& dir) {
-    std::error_code ec;
-    fs::remove(dir / "summary.json", ec);
-  };
-  if (!output_dir.empty()) drop_summary(output_dir);
-  const Scenario sc = load_scenario(scenario_file);
-  const fs::path out = output_dir.empty() ? fs::path("results") / sc.name : output_dir;
-  drop_summary(out);
+  // The scenario is validated completely (load, models, law) before anything is touched. If that
+  // fails, an earlier summary.json of this run's folder must not claim success: --output DIR is
+  // known at once, the default results/<name> once the name has been read and checked.
+  fs::path out = output_dir;
+  Scenario sc;
   PluginRegistry reg;
-  load_plugins(g, reg);
-  ComposedModels models = compose(sc, reg, g.logger, default_data_dirs());
+  ComposedModels models;
+  try {
+    sc = load_scenario(scenario_file);
+    if (out.empty()) out = fs::path("results") / sc.name;
+    load_plugins(g, reg);
+    models = compose(sc, reg, g.logger, default_data_dirs());
+  } catch (...) {
+    if (out.empty())
+      if (const auto name = scenario_output_name(scenario_file)) out = fs::path("results") / *name;
+    if (!out.empty()) remove_stale_summary(out);
+    throw;
+  }
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   RunOptions opt;

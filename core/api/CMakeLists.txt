@@ -11,6 +11,9 @@ target_include_directories(sailforce_force_api PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>")
 target_link_libraries(sailforce_force_api PUBLIC Eigen3::Eigen spdlog::spdlog Boost::headers)
+# io (static, position-independent) for clipping echoed values in ConfigError messages; PRIVATE:
+# nothing of it is part of the plugin API.
+target_link_libraries(sailforce_force_api PRIVATE $<BUILD_INTERFACE:sailforce::io>)
 target_compile_definitions(sailforce_force_api PUBLIC
   SAILFORCE_FORCE_PLUGIN_ABI=${SAILFORCE_FORCE_PLUGIN_ABI}
   BOOST_DLL_USE_STD_FS)

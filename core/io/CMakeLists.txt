@@ -2,6 +2,7 @@
 # nothing of sailforce, so the map readers (earth), the host and the apps can all use it.
 add_library(sailforce_io STATIC
   src/files.cpp
+  src/folders.cpp
   src/names.cpp
   src/process.cpp)
 add_library(sailforce::io ALIAS sailforce_io)

@@ -12,3 +12,10 @@ if(TARGET test_app_sailprop_faults)
     SAILFORCE_BAD_PLUGIN_DIR="${SAILFORCE_BAD_PLUGIN_DIR}")
   add_dependencies(test_app_sailprop_faults sailprop gravity bad_plugins)
 endif()
+# The output folder of `sailprop run`: names, OEM header, symlinks, stale files, early checks, impacts.
+sailforce_add_gtest(test_app_sailprop_outputs SOURCES test_sailprop_outputs.cpp LIBS nlohmann_json::nlohmann_json)
+if(TARGET test_app_sailprop_outputs)
+  target_compile_definitions(test_app_sailprop_outputs PRIVATE SAILPROP_EXECUTABLE="$<TARGET_FILE:sailprop>"
+    SAILFORCE_BAD_PLUGIN_DIR="${SAILFORCE_BAD_PLUGIN_DIR}")
+  add_dependencies(test_app_sailprop_outputs sailprop gravity bad_plugins srp_optical prp_spherical_optical)
+endif()

@@ -475,6 +475,70 @@ std::vector<BadInput> bad_inputs(const fs::path& dir) {
        {"cut.sfmap: wrong dimensions: payload has "}, true},
       {"unknown attitude key", [](Toml& t) { t.attitude = "[attitude]\nlaw = \"sun-pointing\"\ncone_deg = 10.0\n"; },
        "cone_deg = 10.0", {"attitude: \"cone_deg\" = 10: unknown key"}, true},
+      // --- issue 12: names used as the output folder (results/<name>) must be one path component
+      {"name ..", [](Toml& t) { t.top = "name = \"..\"\n"; }, "name = \"..\"",
+       {"\"name\" = \"..\": cannot be the output folder name results/<name>: \"..\" names a folder"}},
+      {"name .", [](Toml& t) { t.top = "name = \".\"\n"; }, "name = \".\"", {"\"name\" = \".\": cannot be the output folder"}},
+      {"name ../x", [](Toml& t) { t.top = "name = \"../x\"\n"; }, "name = \"../x\"",
+       {"\"name\" = \"../x\": cannot be the output folder name", "path separator ('/')"}},
+      {"name a/b", [](Toml& t) { t.top = "name = \"a/b\"\n"; }, "name = \"a/b\"", {"path separator ('/')"}},
+      {"name /abs", [](Toml& t) { t.top = "name = \"/tmp/x\"\n"; }, "name = \"/tmp/x\"", {"path separator ('/')"}},
+      {"name with a backslash", [](Toml& t) { t.top = "name = 'a\\b'\n"; }, "name = 'a\\b'", {"path separator ('\\')"}},
+      {"empty name", [](Toml& t) { t.top = "name = \"\"\n"; }, "name = \"\"", {"\"name\" = \"\": cannot be the output folder name", "it is empty"}},
+      {"name with a newline", [](Toml& t) { t.top = "name = \"a\\nb\"\n"; }, "name = \"a\\nb\"",
+       {"\"name\" = \"a\\nb\": cannot be the output folder name", "control character (0x0a)"}},
+      {"name with a bell", [](Toml& t) { t.top = "name = \"a\\u0007\"\n"; }, "name = \"a\\u0007\"", {"control character (0x07)"}},
+      {"name with DEL", [](Toml& t) { t.top = "name = \"a\\u007f\"\n"; }, "name = \"a\\u007f\"", {"control character (0x7f)"}},
+      {"name of 201 bytes", [](Toml& t) { t.top = "name = \"" + std::string(201, 'n') + "\"\n"; },
+       "name = \"" + std::string(201, 'n') + "\"", {"longer than 200 bytes (201)"}},
+      {"name not a string", [](Toml& t) { t.top = "name = 5\n"; }, "name = 5", {"\"name\" = 5: must be a string"}},
+      // --- issue 12: strings written into the OEM header: one line, not empty
+      {"spacecraft name injecting an OEM line",
+       [](Toml& t) { t.spacecraft = "[spacecraft]\nname = \"sail\\nREF_FRAME = ITRF\"\n"; },
+       "name = \"sail\\nREF_FRAME = ITRF\"",
+       {"spacecraft: \"name\" = \"sail\\nREF_FRAME = ITRF\": cannot be the OEM OBJECT_NAME", "control character (0x0a)"}},
+      {"spacecraft name with CR", [](Toml& t) { t.spacecraft = "[spacecraft]\nname = \"sail\\r\"\n"; }, "name = \"sail\\r\"",
+       {"spacecraft: \"name\" = \"sail\\r\": cannot be the OEM OBJECT_NAME", "(0x0d)"}},
+      {"spacecraft name with a tab", [](Toml& t) { t.spacecraft = "[spacecraft]\nname = \"a\\tb\"\n"; }, "name = \"a\\tb\"",
+       {"(0x09)"}},
+      {"empty spacecraft name", [](Toml& t) { t.spacecraft = "[spacecraft]\nname = \"\"\n"; }, "name = \"\"",
+       {"spacecraft: \"name\" = \"\": must not be empty (it is the OEM OBJECT_NAME)"}},
+      {"spacecraft name of 201 bytes", [](Toml& t) { t.spacecraft = "[spacecraft]\nname = \"" + std::string(201, 's') + "\"\n"; },
+       "name = \"" + std::string(201, 's') + "\"", {"spacecraft: \"name\" = ", "longer than 200 bytes (201)"}},
+      {"spacecraft name not a string", [](Toml& t) { t.spacecraft = "[spacecraft]\nname = [1]\n"; }, "name = [1]",
+       {"\"name\" = [1]: must be a string"}},
+      {"model name with a newline", [](Toml& t) { t.forces = "[[forces]]\nmodel = \"gravity\\nx\"\n"; },
+       "model = \"gravity\\nx\"", {"forces[0]: \"model\" = \"gravity\\nx\": is not a model name", "(0x0a)"}},
+      {"description not a string", [](Toml& t) { t.top += "description = 3\n"; }, "description = 3",
+       {"\"description\" = 3: must be a string"}},
+      // --- issue 12: Cartesian states without elements; vector keys of any scale
+      {"zero velocity", [](Toml& t) { t.orbit = "[orbit]\nposition_km = [7000.0, 0.0, 0.0]\nvelocity_km_s = [0.0, 0.0, 0.0]\n"; },
+       "velocity_km_s = [0.0, 0.0, 0.0]",
+       {"orbit: \"velocity_km_s\" = [0, 0, 0]: the state gives no orbit: ", "rectilinear motion"}},
+      {"rectilinear velocity", [](Toml& t) { t.orbit = "[orbit]\nposition_km = [7000.0, 0.0, 0.0]\nvelocity_km_s = [7.5, 0.0, 0.0]\n"; },
+       "velocity_km_s = [7.5, 0.0, 0.0]", {"orbit: \"velocity_km_s\" = [7.5, 0, 0]: the state gives no orbit: ", "rectilinear"}},
+      {"radial inward velocity", [](Toml& t) { t.orbit = "[orbit]\nposition_km = [0.0, 0.0, 7000.0]\nvelocity_km_s = [0.0, 0.0, -3.0]\n"; },
+       "velocity_km_s = [0.0, 0.0, -3.0]", {"\"velocity_km_s\" = [0, 0, -3]: the state gives no orbit"}},
+      {"position 1e200 km (|r|^2 overflows)",
+       [](Toml& t) { t.orbit = "[orbit]\nposition_km = [1e200, 0.0, 0.0]\nvelocity_km_s = [0.0, 7.5, 0.0]\n"; },
+       "position_km = [1e200, 0.0, 0.0]", {"\"position_km\" = [1e+200, 0, 0]: must be within 1e8 km"}},
+      {"position 1e-200 km (|r|^2 underflows)",
+       [](Toml& t) { t.orbit = "[orbit]\nposition_km = [1e-200, 0.0, 0.0]\nvelocity_km_s = [0.0, 7.5, 0.0]\n"; },
+       "position_km = [1e-200, 0.0, 0.0]", {"\"position_km\" = [1e-200, 0, 0]: must be above the Earth's surface"}},
+      {"velocity 1e200 km/s", [](Toml& t) { t.orbit = "[orbit]\nposition_km = [7000.0, 0.0, 0.0]\nvelocity_km_s = [0.0, 1e200, 1e200]\n"; },
+       "velocity_km_s = [0.0, 1e200, 1e200]", {"\"velocity_km_s\" = [0, 1e+200, 1e+200]: must be below the speed of light"}},
+      {"zero normal", [](Toml& t) { t.attitude = "[attitude]\nlaw = \"fixed-inertial\"\nnormal = [0.0, 0.0, 0.0]\n"; },
+       "normal = [0.0, 0.0, 0.0]", {"attitude: \"normal\" = [0, 0, 0]: must be a non-zero vector"}, true},
+      {"negative zero normal", [](Toml& t) { t.attitude = "[attitude]\nlaw = \"fixed-inertial\"\nnormal = [-0.0, 0.0, -0.0]\n"; },
+       "normal = [-0.0, 0.0, -0.0]", {"\"normal\" = [-0, 0, -0]: must be a non-zero vector"}, true},
+      {"subnormal-only normal", [](Toml& t) { t.attitude = "[attitude]\nlaw = \"fixed-inertial\"\nnormal = [4.9e-324, 0.0, 1e-310]\n"; },
+       "normal = [4.9e-324, 0.0, 1e-310]", {"attitude: \"normal\" = [5e-324, 0, 1e-310]: ", "subnormal"}, true},
+      {"infinite normal", [](Toml& t) { t.attitude = "[attitude]\nlaw = \"fixed-inertial\"\nnormal = [inf, 0.0, 0.0]\n"; },
+       "normal = [inf, 0.0, 0.0]", {"\"normal\" = [inf, 0, 0]: must contain finite numbers"}, true},
+      {"nan normal", [](Toml& t) { t.attitude = "[attitude]\nlaw = \"fixed-inertial\"\nnormal = [nan, 1.0, 0.0]\n"; },
+       "normal = [nan, 1.0, 0.0]", {"\"normal\" = [nan, 1, 0]: must contain finite numbers"}, true},
+      {"2-vector normal", [](Toml& t) { t.attitude = "[attitude]\nlaw = \"fixed-inertial\"\nnormal = [1.0, 0.0]\n"; },
+       "normal = [1.0, 0.0]", {"\"normal\" = [1, 0]: must be an array of 3 numbers"}, true},
       {"unknown model with valid list", [](Toml& t) { t.forces = "[[forces]]\nmodel = \"drag\"\n"; }, "model = \"drag\"",
        {"\"model\" = \"drag\": unknown model; available: ", "gravity", "prp.spherical.ideal", "prp.spherical.optical",
         "srp.optical"},
@@ -527,7 +591,7 @@ TEST_F(ScenarioErrors, EveryBadInputNamesFileLineKeyValueAndRule) {
     ++checked;
   }
   RecordProperty("bad_inputs", checked);
-  EXPECT_GE(checked, 60);
+  EXPECT_GE(checked, 100);
 }
 
 TEST_F(ScenarioErrors, EmptyFileSaysWhatIsMissing) {
@@ -559,6 +623,92 @@ TEST_F(ScenarioErrors, ExceptionDuringTheRunIsAStatusNotAnEscape) {
   EXPECT_GT(out.result.t_end_s, 86400.0);
   EXPECT_LT(out.result.t_end_s, 13 * 86400.0);
   EXPECT_EQ(out.summary.at("status"), "error");
+}
+
+// ---- Issue 12: models listed twice, huge normals, values echoed whole in messages.
+
+// 1-based line of the n-th (0-based) occurrence of `line` in `text`.
+int nth_line_of(const std::string& text, const std::string& line, int n) {
+  std::istringstream in(text);
+  std::string l;
+  for (int k = 1; std::getline(in, l); ++k)
+    if (l == line && n-- == 0) return k;
+  ADD_FAILURE() << "line not in the text: " << line;
+  return -1;
+}
+
+TEST_F(ScenarioErrors, ModelListedTwiceNamesBothTablesLines) {
+  // The same model twice (adjacent or apart, with or without other keys): refused at the later table.
+  const std::vector<std::string> forces = {
+      "[[forces]]\nmodel = \"gravity\"\n\n[[forces]]\nmodel = \"gravity\"\n",
+      "[[forces]]\nmodel = \"gravity\"\n\n[[forces]]\nmodel = \"srp.optical\"\n\n[[forces]]\nmodel = \"gravity\"\nzonal_degree = 2\n",
+      "[[forces]]\nmodel = \"gravity\"\n\n[[forces]]\nmodel = \"srp.optical\"\n\n[[forces]]\nmodel = \"srp.optical\"\n",
+  };
+  const std::vector<std::string> twice = {"gravity", "gravity", "srp.optical"};
+  const std::vector<int> index = {1, 2, 2};
+  for (std::size_t i = 0; i < forces.size(); ++i) {
+    SCOPED_TRACE(forces[i]);
+    Toml t;
+    with_ac(t);
+    t.forces = forces[i];
+    const std::string msg = load_error(t.text());
+    const std::string line = "model = \"" + twice[i] + "\"";
+    const int first = nth_line_of(last_text_, line, 0), second = nth_line_of(last_text_, line, 1);
+    EXPECT_STARTS_WITH(msg, file_.string() + ":" + std::to_string(second) + ": forces[" + std::to_string(index[i]) +
+                                "]: \"model\" = \"" + twice[i] + "\": listed twice");
+    EXPECT_CONTAINS(msg, "earlier [[forces]] table at " + file_.string() + ":" + std::to_string(first));
+    EXPECT_CONTAINS(msg, "count twice");
+  }
+}
+
+TEST_F(ScenarioErrors, HugeAndTinyNormalsAreNormalisedNotZeroed) {
+  // |n|² overflows (1e200) or underflows (1e-200) in double: the law must still get x̂ (or the
+  // direction given), never a zero normal that silently switches SRP off.
+  const std::vector<std::pair<std::string, Eigen::Vector3d>> normals = {
+      {"[1e200, 0.0, 0.0]", {1, 0, 0}},
+      {"[1e308, 1e308, 0.0]", {M_SQRT1_2, M_SQRT1_2, 0}},
+      {"[-1.7e308, 0.0, 1.7e308]", {-M_SQRT1_2, 0, M_SQRT1_2}},
+      {"[1e-200, 0.0, 0.0]", {1, 0, 0}},
+      {"[0.0, 3e-300, 4e-300]", {0, 0.6, 0.8}},
+      {"[2.3e-308, 0.0, 0.0]", {1, 0, 0}},  // just above the smallest normal double
+  };
+  for (const auto& [text, want] : normals) {
+    SCOPED_TRACE(text);
+    Toml t;
+    t.attitude = "[attitude]\nlaw = \"fixed-inertial\"\nnormal = " + text + "\n";
+    const auto sc = load_scenario(write(t.text()));
+    const auto models = sailforce::host::compose(sc, *registry_, nullptr, {});
+    sailforce::host::AttitudeInput in;
+    in.r_gcrf_m = {7e6, 1e5, 2e5};
+    in.v_gcrf_mps = {0, 7.5e3, 0};
+    in.s_hat_gcrf = {0, 0, 1};
+    const Eigen::Vector3d n = models.law->rot_gcrf_from_body(in).col(2);
+    EXPECT_TRUE(n.allFinite());
+    EXPECT_NEAR(n.norm(), 1.0, 1e-14);
+    EXPECT_LT((n - want).norm(), 1e-14) << n.transpose();
+  }
+}
+
+TEST_F(ScenarioErrors, ValuesAndKeysEchoedInMessagesAreClipped) {
+  // A 1 MB value (or key) is cut to 200 bytes in the message, with its size noted.
+  const std::string big(1 << 20, 'v');
+  const std::vector<std::pair<std::string, std::function<void(Toml&)>>> cases = {
+      {"name", [&](Toml& t) { t.top = "name = \"" + big + "/\"\n"; }},
+      {"integrator", [&](Toml& t) { t.propagation += "integrator = \"" + big + "\"\n"; }},
+      {"unknown key", [&](Toml& t) { t.propagation += big + " = 1\n"; }},
+      {"epoch", [&](Toml& t) { t.epoch = "[epoch]\nutc = \"" + big + "\"\n"; }},
+      {"spacecraft name", [&](Toml& t) { t.spacecraft = "[spacecraft]\nname = \"" + big + "\"\n"; }},
+      {"array of strings", [&](Toml& t) { t.propagation += "abs_tol = [\"" + big + "\", \"" + big + "\"]\n"; }},
+  };
+  for (const auto& [what, edit] : cases) {
+    SCOPED_TRACE(what);
+    Toml t;
+    edit(t);
+    const std::string msg = load_error(t.text());
+    EXPECT_STARTS_WITH(msg, file_.string() + ":");
+    EXPECT_LT(msg.size(), 3000u) << msg.substr(0, 400);
+    EXPECT_CONTAINS(msg, " bytes)");
+  }
 }
 
 }  // namespace

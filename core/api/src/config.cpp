@@ -1,4 +1,5 @@
 #include <sailforce/config.hpp>
+#include <sailforce/io/names.hpp>
 
 #include <algorithm>
 #include <charconv>
@@ -21,6 +22,39 @@ std::string format_number(double v) {
   char buf[32];
   const auto res = std::to_chars(buf, buf + sizeof buf, v);
   return std::string(buf, res.ptr);
+}
+
+// Bounds of what a message echoes from the input: a 1 MB value or key is cut (with its size
+// noted), so that an error stays readable and a log line bounded.
+constexpr std::size_t kMaxEchoBytes = 200;
+constexpr std::size_t kMaxRuleBytes = 2000;  // rules may quote a value or list the valid keys
+
+std::string clip(std::string_view text, std::size_t max_bytes = kMaxEchoBytes) {
+  return io::clip_for_message(text, max_bytes);
+}
+
+// A string value as a message shows it: quoted, control characters escaped (a newline in a value
+// must not start a new line of the message), cut to kMaxEchoBytes.
+std::string quoted_for_message(std::string_view s) {
+  std::string out;
+  for (const char c : clip(s)) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '\n') {
+      out += "\\n";
+    } else if (c == '\r') {
+      out += "\\r";
+    } else if (c == '\t') {
+      out += "\\t";
+    } else if (u < 0x20 || u == 0x7f) {
+      static const char* hex = "0123456789abcdef";
+      out += "\\x";
+      out += hex[u >> 4];
+      out += hex[u & 15];
+    } else {
+      out += c;
+    }
+  }
+  return "\"" + out + "\"";
 }
 
 std::size_t edit_distance(std::string_view a, std::string_view b) {
@@ -109,7 +143,7 @@ std::string ConfigNode::to_display() const {
     case Kind::kBool: return b_ ? "true" : "false";
     case Kind::kInteger: return std::to_string(i_);
     case Kind::kNumber: return format_number(d_);
-    case Kind::kString: return "\"" + s_ + "\"";
+    case Kind::kString: return quoted_for_message(s_);
     case Kind::kArray: {
       std::string out = "[";
       for (std::size_t i = 0; i < items_.size() && i < 4; ++i)
@@ -169,16 +203,16 @@ void ConfigView::fail(std::string_view key, std::string_view rule) const {
   } else {
     msg = position_prefix(position());
   }
-  if (!path_.empty()) msg += path_ + ": ";
-  msg += "\"" + std::string(key) + "\"";
-  if (n) msg += " = " + n->to_display();
-  msg += ": " + std::string(rule);
+  if (!path_.empty()) msg += clip(path_) + ": ";
+  msg += quoted_for_message(key);
+  if (n) msg += " = " + clip(n->to_display());
+  msg += ": " + clip(rule, kMaxRuleBytes);
   throw ConfigError(msg);
 }
 
 void ConfigView::fail_table(std::string_view rule) const {
   std::string msg = position_prefix(position());
-  msg += (path_.empty() ? std::string("scenario") : path_) + ": " + std::string(rule);
+  msg += (path_.empty() ? std::string("scenario") : clip(path_)) + ": " + clip(rule, kMaxRuleBytes);
   throw ConfigError(msg);
 }
 

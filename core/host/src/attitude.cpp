@@ -5,7 +5,9 @@
 #include <sailforce/steering/attitude.hpp>
 #include <sailforce/steering/cone_angle.hpp>
 
+#include <cfloat>
 #include <cmath>
+#include <string>
 
 namespace sailforce::host {
 namespace {
@@ -17,14 +19,28 @@ Matrix3d frame_for(const Vector3d& n_hat, const AttitudeInput& in) {
   return steering::rotation_from_normal(n_hat, in.r_gcrf_m);
 }
 
+/// The unit vector along `key` (three components of any scale). Scaled by the largest |component|
+/// first: [1e200, 0, 0] would overflow |n|² to inf (and normalise to a zero normal, silently no
+/// SRP) and [1e-200, 0, 0] would underflow it to 0. Zero, non-finite and subnormal-only vectors
+/// have no reliable direction and are refused.
+Vector3d unit_vector(const ConfigView& cfg, std::string_view key) {
+  const Vector3d v = cfg.vector3(key);  // three finite numbers
+  const double scale = v.cwiseAbs().maxCoeff();
+  if (!std::isfinite(scale)) cfg.fail(key, "must be a finite vector");
+  if (scale == 0.0) cfg.fail(key, "must be a non-zero vector (GCRF components)");
+  if (scale < DBL_MIN)
+    cfg.fail(key, "must have a component of magnitude >= 2.2e-308 (subnormal components give no reliable direction)");
+  const Vector3d u = (v / scale).normalized();  // |v / scale| in [1, sqrt(3)]
+  if (!u.allFinite() || std::abs(u.norm() - 1.0) > 1e-12) cfg.fail(key, "has no direction that can be normalised");
+  return u;
+}
+
 /// n̂ fixed in GCRF.
 class FixedInertial final : public AttitudeLaw {
  public:
   explicit FixedInertial(const ConfigView& cfg) {
     cfg.allow_only({"law", "normal"});
-    const Vector3d n = cfg.vector3("normal");
-    cfg.require(n.norm() > 1e-12, "normal", "must be a non-zero vector (GCRF components)");
-    n_hat_ = n.normalized();
+    n_hat_ = unit_vector(cfg, "normal");
   }
   Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const override { return frame_for(n_hat_, in); }
   std::string name() const override { return "fixed-inertial"; }

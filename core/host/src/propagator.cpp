@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <sstream>
 
@@ -23,7 +24,8 @@ Dynamics::Dynamics(const std::vector<ForceTerm>& forces, const AttitudeLaw& law,
       tt_minus_utc_s_(tt_minus_utc_s),
       // Pad the table: adaptive steps overshoot the end by up to one step.
       sun_(env.sun_ephemeris, t0_tt_s - 86400.0, t0_tt_s + duration_s + 86400.0),
-      earth_(env.earth_rotation, t0_tt_s, tt_minus_utc_s) {}
+      earth_(env.earth_rotation, t0_tt_s, tt_minus_utc_s),
+      impact_radius_m_(kEarthRadius_m) {}
 
 AttitudeInput Dynamics::attitude_input(double t_s, const State& x) const {
   AttitudeInput in;
@@ -87,6 +89,10 @@ std::string describe_vector(const Eigen::Vector3d& a) {
 }  // namespace
 
 void Dynamics::operator()(const State& x, State& dxdt, double t_s) const {
+  // Impact before forces: no model is ever asked for an acceleration below the impact radius.
+  const double r = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
+  if (r < impact_radius_m_)
+    throw BelowImpactRadius("state below the impact radius at " + describe_state(t0_tt_s_ + t_s, x));
   const EvalContext ctx = context(t_s, x);
   Eigen::Vector3d a = Eigen::Vector3d::Zero();
   for (const auto& f : forces_) {
@@ -125,8 +131,9 @@ class Stepper {
  public:
   virtual ~Stepper() = default;
   virtual void initialize(const State& x, double t, double dt) = 0;
-  /// One accepted step; returns false if the step size underflowed.
-  virtual bool do_step(const std::function<void(const State&, State&, double)>& sys) = 0;
+  /// One accepted step; returns false if the step size fell below min_step (0 while the
+  /// propagator shortens steps towards an impact on purpose).
+  virtual bool do_step(const std::function<void(const State&, State&, double)>& sys, double min_step) = 0;
   virtual void calc_state(double t, State& x) const = 0;
   /// The state at t in [previous_time, current_time] as accurate as a step of the method, for the
   /// end state and event restarts (default: the interpolant, when that is as accurate).
@@ -147,15 +154,15 @@ using Checker = odeint::default_error_checker<double, Algebra, Operations>;
 class Dp54 final : public Stepper {
  public:
   using Controlled = odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<State>, Checker>;
-  Dp54(double abs_tol, double rel_tol, double min_step) : dense_(Controlled(Checker(abs_tol, rel_tol, 1.0, 0.0))), min_step_(min_step) {}
+  Dp54(double abs_tol, double rel_tol) : dense_(Controlled(Checker(abs_tol, rel_tol, 1.0, 0.0))) {}
   void initialize(const State& x, double t, double dt) override { dense_.initialize(x, t, dt); }
-  bool do_step(const std::function<void(const State&, State&, double)>& sys) override {
+  bool do_step(const std::function<void(const State&, State&, double)>& sys, double min_step) override {
     try {
       dense_.do_step(std::ref(sys));
     } catch (const odeint::step_adjustment_error&) {
       return false;
     }
-    return dense_.current_time() - dense_.previous_time() >= min_step_;
+    return dense_.current_time() - dense_.previous_time() >= min_step;
   }
   void calc_state(double t, State& x) const override { dense_.calc_state(t, x); }
   const State& current_state() const override { return dense_.current_state(); }
@@ -165,7 +172,6 @@ class Dp54 final : public Stepper {
 
  private:
   mutable odeint::dense_output_runge_kutta<Controlled> dense_;
-  double min_step_;
 };
 
 /// Fehlberg 7(8) (odeint's controlled stepper; the 8th-order solution is propagated) with
@@ -174,14 +180,14 @@ class Dp54 final : public Stepper {
 class Rkf78 final : public Stepper {
  public:
   using Controlled = odeint::controlled_runge_kutta<odeint::runge_kutta_fehlberg78<State>, Checker>;
-  Rkf78(double abs_tol, double rel_tol, double min_step) : ctrl_(Checker(abs_tol, rel_tol, 1.0, 0.0)), min_step_(min_step) {}
+  Rkf78(double abs_tol, double rel_tol) : ctrl_(Checker(abs_tol, rel_tol, 1.0, 0.0)) {}
   void initialize(const State& x, double t, double dt) override {
     x1_ = x;
     t1_ = t;
     dt_ = dt;
     have_deriv_ = false;
   }
-  bool do_step(const std::function<void(const State&, State&, double)>& sys) override {
+  bool do_step(const std::function<void(const State&, State&, double)>& sys, double min_step) override {
     if (!have_deriv_) {
       sys(x1_, f1_, t1_);
       have_deriv_ = true;
@@ -192,7 +198,7 @@ class Rkf78 final : public Stepper {
     State x = x1_;
     double t = t1_;
     for (int tries = 0; tries < 500; ++tries) {
-      if (std::abs(dt_) < min_step_) return false;
+      if (std::abs(dt_) < min_step) return false;
       if (ctrl_.try_step(std::ref(sys), x, f0_, t, dt_) == odeint::success) {
         x1_ = x;
         t1_ = t;
@@ -239,7 +245,6 @@ class Rkf78 final : public Stepper {
 
  private:
   Controlled ctrl_;
-  double min_step_;
   State x0_{}, x1_{}, f0_{}, f1_{};
   double t0_ = 0, t1_ = 0, dt_ = 0;
   bool have_deriv_ = false;
@@ -279,12 +284,13 @@ PropagationResult propagate(Dynamics& dyn, const State& x0, const PropagationSet
   };
   std::unique_ptr<Stepper> st;
   if (s.integrator == "rkf78")
-    st = std::make_unique<Rkf78>(s.abs_tol, s.rel_tol, s.min_step_s);
+    st = std::make_unique<Rkf78>(s.abs_tol, s.rel_tol);
   else
-    st = std::make_unique<Dp54>(s.abs_tol, s.rel_tol, s.min_step_s);
+    st = std::make_unique<Dp54>(s.abs_tol, s.rel_tol);
 
   const double t_end = s.duration_s;
   const double r_min = kEarthRadius_m + s.min_altitude_m;
+  dyn.set_impact_radius(r_min);
   auto radius = [](const State& x) { return std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]); };
   const bool shadow_events = s.shadow_events && dyn.shadow_enabled();
   const bool switch_events = s.switch_events && dyn.law_has_switch();
@@ -295,6 +301,18 @@ PropagationResult propagate(Dynamics& dyn, const State& x0, const PropagationSet
   if (shadow_events) dyn.freeze_sunlit(dyn.shadow_function(0.0, x0) > 0.0 ? 1 : 0);
   if (switch_events) dyn.freeze_branch(sign_of(dyn.switching_function(0.0, x0)));
   long long next_out = 1;
+  // Impact approach: a step whose stages reach below r_min is dropped (the RHS refuses to call the
+  // models there) and retried from the last accepted state with half the length, until the
+  // length is below the time tolerance of the event location (as locate_crossing's); the last
+  // accepted state is then the impact, within that time of the crossing. Steps shorter than
+  // min_step_s are on purpose then, not an underflow.
+  bool approaching = false;
+  int approach_attempts = 0;
+  constexpr int kMaxApproachAttempts = 4000;  // ~40 halvings, a few attempts each: far above need
+  const auto impact_message = [&](double at_t) {
+    return "altitude fell below " + std::to_string(s.min_altitude_m / 1000.0) + " km at t = " + std::to_string(at_t) +
+           " s";
+  };
   auto output_time = [&](long long k) { return static_cast<double>(k) * s.output_step_s; };
   try {
     if (on_output) on_output(0.0, x0);
@@ -319,7 +337,27 @@ PropagationResult propagate(Dynamics& dyn, const State& x0, const PropagationSet
       }
       const double t_prev = st->current_time();
       const State x_prev = st->current_state();
-      if (!st->do_step(sys)) {
+      const double h_try = std::abs(st->current_dt());
+      bool stepped = false;
+      try {
+        stepped = st->do_step(sys, approaching ? 0.0 : s.min_step_s);
+      } catch (const BelowImpactRadius&) {
+        const double h = 0.5 * h_try;
+        const double h_tol = std::max(1e-9, 8.0 * std::numeric_limits<double>::epsilon() * std::abs(t_prev));
+        if (h < h_tol || ++approach_attempts > kMaxApproachAttempts) {
+          ++res.events;
+          t = t_prev;
+          x = x_prev;
+          res.status = "impact";
+          res.message = impact_message(t);
+          if (on_output) on_output(t, x);
+          break;
+        }
+        approaching = true;
+        st->initialize(x_prev, t_prev, h);
+        continue;
+      }
+      if (!stepped) {
         res.status = "step_underflow";
         res.message = "step size fell below " + std::to_string(s.min_step_s) + " s at t = " + std::to_string(t_prev) + " s";
         t = t_prev;
@@ -329,6 +367,7 @@ PropagationResult propagate(Dynamics& dyn, const State& x0, const PropagationSet
       ++res.steps;
       double t_new = st->current_time();
       State x_new = st->current_state();
+      if (approaching && t_new - t_prev >= s.min_step_s) approaching = false;  // steps grew back
       // Earliest event in (t_prev, t_new]: impact, shadow boundary, law switch.
       double t_event = t_new + 1.0;
       int event_kind = 0;  // 1 impact, 2 shadow, 3 switch
@@ -371,13 +410,20 @@ PropagationResult propagate(Dynamics& dyn, const State& x0, const PropagationSet
       if (event_kind != 0) {
         ++res.events;
         t = t_event;
-        st->exact_state(sys, t_event, x);
         if (event_kind == 1) {
+          // t_event is just past the crossing (below r_min), where the RHS may refuse to call the
+          // models: then the interpolant of the accepted step gives the state there.
+          try {
+            st->exact_state(sys, t_event, x);
+          } catch (const BelowImpactRadius&) {
+            st->calc_state(t_event, x);
+          }
           res.status = "impact";
-          res.message = "altitude fell below " + std::to_string(s.min_altitude_m / 1000.0) + " km at t = " + std::to_string(t) + " s";
+          res.message = impact_message(t);
           if (on_output) on_output(t, x);
           break;
         }
+        st->exact_state(sys, t_event, x);
         if (event_kind == 2) dyn.freeze_sunlit(dyn.shadow_function(t, x) > 0.0 ? 1 : 0);
         if (event_kind == 3) dyn.freeze_branch(sign_of(dyn.switching_function(t, x)));
         st->initialize(x, t, std::max(st->current_dt(), 1.0));
@@ -386,6 +432,11 @@ PropagationResult propagate(Dynamics& dyn, const State& x0, const PropagationSet
         x = x_new;
       }
     }
+  } catch (const BelowImpactRadius&) {
+    // Reached below r_min outside a step (an event restart): the last accepted state is the impact.
+    ++res.events;
+    res.status = "impact";
+    res.message = impact_message(t);
   } catch (const ForceEvaluationError& e) {
     res.status = "model_error";
     res.message = e.what();

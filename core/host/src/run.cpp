@@ -1,5 +1,7 @@
 #include <sailforce/host/run.hpp>
 #include <sailforce/io/files.hpp>
+#include <sailforce/io/folders.hpp>
+#include <sailforce/io/names.hpp>
 
 #include <sailforce/astro/elements.hpp>
 #include <sailforce/astro/time.hpp>
@@ -56,6 +58,26 @@ StateReport report_state(const State& x) {
 
 void write_file_atomic(const fs::path& file, const std::string& text) { io::write_file_atomic(file, text); }
 
+const std::vector<std::string>& run_output_files() {
+  static const std::vector<std::string> files = {"summary.json", "trajectory.csv", "trajectory.oem"};
+  return files;
+}
+
+void prepare_run_folder(const fs::path& out_dir) {
+  io::ensure_writable_dir(out_dir);
+  // Whatever this run does not write (csv = false, ...) must not survive from an earlier run
+  // beside the new summary; summary.json goes first, so a run stopped half-way leaves none.
+  for (const std::string& f : run_output_files()) io::remove_if_exists(out_dir / f);
+}
+
+void remove_stale_summary(const fs::path& out_dir) noexcept {
+  try {
+    io::remove_if_exists(out_dir / "summary.json");
+  } catch (const std::exception&) {
+    // Best effort on a path that already failed: the caller reports the first error.
+  }
+}
+
 namespace {
 
 nlohmann::json elements_json(const State& x) {
@@ -63,6 +85,19 @@ nlohmann::json elements_json(const State& x) {
   return {{"semi_major_axis_km", r.a_km}, {"eccentricity", r.e},       {"inclination_deg", r.i_deg},
           {"raan_deg", r.raan_deg},       {"arg_perigee_deg", r.argp_deg}, {"true_anomaly_deg", r.ta_deg},
           {"altitude_km", r.altitude_km}};
+}
+
+// OBJECT_NAME/OBJECT_ID of the OEM. Loaded scenarios have a checked object_name
+// (scenario.cpp); one built in code falls back to its name, and a value that would break the
+// header (empty, several lines) is refused rather than written.
+std::string oem_object_name(const Scenario& sc) {
+  const std::string& name = sc.object_name.empty() ? sc.name : sc.object_name;
+  if (name.empty()) throw std::invalid_argument("OEM OBJECT_NAME: the spacecraft and the scenario have no name");
+  if (const auto problem = io::single_line_problem(name))
+    throw std::invalid_argument("OEM OBJECT_NAME \"" + io::clip_for_message(name) + "\": " + *problem);
+  if (const auto problem = io::single_line_problem(sc.name))
+    throw std::invalid_argument("OEM COMMENT: scenario name \"" + io::clip_for_message(sc.name) + "\": " + *problem);
+  return name;
 }
 
 std::string now_utc_iso() {
@@ -101,12 +136,10 @@ class ProgressBar {
 }  // namespace
 
 RunOutcome run_scenario(const Scenario& sc, ComposedModels& models, const fs::path& out_dir, const RunOptions& opt) {
-  if (opt.write_files) {
-    // A previous summary would claim success for the files this run replaces; remove it before
-    // anything can fail half-way (a killed run then leaves no summary at all).
-    std::error_code ec;
-    fs::remove(out_dir / "summary.json", ec);
-  }
+  // The output folder is checked (and emptied of earlier outputs) before the propagation, so a
+  // long run is never lost because its results cannot be written.
+  const std::string object = opt.write_files && sc.output.oem ? oem_object_name(sc) : std::string();
+  if (opt.write_files) prepare_run_folder(out_dir);
   Dynamics dyn(models.forces, *models.law, sc.environment, sc.t0_tt_s, sc.tt_minus_utc_s, sc.propagation.duration_s);
   std::string csv, oem_lines;
   if (opt.write_files) {
@@ -178,7 +211,6 @@ RunOutcome run_scenario(const Scenario& sc, ComposedModels& models, const fs::pa
   out.summary = j;
 
   if (opt.write_files) {
-    fs::create_directories(out_dir);
     if (sc.output.csv) write_file_atomic(out_dir / "trajectory.csv", csv);
     if (sc.output.oem) {
       std::string oem;
@@ -186,7 +218,6 @@ RunOutcome run_scenario(const Scenario& sc, ComposedModels& models, const fs::pa
       oem += "CREATION_DATE = " + now_utc_iso() + "\n";
       oem += "ORIGINATOR = sailforce\n\n";
       oem += "META_START\n";
-      const std::string object = sc.spacecraft().text_or("name", sc.name);
       oem += "OBJECT_NAME = " + object + "\n";
       oem += "OBJECT_ID = " + object + "\n";
       oem += "CENTER_NAME = EARTH\n";

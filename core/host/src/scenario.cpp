@@ -5,8 +5,10 @@
 #include <sailforce/astro/time.hpp>
 #include <sailforce/constants.hpp>
 #include <sailforce/host/toml_reader.hpp>
+#include <sailforce/io/names.hpp>
 
 #include <cmath>
+#include <map>
 
 namespace sailforce::host {
 
@@ -60,6 +62,13 @@ void parse_orbit(Scenario& sc, const ConfigView& orbit) {
     // Bounds that keep the state finite and meaningful (1e8 km: 65 times the Earth's Hill sphere).
     orbit.require(r.norm() < kMaxOrbitRadius_m, "position_km", "must be within 1e8 km of the Earth (|r| < 1e8 km)");
     orbit.require(v.norm() < kSpeedOfLight_mps, "velocity_km_s", "must be below the speed of light");
+    // The summary reports osculating elements of the start and the end: a state that has none
+    // (v = 0, v parallel to r) must be refused here, not after the whole propagation.
+    try {
+      (void)astro::cartesian_to_elements({r, v}, kEarthMu_m3ps2);
+    } catch (const std::exception& e) {
+      orbit.fail("velocity_km_s", std::string("the state gives no orbit: ") + e.what());
+    }
     o.from_elements = false;
     o.state = {r.x(), r.y(), r.z(), v.x(), v.y(), v.z()};
     return;
@@ -75,8 +84,8 @@ void parse_orbit(Scenario& sc, const ConfigView& orbit) {
                 "must give an orbit within 1e8 km of the Earth (a < 1e8 km)");
   o.eccentricity = orbit.number_or("eccentricity", 0.0);
   orbit.require(o.eccentricity >= 0.0 && o.eccentricity < 1.0, "eccentricity", "must be in [0, 1) (elliptic orbits)");
-  const char* a_key = orbit.has("semi_major_axis_km") ? "semi_major_axis_km" : "altitude_km";
-  orbit.require(o.semi_major_axis_m * (1.0 - o.eccentricity) > kEarthRadius_m, a_key,
+  orbit.require(o.semi_major_axis_m * (1.0 - o.eccentricity) > kEarthRadius_m,
+                orbit.has("semi_major_axis_km") ? "semi_major_axis_km" : "altitude_km",
                 "perigee must be above the Earth's surface (a (1 - e) > 6378.1363 km)");
   const double inc = orbit.number("inclination_deg");
   orbit.require(inc >= 0.0 && inc <= 180.0, "inclination_deg", "must be in [0, 180]");
@@ -93,13 +102,14 @@ void parse_orbit(Scenario& sc, const ConfigView& orbit) {
   }
   o.arg_perigee_rad = orbit.number_or("arg_perigee_deg", 0.0) * kDegToRad;
   o.true_anomaly_rad = orbit.number_or("true_anomaly_deg", 0.0) * kDegToRad;
+  const char* a_key = orbit.has("semi_major_axis_km") ? "semi_major_axis_km" : "altitude_km";
   astro::KeplerElements el{o.semi_major_axis_m, o.eccentricity, o.inclination_rad,
                            o.raan_rad,          o.arg_perigee_rad, o.true_anomaly_rad};
   astro::CartesianState cs;
   try {
     cs = astro::elements_to_cartesian(el, kEarthMu_m3ps2);
   } catch (const std::exception& e) {
-    orbit.fail_table(std::string("elements give no valid state: ") + e.what());
+    orbit.fail(a_key, std::string("the elements give no valid state: ") + e.what());
   }
   o.state = {cs.r_m.x(), cs.r_m.y(), cs.r_m.z(), cs.v_mps.x(), cs.v_mps.y(), cs.v_mps.z()};
   const double r0 = cs.r_m.norm();
@@ -150,6 +160,49 @@ void parse_environment(Scenario& sc, const ConfigView& e) {
   sc.environment.shadow = e.choice("shadow", {"conical", "none"}, "conical");
 }
 
+// The scenario name is the default output folder (results/<name>): one path component, so that
+// "..", "../x", "a/b" or "" can never write outside results/.
+void parse_name(Scenario& sc, const ConfigView& top, const std::filesystem::path& file) {
+  sc.name = top.text_or("name", file.stem().string());
+  if (const auto problem = io::file_component_problem(sc.name)) {
+    const std::string rule = "cannot be the output folder name results/<name>: " + *problem +
+                             " (one path component of 1-200 bytes: no '/', '\\', control character, "
+                             "not \".\" or \"..\")";
+    top.fail("name", top.has("name") ? rule : "missing, and the file stem " + rule);
+  }
+}
+
+// The OEM's OBJECT_NAME and OBJECT_ID: one line (a newline would inject header lines such as a
+// second REF_FRAME), and not empty (CCSDS requires a value).
+void parse_object_name(Scenario& sc, const ConfigView& spacecraft) {
+  sc.object_name = spacecraft.text_or("name", sc.name);
+  if (sc.object_name.empty()) spacecraft.fail("name", "must not be empty (it is the OEM OBJECT_NAME)");
+  if (const auto problem = io::single_line_problem(sc.object_name))
+    spacecraft.fail("name", "cannot be the OEM OBJECT_NAME: " + *problem + " (one line of 1-200 bytes)");
+}
+
+// Every [[forces]] table is one term of the sum of accelerations: the same model in two tables
+// would add its force twice, which no scenario means (combine the keys in one table).
+void check_forces(const ConfigView& top, const ConfigNode& forces) {
+  std::map<std::string, const ConfigNode*> seen;  // model name -> its `model` value
+  for (std::size_t i = 0; i < forces.items().size(); ++i) {
+    const ConfigNode& t = forces.items()[i];
+    const ConfigView v(&t, "forces[" + std::to_string(i) + "]");
+    if (t.kind() != ConfigNode::Kind::kTable) top.fail("forces", "must be an array of tables: write [[forces]]");
+    const std::string model = v.text("model");
+    if (const auto problem = io::single_line_problem(model)) v.fail("model", "is not a model name: " + *problem);
+    const ConfigNode* node = t.find("model");
+    const auto [it, fresh] = seen.emplace(model, node);
+    if (!fresh) {
+      const SourcePosition& first = it->second->position();
+      v.fail("model", "listed twice: also in an earlier [[forces]] table" +
+                          (first.line > 0 ? " at " + first.file + ":" + std::to_string(first.line) : std::string()) +
+                          "; each table adds its force to the sum, so the force would count twice (put all of the "
+                          "model's keys in one table)");
+    }
+  }
+}
+
 }  // namespace
 
 Scenario scenario_from_tree(ConfigNode root, const std::filesystem::path& file) {
@@ -159,24 +212,19 @@ Scenario scenario_from_tree(ConfigNode root, const std::filesystem::path& file) 
   const ConfigView top = sc.root_view();
   top.allow_only({"name", "description", "epoch", "orbit", "spacecraft", "attitude", "forces", "propagation",
                   "environment", "output"});
-  sc.name = top.text_or("name", file.stem().string());
-  top.require(!sc.name.empty() && sc.name.find('/') == std::string::npos, "name", "must be a non-empty file name");
+  parse_name(sc, top, file);
+  (void)top.text_or("description", "");  // free text, written nowhere: only its type is checked
   parse_epoch(sc, top.child("epoch"));
   parse_orbit(sc, top.child("orbit"));
   if (!top.has("spacecraft")) top.fail("spacecraft", "missing table [spacecraft]");
-  (void)top.child("spacecraft");  // type check
+  parse_object_name(sc, top.child("spacecraft"));
   if (!top.has("attitude")) top.fail("attitude", "missing table [attitude] with law = \"...\"");
   (void)top.child("attitude");
   const ConfigNode* forces = sc.root.find("forces");
   if (!forces) top.fail("forces", "missing: add at least one [[forces]] table with model = \"...\"");
   if (forces->kind() != ConfigNode::Kind::kArray) top.fail("forces", "must be an array of tables: write [[forces]]");
   if (forces->items().empty()) top.fail("forces", "must contain at least one [[forces]] table");
-  for (std::size_t i = 0; i < forces->items().size(); ++i) {
-    const ConfigNode& t = forces->items()[i];
-    const ConfigView v(&t, "forces[" + std::to_string(i) + "]");
-    if (t.kind() != ConfigNode::Kind::kTable) top.fail("forces", "must be an array of tables: write [[forces]]");
-    (void)v.text("model");
-  }
+  check_forces(top, *forces);
   parse_propagation(sc, top.child("propagation"));
   parse_environment(sc, top.child("environment"));
   if (const ConfigView out = top.child("output"); out.valid()) {
@@ -189,6 +237,26 @@ Scenario scenario_from_tree(ConfigNode root, const std::filesystem::path& file) 
 
 Scenario load_scenario(const std::filesystem::path& file) {
   return scenario_from_tree(read_toml_file(file), file);
+}
+
+}  // namespace sailforce::host
+
+namespace sailforce::host {
+
+std::optional<std::string> scenario_output_name(const std::filesystem::path& file) noexcept {
+  try {
+    const ConfigNode root = read_toml_file(file);
+    const ConfigNode* name = root.find("name");
+    std::string out = file.stem().string();
+    if (name) {
+      if (name->kind() != ConfigNode::Kind::kString) return std::nullopt;
+      out = name->as_string();
+    }
+    if (io::file_component_problem(out)) return std::nullopt;
+    return out;
+  } catch (...) {
+    return std::nullopt;  // unreadable or malformed: the name is not known
+  }
 }
 
 }  // namespace sailforce::host

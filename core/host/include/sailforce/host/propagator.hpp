@@ -31,6 +31,14 @@ class ForceEvaluationError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The state is below the impact radius (Earth radius + min_altitude_km), where the force models
+/// are not evaluated: below the surface a model may throw or return NaN, which would turn an
+/// impact into a "model_error". propagate() shortens the step and ends the run with "impact".
+class BelowImpactRadius : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// The equations of motion: Σ model accelerations at (t, r, v), with the attitude from the law.
 class Dynamics {
  public:
@@ -41,8 +49,12 @@ class Dynamics {
   /// shadow/branch modes when set.
   EvalContext context(double t_s, const State& x) const;
   AttitudeInput attitude_input(double t_s, const State& x) const;
-  /// dx/dt. Throws ForceEvaluationError.
+  /// dx/dt. Throws ForceEvaluationError, or BelowImpactRadius (before any model is called) when
+  /// |r| < the impact radius.
   void operator()(const State& x, State& dxdt, double t_s) const;
+  /// Radius [m] below which operator() calls no model (default: the Earth's surface).
+  void set_impact_radius(double r_m) { impact_radius_m_ = r_m; }
+  double impact_radius() const { return impact_radius_m_; }
 
   /// Continuous shadow function (> 0 sunlit, < 0 inside the penumbra cone) at t, x.
   double shadow_function(double t_s, const State& x) const;
@@ -68,6 +80,7 @@ class Dynamics {
   EarthRotation earth_;
   int frozen_sunlit_ = -1;
   int frozen_branch_ = 0;
+  double impact_radius_m_;
 };
 
 /// Integrator settings ([propagation]).

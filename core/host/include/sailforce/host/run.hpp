@@ -46,8 +46,21 @@ struct RunOutcome {
   nlohmann::json summary;  ///< what summary.json holds
 };
 
-/// Propagates a composed scenario. With write_files, writes trajectory.csv, trajectory.oem and
-/// summary.json into `out_dir` (created), each under a temporary name renamed when complete;
+/// The files a run may write into its output folder (whichever outputs are enabled).
+const std::vector<std::string>& run_output_files();
+
+/// Makes `out_dir` ready for a run: created if missing, checked to be a writable directory, and
+/// every file of run_output_files() removed (never following a link). Throws io::FileError
+/// naming the folder or file.
+void prepare_run_folder(const std::filesystem::path& out_dir);
+
+/// Removes `out_dir`/summary.json if it exists, ignoring errors: after a failed validation, an
+/// earlier summary must not claim success for this run.
+void remove_stale_summary(const std::filesystem::path& out_dir) noexcept;
+
+/// Propagates a composed scenario. With write_files, first prepares `out_dir`
+/// (prepare_run_folder: before any propagation), then writes trajectory.csv, trajectory.oem and
+/// summary.json, each atomically (an exclusive temporary renamed: no planted link is followed);
 /// summary.json is written last, so a summary with "status": "completed" means a complete run.
 RunOutcome run_scenario(const Scenario& sc, ComposedModels& models, const std::filesystem::path& out_dir,
                         const RunOptions& options);

@@ -7,6 +7,7 @@
 #include <sailforce/host/propagator.hpp>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,7 +25,8 @@ struct InitialOrbit {
 
 struct Scenario {
   std::filesystem::path file;
-  std::string name;           ///< `name` key, or the file stem
+  std::string name;           ///< `name` key, or the file stem: one path component (output folder)
+  std::string object_name;    ///< [spacecraft] `name`, or `name`: one line, not empty (OEM OBJECT_NAME)
   ConfigNode root;            ///< owns the whole tree; every view below points into it
   std::string epoch_utc;      ///< as written
   double t0_tt_s = 0.0;       ///< TT seconds since J2000
@@ -49,6 +51,10 @@ struct Scenario {
 /// are ConfigErrors naming the file, the line, the key and the value. Force-model and attitude
 /// keys are checked later by the model and the law themselves.
 Scenario load_scenario(const std::filesystem::path& file);
+/// The output folder name (`name`, or the file stem) of a scenario file that may fail to load for
+/// other reasons: nullopt if the file cannot be parsed or the name is not one path component.
+/// Used to clear a stale summary after a failed validation.
+std::optional<std::string> scenario_output_name(const std::filesystem::path& file) noexcept;
 /// The same from an already-parsed tree (sweeps build scenarios in memory).
 Scenario scenario_from_tree(ConfigNode root, const std::filesystem::path& file);
 
