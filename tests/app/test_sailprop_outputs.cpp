@@ -2,6 +2,8 @@
 // docs/hardening.md): names that would escape results/, OEM header injection, planted symlinks,
 // a run owning its folder (no stale file beside a new summary), the folder checked before the
 // propagation, and impacts reported as "impact" even when a model faults below the surface.
+#include <nlohmann/json.hpp>
+
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -10,7 +12,6 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>

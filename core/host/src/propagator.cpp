@@ -367,7 +367,10 @@ PropagationResult propagate(Dynamics& dyn, const State& x0, const PropagationSet
       ++res.steps;
       double t_new = st->current_time();
       State x_new = st->current_state();
-      if (approaching && t_new - t_prev >= s.min_step_s) approaching = false;  // steps grew back
+      if (approaching && t_new - t_prev >= s.min_step_s) {  // steps grew back: the orbit passed by
+        approaching = false;
+        approach_attempts = 0;
+      }
       // Earliest event in (t_prev, t_new]: impact, shadow boundary, law switch.
       double t_event = t_new + 1.0;
       int event_kind = 0;  // 1 impact, 2 shadow, 3 switch
