@@ -5,4 +5,5 @@ add_subdirectory(astro)      # sailforce::astro       STATIC  time scales, frame
 add_subdirectory(radiation)  # sailforce::radiation   STATIC  optics, flat-plate response, view factors, shadow
 add_subdirectory(earth)      # sailforce::earth       STATIC  Earth flux: Knocke zonal model, gridded maps, zonal fits
 add_subdirectory(steering)   # sailforce::steering    STATIC  locally optimal cone angles
+add_subdirectory(geopotential)  # sailforce::geopotential STATIC  spherical-harmonic gravity fields, normalised Legendre functions
 add_subdirectory(host)       # sailforce::sailforce   registry, loader, scenario, propagator (apps and tests)

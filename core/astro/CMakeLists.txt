@@ -1,7 +1,9 @@
 add_library(sailforce_astro STATIC
   src/earth_rotation.cpp
   src/elements.cpp
+  src/moon.cpp
   src/sun.cpp
+  src/third_body.cpp
   src/time.cpp)
 add_library(sailforce::astro ALIAS sailforce_astro)
 target_include_directories(sailforce_astro PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>")

@@ -6,13 +6,22 @@ namespace sailforce::gravity {
 namespace {
 // Unnormalised zonal coefficients J_n = −C_n0 = −√(2n+1)·C̄_n0 of GGM03S (Tapley et al. 2007),
 // computed from the fully normalised C̄_n0 of the GGM03S file (degree 2..6).
-constexpr std::array<double, 7> kGgm03sJ = {0.0, 0.0, 1.0826353865e-3, -2.5325205372e-6, -1.6199892318e-6,
-                                            -2.2773849743e-7, 5.4068710090e-7};
+constexpr std::array<double, 7> kGgm03sJ = {
+    0.0, 0.0, 1.0826353865e-3, -2.5325205372e-6, -1.6199892318e-6, -2.2773849743e-7, 5.4068710090e-7};
 }  // namespace
 
 GravitySettings parse_gravity_settings(const ConfigView& cfg) {
-  cfg.allow_only({"model", "mu_km3_s2", "radius_km", "j2", "zonal_degree", "j3", "j4", "j5", "j6"});
+  cfg.allow_only({"model", "mu_km3_s2", "radius_km", "j2", "zonal_degree", "j3", "j4", "j5", "j6", "field",
+                  "field_file", "degree", "order"});
   GravitySettings s;
+  if (cfg.has("field")) {
+    s.field = cfg.choice("field", {"ggm03s"}, "ggm03s");
+    for (const char* key : {"radius_km", "zonal_degree", "j2", "j3", "j4", "j5", "j6"})
+      if (cfg.has(key)) cfg.fail(key, "not used with field (the field file has its own radius and zonal terms)");
+  } else {
+    for (const char* key : {"field_file", "degree", "order"})
+      if (cfg.has(key)) cfg.fail(key, "only used with field = \"ggm03s\"");
+  }
   s.mu_m3ps2 = cfg.number_or("mu_km3_s2", 398600.4415) * 1e9;
   cfg.require(s.mu_m3ps2 > 0.0, "mu_km3_s2", "must be > 0");
   s.radius_m = cfg.number_or("radius_km", 6378.1363) * 1e3;
@@ -35,7 +44,37 @@ GravitySettings parse_gravity_settings(const ConfigView& cfg) {
   }
   for (int n = 2; n <= 6; ++n)
     if (s.j[n] != 0.0) s.max_degree = n;
+  if (!s.field.empty()) {
+    if (!cfg.has("degree")) cfg.fail("degree", "required with field (0 ≤ order ≤ degree ≤ 180)");
+    const long long degree = cfg.integer("degree");
+    cfg.require(degree >= 0 && degree <= geopotential::kMaxFieldDegree, "degree", "must be in [0, 180]");
+    const long long order = cfg.integer_or("order", degree);
+    cfg.require(order >= 0 && order <= degree, "order", "must be in [0, degree]");
+    s.field_degree = static_cast<int>(degree);
+    s.field_order = static_cast<int>(order);
+    s.field_file = cfg.text_or("field_file", kShippedGgm03sFile);
+    cfg.require(!s.field_file.empty(), "field_file", "must not be empty");
+  }
   return s;
+}
+
+std::shared_ptr<const geopotential::SphericalHarmonicField> load_gravity_field(const ConfigView& cfg,
+                                                                               const PluginContext& ctx,
+                                                                               const GravitySettings& s) {
+  const char* key = cfg.has("field_file") ? "field_file" : "field";
+  const auto path = ctx.resolve_data(s.field_file, cfg, key);
+  try {
+    return std::make_shared<const geopotential::SphericalHarmonicField>(
+        geopotential::read_field_coefficients(path.string(), s.field_degree, s.field_order));
+  } catch (const std::exception& e) {
+    cfg.fail(key, e.what());
+  }
+}
+
+Eigen::Vector3d field_acceleration_gcrf_mps2(const geopotential::SphericalHarmonicField& field,
+                                             const Eigen::Vector3d& r_gcrf_m,
+                                             const Eigen::Matrix3d& rot_itrf_from_gcrf) {
+  return rot_itrf_from_gcrf.transpose() * field.acceleration_body_mps2(rot_itrf_from_gcrf * r_gcrf_m);
 }
 
 Eigen::Vector3d point_mass_acceleration_mps2(const Eigen::Vector3d& r_m, double mu_m3ps2) {
@@ -50,10 +89,10 @@ Eigen::Vector3d zonal_acceleration_mps2(const Eigen::Vector3d& r_m, const Gravit
   const double r = r_m.norm();
   const double u = r_m.z() / r;
   const Eigen::Vector3d r_hat = r_m / r;
-  double p_prev = 1.0, p = u;            // P_0, P_1
-  double dp_prev = 0.0, dp = 1.0;        // P_0', P_1'
+  double p_prev = 1.0, p = u;      // P_0, P_1
+  double dp_prev = 0.0, dp = 1.0;  // P_0', P_1'
   double radial = 0.0, polar = 0.0;
-  double ratio_n = s.radius_m / r;       // (R/r)^1
+  double ratio_n = s.radius_m / r;  // (R/r)^1
   for (int n = 2; n <= s.max_degree; ++n) {
     const double p_next = ((2 * n - 1) * u * p - (n - 1) * p_prev) / n;
     const double dp_next = dp_prev + (2 * n - 1) * p;  // P_n' = P_{n−2}' + (2n−1) P_{n−1}
