@@ -17,3 +17,8 @@ target_compile_definitions(bench_gridded PRIVATE SAILFORCE_SOURCE_DIR="${CMAKE_S
 add_executable(gridded_accuracy gridded_accuracy.cpp)
 target_link_libraries(gridded_accuracy PRIVATE sailforce::earth sailforce::radiation)
 target_compile_definitions(gridded_accuracy PRIVATE SAILFORCE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# Gravity field (20x20 … 180x180) and third-body terms: per-evaluation cost.
+add_executable(bench_forces bench_forces.cpp)
+target_link_libraries(bench_forces PRIVATE sailforce::geopotential sailforce::astro benchmark::benchmark)
+target_compile_definitions(bench_forces PRIVATE SAILFORCE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -70,9 +70,20 @@ class SphericalHarmonicField {
  private:
   int n_max_ = 0, m_max_ = 0;
   double radius_m_ = 0.0, gm_m3ps2_ = 0.0;
-  std::vector<double> c_, s_;                   // tri_index(n, m), n ≤ N
-  LegendreFactors f_;                           // recursion factors to degree N + 1
-  std::vector<double> g_plus_, g_minus_, g_z_;  // acceleration factors, n ≤ N
+  std::vector<double> c_, s_;  // tri_index(n, m), n ≤ N (for the potential)
+  LegendreFactors f_;          // recursion factors to degree N + 1 (the potential uses them directly)
+  // The evaluation's data packed order by order, so that its inner loops over n read memory
+  // contiguously (the triangular n(n+1)/2 + m layout strides by n).
+  struct Term {
+    double c, s, g_plus, g_minus, g_z;  // C̄_nm, S̄_nm and the acceleration factors
+  };
+  struct Recursion {
+    double a, b;  // a_nk, b_nk of legendre.hpp
+  };
+  std::vector<Term> terms_;       // order m: n = max(2, m) … N, from terms_begin_[m]
+  std::vector<int> terms_begin_;  // size M + 2
+  std::vector<Recursion> rec_;    // column k: n = k + 1 … N + 1, from rec_begin_[k]
+  std::vector<int> rec_begin_;    // size M + 3
 };
 
 }  // namespace sailforce::geopotential
