@@ -1,5 +1,6 @@
 # Dependency order. Plugins may link force_api, astro-free math libraries (radiation, earth,
-# steering) but never host; the check at the end enforces that.
+# steering, geopotential) and astro (third-body: the ERFA Moon) but never host; the check at the
+# end enforces that.
 add_subdirectory(api)        # sailforce::force_api   SHARED  the plugin API (plugins link only this)
 add_subdirectory(astro)      # sailforce::astro       STATIC  time scales, frames, elements, Sun, integrators' helpers
 add_subdirectory(radiation)  # sailforce::radiation   STATIC  optics, flat-plate response, view factors, shadow
