@@ -6,7 +6,8 @@ add_library(sailforce_earth STATIC
   src/knocke.cpp
   src/flux_config.cpp
   src/prp_settings.cpp
-  src/gridded_prp.cpp)
+  src/gridded_prp.cpp
+  src/geodesy.cpp)
 add_library(sailforce::earth ALIAS sailforce_earth)
 set_target_properties(sailforce_earth PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_include_directories(sailforce_earth PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>")

@@ -8,6 +8,7 @@ add_library(sailforce STATIC
   src/environment.cpp
   src/propagator.cpp
   src/run.cpp
+  src/spacecraft_keys.cpp
   src/sweep.cpp)
 add_library(sailforce::sailforce ALIAS sailforce)
 target_include_directories(sailforce PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>")

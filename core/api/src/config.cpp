@@ -1,4 +1,5 @@
 #include <sailforce/config.hpp>
+#include <sailforce/config_key_recorder.hpp>
 
 #include <algorithm>
 #include <charconv>
@@ -80,7 +81,23 @@ ConfigNode ConfigNode::table(SourcePosition pos) {
   return n;
 }
 
+namespace {
+// Innermost live recorder of this thread. find() tests it first: one load when none is alive.
+thread_local ConfigKeyRecorder* t_recorder = nullptr;
+}  // namespace
+
+ConfigKeyRecorder::ConfigKeyRecorder(const ConfigNode* table) : table_(table), outer_(t_recorder) { t_recorder = this; }
+ConfigKeyRecorder::~ConfigKeyRecorder() { t_recorder = outer_; }
+
+void ConfigKeyRecorder::note(const ConfigNode* table, std::string_view key) {
+  for (ConfigKeyRecorder* r = t_recorder; r; r = r->outer_) {
+    if (r->table_ != table) continue;
+    if (std::find(r->keys_.begin(), r->keys_.end(), key) == r->keys_.end()) r->keys_.emplace_back(key);
+  }
+}
+
 const ConfigNode* ConfigNode::find(std::string_view key) const {
+  if (t_recorder) ConfigKeyRecorder::note(this, key);
   for (const auto& [k, v] : entries_)
     if (k == key) return &v;
   return nullptr;

@@ -1,7 +1,9 @@
 #include <sailforce/host/run.hpp>
+#include <sailforce/host/spacecraft_keys.hpp>
 
 #include <sailforce/astro/elements.hpp>
 #include <sailforce/astro/time.hpp>
+#include <sailforce/config_key_recorder.hpp>
 #include <sailforce/constants.hpp>
 #include <sailforce/radiation/optics.hpp>
 
@@ -20,6 +22,8 @@ namespace fs = std::filesystem;
 ComposedModels compose(const Scenario& sc, const PluginRegistry& registry, const std::shared_ptr<spdlog::logger>& log,
                        const std::vector<fs::path>& data_dirs) {
   ComposedModels out;
+  // [spacecraft] keys the models look up while created are theirs (host/spacecraft_keys.hpp).
+  const ConfigKeyRecorder spacecraft_reads(sc.spacecraft().node());
   for (const ConfigView& f : sc.forces()) {
     const std::string model = f.text("model");
     PluginContext ctx;
@@ -40,8 +44,8 @@ ComposedModels compose(const Scenario& sc, const PluginRegistry& registry, const
     out.forces.push_back(std::move(term));
   }
   out.law = builtin_attitude_laws().create(sc.attitude(), sc.spacecraft());
-  // Validate the spacecraft table once even if no radiation model reads it (unknown keys).
-  sc.spacecraft().allow_only({"name", "optics", "characteristic_acceleration_mm_s2", "mass_kg", "sail_area_m2"});
+  // Unknown keys: the host's own plus those a composed model read, even if no radiation model reads them.
+  check_spacecraft_keys(sc.spacecraft(), spacecraft_reads.keys());
   return out;
 }
 
