@@ -55,13 +55,18 @@ double log_interpolate(double h, double h0, double rho0, double h1, double rho1)
   return rho0 * std::exp((h - h0) / (h1 - h0) * std::log(rho1 / rho0));
 }
 
+// Below the surface (a trajectory that has hit the Earth, which the host reports as an impact)
+// both models hold their 0 km density: finite wherever the integrator probes, even at r = 0.
+double at_or_above_surface_km(double altitude_km) { return std::max(altitude_km, 0.0); }
+
 }  // namespace
 
 std::span<const ExponentialLayer> vallado_table_8_4() { return kVallado84; }
 std::span<const HarrisPriesterNode> harris_priester_table() { return kHarrisPriester; }
 
 double exponential_density_kg_m3(double altitude_km) {
-  // The last layer whose base is at or below h; the first layer also serves h < 0.
+  altitude_km = at_or_above_surface_km(altitude_km);
+  // The last layer whose base is at or below h.
   auto it = std::upper_bound(kVallado84.begin(), kVallado84.end(), altitude_km,
                              [](double h, const ExponentialLayer& l) { return h < l.base_altitude_km; });
   const ExponentialLayer& l = it == kVallado84.begin() ? kVallado84.front() : *(it - 1);
@@ -69,6 +74,7 @@ double exponential_density_kg_m3(double altitude_km) {
 }
 
 MinMaxDensity harris_priester_min_max_kg_m3(double altitude_km) {
+  altitude_km = at_or_above_surface_km(altitude_km);
   // Interval i with h_i ≤ h < h_{i+1}, clamped to the first and last interval (extrapolation).
   auto it = std::upper_bound(kHarrisPriester.begin(), kHarrisPriester.end(), altitude_km,
                              [](double h, const HarrisPriesterNode& n) { return h < n.altitude_km; });

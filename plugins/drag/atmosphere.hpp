@@ -17,8 +17,8 @@ struct ExponentialLayer {
   double scale_height_km;
 };
 
-/// Vallado (2013), Table 8-4, 28 layers from 0 km; the 1000 km layer continues above 1000 km,
-/// the first layer below 0 km.
+/// Vallado (2013), Table 8-4, 28 layers from 0 km; the 1000 km layer continues above 1000 km.
+/// Below 0 km (inside the Earth) both models hold their 0 km density.
 std::span<const ExponentialLayer> vallado_table_8_4();
 
 /// ρ [kg/m³] of Table 8-4 at h [km]. Not continuous: each layer restarts at its own ρ₀ (jumps
@@ -36,8 +36,8 @@ struct HarrisPriesterNode {
 std::span<const HarrisPriesterNode> harris_priester_table();
 
 /// ρ_min(h) and ρ_max(h) [kg/m³]: exponential interpolation between the two nodes around h,
-/// each with its own scale height H = (h_{i+1} − h_i) / ln(ρ_i / ρ_{i+1}). Below 100 km and
-/// above 1000 km the first and last interval's exponential is extrapolated (continuous).
+/// each with its own scale height H = (h_{i+1} − h_i) / ln(ρ_i / ρ_{i+1}). Below 100 km (down to
+/// 0 km) and above 1000 km the first and last interval's exponential is extrapolated (continuous).
 struct MinMaxDensity {
   double min_kg_m3;
   double max_kg_m3;

@@ -63,6 +63,15 @@ TEST(ExponentialAtmosphere, LayerBoundariesShowThePublishedSmallJumps) {
   EXPECT_NEAR(max_jump, 1.36e-3, 1e-5);
 }
 
+TEST(Atmospheres, BelowTheSurfaceHoldTheirSeaLevelValue) {
+  // A probe inside the Earth (even r = 0, h ≈ −6378 km) stays finite: the 0 km density.
+  EXPECT_EQ(exponential_density_kg_m3(-6378.0), 1.225);
+  // Harris–Priester's 100–120 km exponential extrapolated to 0 km: 4.974e-7 · (4.974e5/2.490e4)^5.
+  const double hp0 = 4.974e-7 * std::pow(4.974e5 / 2.490e4, 5.0);
+  EXPECT_REL(harris_priester_min_max_kg_m3(0.0).min_kg_m3, hp0, 1e-12);
+  EXPECT_REL(harris_priester_min_max_kg_m3(-6378.0).max_kg_m3, hp0, 1e-12);
+}
+
 TEST(HarrisPriester, NodesAreTheTableValues) {
   // Table 3.8 in g/km³ = 1e-12 kg/m³.
   struct Node {

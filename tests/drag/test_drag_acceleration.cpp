@@ -128,6 +128,37 @@ TEST_F(DragAcceleration, CorotatingAtmosphereSlowsTheRelativeFlow) {
   EXPECT_LT(got.normalized().dot(-v.normalized()), 1.0 - 1e-4);
 }
 
+TEST_F(DragAcceleration, DegenerateStatesGiveFiniteAccelerations) {
+  // The integrator may probe anything: at rest in the flow (v_rel = 0), the Earth's centre, far out.
+  for (const bool rotating : {false, true}) {
+    const auto m = make(rotating);
+    const Eigen::Vector3d at_rest = m->acceleration_gcrf_mps2(context(kR, Eigen::Vector3d::Zero(), kV));
+    if (rotating)
+      EXPECT_TRUE(at_rest.allFinite());  // the wind −ω ẑ × r still blows
+    else
+      EXPECT_EQ(at_rest.norm(), 0.0);  // v_rel = 0: no flow, no force
+    EXPECT_TRUE(m->acceleration_gcrf_mps2(context(Eigen::Vector3d::Zero(), kV, kV)).allFinite());
+    EXPECT_TRUE(m->acceleration_gcrf_mps2(context(Eigen::Vector3d(1e11, 0.0, 0.0), kV, kV)).allFinite());
+  }
+  // The same for the tabled atmospheres, via a model whose table is read (harris-priester default).
+  ConfigNode cfg = ConfigNode::table();
+  cfg.set("model", ConfigNode::string("drag"));
+  ConfigNode sc = ConfigNode::table();
+  sc.set("mass_kg", ConfigNode::number(kMass));
+  sc.set("sail_area_m2", ConfigNode::number(kArea));
+  sailforce::PluginContext ctx;
+  ctx.spacecraft = ConfigView(&sc, "spacecraft");
+  for (const char* atm : {"harris-priester", "exponential"}) {
+    cfg.set("atmosphere", ConfigNode::string(atm));
+    const auto m = registry_->create("drag", ConfigView(&cfg, "forces[0] (drag)"), ctx);
+    for (const Eigen::Vector3d& r :
+         {Eigen::Vector3d::Zero().eval(), Eigen::Vector3d(0.0, 0.0, 6.0e6), Eigen::Vector3d(1e11, 0.0, 0.0)}) {
+      const Eigen::Vector3d a = m->acceleration_gcrf_mps2(context(r, kV, kV));
+      EXPECT_TRUE(a.allFinite()) << atm << " at |r| = " << r.norm();
+    }
+  }
+}
+
 TEST_F(DragAcceleration, DiagnosticsReportDensitySpeedAndProjectedArea) {
   const auto m = make(true);
   Sink s;

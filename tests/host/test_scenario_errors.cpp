@@ -475,9 +475,11 @@ std::vector<BadInput> bad_inputs(const fs::path& dir) {
        {"cut.sfmap: wrong dimensions: payload has "}, true},
       {"unknown attitude key", [](Toml& t) { t.attitude = "[attitude]\nlaw = \"sun-pointing\"\ncone_deg = 10.0\n"; },
        "cone_deg = 10.0", {"attitude: \"cone_deg\" = 10: unknown key"}, true},
-      {"unknown model with valid list", [](Toml& t) { t.forces = "[[forces]]\nmodel = \"drag\"\n"; }, "model = \"drag\"",
-       {"\"model\" = \"drag\": unknown model; available: ", "gravity", "prp.spherical.ideal", "prp.spherical.optical",
-        "srp.optical"},
+      // No plugin provides this model (`drag` does exist: plugins/drag).
+      {"unknown model with valid list", [](Toml& t) { t.forces = "[[forces]]\nmodel = \"drag.jacchia\"\n"; },
+       "model = \"drag.jacchia\"",
+       {"\"model\" = \"drag.jacchia\": unknown model; available: ", "gravity", "prp.spherical.ideal",
+        "prp.spherical.optical", "srp.optical"},
        true},
   };
 }
