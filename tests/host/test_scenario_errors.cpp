@@ -539,9 +539,11 @@ std::vector<BadInput> bad_inputs(const fs::path& dir) {
        "normal = [nan, 1.0, 0.0]", {"\"normal\" = [nan, 1, 0]: must contain finite numbers"}, true},
       {"2-vector normal", [](Toml& t) { t.attitude = "[attitude]\nlaw = \"fixed-inertial\"\nnormal = [1.0, 0.0]\n"; },
        "normal = [1.0, 0.0]", {"\"normal\" = [1, 0]: must be an array of 3 numbers"}, true},
-      {"unknown model with valid list", [](Toml& t) { t.forces = "[[forces]]\nmodel = \"drag\"\n"; }, "model = \"drag\"",
-       {"\"model\" = \"drag\": unknown model; available: ", "gravity", "prp.spherical.ideal", "prp.spherical.optical",
-        "srp.optical"},
+      // No plugin provides this model (`drag` does exist: plugins/drag).
+      {"unknown model with valid list", [](Toml& t) { t.forces = "[[forces]]\nmodel = \"drag.jacchia\"\n"; },
+       "model = \"drag.jacchia\"",
+       {"\"model\" = \"drag.jacchia\": unknown model; available: ", "gravity", "prp.spherical.ideal",
+        "prp.spherical.optical", "srp.optical"},
        true},
   };
 }
