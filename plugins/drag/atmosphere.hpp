@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Atmospheric density models of the `drag` plugin (docs/model.md §12): the piecewise
+/// Atmospheric density models of the `drag` plugin (docs/model.md §14): the piecewise
 /// exponential table of Vallado and the Harris–Priester model of Montenbruck & Gill. Altitudes
 /// are heights above the WGS-84 ellipsoid [km], densities kg/m³.
 
@@ -56,7 +56,7 @@ Eigen::Vector3d harris_priester_apex_direction(const Eigen::Vector3d& r_sun_gcrf
 double harris_priester_bulge_factor(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& r_sun_gcrf_m,
                                     double exponent_n);
 
-/// `solar_activity`: which part of the mean-activity table is used (docs/model.md §12).
+/// `solar_activity`: which part of the mean-activity table is used (docs/model.md §14).
 enum class SolarActivity {
   kLow,   ///< ρ_min everywhere (the antapex density: the table's lower bound)
   kMean,  ///< the Harris–Priester formula ρ_min + (ρ_max − ρ_min) cos^n(ψ/2)

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Atmospheric drag on the flat sail (docs/model.md §12):
+/// Atmospheric drag on the flat sail (docs/model.md §14):
 ///   v_rel = v − ω⊕ ẑ × r                      (atmosphere co-rotating with the Earth)
 ///   A_p   = A |n̂ · v̂_rel|                      (projected area; both faces alike)
 ///   a     = −½ ρ C_D (A_p / m) |v_rel| v_rel
