@@ -49,7 +49,7 @@ MinMaxDensity harris_priester_min_max_kg_m3(double altitude_km);
 inline constexpr double kHarrisPriesterApexLag_rad = 30.0 * 3.14159265358979323846 / 180.0;
 
 /// Unit vector to the bulge apex: the Sun's declination, its right ascension + 30°, about the
-/// GCRF z axis (taken as the pole; docs/model.md §12).
+/// GCRF z axis (taken as the pole; docs/model.md §14).
 Eigen::Vector3d harris_priester_apex_direction(const Eigen::Vector3d& r_sun_gcrf_m);
 
 /// cos^n(ψ/2) = ((1 + cos ψ)/2)^(n/2), ψ the angle between the position and the apex.
