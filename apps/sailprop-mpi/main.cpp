@@ -40,6 +40,7 @@
 #include <map>
 #include <mutex>
 #include <string>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -169,7 +170,7 @@ int coordinate(const SweepSpec& spec, const SweepPlan& plan, const Options& opt,
         if (fatal.empty()) fatal = fmt::format("rank {}: unreadable result for case {}: {}", src, index, e.what());
       }
     } else if (kind == 'E') {
-      recorder.failed(body);
+      recorder.failed(plan.cases[static_cast<std::size_t>(index)].id, body);
     } else if (kind == 'I') {
       stopping = true;  // the workers were signalled (mpirun forwards SIGTERM): wind down
     } else if (fatal.empty()) {
@@ -187,6 +188,7 @@ int coordinate(const SweepSpec& spec, const SweepPlan& plan, const Options& opt,
   o.done_before = plan.done_before;
   o.done_now = recorder.done_now();
   o.failed = recorder.failures();
+  o.errors = recorder.errors();
   o.interrupted = stopping && plan.done_before + recorder.done_now() < plan.cases.size();
   if (const std::string e = recorder.first_error(); !e.empty()) log->error("first failed case: {}", e);
   o.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -231,12 +233,25 @@ void work(const SweepSpec& spec, CaseRunner& runner, const Options& opt) {
     }
   };
 
-  const int threads = std::max(1, opt.threads);
-  send_text(fmt::format("H -1 {}", json{{"threads", threads}, {"fingerprint", spec_fingerprint(spec)},
-                                        {"host", host_name()}}.dump()),
-            0, kTagToCoordinator);
+  // The same bound as the threaded sweep (sweep_worker_count): at most the cases, 4 per core,
+  // 256; a thread that cannot be started is not announced, so the coordinator never waits on it.
   std::vector<std::thread> pool;
-  for (int k = 0; k < threads; ++k) pool.emplace_back(case_thread);
+  const unsigned wanted = sweep_worker_count(opt.threads, cases.size());
+  std::string start_error;
+  for (unsigned k = 0; k < wanted; ++k) {
+    try {
+      pool.emplace_back(case_thread);
+    } catch (const std::system_error& e) {
+      start_error = e.what();
+      break;
+    }
+  }
+  if (pool.empty()) throw std::runtime_error("cannot start a case thread: " + start_error);
+  const int threads = static_cast<int>(pool.size());
+  send_text(
+      fmt::format("H -1 {}",
+                  json{{"threads", threads}, {"fingerprint", spec_fingerprint(spec)}, {"host", host_name()}}.dump()),
+      0, kTagToCoordinator);
   int ended = 0;
   while (ended < threads) {
     bool busy = false;
@@ -332,7 +347,8 @@ int main(int argc, char** argv) {
   };
   const bool ready =
       all_ok([&] {
-        if (ranks < 2) throw std::runtime_error("needs at least 2 ranks (a coordinator and a worker): mpirun -np N, N >= 2");
+        if (ranks < 2)
+          throw std::runtime_error("needs at least 2 ranks (a coordinator and a worker): mpirun -np N, N >= 2");
         spec = load_sweep(opt.sweep);
         if (opt.output.empty()) opt.output = fs::path("results") / spec.name;
         reg.load(default_search_path(opt.plugin_files, opt.plugin_dirs));
@@ -347,7 +363,14 @@ int main(int argc, char** argv) {
       }) &&
       // Only then the results directory, so a sweep that cannot run leaves none behind.
       all_ok([&] {
-        if (rank == 0) plan = prepare_sweep_dir(spec, opt.output, opt.resume);
+        // Locks the folder (held by `plan` until the reports are written): a second sweep into
+        // it, threaded or MPI, fails here naming the folder.
+        if (rank == 0) {
+          plan = prepare_sweep_dir(spec, opt.output, opt.resume);
+          if (plan.foreign_lines)
+            log->warn("{}: {} line(s) of cases.jsonl name cases not in this sweep's grid: ignored", opt.output.string(),
+                      plan.foreign_lines);
+        }
       });
   int code = 2;
   if (ready) {

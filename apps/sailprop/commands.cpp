@@ -178,6 +178,9 @@ int cmd_plugins(const GlobalOptions& g, bool json) {
 }
 
 int cmd_sweep(const GlobalOptions& g, const fs::path& sweep_file, const fs::path& output_dir, int jobs, bool resume) {
+  // Everything is checked (the sweep, every case's scenario, every model) before the output
+  // folder is created or locked; jobs: 0 = one per core (CLI default), else >= 1.
+  if (jobs < 0) throw std::invalid_argument("--jobs " + std::to_string(jobs) + ": must be at least 1");
   const SweepSpec spec = load_sweep(sweep_file);
   PluginRegistry reg;
   load_plugins(g, reg);
@@ -192,8 +195,8 @@ int cmd_sweep(const GlobalOptions& g, const fs::path& sweep_file, const fs::path
   const auto cases = expand_cases(spec);
   g.logger->info("{}: {} cases ({} LTANs x {} dates x {} laws x {} models), {} jobs, output {}", spec.name,
                  cases.size(), spec.ltan_h.size(), spec.start_utc.size(), spec.laws.size(), spec.models.size(),
-                 opt.jobs, opt.output_dir.string());
-  const SweepOutcome o = run_sweep(spec, reg, g.logger, opt);
+                 sweep_worker_count(opt.jobs, cases.size()), opt.output_dir.string());
+  const SweepOutcome o = run_sweep(spec, reg, g.logger, opt);  // holds the folder's lock until the reports are out
   return finish_sweep(spec, opt.output_dir, o, stdout);
 }
 

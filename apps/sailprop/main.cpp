@@ -35,7 +35,10 @@ int main(int argc, char** argv) {
                                             "relative error of each model against the reference (paper Fig. 3)");
   sweep->add_option("sweep", scenario, "Sweep file (TOML)")->required();
   sweep->add_option("--output,-o", output, "Output directory (default results/<sweep-name>/)");
-  sweep->add_option("--jobs,-j", jobs, "Parallel cases (default: number of cores)")->check(CLI::NonNegativeNumber);
+  sweep
+      ->add_option("--jobs,-j", jobs,
+                   "Parallel cases, >= 1 (default: number of cores; at most the cases to run, 4 per core and 256)")
+      ->check(CLI::Range(1, 1 << 30));
   sweep->add_flag("--resume", resume, "Complete an interrupted sweep in the same output directory");
 
   CLI11_PARSE(app, argc, argv);

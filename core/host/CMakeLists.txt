@@ -8,7 +8,10 @@ add_library(sailforce STATIC
   src/environment.cpp
   src/propagator.cpp
   src/run.cpp
-  src/sweep.cpp)
+  src/sweep_spec.cpp
+  src/sweep_log.cpp
+  src/sweep_run.cpp
+  src/sweep_report.cpp)
 add_library(sailforce::sailforce ALIAS sailforce)
 target_include_directories(sailforce PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>")
 target_link_libraries(sailforce

@@ -67,9 +67,9 @@ TEST(Sweep, KilledSweepResumesToTheUninterruptedResultWithoutDuplicates) {
   const fs::path spec = write_small_sweep(dir);
   const std::string exe = SAILPROP_EXE;
   // Uninterrupted reference run.
-  ASSERT_EQ(run(exe + " --log-level warn sweep " + spec.string() + " -j 2 -o " + (dir / "full").string() +
-                " > /dev/null 2>&1"),
-            0);
+  const fs::path log = dir / "log.txt";
+  ASSERT_EQ(run({exe, "--log-level", "warn", "sweep", spec.string(), "-j", "2", "-o", (dir / "full").string()}, log), 0)
+      << read_text(log);
   const auto full = read_csv(dir / "full" / "cases.csv");
   ASSERT_EQ(full.size(), 3u * 2u * 2u * 3u);
 
@@ -97,10 +97,10 @@ TEST(Sweep, KilledSweepResumesToTheUninterruptedResultWithoutDuplicates) {
   EXPECT_FALSE(fs::exists(out / "cases.csv"));  // no report claims a complete sweep
 
   // Without --resume the directory is refused; with it the sweep completes.
-  EXPECT_NE(run(exe + " --log-level warn sweep " + spec.string() + " -o " + out.string() + " > /dev/null 2>&1"), 0);
-  ASSERT_EQ(run(exe + " --log-level warn sweep " + spec.string() + " -j 2 --resume -o " + out.string() +
-                " > /dev/null 2>&1"),
-            0);
+  EXPECT_NE(run({exe, "--log-level", "warn", "sweep", spec.string(), "-o", out.string()}, log), 0);
+  ASSERT_EQ(run({exe, "--log-level", "warn", "sweep", spec.string(), "-j", "2", "--resume", "-o", out.string()}, log),
+            0)
+      << read_text(log);
   // No duplicates in the durable log, and the same result set as the uninterrupted run.
   std::set<std::string> ids;
   std::ifstream in(out / "cases.jsonl");
@@ -121,16 +121,18 @@ TEST(Sweep, KilledSweepResumesToTheUninterruptedResultWithoutDuplicates) {
 
 TEST(Sweep, QuickSweepEndToEnd) {
   const fs::path dir = fresh_dir("quick");
-  const std::string cmd = std::string(SAILPROP_EXE) + " --log-level warn sweep " + SAILFORCE_SOURCE_DIR +
-                          "/share/sweeps/quick.toml -o " + dir.string() + " > " + (dir / "log.txt").string() + " 2>&1";
-  ASSERT_EQ(run(cmd), 0) << "see " << dir / "log.txt";
+  ASSERT_EQ(run({SAILPROP_EXE, "--log-level", "warn", "sweep",
+                 std::string(SAILFORCE_SOURCE_DIR) + "/share/sweeps/quick.toml", "-o", dir.string()},
+                dir / "log.txt"),
+            0)
+      << read_text(dir / "log.txt");
   for (const char* f : {"cases.csv", "errors.csv", "summary.json", "fig3.gp"}) EXPECT_TRUE(fs::exists(dir / f)) << f;
   const auto cases = read_csv(dir / "cases.csv");
   EXPECT_EQ(cases.size(), 4u * 1u * 2u * 4u);
   for (const auto& c : cases) EXPECT_EQ(c.at("status"), "completed") << c.at("case_id");
   const auto errors = read_csv(dir / "errors.csv");
   EXPECT_EQ(errors.size(), cases.size());  // every case has a reference with the same LTAN, date, law
-  std::map<std::string, double> eps;      // "law|model|ltan" → ε_rel
+  std::map<std::string, double> eps;       // "law|model|ltan" → ε_rel
   for (const auto& e : errors) {
     const double v = std::stod(e.at("eps_rel"));
     EXPECT_TRUE(std::isfinite(v)) << e.at("law") << " " << e.at("model");
@@ -141,10 +143,13 @@ TEST(Sweep, QuickSweepEndToEnd) {
     eps[e.at("law") + "|" + e.at("model") + "|" + e.at("ltan_h")] = v;
   }
   // The paper's headline: neglecting PRP is worse than the optical model (orbit raising, noon).
-  EXPECT_GT(eps.at("orbit-raising|none|12.0000"), eps.at("orbit-raising|optical|12.0000"));
+  EXPECT_GT(eps.at("orbit-raising|none|12"), eps.at("orbit-raising|optical|12"));
   nlohmann::json summary;
   std::ifstream(dir / "summary.json") >> summary;
   EXPECT_EQ(summary["cases_done"].get<int>(), 32);
+  EXPECT_EQ(summary["cases_completed"].get<int>(), 32);
+  EXPECT_EQ(summary["cases_failed"].get<int>(), 0);
+  EXPECT_EQ(summary["cases_missing"].get<int>(), 0);
   EXPECT_EQ(summary["reference_model"], "gridded");
   fs::remove_all(dir);
 }

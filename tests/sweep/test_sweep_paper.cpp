@@ -26,10 +26,11 @@ double median(std::vector<double> v) {
 
 TEST(PaperSweep, OneStartDateStaysWithinThePapersRangesAndRanking) {
   const fs::path dir = fresh_dir("paper_january");
-  const std::string cmd = std::string(SAILPROP_EXE) + " --log-level warn sweep " + SAILFORCE_SOURCE_DIR +
-                          "/share/sweeps/paper-fig3-fast-january.toml -o " + dir.string() + " > " +
-                          (dir / "log.txt").string() + " 2>&1";
-  ASSERT_EQ(run(cmd), 0) << "see " << dir / "log.txt";
+  ASSERT_EQ(run({SAILPROP_EXE, "--log-level", "warn", "sweep",
+                 std::string(SAILFORCE_SOURCE_DIR) + "/share/sweeps/paper-fig3-fast-january.toml", "-o", dir.string()},
+                dir / "log.txt"),
+            0)
+      << "see " << dir / "log.txt";
   const auto cases = read_csv(dir / "cases.csv");
   ASSERT_EQ(cases.size(), 48u * 2u * 4u);
   for (const auto& c : cases) EXPECT_EQ(c.at("status"), "completed") << c.at("case_id");
@@ -43,7 +44,7 @@ TEST(PaperSweep, OneStartDateStaysWithinThePapersRangesAndRanking) {
   // The paper's maxima over its 12 start dates [%] (orbit raising: optical 0.2–1.1, ideal ≤ 5,
   // neglected ≤ 12; inclination change: ≤ 3.4, ≤ 19.2, ≤ 55).
   const std::map<std::string, double> paper_max = {
-      {"orbit-raising|optical", 1.1},      {"orbit-raising|ideal", 5.0},      {"orbit-raising|none", 12.0},
+      {"orbit-raising|optical", 1.1},      {"orbit-raising|ideal", 5.0},       {"orbit-raising|none", 12.0},
       {"inclination-change|optical", 3.4}, {"inclination-change|ideal", 19.2}, {"inclination-change|none", 55.0}};
   for (const auto& [key, bound] : paper_max) {
     ASSERT_EQ(eps[key].size(), 48u) << key;

@@ -6,6 +6,7 @@
 #include <sailforce/config.hpp>
 #include <sailforce/host/registry.hpp>
 #include <sailforce/host/run.hpp>
+#include <sailforce/io/files.hpp>
 
 #include <spdlog/logger.h>
 
@@ -23,41 +24,53 @@
 namespace sailforce::host {
 
 /// One PRP model of the sweep: a label and the [[forces]] table to add (none: PRP neglected).
+/// Labels name files (band_<law>_<label>.csv): they must match [A-Za-z0-9._-]+.
 struct SweepModel {
   std::string label;
   bool has_force = false;
   ConfigNode force;  ///< the [[forces]] entry (with `model = ...`)
 };
 
-/// A parsed sweep file (keys: share/scenarios/README.md, "Sweep files").
+/// A parsed and checked sweep file (keys: share/scenarios/README.md, "Sweep keys").
 struct SweepSpec {
   std::filesystem::path file;
-  std::string name;
+  std::string name;                     ///< one path component: results/<name>/
   std::filesystem::path base_scenario;  ///< resolved path
   ConfigNode base_root;                 ///< the base scenario's tree
   std::vector<double> ltan_h;
   std::vector<std::string> start_utc;
+  std::vector<SourcePosition> start_utc_pos;  ///< where each start date is written
   std::vector<std::string> laws;
   std::vector<SweepModel> models;
-  std::string reference;                ///< label of the reference model
+  std::string reference;  ///< label of the reference model
   ConfigNode propagation_overrides = ConfigNode::table();
 };
 
+/// Reads and checks a sweep file, writing nothing: ConfigError (file:line: key = value: rule) for
+/// a name that is no folder name, duplicate grid values (LTAN, start date, law, model label),
+/// labels or laws outside [A-Za-z0-9._-]+, bad start dates, a base scenario that already holds a
+/// PRP model, and for any case of the grid whose scenario does not load.
 SweepSpec load_sweep(const std::filesystem::path& file);
 
 /// One propagation of the grid.
 struct SweepCase {
-  std::string id;  ///< "ltan=06.50|start=2023-01-15T00:00:00|law=orbit-raising|model=optical"
+  /// "ltan=06.004|start=2023-01-15T00:00:00|law=orbit-raising|model=optical". The LTAN is the
+  /// shortest decimal that reads back as the same double (hours padded to two digits), so two
+  /// distinct LTANs never share an id.
+  std::string id;
   double ltan_h = 0;
   std::string start_utc, law, model;
 };
 std::vector<SweepCase> expand_cases(const SweepSpec& spec);
 
+/// The shortest fixed-point decimal that reads back as exactly `v` ("6", "6.004", "0.1").
+std::string exact_decimal(double v);
+
 /// What one finished case contributes (one line of cases.jsonl).
 struct CaseResult {
   SweepCase c;
   std::string status;
-  double initial_altitude_km = 0, final_altitude_km = 0;        ///< a − R (semi-major-axis altitude)
+  double initial_altitude_km = 0, final_altitude_km = 0;  ///< a − R (semi-major-axis altitude)
   double initial_inclination_deg = 0, final_inclination_deg = 0;
   long long steps = 0, evaluations = 0;
   double run_time_s = 0;
@@ -66,6 +79,10 @@ struct CaseResult {
 
 /// Paper Eq. 32: |ϖ_ref,f − ϖ_model,f| / |ϖ_ref,f − ϖ_0|. NaN when the reference did not move.
 double relative_error(double reference_final, double model_final, double initial);
+
+/// The median: the middle value of an odd count, the mean of the middle two of an even count;
+/// NaN when empty.
+double median(std::vector<double> values);
 
 /// The quantity the law's metric uses: "altitude" (orbit-raising, a − R in km) or
 /// "inclination" (inclination-change, deg); other laws: altitude.
@@ -76,19 +93,34 @@ std::string metric_for_law(const std::string& law);
 std::string case_json_line(const CaseResult& r);
 CaseResult parse_case_line(const std::string& line);  ///< throws on a malformed line
 
-/// Identifies a sweep's definition (its name, grid, the sweep and base-scenario texts): a results
-/// directory, or a remote rank, with another fingerprint belongs to a different sweep.
+/// Identifies a sweep's definition (its name, grid, the sweep and base-scenario texts, the case
+/// id format): a results directory, or a remote rank, with another fingerprint belongs to a
+/// different sweep.
 std::string spec_fingerprint(const SweepSpec& spec);
+
+/// The results of DIR/cases.jsonl for the cases of a grid.
+struct CaseLog {
+  std::vector<std::optional<CaseResult>> results;  ///< per case of the grid (same order); the last line wins
+  std::size_t done = 0;                            ///< cases with a result
+  std::size_t foreign_lines = 0;                   ///< valid lines whose id is not in the grid (ignored)
+  std::size_t duplicate_lines = 0;                 ///< lines of a case already read (the later one is kept)
+  std::size_t unreadable_lines = 0;                ///< malformed lines (a cut last line; ignored)
+};
+CaseLog read_case_log(const std::filesystem::path& dir, const std::vector<SweepCase>& cases);
 
 /// A results directory made ready to run into, and what is left to run in it.
 struct SweepPlan {
-  std::vector<SweepCase> cases;   ///< expand_cases(spec): the index space every rank shares
-  std::size_t done_before = 0;    ///< distinct cases already in cases.jsonl
-  std::vector<std::size_t> todo;  ///< indices into `cases` not yet done, reference model first
+  std::vector<SweepCase> cases;       ///< expand_cases(spec): the index space every rank shares
+  std::size_t done_before = 0;        ///< distinct cases of the grid already in cases.jsonl
+  std::size_t foreign_lines = 0;      ///< lines of cases.jsonl not in the grid (kept, ignored)
+  std::vector<std::size_t> todo;      ///< indices into `cases` not yet done, reference model first
+  std::shared_ptr<io::DirLock> lock;  ///< held on DIR for the life of the sweep
 };
 
-/// Creates DIR, refuses it if it holds results and !resume, or results of another sweep; writes
-/// sweep.json, rewrites cases.jsonl without duplicate or cut lines and lists the cases to run.
+/// Creates DIR and locks it (io::DirLock: a second sweep into DIR fails at once, naming it);
+/// refuses it if it holds results and !resume, or results of another sweep; writes sweep.json,
+/// rewrites cases.jsonl without duplicate or cut lines and lists the cases to run. Call it only
+/// after load_sweep() and composing the models succeeded: it is the first thing that writes.
 SweepPlan prepare_sweep_dir(const SweepSpec& spec, const std::filesystem::path& dir, bool resume);
 
 /// Runs single cases of a sweep. The models are composed once per law × model and shared by
@@ -99,7 +131,7 @@ class CaseRunner {
   CaseRunner(const SweepSpec& spec, const PluginRegistry& registry, std::shared_ptr<spdlog::logger> log,
              std::vector<std::filesystem::path> data_dirs);
   /// Composes every law × model the given cases need now, so a bad model table fails before
-  /// any case runs (otherwise run() composes on first use).
+  /// any case runs (otherwise run() composes on first use). Errors name the sweep case.
   void compose_for(const std::vector<SweepCase>& cases);
   /// Propagates one case; std::nullopt when `stop` interrupted it (nothing to record). Throws
   /// when the case cannot be set up (scenario or model error).
@@ -142,11 +174,13 @@ class SweepRecorder {
   SweepRecorder& operator=(const SweepRecorder&) = delete;
   /// A finished case (any status: a diverged case is a result too); returns it parsed.
   CaseResult record(const std::string& json_line);
-  /// A case that could not run (an exception): not logged, so --resume tries it again.
-  void failed(const std::string& what);
+  /// A case that could not run (an exception): not logged, so --resume tries it again; the
+  /// reports list it with status "error" and `what`.
+  void failed(const std::string& case_id, const std::string& what);
   std::size_t done_now() const;
   std::size_t failures() const;
   std::string first_error() const;
+  std::map<std::string, std::string> errors() const;  ///< case id → message, of failed()
 
  private:
   int fd_ = -1;
@@ -154,11 +188,19 @@ class SweepRecorder {
   mutable std::mutex mu_;
   std::size_t done_now_ = 0, failed_ = 0;
   std::string first_error_;
+  std::map<std::string, std::string> errors_;
 };
+
+/// Worker threads are at most this many per hardware thread, and at most kMaxSweepJobs.
+constexpr unsigned kSweepJobsPerCore = 4;
+constexpr unsigned kMaxSweepJobs = 256;
+/// The worker threads a sweep starts for `jobs` (>= 1) and `cases` to run: at most the cases, at
+/// most kSweepJobsPerCore × std::thread::hardware_concurrency(), at most kMaxSweepJobs, at least 1.
+unsigned sweep_worker_count(int jobs, std::size_t cases);
 
 struct SweepOptions {
   std::filesystem::path output_dir;
-  int jobs = 1;
+  int jobs = 1;  ///< >= 1 (run_sweep throws otherwise); bounded by sweep_worker_count()
   bool resume = false;
   bool progress = true;
   const std::atomic<bool>* stop = nullptr;
@@ -169,26 +211,33 @@ struct SweepOutcome {
   std::size_t total = 0, done_before = 0, done_now = 0, failed = 0;
   bool interrupted = false;
   double wall_time_s = 0;
+  std::map<std::string, std::string> errors;  ///< cases that could not run now: id → message
+  std::shared_ptr<io::DirLock> lock;          ///< the folder's lock, held until the reports are written
 };
 
-/// Runs every case not yet in DIR/cases.jsonl on a pool of `jobs` threads (each finished case is
-/// appended and fsync'ed as it ends) and returns; finish_sweep() then writes the reports.
-/// Refuses to write into a directory holding another sweep's results unless resuming it.
+/// Composes every model, then locks and prepares DIR (nothing is written before), runs every
+/// case not yet in DIR/cases.jsonl on a pool of workers (each finished case is appended and
+/// fsync'ed as it ends) and returns; finish_sweep() then writes the reports. The returned outcome
+/// holds the folder's lock: keep it until finish_sweep() has returned.
 SweepOutcome run_sweep(const SweepSpec& spec, const PluginRegistry& registry,
                        const std::shared_ptr<spdlog::logger>& log, const SweepOptions& options);
 
-/// Rebuilds cases.csv, errors.csv, summary.json and plots from DIR/cases.jsonl; returns the
-/// printed table of maxima/minima beside the paper's figures.
-std::string write_sweep_reports(const SweepSpec& spec, const std::filesystem::path& dir,
-                                const std::vector<CaseResult>& results, double wall_time_s);
+/// Counts of a report: every case of the grid is completed, failed (a logged status other than
+/// "completed", or an error now) or missing (no result).
+struct SweepCounts {
+  std::size_t total = 0, completed = 0, failed = 0, missing = 0;
+};
 
-/// Reads the finished cases of a sweep directory (ignores a truncated last line).
-std::vector<CaseResult> read_case_results(const std::filesystem::path& dir);
+/// Rebuilds cases.csv (every case of the grid, failed and missing ones with status and message),
+/// errors.csv, summary.json and plots from the log; returns the printed table of maxima/minima
+/// beside the paper's figures, with the failed and missing cases noted.
+std::string write_sweep_reports(const SweepSpec& spec, const std::filesystem::path& dir, const CaseLog& log,
+                                const std::map<std::string, std::string>& errors, double wall_time_s,
+                                SweepCounts* counts = nullptr);
 
 /// The end of a sweep run, whichever engine ran it (threads or MPI ranks): prints the counts to
 /// `out`; unless interrupted, writes the reports from DIR/cases.jsonl and prints the table.
-/// Returns the exit status: 0, 3 when cases failed, 130 when interrupted.
-int finish_sweep(const SweepSpec& spec, const std::filesystem::path& dir, const SweepOutcome& outcome,
-                 std::FILE* out);
+/// Returns the exit status: 0, 3 when any case failed or is missing, 130 when interrupted.
+int finish_sweep(const SweepSpec& spec, const std::filesystem::path& dir, const SweepOutcome& outcome, std::FILE* out);
 
 }  // namespace sailforce::host

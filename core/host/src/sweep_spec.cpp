@@ -1,0 +1,313 @@
+// Sweep files: reading and checking them (everything is refused here, before anything is
+// written), the grid of cases and their ids, the scenario tree of one case, Eq. 32.
+#include "sweep_internal.hpp"
+
+#include <sailforce/astro/time.hpp>
+#include <sailforce/host/scenario.hpp>
+#include <sailforce/host/toml_reader.hpp>
+#include <sailforce/io/names.hpp>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <set>
+
+namespace sailforce::host {
+namespace fs = std::filesystem;
+
+namespace {
+
+/// `FILE:LINE: what = shown: rule`, the value clipped (a 1 MB value is not echoed whole).
+[[noreturn]] void fail_at(const fs::path& file, const ConfigNode* at, const std::string& what, std::string_view shown,
+                          std::string_view rule) {
+  std::string msg = at && !at->position().file.empty() ? at->position().file : file.string();
+  if (at && at->position().line > 0) msg += ":" + std::to_string(at->position().line);
+  msg += ": " + what;
+  if (!shown.empty()) msg += " = " + io::clip_for_message(shown);
+  msg += ": " + std::string(rule);
+  throw ConfigError(msg);
+}
+
+std::string in_quotes(std::string_view s) { return "\"" + std::string(s) + "\""; }
+
+/// Labels and law names become parts of file names (band_<law>_<label>.csv) and of case ids.
+bool safe_token(std::string_view s) {
+  if (s.empty()) return false;
+  for (unsigned char c : s)
+    if (!((c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '.' || c == '_' ||
+          c == '-'))
+      return false;
+  return true;
+}
+
+std::vector<double> read_ltans(const fs::path& file, const ConfigView& grid) {
+  const ConfigNode* n = grid.node()->find("ltan_h");
+  if (!n) grid.fail("ltan_h", "missing: an array of hours, or {start, step, count}");
+  std::vector<double> out;
+  std::vector<const ConfigNode*> where;
+  if (n->kind() == ConfigNode::Kind::kTable) {
+    const ConfigView t = grid.child("ltan_h");
+    t.allow_only({"start", "step", "count"});
+    const double start = t.number("start"), step = t.number("step");
+    const long long count = t.integer("count");
+    t.require(count > 0 && count <= 10000, "count", "must be in [1, 10000]");
+    t.require(step > 0.0, "step", "must be > 0");
+    for (long long i = 0; i < count; ++i) {
+      out.push_back(start + i * step);
+      where.push_back(n);
+    }
+  } else {
+    out = grid.numbers("ltan_h");
+    for (const auto& item : n->items()) where.push_back(&item);
+  }
+  grid.require(!out.empty(), "ltan_h", "must not be empty");
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    const std::string what = fmt::format("grid: \"ltan_h\"[{}]", i);
+    if (!(out[i] >= 0.0 && out[i] < 24.0))
+      fail_at(file, where[i], what, exact_decimal(out[i]), "every LTAN must be in [0, 24) hours");
+    for (std::size_t j = 0; j < i; ++j)
+      if (out[j] == out[i])
+        fail_at(file, where[i], what, exact_decimal(out[i]),
+                fmt::format("LTAN {} h is listed twice (also \"ltan_h\"[{}]); each LTAN may appear once",
+                            exact_decimal(out[i]), j));
+  }
+  return out;
+}
+
+/// An array of distinct strings; the nodes are returned for positions.
+std::vector<const ConfigNode*> read_strings(const fs::path& file, const ConfigView& t, std::string_view key) {
+  const ConfigNode* n = t.node()->find(key);
+  if (!n) t.fail(key, "missing: an array of strings");
+  if (n->kind() != ConfigNode::Kind::kArray) t.fail(key, "must be an array of strings");
+  std::vector<const ConfigNode*> out;
+  for (const auto& item : n->items()) {
+    const std::string what = fmt::format("{}: {}[{}]", t.path(), in_quotes(key), out.size());
+    if (item.kind() != ConfigNode::Kind::kString)
+      fail_at(file, &item, what, item.to_display(), "must be a string (an array of strings)");
+    for (std::size_t j = 0; j < out.size(); ++j)
+      if (out[j]->as_string() == item.as_string())
+        fail_at(file, &item, what, in_quotes(item.as_string()),
+                fmt::format("listed twice (also {}[{}]); each value may appear once", in_quotes(key), j));
+    out.push_back(&item);
+  }
+  if (out.empty()) t.fail(key, "must not be empty");
+  return out;
+}
+
+/// Start dates: each must parse (ISO-8601 UTC, 1960-2100) and name a distinct instant.
+void read_start_dates(const fs::path& file, const ConfigView& grid, SweepSpec& spec) {
+  std::vector<double> tt;
+  for (const ConfigNode* n : read_strings(file, grid, "start_utc")) {
+    const std::string& s = n->as_string();
+    const std::string what = fmt::format("grid: \"start_utc\"[{}]", tt.size());
+    double t = 0;
+    try {
+      t = astro::utc_iso_to_tt_seconds_j2000(s);
+    } catch (const std::exception& e) {
+      fail_at(file, n, what, in_quotes(s), io::clip_for_message(e.what(), 300));
+    }
+    for (std::size_t j = 0; j < tt.size(); ++j)
+      if (tt[j] == t)
+        fail_at(file, n, what, in_quotes(s),
+                fmt::format("the same instant as \"start_utc\"[{}] = {}; each start date may appear once", j,
+                            in_quotes(io::clip_for_message(spec.start_utc[j]))));
+    tt.push_back(t);
+    spec.start_utc.push_back(s);
+    spec.start_utc_pos.push_back(n->position());
+  }
+}
+
+void read_laws(const fs::path& file, const ConfigView& grid, SweepSpec& spec) {
+  for (const ConfigNode* n : read_strings(file, grid, "laws")) {
+    if (!safe_token(n->as_string()))
+      fail_at(file, n, fmt::format("grid: \"laws\"[{}]", spec.laws.size()), in_quotes(n->as_string()),
+              "a law name must match [A-Za-z0-9._-]+ (it names files such as band_<law>_<label>.csv)");
+    spec.laws.push_back(n->as_string());
+  }
+}
+
+void read_models(const fs::path& file, const ConfigView& top, SweepSpec& spec) {
+  const ConfigView models = top.child("models");
+  if (!models.valid() || models.keys().empty())
+    top.fail("models", "missing: one [models.<label>] table per PRP model (an empty table: PRP neglected)");
+  std::set<std::string> labels;
+  for (const auto& [label, node] : models.node()->entries()) {
+    if (!safe_token(label))
+      fail_at(file, &node, "[models.<label>]: label", in_quotes(label),
+              "a model label must match [A-Za-z0-9._-]+ (it names files such as band_<law>_<label>.csv)");
+    if (!labels.insert(label).second)
+      fail_at(file, &node, "[models.<label>]: label", in_quotes(label), "listed twice; each label may appear once");
+    if (node.kind() != ConfigNode::Kind::kTable)
+      fail_at(file, &node, "models: " + in_quotes(label), node.to_display(), "must be a table [models." + label + "]");
+    const ConfigView m = models.child(label);
+    SweepModel sm;
+    sm.label = label;
+    sm.has_force = m.has("model");
+    if (sm.has_force) {
+      (void)m.text("model");
+      sm.force = node;
+    }
+    spec.models.push_back(std::move(sm));
+  }
+}
+
+/// The base scenario must not bring a PRP model of its own: the sweep adds one per label, and
+/// both would be summed.
+void refuse_base_prp(const SweepSpec& spec) {
+  const ConfigNode* forces = spec.base_root.find("forces");
+  if (!forces || forces->kind() != ConfigNode::Kind::kArray) return;
+  std::set<std::string> sweep_models;
+  for (const auto& m : spec.models)
+    if (m.has_force) sweep_models.insert(m.force.find("model")->as_string());
+  for (std::size_t i = 0; i < forces->items().size(); ++i) {
+    const ConfigNode* model = forces->items()[i].find("model");
+    if (!model || model->kind() != ConfigNode::Kind::kString) continue;
+    const std::string& name = model->as_string();
+    if (name.rfind("prp.", 0) == 0 || sweep_models.count(name))
+      fail_at(spec.base_scenario, model, fmt::format("forces[{}]: \"model\"", i), in_quotes(name),
+              fmt::format("the base scenario of sweep {} already holds this {}model, and the sweep adds its own "
+                          "per [models.<label>] table, so it would be summed twice: remove it from the base scenario",
+                          spec.file.string(), name.rfind("prp.", 0) == 0 ? "PRP " : ""));
+  }
+}
+
+}  // namespace
+
+std::string exact_decimal(double v) {
+  char buf[400];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::fixed);
+  return std::string(buf, res.ptr);
+}
+
+SweepSpec load_sweep(const fs::path& file) {
+  SweepSpec spec;
+  spec.file = file;
+  ConfigNode root = read_toml_file(file);
+  const ConfigView top(&root, "");
+  top.allow_only({"name", "description", "base_scenario", "reference", "grid", "models", "propagation"});
+  spec.name = top.text_or("name", file.stem().string());
+  if (const auto why = io::file_component_problem(spec.name))
+    fail_at(file, root.find("name"), top.has("name") ? "\"name\"" : "sweep name (the file stem)", in_quotes(spec.name),
+            "names the output folder results/<name>/, so it must be one path component: " + *why);
+  const fs::path base = top.text("base_scenario");
+  spec.base_scenario = base.is_absolute() ? base : file.parent_path() / base;
+  try {
+    spec.base_root = read_toml_file(spec.base_scenario);
+  } catch (const ConfigError& e) {
+    top.fail("base_scenario", e.what());
+  }
+  const ConfigView grid = top.child("grid");
+  if (!grid.valid()) top.fail("grid", "missing table [grid] with ltan_h, start_utc, laws");
+  grid.allow_only({"ltan_h", "start_utc", "laws"});
+  spec.ltan_h = read_ltans(file, grid);
+  read_start_dates(file, grid, spec);
+  read_laws(file, grid, spec);
+  read_models(file, top, spec);
+  spec.reference = top.text_or("reference", spec.models.front().label);
+  bool found = false;
+  for (const auto& m : spec.models) found = found || m.label == spec.reference;
+  if (!found) top.fail("reference", "must name one of the [models.<label>] tables");
+  if (const ConfigView p = top.child("propagation"); p.valid()) spec.propagation_overrides = *p.node();
+  refuse_base_prp(spec);
+
+  // Every case's scenario now (cheap: no model is created), so that a bad base scenario, law
+  // key, override or a start date the run cannot span fails before anything is written.
+  std::set<std::string> ids;
+  for (const SweepCase& c : expand_cases(spec)) {
+    if (!ids.insert(c.id).second) throw ConfigError(detail::case_context(spec, c, "two cases share this id"));
+    try {
+      (void)scenario_from_tree(detail::case_tree(spec, c), spec.base_scenario);
+    } catch (const std::exception& e) {
+      throw ConfigError(detail::case_context(spec, c, e.what()));
+    }
+  }
+  return spec;
+}
+
+std::vector<SweepCase> expand_cases(const SweepSpec& spec) {
+  std::vector<SweepCase> out;
+  for (const auto& m : spec.models)
+    for (const auto& law : spec.laws)
+      for (const auto& start : spec.start_utc)
+        for (double l : spec.ltan_h) {
+          SweepCase c;
+          c.ltan_h = l;
+          c.start_utc = start;
+          c.law = law;
+          c.model = m.label;
+          const std::string hours = exact_decimal(l);
+          const std::string padded = (hours.find('.') == 1 || hours.size() == 1 ? "0" : "") + hours;
+          c.id = "ltan=" + padded + "|start=" + start + "|law=" + law + "|model=" + m.label;
+          out.push_back(std::move(c));
+        }
+  return out;
+}
+
+double relative_error(double reference_final, double model_final, double initial) {
+  const double den = std::abs(reference_final - initial);
+  if (den == 0.0) return std::nan("");
+  return std::abs(reference_final - model_final) / den;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::string metric_for_law(const std::string& law) { return law == "inclination-change" ? "inclination" : "altitude"; }
+
+namespace detail {
+
+std::string case_context(const SweepSpec& spec, const SweepCase& c, const std::string& what) {
+  return spec.file.string() + ": case " + c.id + ": " + what;
+}
+
+ConfigNode case_tree(const SweepSpec& spec, const SweepCase& c) {
+  ConfigNode root = spec.base_root;
+  root.set("name", ConfigNode::string(spec.name));
+  SourcePosition start_pos;
+  for (std::size_t i = 0; i < spec.start_utc.size() && i < spec.start_utc_pos.size(); ++i)
+    if (spec.start_utc[i] == c.start_utc) start_pos = spec.start_utc_pos[i];
+  ConfigNode epoch = ConfigNode::table(start_pos);
+  epoch.set("utc", ConfigNode::string(c.start_utc, start_pos));
+  root.set("epoch", epoch);
+  if (ConfigNode* orbit = root.find("orbit")) {
+    ConfigNode o = ConfigNode::table(orbit->position());
+    for (const auto& [k, v] : orbit->entries())
+      if (k != "raan_deg" && k != "ltan_h") o.set(k, v);
+    o.set("ltan_h", ConfigNode::number(c.ltan_h));
+    *orbit = o;
+  }
+  if (ConfigNode* att = root.find("attitude")) {
+    att->set("law", ConfigNode::string(c.law));
+    // Keys of another law (e.g. `direction`) would be rejected by this one.
+    if (c.law != "inclination-change" && att->find("direction")) {
+      ConfigNode a = ConfigNode::table(att->position());
+      for (const auto& [k, v] : att->entries())
+        if (k != "direction") a.set(k, v);
+      *att = a;
+    }
+  }
+  for (const auto& m : spec.models)
+    if (m.label == c.model && m.has_force) {
+      ConfigNode* forces = root.find("forces");
+      if (!forces) forces = &root.set("forces", ConfigNode::array());
+      forces->push_back(m.force);
+    }
+  ConfigNode* prop = root.find("propagation");
+  if (!prop && !spec.propagation_overrides.entries().empty()) prop = &root.set("propagation", ConfigNode::table());
+  if (prop)
+    for (const auto& [k, v] : spec.propagation_overrides.entries()) prop->set(k, v);
+  ConfigNode out = ConfigNode::table();
+  out.set("csv", ConfigNode::boolean(false));
+  out.set("oem", ConfigNode::boolean(false));
+  root.set("output", out);
+  return root;
+}
+
+}  // namespace detail
+}  // namespace sailforce::host
