@@ -300,8 +300,8 @@ TEST(SweepCaseIds, DuplicateGridValuesAreRefusedNamingFileKeyAndValue) {
 TEST(SweepLock, ASecondSweepIntoARunningSweepsFolderFailsAtOnce) {
   const fs::path dir = fresh_dir("lock");
   SweepText s;
-  s.ltans = "[0.0, 6.0, 12.0, 18.0]";
-  s.propagation = "duration_days = 1.0\nrel_tol = 1e-11\n";  // seconds per case
+  s.ltans = "[0.0, 3.0, 6.0, 9.0, 12.0, 15.0, 18.0, 21.0]";
+  s.propagation = "duration_days = 1.0\nrel_tol = 1e-11\n";  // about a second per case, one job
   const fs::path f = write(dir / "s.toml", s.text()), out = dir / "out";
   // First process: the sweep, one job.
   const pid_t pid = ::fork();
@@ -330,8 +330,8 @@ TEST(SweepLock, ASecondSweepIntoARunningSweepsFolderFailsAtOnce) {
   EXPECT_NE(read_text(dir / "second.log").find("in use"), std::string::npos) << read_text(dir / "second.log");
   EXPECT_LT(took, 30.0);
   // The first sweep's log is whole: every case once.
-  EXPECT_EQ(count_lines(out / "cases.jsonl"), 4u);
-  EXPECT_EQ(read_json(out / "summary.json")["cases_completed"], 4);
+  EXPECT_EQ(count_lines(out / "cases.jsonl"), 8u);
+  EXPECT_EQ(read_json(out / "summary.json")["cases_completed"], 8);
   fs::remove_all(dir);
 }
 

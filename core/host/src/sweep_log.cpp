@@ -107,7 +107,10 @@ CaseResult parse_case_line(const std::string& line) { return case_from_json(json
 
 std::string spec_fingerprint(const SweepSpec& spec) {
   // "ids-2": case ids with the exact LTAN (results of older versions keyed LTANs by the minute).
-  std::string s = "ids-2|" + spec.name + "|" + std::to_string(expand_cases(spec).size());
+  std::string s = "ids-2|";
+  s += spec.name;
+  s += '|';
+  s += std::to_string(expand_cases(spec).size());
   for (const auto& m : spec.models) s += "|" + m.label;
   for (const auto& l : spec.laws) s += "|" + l;
   std::ifstream a(spec.file), b(spec.base_scenario);

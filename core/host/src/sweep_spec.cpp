@@ -30,7 +30,14 @@ namespace {
   throw ConfigError(msg);
 }
 
-std::string in_quotes(std::string_view s) { return "\"" + std::string(s) + "\""; }
+std::string in_quotes(std::string_view s) {
+  std::string out;
+  out.reserve(s.size() + 2);
+  out += '"';
+  out += s;
+  out += '"';
+  return out;
+}
 
 /// Labels and law names become parts of file names (band_<law>_<label>.csv) and of case ids.
 bool safe_token(std::string_view s) {
