@@ -2,6 +2,7 @@ add_library(sailforce_earth STATIC
   src/maps.cpp
   src/insolation.cpp
   src/map_import.cpp
+  src/gz_io.cpp
   src/zonal_fit.cpp
   src/knocke.cpp
   src/flux_config.cpp

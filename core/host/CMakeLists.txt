@@ -17,3 +17,5 @@ target_link_libraries(sailforce
   PRIVATE tomlplusplus::tomlplusplus Boost::filesystem Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(sailforce PRIVATE SAILFORCE_SOURCE_SHARE_DIR="${PROJECT_SOURCE_DIR}/share"
   SAILFORCE_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
+# The TOML reader's nesting pre-scan (before toml++ sees the text).
+target_sources(sailforce PRIVATE src/toml_nesting.cpp)

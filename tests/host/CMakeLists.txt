@@ -23,3 +23,5 @@ if(TARGET test_host_model_robustness)
     add_dependencies(test_host_model_robustness prp_gridded)
   endif()
 endif()
+# Hostile TOML inputs: deep nesting, FIFOs, devices, oversized files (docs/hardening.md).
+sailforce_add_gtest(test_host_toml_input SOURCES test_toml_input.cpp LIBS sailforce::sailforce)

@@ -18,7 +18,7 @@ std::string errno_text(int e) { return std::strerror(e); }
 
 [[noreturn]] void fail(const fs::path &p, std::string_view what,
                        const std::string &why) {
-  throw FileError(std::string(what) + " " + p.string() + ": " + why);
+  throw FileError(p, what, why);
 }
 
 const char *kind_of(mode_t m) {
@@ -36,6 +36,12 @@ const char *kind_of(mode_t m) {
 }
 
 } // namespace
+
+FileError::FileError(const fs::path &path, std::string_view what,
+                     const std::string &reason)
+    : std::runtime_error(std::string(what) + " " + path.string() + ": " +
+                         reason),
+      path_(path), reason_(reason) {}
 
 InputFile::InputFile(const fs::path &path, std::string_view what)
     : path_(path), what_(what) {

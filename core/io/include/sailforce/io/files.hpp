@@ -19,6 +19,20 @@ namespace sailforce::io {
 class FileError : public std::runtime_error {
 public:
   using std::runtime_error::runtime_error;
+  /// what() is "<what> <path>: <reason>"; path() and reason() give the parts,
+  /// so that a caller can put them into its own message format (e.g.
+  /// "FILE:LINE: key: reason").
+  FileError(const std::filesystem::path &path, std::string_view what,
+            const std::string &reason);
+  /// The file concerned (empty when built from a message only).
+  const std::filesystem::path &path() const { return path_; }
+  /// Why it failed, without the file name ("no such file", "not a regular
+  /// file (it is a FIFO (named pipe))", ...); what() when built from a message.
+  std::string reason() const { return reason_.empty() ? what() : reason_; }
+
+private:
+  std::filesystem::path path_;
+  std::string reason_;
 };
 
 /// Size limits for text inputs (scenario, sweep, table files). Generous for any
