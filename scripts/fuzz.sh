@@ -32,7 +32,7 @@ mkdir -p "$BUILD_DIR/artifacts"
 status=0
 for t in "${TARGETS[@]}"; do
   case "$t" in
-    fuzz_scenario) corpus=scenario; extra=(-max_len=4096 -dict=tests/fuzz/scenario.dict) ;;
+    fuzz_scenario) corpus=scenario; extra=(-max_len=65536 -dict=tests/fuzz/scenario.dict) ;;
     fuzz_map) corpus=map; extra=(-max_len=16384) ;;
     *) echo "fuzz: unknown target $t"; exit 2 ;;
   esac

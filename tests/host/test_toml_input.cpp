@@ -5,10 +5,12 @@
 // runs in a forked child with an alarm, so a regression fails the test (killed
 // by a signal, or hung) instead of killing or blocking the test binary.
 #include <sailforce/config.hpp>
+#include <sailforce/earth/flux_config.hpp>
 #include <sailforce/host/scenario.hpp>
 #include <sailforce/host/sweep.hpp>
 #include <sailforce/host/toml_reader.hpp>
 #include <sailforce/io/files.hpp>
+#include <sailforce/plugin_context.hpp>
 
 #include <child_process.hpp>
 
@@ -281,6 +283,50 @@ TEST_F(TomlFiles, SweepFileAndItsBaseScenarioThatAreFifosAreRefused) {
   std::ofstream(sweep) << "name = \"s\"\nbase_scenario = \"/dev/zero\"\n";
   expect_refused([&] { (void)sailforce::host::load_sweep(sweep); }, "/dev/zero",
                  "character device");
+}
+
+} // namespace
+
+namespace {
+
+// A map file named by a scenario key: the error is a ConfigError naming the
+// scenario file, the line and the key, with the map file's own reason.
+TEST_F(TomlFiles, MapFilesNamedByScenarioKeysAreRefusedWithFileLineAndKey) {
+  const fs::path fifo = dir_ / "olr.sfmap.gz";
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+  const fs::path sparse = dir_ / "huge.sfmap.gz";
+  { std::ofstream(sparse) << "x"; }
+  fs::resize_file(sparse, std::uintmax_t{1} << 30); // 1 GiB, sparse
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {fifo.string(), "FIFO"},
+      {"olr.sfmap.gz", "FIFO"}, // relative: found in the scenario's folder
+      {"/dev/zero", "character device"},
+      {sparse.string(), "file too large"},
+  };
+  for (const auto &[value, reason] : cases) {
+    SCOPED_TRACE(value);
+    const std::string text =
+        "[env]\nflux = \"map-zonal\"\nolr_map = \"" + value + "\"\n";
+    const auto r = run_in_child(
+        [&] {
+          const sailforce::ConfigNode root =
+              read_toml_text(text, "scenario.toml");
+          sailforce::PluginContext ctx;
+          ctx.scenario_dir = dir_;
+          try {
+            (void)sailforce::earth::parse_flux_model(
+                sailforce::ConfigView(root.find("env"), "env"), ctx);
+          } catch (const ConfigError &e) {
+            return std::string("ConfigError: ") + e.what();
+          }
+          return std::string("loaded");
+        },
+        {.alarm_s = 10, .address_space_bytes = rlim_t{1} << 30});
+    ASSERT_EQ(r.signal, 0) << r.describe();
+    EXPECT_CONTAINS(r.message, "ConfigError: scenario.toml:3: ");
+    EXPECT_CONTAINS(r.message, "\"olr_map\"");
+    EXPECT_CONTAINS(r.message, reason);
+  }
 }
 
 } // namespace
