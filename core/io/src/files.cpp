@@ -16,8 +16,9 @@ namespace {
 
 std::string errno_text(int e) { return std::strerror(e); }
 
-[[noreturn]] void fail(const fs::path &p, std::string_view what, const std::string &why) {
-  throw FileError(std::string(what) + " " + p.string() + ": " + why);
+[[noreturn]] void fail(const fs::path &p, std::string_view what,
+                       const std::string &why) {
+  throw FileError(p, what, why);
 }
 
 const char *kind_of(mode_t m) {
@@ -31,7 +32,14 @@ const char *kind_of(mode_t m) {
 
 }  // namespace
 
-InputFile::InputFile(const fs::path &path, std::string_view what) : path_(path), what_(what) {
+FileError::FileError(const fs::path &path, std::string_view what,
+                     const std::string &reason)
+    : std::runtime_error(std::string(what) + " " + path.string() + ": " +
+                         reason),
+      path_(path), reason_(reason) {}
+
+InputFile::InputFile(const fs::path &path, std::string_view what)
+    : path_(path), what_(what) {
   // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer
   // forever.
   fd_ = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
