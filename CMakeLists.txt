@@ -9,6 +9,7 @@ set(SAILFORCE_FORCE_PLUGIN_ABI 1)
 option(SAILFORCE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SAILFORCE_BUILD_BENCHMARKS "Build the Google Benchmark targets (bench/)" OFF)
 option(SAILFORCE_WITH_MPI "Build the MPI sweep runner" OFF)
+option(SAILFORCE_BUILD_PYTHON "Build the Python module (skipped with a message when pybind11, the Python 3 headers or numpy are missing)" ON)
 option(SAILFORCE_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 set(CMAKE_CXX_STANDARD 20)
@@ -64,6 +65,9 @@ if(SAILFORCE_BUILD_TESTS)
 endif()
 if(SAILFORCE_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(SAILFORCE_BUILD_PYTHON)
+  add_subdirectory(python)  # after tests/: registers its pytest suite when tests are on
 endif()
 
 install(DIRECTORY share/ DESTINATION "${CMAKE_INSTALL_DATADIR}/sailforce")

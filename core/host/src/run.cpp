@@ -117,6 +117,7 @@ RunOutcome run_scenario(const Scenario& sc, ComposedModels& models, const fs::pa
   double last_t = -1.0;
   const auto on_output = [&](double t, const State& x) {
     bar.update(t);
+    if (opt.on_output) opt.on_output(t, x);
     if (!opt.write_files || t == last_t) return;
     last_t = t;
     const std::string epoch = astro::tt_seconds_to_utc_iso(sc.t0_tt_s + t, 3);

@@ -39,6 +39,9 @@ struct RunOptions {
   bool write_files = true;
   bool progress = false;  ///< progress bar on stderr
   const std::atomic<bool>* stop = nullptr;
+  /// Called at every output sample (t = 0, each output step, the end; a repeated end time
+  /// included), files or not: in-memory consumers such as the Python API take the trajectory here.
+  OutputCallback on_output;
 };
 
 struct RunOutcome {

@@ -1,0 +1,202 @@
+// sailforce.evaluate: every model of a scenario at N states in one call, as
+// `sailprop eval` does at one (apps/sailprop/commands.cpp): the same
+// Dynamics::context, so the same Sun, Earth rotation, shadow and attitude; one
+// C++ loop with the GIL released, no per-state Python work.
+
+#include "evaluate.hpp"
+
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <sailforce/host/propagator.hpp>
+
+namespace sailforce::python {
+namespace py = pybind11;
+
+namespace {
+
+using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
+
+/// The law used when the caller gives n̂: the identity, overwritten per state
+/// (the scenario's law is then not evaluated at all, which is most of an
+/// evaluation's cost for the optical laws).
+class GivenAttitude final : public host::AttitudeLaw {
+ public:
+  Eigen::Matrix3d rot_gcrf_from_body(const host::AttitudeInput &) const override { return Eigen::Matrix3d::Identity(); }
+  std::string name() const override { return "given"; }
+};
+
+/// A right-handed body frame whose +z is n̂. Models see the attitude only
+/// through n̂ (the sail is axisymmetric for every model shipped); the rotation
+/// about n̂ is fixed but arbitrary.
+Eigen::Matrix3d frame_from_normal(const Eigen::Vector3d &n) {
+  const Eigen::Vector3d e = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
+  const Eigen::Vector3d x = e.cross(n).normalized();
+  Eigen::Matrix3d m;
+  m.col(0) = x;
+  m.col(1) = n.cross(x);
+  m.col(2) = n;
+  return m;
+}
+
+/// Collects one model's diagnostics over N states as columns. Keys come in the
+/// same order at every state, so the next expected key is checked first (no map
+/// lookup per value).
+class ColumnSink final : public DiagnosticSink {
+ public:
+  struct Column {
+    std::string key;
+    int width;                   // 1 scalar, 3 vector, 0 text
+    std::vector<double> values;  // N × width, NaN where a state did not report the key
+    std::vector<std::string> texts;
+  };
+  explicit ColumnSink(std::size_t n) : n_(n) {}
+  void at(std::size_t i) {
+    i_ = i;
+    next_ = 0;
+  }
+  void scalar(std::string_view k, double v) override { column(k, 1).values[i_] = v; }
+  void vector(std::string_view k, const Eigen::Vector3d &v) override {
+    double *p = &column(k, 3).values[3 * i_];
+    p[0] = v.x(), p[1] = v.y(), p[2] = v.z();
+  }
+  void text(std::string_view k, std::string_view v) override { column(k, 0).texts[i_] = std::string(v); }
+  const std::vector<Column> &columns() const { return cols_; }
+
+ private:
+  Column &column(std::string_view k, int width) {
+    std::size_t j = next_;
+    if (j >= cols_.size() || cols_[j].key != k || cols_[j].width != width) {
+      for (j = 0; j < cols_.size() && (cols_[j].key != k || cols_[j].width != width); ++j) {
+      }
+      if (j == cols_.size()) {
+        Column c{std::string(k), width, {}, {}};
+        if (width > 0)
+          c.values.assign(n_ * width, std::numeric_limits<double>::quiet_NaN());
+        else
+          c.texts.assign(n_, std::string());
+        cols_.push_back(std::move(c));
+      }
+    }
+    next_ = j + 1;
+    return cols_[j];
+  }
+  std::size_t n_, i_ = 0, next_ = 0;
+  std::vector<Column> cols_;
+};
+
+py::array_t<double> array_of(const std::vector<double> &v, std::size_t n, int width) {
+  py::array_t<double> a = width == 1 ? py::array_t<double>(static_cast<py::ssize_t>(n))
+                                     : py::array_t<double>({static_cast<py::ssize_t>(n), py::ssize_t{3}});
+  std::copy(v.begin(), v.end(), a.mutable_data());
+  return a;
+}
+
+void require_shape(const Array &a, std::size_t n, bool vec, const char *name) {
+  const bool ok = vec ? (a.ndim() == 2 && a.shape(0) == static_cast<py::ssize_t>(n) && a.shape(1) == 3)
+                      : (a.ndim() == 1 && a.shape(0) == static_cast<py::ssize_t>(n));
+  if (!ok) throw py::value_error(std::string(name) + " must have shape (" + std::to_string(n) + (vec ? ", 3)" : ",)"));
+}
+
+}  // namespace
+
+py::dict evaluate(PyScenario &s, const Array &t_s, const Array &r_m, const std::optional<Array> &n_hat,
+                  const Array &v_mps, bool diagnostics, const SearchDirs &dirs) {
+  if (t_s.ndim() != 1) throw py::value_error("t_s must have shape (N,)");
+  const std::size_t n = static_cast<std::size_t>(t_s.shape(0));
+  require_shape(r_m, n, true, "r_gcrf_m");
+  require_shape(v_mps, n, true, "v_gcrf_mps");
+  if (n_hat) require_shape(*n_hat, n, true, "n_hat_gcrf");
+  const double *t = t_s.data();
+  const double *r = r_m.data();
+  const double *v = v_mps.data();
+  const double *nh = n_hat ? n_hat->data() : nullptr;
+
+  // The Sun table starts one day before the epoch and is laid out from there
+  // whatever its length (environment.cpp): a state gets the same Sun in any
+  // batch, and at t = 0 the same as `sailprop eval`. Its end must cover the
+  // latest state.
+  double t_max = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!std::isfinite(t[i]) || t[i] < -86400.0)
+      throw py::value_error("t_s must be finite and >= -86400 (seconds from the scenario epoch)");
+    t_max = std::max(t_max, t[i]);
+  }
+  for (std::size_t i = 0; nh && i < n; ++i) {
+    const double norm =
+        std::sqrt(nh[3 * i] * nh[3 * i] + nh[3 * i + 1] * nh[3 * i + 1] + nh[3 * i + 2] * nh[3 * i + 2]);
+    if (!(std::abs(norm - 1.0) < 1e-6))
+      throw py::value_error("n_hat_gcrf must hold unit vectors (|n| = 1 within 1e-6)");
+  }
+
+  const auto models = composed_for(s, dirs);
+  const host::Scenario &sc = *s.sc;
+  const GivenAttitude given;
+  const host::AttitudeLaw &law = nh ? static_cast<const host::AttitudeLaw &>(given) : *models->law;
+  const std::size_t m = models->forces.size();
+  std::vector<std::vector<double>> acc(m, std::vector<double>(3 * n));
+  std::vector<double> normal(3 * n), sun_fraction(n), sunlit(n);
+  std::vector<std::unique_ptr<ColumnSink>> sinks;  // sinks are not copyable (DiagnosticSink)
+  for (std::size_t k = 0; k < m; ++k) sinks.push_back(std::make_unique<ColumnSink>(n));
+  {
+    py::gil_scoped_release nogil;
+    const host::Dynamics dyn(models->forces, law, sc.environment, sc.t0_tt_s, sc.tt_minus_utc_s,
+                             std::max(t_max, 3600.0));
+    for (std::size_t i = 0; i < n; ++i) {
+      const host::State x{r[3 * i], r[3 * i + 1], r[3 * i + 2], v[3 * i], v[3 * i + 1], v[3 * i + 2]};
+      EvalContext ctx = dyn.context(t[i], x);
+      if (nh) ctx.rot_gcrf_from_body = frame_from_normal({nh[3 * i], nh[3 * i + 1], nh[3 * i + 2]});
+      const Eigen::Vector3d nn = ctx.n_hat_gcrf();
+      normal[3 * i] = nn.x(), normal[3 * i + 1] = nn.y(), normal[3 * i + 2] = nn.z();
+      sun_fraction[i] = ctx.sun_fraction;
+      sunlit[i] = ctx.sunlit ? 1.0 : 0.0;
+      for (std::size_t k = 0; k < m; ++k) {
+        const host::ForceTerm &f = models->forces[k];
+        try {  // as sailprop eval: name the faulty model; a non-std exception
+               // must not abort
+          const Eigen::Vector3d a = f.instance->acceleration_gcrf_mps2(ctx);
+          acc[k][3 * i] = a.x(), acc[k][3 * i + 1] = a.y(), acc[k][3 * i + 2] = a.z();
+          if (diagnostics) {
+            sinks[k]->at(i);
+            f.instance->diagnostics(ctx, *sinks[k]);
+          }
+        } catch (const std::exception &e) {
+          throw std::runtime_error("model \"" + f.model + "\" (plugin " + f.plugin + ") threw at state " +
+                                   std::to_string(i) + ": " + e.what());
+        } catch (...) {
+          throw std::runtime_error("model \"" + f.model + "\" (plugin " + f.plugin +
+                                   ") threw an unknown exception at state " + std::to_string(i));
+        }
+      }
+    }
+  }
+
+  py::list per_model;
+  for (std::size_t k = 0; k < m; ++k) {
+    py::dict diag;
+    for (const auto &c : sinks[k]->columns()) {
+      if (c.width == 0)
+        diag[py::str(c.key)] = py::cast(c.texts);
+      else
+        diag[py::str(c.key)] = array_of(c.values, n, c.width);
+    }
+    py::dict d;
+    d["model"] = models->forces[k].model;
+    d["plugin"] = models->forces[k].plugin;
+    d["acceleration_gcrf_mps2"] = array_of(acc[k], n, 3);
+    d["diagnostics"] = diag;
+    per_model.append(d);
+  }
+  py::dict out;
+  out["models"] = per_model;
+  out["sail_normal_gcrf"] = array_of(normal, n, 3);
+  out["sun_fraction"] = array_of(sun_fraction, n, 1);
+  out["sunlit"] = array_of(sunlit, n, 1);
+  out["attitude_law"] = law.name();
+  return out;
+}
+
+}  // namespace sailforce::python
