@@ -98,7 +98,7 @@ def evaluate(scenario, t_s, r_gcrf_m, n_hat_gcrf=None, *, v_gcrf_mps=None, diagn
     n_hat_gcrf  (N, 3) or (3,): unit sail normals, GCRF; None: the scenario's attitude law.
     v_gcrf_mps  (N, 3) or (3,): velocities; None: the circular velocity in the initial orbit's
                 plane (what the optical steering laws and velocity-dependent models see).
-    diagnostics False skips the models' diagnostics (about half the cost of the optical PRP).
+    diagnostics False skips the models' diagnostics (they cost more than the accelerations).
 
     Sun, Earth rotation and shadow are the propagation's (the same Sun table as ``sailprop eval``
     and ``sailprop run``), so at t_s = 0 and the initial state the numbers are ``sailprop eval``'s.

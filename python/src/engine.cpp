@@ -17,7 +17,7 @@ namespace py = pybind11;
 
 std::string SearchDirs::key() const {
   std::string k;
-  for (const auto &d : plugin_dirs) k += d.string() + '\n';
+  for (const auto& d : plugin_dirs) k += d.string() + '\n';
   return k;
 }
 
@@ -31,7 +31,7 @@ std::shared_ptr<spdlog::logger> logger() {
   return log;
 }
 
-void set_log_level(const std::string &level) {
+void set_log_level(const std::string& level) {
   const auto l = spdlog::level::from_str(level);
   // from_str maps any unknown word to "off": refuse it instead of silencing
   // everything.
@@ -42,25 +42,25 @@ void set_log_level(const std::string &level) {
   logger()->set_level(l);
 }
 
-std::shared_ptr<host::PluginRegistry> registry_for(const SearchDirs &dirs) {
+std::shared_ptr<host::PluginRegistry> registry_for(const SearchDirs& dirs) {
   // Loaded once per search path: dlopen and the checks cost milliseconds per
   // file, and the libraries stay mapped anyway while any model made from them
   // lives.
   static std::map<std::string, std::shared_ptr<host::PluginRegistry>> cache;
-  auto &reg = cache[dirs.key()];
+  auto& reg = cache[dirs.key()];
   if (!reg) {
     reg = std::make_shared<host::PluginRegistry>();
     host::SearchPath sp;
     sp.dirs = dirs.plugin_dirs;
     reg->load(sp);
-    for (const auto &e : reg->report())
+    for (const auto& e : reg->report())
       if (!e.ok()) logger()->warn("{}", e.message);
   }
   return reg;
 }
 
-std::shared_ptr<host::ComposedModels> composed_for(PyScenario &s, const SearchDirs &dirs) {
-  auto &slot = s.composed[dirs.key()];
+std::shared_ptr<host::ComposedModels> composed_for(PyScenario& s, const SearchDirs& dirs) {
+  auto& slot = s.composed[dirs.key()];
   if (!slot) {
     const auto reg = registry_for(dirs);
     py::gil_scoped_release nogil;  // composing may read maps; it touches no Python object
@@ -69,7 +69,7 @@ std::shared_ptr<host::ComposedModels> composed_for(PyScenario &s, const SearchDi
   return slot;
 }
 
-void run_interruptible(const std::function<void(const std::atomic<bool> &stop)> &work) {
+void run_interruptible(const std::function<void(const std::atomic<bool>& stop)>& work) {
   std::atomic<bool> stop{false};
   std::mutex mu;
   std::condition_variable cv;
@@ -111,13 +111,13 @@ void run_interruptible(const std::function<void(const std::atomic<bool> &stop)> 
 
 namespace {
 
-py::object json_to_python(const nlohmann::json &j) {
+py::object json_to_python(const nlohmann::json& j) {
   // Through the text: the same shortest round-trip digits as summary.json, so
   // values compare equal.
   return py::module_::import("json").attr("loads")(j.dump());
 }
 
-py::array_t<double> column(const std::vector<double> &v) {
+py::array_t<double> column(const std::vector<double>& v) {
   py::array_t<double> a(static_cast<py::ssize_t>(v.size()));
   std::copy(v.begin(), v.end(), a.mutable_data());
   return a;
@@ -125,18 +125,18 @@ py::array_t<double> column(const std::vector<double> &v) {
 
 }  // namespace
 
-py::dict run(PyScenario &s, const fs::path &output_dir, bool write_files, const SearchDirs &dirs, bool progress) {
+py::dict run(PyScenario& s, const fs::path& output_dir, bool write_files, const SearchDirs& dirs, bool progress) {
   const auto models = composed_for(s, dirs);
-  const host::Scenario &sc = *s.sc;
+  const host::Scenario& sc = *s.sc;
   std::vector<double> t_s;
   std::vector<host::State> xs;
   host::RunOutcome outcome;
-  run_interruptible([&](const std::atomic<bool> &stop) {
+  run_interruptible([&](const std::atomic<bool>& stop) {
     host::RunOptions opt;
     opt.write_files = write_files;
     opt.progress = progress;
     opt.stop = &stop;
-    opt.on_output = [&](double t, const host::State &x) {
+    opt.on_output = [&](double t, const host::State& x) {
       if (!t_s.empty() && t == t_s.back()) return;  // as trajectory.csv: the end once
       t_s.push_back(t);
       xs.push_back(x);
@@ -147,12 +147,12 @@ py::dict run(PyScenario &s, const fs::path &output_dir, bool write_files, const 
   // The columns of trajectory.csv, in its units, computed as run.cpp computes
   // them (no rounding).
   const std::size_t n = t_s.size();
-  static const char *kNames[] = {"x_km", "y_km",  "z_km",     "vx_km_s",  "vy_km_s", "vz_km_s",    "a_km",
+  static const char* kNames[] = {"x_km", "y_km",  "z_km",     "vx_km_s",  "vy_km_s", "vz_km_s",    "a_km",
                                  "e",    "i_deg", "raan_deg", "argp_deg", "ta_deg",  "altitude_km"};
   std::vector<std::vector<double>> cols(std::size(kNames), std::vector<double>(n));
   py::list epochs;
   for (std::size_t k = 0; k < n; ++k) {
-    const host::State &x = xs[k];
+    const host::State& x = xs[k];
     const host::StateReport r = host::report_state(x);
     const double v[] = {x[0] / 1e3, x[1] / 1e3, x[2] / 1e3, x[3] / 1e3, x[4] / 1e3, x[5] / 1e3,   r.a_km,
                         r.e,        r.i_deg,    r.raan_deg, r.argp_deg, r.ta_deg,   r.altitude_km};
@@ -172,13 +172,13 @@ py::dict run(PyScenario &s, const fs::path &output_dir, bool write_files, const 
   return out;
 }
 
-py::dict sweep(const fs::path &sweep_file, const fs::path &output_dir, int jobs, bool resume, bool progress,
-               const SearchDirs &dirs) {
+py::dict sweep(const fs::path& sweep_file, const fs::path& output_dir, int jobs, bool resume, bool progress,
+               const SearchDirs& dirs) {
   const host::SweepSpec spec = host::load_sweep(sweep_file);
   const auto reg = registry_for(dirs);
   host::SweepOutcome o;
   std::string table;
-  run_interruptible([&](const std::atomic<bool> &stop) {
+  run_interruptible([&](const std::atomic<bool>& stop) {
     host::SweepOptions opt;
     opt.output_dir = output_dir;
     opt.jobs = jobs > 0 ? jobs : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -205,7 +205,7 @@ py::dict sweep(const fs::path &sweep_file, const fs::path &output_dir, int jobs,
   return out;
 }
 
-py::dict plugins(const SearchDirs &dirs) {
+py::dict plugins(const SearchDirs& dirs) {
   // The fields of `sailprop plugins --json` (apps/sailprop/commands.cpp), one
   // dict per file.
   const auto reg = registry_for(dirs);
@@ -213,10 +213,10 @@ py::dict plugins(const SearchDirs &dirs) {
   out["host_build_id"] = host::host_build_id();
   out["abi_version"] = SAILFORCE_FORCE_PLUGIN_ABI;
   py::list search;
-  for (const auto &d : dirs.plugin_dirs) search.append(d.string());
+  for (const auto& d : dirs.plugin_dirs) search.append(d.string());
   out["search_dirs"] = search;
   py::list files;
-  for (const auto &e : reg->report()) {
+  for (const auto& e : reg->report()) {
     py::dict f;
     f["file"] = e.file.string();
     f["status"] = e.ok() ? "loaded" : "refused";

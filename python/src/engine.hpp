@@ -41,26 +41,26 @@ struct PyScenario {
 /// The module's logger (stderr; level "warn" unless set_log_level() says
 /// otherwise).
 std::shared_ptr<spdlog::logger> logger();
-void set_log_level(const std::string &level);
+void set_log_level(const std::string& level);
 
 /// The registry for a search path, loaded once per process and key (refusals
 /// logged as warnings).
-std::shared_ptr<host::PluginRegistry> registry_for(const SearchDirs &dirs);
+std::shared_ptr<host::PluginRegistry> registry_for(const SearchDirs& dirs);
 /// The scenario's models for a search path (cached on the scenario). Call with
 /// the GIL held.
-std::shared_ptr<host::ComposedModels> composed_for(PyScenario &s, const SearchDirs &dirs);
+std::shared_ptr<host::ComposedModels> composed_for(PyScenario& s, const SearchDirs& dirs);
 
 /// Runs `work(stop)` on a worker thread with the GIL released. Every 50 ms the
 /// calling (main) thread takes the GIL and runs Python's signal handlers: on
 /// Ctrl-C it sets `stop`, waits for the worker to wind down, and raises
 /// KeyboardInterrupt. Exceptions of `work` are rethrown here.
-void run_interruptible(const std::function<void(const std::atomic<bool> &stop)> &work);
+void run_interruptible(const std::function<void(const std::atomic<bool>& stop)>& work);
 
 /// The module functions behind sailforce.run, .sweep and .plugins
 /// (docs/python.md).
-pybind11::dict run(PyScenario &s, const fs::path &output_dir, bool write_files, const SearchDirs &dirs, bool progress);
-pybind11::dict sweep(const fs::path &sweep_file, const fs::path &output_dir, int jobs, bool resume, bool progress,
-                     const SearchDirs &dirs);
-pybind11::dict plugins(const SearchDirs &dirs);
+pybind11::dict run(PyScenario& s, const fs::path& output_dir, bool write_files, const SearchDirs& dirs, bool progress);
+pybind11::dict sweep(const fs::path& sweep_file, const fs::path& output_dir, int jobs, bool resume, bool progress,
+                     const SearchDirs& dirs);
+pybind11::dict plugins(const SearchDirs& dirs);
 
 }  // namespace sailforce::python

@@ -11,7 +11,8 @@
 #include <cmath>
 #include <limits>
 #include <memory>
-#include <sailforce/host/propagator.hpp>
+#include <sailforce/host/environment.hpp>
+#include <sailforce/radiation/shadow.hpp>
 
 namespace sailforce::python {
 namespace py = pybind11;
@@ -20,19 +21,68 @@ namespace {
 
 using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
-/// The law used when the caller gives n̂: the identity, overwritten per state
-/// (the scenario's law is then not evaluated at all, which is most of an
-/// evaluation's cost for the optical laws).
-class GivenAttitude final : public host::AttitudeLaw {
+/// Dynamics::context (core/host/src/propagator.cpp) for a batch: the same tables, the same
+/// formulas in the same order, so the same bits (the tests hold it against `sailprop eval`), but
+/// the Sun and the Earth rotation are reused while t repeats. The Earth rotation (GMST through
+/// ERFA's UTC and leap seconds) is most of the host's ~1 µs per context, and a grid of
+/// geometries usually shares one epoch. With a given n̂ the attitude law is not evaluated.
+class BatchContext {
  public:
-  Eigen::Matrix3d rot_gcrf_from_body(const host::AttitudeInput &) const override { return Eigen::Matrix3d::Identity(); }
-  std::string name() const override { return "given"; }
+  BatchContext(const host::Scenario& sc, const host::AttitudeLaw* law, double duration_s)
+      : env_(sc.environment),
+        t0_tt_s_(sc.t0_tt_s),
+        tt_minus_utc_s_(sc.tt_minus_utc_s),
+        law_(law),
+        // As Dynamics: padded by a day each side, laid out from its start.
+        sun_(env_.sun_ephemeris, t0_tt_s_ - 86400.0, t0_tt_s_ + duration_s + 86400.0),
+        earth_(env_.earth_rotation, t0_tt_s_, tt_minus_utc_s_) {}
+
+  EvalContext at(double t_s, const host::State& x) {
+    EvalContext ctx;
+    ctx.t_tt_s = t0_tt_s_ + t_s;
+    ctx.t_utc_s = ctx.t_tt_s - tt_minus_utc_s_;
+    ctx.r_gcrf_m = {x[0], x[1], x[2]};
+    ctx.v_gcrf_mps = {x[3], x[4], x[5]};
+    if (!(ctx.t_tt_s == last_tt_s_)) {
+      last_tt_s_ = ctx.t_tt_s;
+      r_sun_ = sun_.position_gcrf_m(ctx.t_tt_s);
+      rot_itrf_ = earth_.rot_itrf_from_gcrf(ctx.t_tt_s);
+    }
+    ctx.r_sun_gcrf_m = r_sun_;
+    ctx.rot_itrf_from_gcrf = rot_itrf_;
+    if (env_.shadow == "none") {
+      ctx.sun_fraction = 1.0;
+      ctx.sunlit = true;
+    } else {
+      ctx.sun_fraction = radiation::fractional_shadow_factor(ctx.r_gcrf_m, ctx.r_sun_gcrf_m);
+      ctx.sunlit = radiation::shadow_event_function(ctx.r_gcrf_m, ctx.r_sun_gcrf_m) > 0.0;
+    }
+    if (law_) {
+      host::AttitudeInput in;
+      in.t_tt_s = ctx.t_tt_s;
+      in.r_gcrf_m = ctx.r_gcrf_m;
+      in.v_gcrf_mps = ctx.v_gcrf_mps;
+      in.s_hat_gcrf = (ctx.r_gcrf_m - ctx.r_sun_gcrf_m).normalized();
+      ctx.rot_gcrf_from_body = law_->rot_gcrf_from_body(in);
+    }
+    return ctx;
+  }
+
+ private:
+  host::EnvironmentSettings env_;
+  double t0_tt_s_, tt_minus_utc_s_;
+  const host::AttitudeLaw* law_;
+  host::SunTable sun_;
+  host::EarthRotation earth_;
+  double last_tt_s_ = std::numeric_limits<double>::quiet_NaN();
+  Eigen::Vector3d r_sun_;
+  Eigen::Matrix3d rot_itrf_;
 };
 
 /// A right-handed body frame whose +z is n̂. Models see the attitude only
 /// through n̂ (the sail is axisymmetric for every model shipped); the rotation
 /// about n̂ is fixed but arbitrary.
-Eigen::Matrix3d frame_from_normal(const Eigen::Vector3d &n) {
+Eigen::Matrix3d frame_from_normal(const Eigen::Vector3d& n) {
   const Eigen::Vector3d e = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
   const Eigen::Vector3d x = e.cross(n).normalized();
   Eigen::Matrix3d m;
@@ -59,15 +109,15 @@ class ColumnSink final : public DiagnosticSink {
     next_ = 0;
   }
   void scalar(std::string_view k, double v) override { column(k, 1).values[i_] = v; }
-  void vector(std::string_view k, const Eigen::Vector3d &v) override {
-    double *p = &column(k, 3).values[3 * i_];
+  void vector(std::string_view k, const Eigen::Vector3d& v) override {
+    double* p = &column(k, 3).values[3 * i_];
     p[0] = v.x(), p[1] = v.y(), p[2] = v.z();
   }
   void text(std::string_view k, std::string_view v) override { column(k, 0).texts[i_] = std::string(v); }
-  const std::vector<Column> &columns() const { return cols_; }
+  const std::vector<Column>& columns() const { return cols_; }
 
  private:
-  Column &column(std::string_view k, int width) {
+  Column& column(std::string_view k, int width) {
     std::size_t j = next_;
     if (j >= cols_.size() || cols_[j].key != k || cols_[j].width != width) {
       for (j = 0; j < cols_.size() && (cols_[j].key != k || cols_[j].width != width); ++j) {
@@ -88,14 +138,14 @@ class ColumnSink final : public DiagnosticSink {
   std::vector<Column> cols_;
 };
 
-py::array_t<double> array_of(const std::vector<double> &v, std::size_t n, int width) {
+py::array_t<double> array_of(const std::vector<double>& v, std::size_t n, int width) {
   py::array_t<double> a = width == 1 ? py::array_t<double>(static_cast<py::ssize_t>(n))
                                      : py::array_t<double>({static_cast<py::ssize_t>(n), py::ssize_t{3}});
   std::copy(v.begin(), v.end(), a.mutable_data());
   return a;
 }
 
-void require_shape(const Array &a, std::size_t n, bool vec, const char *name) {
+void require_shape(const Array& a, std::size_t n, bool vec, const char* name) {
   const bool ok = vec ? (a.ndim() == 2 && a.shape(0) == static_cast<py::ssize_t>(n) && a.shape(1) == 3)
                       : (a.ndim() == 1 && a.shape(0) == static_cast<py::ssize_t>(n));
   if (!ok) throw py::value_error(std::string(name) + " must have shape (" + std::to_string(n) + (vec ? ", 3)" : ",)"));
@@ -103,17 +153,17 @@ void require_shape(const Array &a, std::size_t n, bool vec, const char *name) {
 
 }  // namespace
 
-py::dict evaluate(PyScenario &s, const Array &t_s, const Array &r_m, const std::optional<Array> &n_hat,
-                  const Array &v_mps, bool diagnostics, const SearchDirs &dirs) {
+py::dict evaluate(PyScenario& s, const Array& t_s, const Array& r_m, const std::optional<Array>& n_hat,
+                  const Array& v_mps, bool diagnostics, const SearchDirs& dirs) {
   if (t_s.ndim() != 1) throw py::value_error("t_s must have shape (N,)");
   const std::size_t n = static_cast<std::size_t>(t_s.shape(0));
   require_shape(r_m, n, true, "r_gcrf_m");
   require_shape(v_mps, n, true, "v_gcrf_mps");
   if (n_hat) require_shape(*n_hat, n, true, "n_hat_gcrf");
-  const double *t = t_s.data();
-  const double *r = r_m.data();
-  const double *v = v_mps.data();
-  const double *nh = n_hat ? n_hat->data() : nullptr;
+  const double* t = t_s.data();
+  const double* r = r_m.data();
+  const double* v = v_mps.data();
+  const double* nh = n_hat ? n_hat->data() : nullptr;
 
   // The Sun table starts one day before the epoch and is laid out from there
   // whatever its length (environment.cpp): a state gets the same Sun in any
@@ -133,9 +183,7 @@ py::dict evaluate(PyScenario &s, const Array &t_s, const Array &r_m, const std::
   }
 
   const auto models = composed_for(s, dirs);
-  const host::Scenario &sc = *s.sc;
-  const GivenAttitude given;
-  const host::AttitudeLaw &law = nh ? static_cast<const host::AttitudeLaw &>(given) : *models->law;
+  const host::Scenario& sc = *s.sc;
   const std::size_t m = models->forces.size();
   std::vector<std::vector<double>> acc(m, std::vector<double>(3 * n));
   std::vector<double> normal(3 * n), sun_fraction(n), sunlit(n);
@@ -143,18 +191,17 @@ py::dict evaluate(PyScenario &s, const Array &t_s, const Array &r_m, const std::
   for (std::size_t k = 0; k < m; ++k) sinks.push_back(std::make_unique<ColumnSink>(n));
   {
     py::gil_scoped_release nogil;
-    const host::Dynamics dyn(models->forces, law, sc.environment, sc.t0_tt_s, sc.tt_minus_utc_s,
-                             std::max(t_max, 3600.0));
+    BatchContext batch(sc, nh ? nullptr : models->law.get(), std::max(t_max, 3600.0));
     for (std::size_t i = 0; i < n; ++i) {
       const host::State x{r[3 * i], r[3 * i + 1], r[3 * i + 2], v[3 * i], v[3 * i + 1], v[3 * i + 2]};
-      EvalContext ctx = dyn.context(t[i], x);
+      EvalContext ctx = batch.at(t[i], x);
       if (nh) ctx.rot_gcrf_from_body = frame_from_normal({nh[3 * i], nh[3 * i + 1], nh[3 * i + 2]});
       const Eigen::Vector3d nn = ctx.n_hat_gcrf();
       normal[3 * i] = nn.x(), normal[3 * i + 1] = nn.y(), normal[3 * i + 2] = nn.z();
       sun_fraction[i] = ctx.sun_fraction;
       sunlit[i] = ctx.sunlit ? 1.0 : 0.0;
       for (std::size_t k = 0; k < m; ++k) {
-        const host::ForceTerm &f = models->forces[k];
+        const host::ForceTerm& f = models->forces[k];
         try {  // as sailprop eval: name the faulty model; a non-std exception
                // must not abort
           const Eigen::Vector3d a = f.instance->acceleration_gcrf_mps2(ctx);
@@ -163,7 +210,7 @@ py::dict evaluate(PyScenario &s, const Array &t_s, const Array &r_m, const std::
             sinks[k]->at(i);
             f.instance->diagnostics(ctx, *sinks[k]);
           }
-        } catch (const std::exception &e) {
+        } catch (const std::exception& e) {
           throw std::runtime_error("model \"" + f.model + "\" (plugin " + f.plugin + ") threw at state " +
                                    std::to_string(i) + ": " + e.what());
         } catch (...) {
@@ -177,7 +224,7 @@ py::dict evaluate(PyScenario &s, const Array &t_s, const Array &r_m, const std::
   py::list per_model;
   for (std::size_t k = 0; k < m; ++k) {
     py::dict diag;
-    for (const auto &c : sinks[k]->columns()) {
+    for (const auto& c : sinks[k]->columns()) {
       if (c.width == 0)
         diag[py::str(c.key)] = py::cast(c.texts);
       else
@@ -195,7 +242,7 @@ py::dict evaluate(PyScenario &s, const Array &t_s, const Array &r_m, const std::
   out["sail_normal_gcrf"] = array_of(normal, n, 3);
   out["sun_fraction"] = array_of(sun_fraction, n, 1);
   out["sunlit"] = array_of(sunlit, n, 1);
-  out["attitude_law"] = law.name();
+  out["attitude_law"] = nh ? std::string("given") : models->law->name();
   return out;
 }
 

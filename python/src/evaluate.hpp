@@ -15,10 +15,10 @@ namespace sailforce::python {
 /// per-model accelerations and diagnostics and the context (normal, sun
 /// fraction, sunlit) as arrays.
 pybind11::dict evaluate(
-    PyScenario &s, const pybind11::array_t<double, pybind11::array::c_style | pybind11::array::forcecast> &t_s,
-    const pybind11::array_t<double, pybind11::array::c_style | pybind11::array::forcecast> &r_m,
-    const std::optional<pybind11::array_t<double, pybind11::array::c_style | pybind11::array::forcecast>> &n_hat,
-    const pybind11::array_t<double, pybind11::array::c_style | pybind11::array::forcecast> &v_mps, bool diagnostics,
-    const SearchDirs &dirs);
+    PyScenario& s, const pybind11::array_t<double, pybind11::array::c_style | pybind11::array::forcecast>& t_s,
+    const pybind11::array_t<double, pybind11::array::c_style | pybind11::array::forcecast>& r_m,
+    const std::optional<pybind11::array_t<double, pybind11::array::c_style | pybind11::array::forcecast>>& n_hat,
+    const pybind11::array_t<double, pybind11::array::c_style | pybind11::array::forcecast>& v_mps, bool diagnostics,
+    const SearchDirs& dirs);
 
 }  // namespace sailforce::python

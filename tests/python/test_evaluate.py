@@ -38,7 +38,8 @@ def states(sc, n, seed=7):
     """N states on and off the initial orbit over two days, sail normals and velocities."""
     rng = np.random.default_rng(seed)
     r0, v0 = sc.initial_state
-    t = np.sort(rng.uniform(-3600.0, 2 * 86400.0, n))
+    # Pairs of equal times: evaluate reuses the Sun and Earth rotation while t repeats.
+    t = np.repeat(np.sort(rng.uniform(-3600.0, 2 * 86400.0, (n + 1) // 2)), 2)[:n]
     r = r0 * rng.uniform(1.0, 1.3, (n, 1)) + rng.normal(0, 1e5, (n, 3))
     v = v0 + rng.normal(0, 300.0, (n, 3))
     nh = rng.normal(size=(n, 3))
