@@ -2,8 +2,10 @@ cmake_minimum_required(VERSION 3.25)
 project(sailforce VERSION 0.1.0 LANGUAGES CXX
   DESCRIPTION "Plugin-based force-model framework for solar sails in Earth orbit")
 
-# The plugin ABI major: the one place it is set. Bump it when plugin_abi.h, EvalContext,
-# PluginContext, ConfigView, DiagnosticSink or ForceModel's virtuals change (docs/writing-a-plugin.md).
+# The plugin ABI major: the one place it is set. Bump it when the descriptor in plugin_abi.h or the
+# factory signature changes; changes of EvalContext, PluginContext, ConfigView, DiagnosticSink or
+# ForceModel's virtuals bump SAILFORCE_FORCE_API_REVISION in plugin_abi.h instead (it enters the
+# build id, which refuses mismatched plugins; docs/writing-a-plugin.md §8).
 set(SAILFORCE_FORCE_PLUGIN_ABI 1)
 
 option(SAILFORCE_BUILD_TESTS "Build the GoogleTest suite" ON)

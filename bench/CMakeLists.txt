@@ -17,3 +17,9 @@ target_compile_definitions(bench_gridded PRIVATE SAILFORCE_SOURCE_DIR="${CMAKE_S
 add_executable(gridded_accuracy gridded_accuracy.cpp)
 target_link_libraries(gridded_accuracy PRIVATE sailforce::earth sailforce::radiation)
 target_compile_definitions(gridded_accuracy PRIVATE SAILFORCE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+
+# The whole right-hand side of the default job through the plugin host, its parts, and a bare
+# Odeint dopri5 two-body run of the same span and tolerance (the floor; scripts/bench.sh ratio).
+add_executable(bench_rhs bench_rhs.cpp)
+target_link_libraries(bench_rhs PRIVATE sailforce::sailforce benchmark::benchmark)
+target_compile_definitions(bench_rhs PRIVATE SAILFORCE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

@@ -48,6 +48,35 @@ for f in sorted(d.glob("bench_*.json")):
         print(f"{f.stem + ':' + name:58s} {t:>12s} {ns/base:11.1f}")
 EOF
 
+# The default job against the bare two-body Odeint run of the same span and tolerance
+# (bench_rhs BM_TwoBodyDopri5Job): medians of JOB_REPS runs, wall and CPU (user + sys) time,
+# and the ratio of the job's wall time to the baseline, both measured here and now.
+JOB_REPS="${JOB_REPS:-5}"
+[[ -x build/bin/sailprop ]] || bash scripts/setup.sh
+for ((k = 0; k < JOB_REPS; k++)); do
+  /usr/bin/time -f "%e %U %S %M" -o "$out/job$k.time" build/bin/sailprop --log-level warn run \
+    share/scenarios/acs3-orbit-raising.toml -o "$out/job" >"$out/job$k.log"
+done
+"$BUILD_DIR/bin/bench_rhs" --benchmark_filter='^BM_TwoBodyDopri5Job$' --benchmark_repetitions="$REPS" \
+  --benchmark_format=json >"$out/twobody.json" 2>/dev/null
+python3 - "$out" "$JOB_REPS" <<'EOF2'
+import json, pathlib, re, statistics, sys
+d, n = pathlib.Path(sys.argv[1]), int(sys.argv[2])
+wall, cpu, rss = [], [], []
+for k in range(n):
+    e, u, s, m = (d / f"job{k}.time").read_text().split()[-4:]
+    wall.append(float(e)); cpu.append(float(u) + float(s)); rss.append(int(m))
+evals = re.search(r"evaluations (\d+)", (d / "job0.log").read_text()).group(1)
+tb = [b["real_time"] for b in json.loads((d / "twobody.json").read_text())["benchmarks"]
+      if b.get("run_type") != "aggregate"]
+base_ms = statistics.median(tb)
+w, c = statistics.median(wall), statistics.median(cpu)
+print(f"default job (acs3-orbit-raising, {evals} evaluations): median wall {w:.3f} s, cpu {c:.3f} s, "
+      f"peak RSS {max(rss)} KB")
+print(f"bare two-body dopri5, same span and tolerance: median {base_ms:.1f} ms; "
+      f"default job / two-body = {1e3 * w / base_ms:.1f}x wall, {1e3 * c / base_ms:.1f}x cpu")
+EOF2
+
 # Peak memory of one propagation with the gridded model (1 day to keep it short).
 if [[ -f share/scenarios/acs3-orbit-raising-gridded.toml ]]; then
   tmp="$out/mem.toml"

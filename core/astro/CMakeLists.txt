@@ -2,7 +2,8 @@ add_library(sailforce_astro STATIC
   src/earth_rotation.cpp
   src/elements.cpp
   src/sun.cpp
-  src/time.cpp)
+  src/time.cpp
+  src/utc_offsets.cpp)
 add_library(sailforce::astro ALIAS sailforce_astro)
 target_include_directories(sailforce_astro PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>")
 target_link_libraries(sailforce_astro PUBLIC sailforce::force_api Eigen3::Eigen PRIVATE PkgConfig::ERFA)

@@ -16,6 +16,9 @@ class Gravity final : public sailforce::ForceModel {
     return sailforce::gravity::point_mass_acceleration_mps2(ctx.r_gcrf_m, s_.mu_m3ps2) +
            sailforce::gravity::zonal_acceleration_mps2(ctx.r_gcrf_m, s_);
   }
+  // Point mass and zonal terms about the GCRF z axis read the position only. (A field model in
+  // Earth-fixed coordinates would add EvalNeeds::kEarthRotation.)
+  sailforce::EvalNeeds needs() const override { return sailforce::EvalNeeds::kNone; }
   void diagnostics(const sailforce::EvalContext& ctx, sailforce::DiagnosticSink& out) const override {
     out.vector("a_point_mass_gcrf_mps2", sailforce::gravity::point_mass_acceleration_mps2(ctx.r_gcrf_m, s_.mu_m3ps2));
     out.vector("a_zonal_gcrf_mps2", sailforce::gravity::zonal_acceleration_mps2(ctx.r_gcrf_m, s_));

@@ -104,6 +104,11 @@ class PrpGridded final : public ForceModel {
     return evaluate(ctx).acceleration_mps2;
   }
 
+  // The maps are Earth-fixed (the whole rotation), lit by the Sun, seen by the attitude.
+  EvalNeeds needs() const override {
+    return EvalNeeds::kAttitude | EvalNeeds::kSun | EvalNeeds::kEarthRotation;
+  }
+
   void diagnostics(const EvalContext& ctx, DiagnosticSink& out) const override {
     const earth::GriddedPrp p = evaluate(ctx);
     const Eigen::Vector3d n = ctx.n_hat_gcrf();

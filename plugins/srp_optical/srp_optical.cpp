@@ -34,8 +34,7 @@ Eigen::Vector3d srp_acceleration_gcrf_mps2(const SrpSettings& s, const radiation
                                            const EvalContext& ctx) {
   const double nu = shadow_factor(s, ctx);
   if (nu == 0.0) return Eigen::Vector3d::Zero();
-  const Eigen::Vector3d s_hat = (ctx.r_gcrf_m - ctx.r_sun_gcrf_m).normalized();
-  return radiation::srp_acceleration_mps2(response, s.a_c_mps2, ctx.n_hat_gcrf(), s_hat, nu,
+  return radiation::srp_acceleration_mps2(response, s.a_c_mps2, ctx.n_hat_gcrf(), ctx.s_hat_gcrf, nu,
                                           sun_distance_scale(s, ctx));
 }
 

@@ -19,8 +19,18 @@ class SrpOptical final : public ForceModel {
   Eigen::Vector3d acceleration_gcrf_mps2(const EvalContext& ctx) const override {
     return srp_optical::srp_acceleration_gcrf_mps2(s_, response_, ctx);
   }
+  // The hard shadow reads `sunlit` only, the conical one `sun_fraction` only.
+  EvalNeeds needs() const override {
+    const EvalNeeds base = EvalNeeds::kAttitude | EvalNeeds::kSun;
+    switch (s_.shadow) {
+      case srp_optical::ShadowUse::kConicalHard: return base | EvalNeeds::kSunlit;
+      case srp_optical::ShadowUse::kConical: return base | EvalNeeds::kSunFraction;
+      case srp_optical::ShadowUse::kNone: return base;
+    }
+    return EvalNeeds::kAll;
+  }
   void diagnostics(const EvalContext& ctx, DiagnosticSink& out) const override {
-    const Eigen::Vector3d s_hat = (ctx.r_gcrf_m - ctx.r_sun_gcrf_m).normalized();
+    const Eigen::Vector3d& s_hat = ctx.s_hat_gcrf;
     const Eigen::Vector3d n_hat = ctx.n_hat_gcrf();
     const Eigen::Vector3d a = acceleration_gcrf_mps2(ctx);
     const double cos_pitch = std::clamp(n_hat.dot(s_hat), -1.0, 1.0);

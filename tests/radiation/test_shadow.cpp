@@ -181,3 +181,31 @@ TEST(Shadow, EventFunctionIsContinuousAcrossEntry) {
 }
 
 }  // namespace
+
+// conical_shadow_sample() is the exact pair (fractional_shadow_factor(), event > 0) bit for bit:
+// random sails from 200 km to GEO, with extra samples crowded around both cones.
+TEST(Shadow, SampleEqualsTheExactFunctions) {
+  std::mt19937_64 rng(15);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int fast_lit = 0, fast_umbra = 0, near_cone = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const double radius = kEarthRadius_m + 2e5 + (i % 4 == 0 ? 3.6e7 : 2e6) * (0.5 + 0.5 * u(rng));
+    Vector3d r;
+    if (i % 2 == 0) {
+      r = Vector3d(u(rng), u(rng), u(rng)).normalized() * radius;
+    } else {  // behind the Earth, η within ±2 % of either cone radius
+      const double w = (i % 4 == 1 ? kWp : kWu) * (1.0 + 0.02 * u(rng));
+      const double xi = std::sqrt(std::max(radius * radius - w * w, 1.0));
+      r = Vector3d(-xi, w * std::cos(3.0 * u(rng)), w * std::sin(3.0 * u(rng)));
+      ++near_cone;
+    }
+    const rad::ShadowSample s = rad::conical_shadow_sample(r, kSun);
+    ASSERT_EQ(s.sun_fraction, rad::fractional_shadow_factor(r, kSun)) << r.transpose();
+    ASSERT_EQ(s.sunlit, rad::shadow_event_function(r, kSun) > 0.0) << r.transpose();
+    fast_lit += s.sunlit && s.sun_fraction == 1.0;
+    fast_umbra += s.sun_fraction == 0.0;
+  }
+  EXPECT_GT(fast_lit, 1000);
+  EXPECT_GT(fast_umbra, 1000);
+  EXPECT_GT(near_cone, 1000);
+}

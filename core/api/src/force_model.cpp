@@ -7,6 +7,7 @@
 namespace sailforce {
 
 ForceModel::~ForceModel() = default;
+EvalNeeds ForceModel::needs() const { return EvalNeeds::kAll; }
 void ForceModel::diagnostics(const EvalContext&, DiagnosticSink&) const {}
 DiagnosticSink::~DiagnosticSink() = default;
 ConfigError::~ConfigError() = default;

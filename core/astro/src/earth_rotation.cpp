@@ -32,6 +32,14 @@ double gmst_of(const Instants& t) {
 
 double gmst_rad(double tt_s) { return wrap_two_pi(gmst_of(instants(tt_s, "gmst_rad"))); }
 
+double gmst_rad_with_offset(double tt_s, double tt_minus_utc_s) {
+  // ERFA's own split (eraTttai, eraTaiutc) keeps the whole days in the first part and moves the
+  // offset into the second; doing the same keeps the UTC fraction exact to one rounding.
+  const Epoch tt = epoch_from_tt_seconds(tt_s);
+  const double ut1_2 = tt.jd2 - tt_minus_utc_s / kSecondsPerDay;
+  return wrap_two_pi(eraGmst06(tt.jd1, ut1_2, tt.jd1, tt.jd2));
+}
+
 Eigen::Matrix3d rot_itrf_from_gcrf(double tt_s, EarthRotationModel model) {
   const Instants t = instants(tt_s, "rot_itrf_from_gcrf");
   switch (model) {

@@ -30,8 +30,17 @@ Eigen::Vector3d SunTable::position_gcrf_m(double t_tt_s) const {
   return l0 * nodes_[i] + l1 * nodes_[i + 1] + l2 * nodes_[i + 2] + l3 * nodes_[i + 3];
 }
 
-EarthRotation::EarthRotation(const std::string& model, double t_ref_tt_s, double tt_minus_utc_s)
-    : full_(model == "iau2006"), tt_minus_utc_s_(tt_minus_utc_s) {
+EarthRotation::EarthRotation(const std::string& model, double t_ref_tt_s, double /*tt_minus_utc_s*/,
+                             double t_end_tt_s)
+    : full_(model == "iau2006") {
+  // One day of padding each side (adaptive steps overshoot the end). A span outside the time
+  // scales leaves the table empty: every call then takes the exact path, which reports the
+  // epoch as before.
+  try {
+    offsets_ = astro::TtUtcOffsets(t_ref_tt_s - 86400.0, t_end_tt_s + 86400.0);
+  } catch (const std::exception&) {
+    offsets_ = astro::TtUtcOffsets();
+  }
   if (full_) {
     // Precession-nutation moves < 0.002° over a 10-day arc: tabulate it once at the start, then
     // rotate by GMST's fast part at each call. PN = R3(−GMST(t_ref)) · full(t_ref).
@@ -44,7 +53,8 @@ EarthRotation::EarthRotation(const std::string& model, double t_ref_tt_s, double
 }
 
 Eigen::Matrix3d EarthRotation::rot_itrf_from_gcrf(double t_tt_s) const {
-  const double theta = astro::gmst_rad(t_tt_s);
+  const double offset_s = offsets_.offset_s_or_negative(t_tt_s);
+  const double theta = offset_s >= 0.0 ? astro::gmst_rad_with_offset(t_tt_s, offset_s) : astro::gmst_rad(t_tt_s);
   Eigen::Matrix3d r3;
   r3 << std::cos(theta), std::sin(theta), 0, -std::sin(theta), std::cos(theta), 0, 0, 0, 1;
   return full_ ? Eigen::Matrix3d(r3 * pn_) : r3;

@@ -23,7 +23,10 @@ Dynamics::Dynamics(const std::vector<ForceTerm>& forces, const AttitudeLaw& law,
       tt_minus_utc_s_(tt_minus_utc_s),
       // Pad the table: adaptive steps overshoot the end by up to one step.
       sun_(env.sun_ephemeris, t0_tt_s - 86400.0, t0_tt_s + duration_s + 86400.0),
-      earth_(env.earth_rotation, t0_tt_s, tt_minus_utc_s) {}
+      earth_(env.earth_rotation, t0_tt_s, tt_minus_utc_s, t0_tt_s + duration_s),
+      shadow_on_(env.shadow != "none") {
+  for (const auto& f : forces_) needs_ = needs_ | f.instance->needs();
+}
 
 AttitudeInput Dynamics::attitude_input(double t_s, const State& x) const {
   AttitudeInput in;
@@ -36,29 +39,37 @@ AttitudeInput Dynamics::attitude_input(double t_s, const State& x) const {
   return in;
 }
 
-EvalContext Dynamics::context(double t_s, const State& x) const {
+EvalContext Dynamics::context(double t_s, const State& x, EvalNeeds needs) const {
   EvalContext ctx;
   ctx.t_tt_s = t0_tt_s_ + t_s;
   ctx.t_utc_s = ctx.t_tt_s - tt_minus_utc_s_;
   ctx.r_gcrf_m = {x[0], x[1], x[2]};
   ctx.v_gcrf_mps = {x[3], x[4], x[5]};
-  ctx.r_sun_gcrf_m = sun_.position_gcrf_m(ctx.t_tt_s);
-  ctx.rot_itrf_from_gcrf = earth_.rot_itrf_from_gcrf(ctx.t_tt_s);
-  if (env_.shadow == "none") {
-    ctx.sun_fraction = 1.0;
-    ctx.sunlit = true;
-  } else {
-    ctx.sun_fraction = radiation::fractional_shadow_factor(ctx.r_gcrf_m, ctx.r_sun_gcrf_m);
-    ctx.sunlit = frozen_sunlit_ >= 0 ? frozen_sunlit_ == 1
-                                     : radiation::shadow_event_function(ctx.r_gcrf_m, ctx.r_sun_gcrf_m) > 0.0;
+  const bool shadow = needs_any(needs, EvalNeeds::kSunlit | EvalNeeds::kSunFraction);
+  const bool attitude = needs_any(needs, EvalNeeds::kAttitude);
+  // The Sun once per call: the attitude law, the shadow and the models share ŝ.
+  if (attitude || shadow || needs_any(needs, EvalNeeds::kSun)) {
+    ctx.r_sun_gcrf_m = sun_.position_gcrf_m(ctx.t_tt_s);
+    ctx.s_hat_gcrf = (ctx.r_gcrf_m - ctx.r_sun_gcrf_m).normalized();
   }
-  AttitudeInput in;
-  in.t_tt_s = ctx.t_tt_s;
-  in.r_gcrf_m = ctx.r_gcrf_m;
-  in.v_gcrf_mps = ctx.v_gcrf_mps;
-  in.s_hat_gcrf = (ctx.r_gcrf_m - ctx.r_sun_gcrf_m).normalized();
-  in.branch = frozen_branch_;
-  ctx.rot_gcrf_from_body = law_.rot_gcrf_from_body(in);
+  if (needs_any(needs, EvalNeeds::kEarthRotation))
+    ctx.rot_itrf_from_gcrf = earth_.rot_itrf_from_gcrf(ctx.t_tt_s);
+  else if (needs_any(needs, EvalNeeds::kEarthPole))
+    ctx.rot_itrf_from_gcrf = earth_.pole_frame();
+  if (shadow && shadow_on_) {
+    const radiation::ShadowSample sh = radiation::conical_shadow_sample(ctx.r_gcrf_m, ctx.r_sun_gcrf_m);
+    ctx.sun_fraction = sh.sun_fraction;
+    ctx.sunlit = frozen_sunlit_ >= 0 ? frozen_sunlit_ == 1 : sh.sunlit;
+  }
+  if (attitude) {
+    AttitudeInput in;
+    in.t_tt_s = ctx.t_tt_s;
+    in.r_gcrf_m = ctx.r_gcrf_m;
+    in.v_gcrf_mps = ctx.v_gcrf_mps;
+    in.s_hat_gcrf = ctx.s_hat_gcrf;
+    in.branch = frozen_branch_;
+    ctx.rot_gcrf_from_body = law_.rot_gcrf_from_body(in);
+  }
   return ctx;
 }
 
@@ -87,7 +98,7 @@ std::string describe_vector(const Eigen::Vector3d& a) {
 }  // namespace
 
 void Dynamics::operator()(const State& x, State& dxdt, double t_s) const {
-  const EvalContext ctx = context(t_s, x);
+  const EvalContext ctx = context(t_s, x, needs_);
   Eigen::Vector3d a = Eigen::Vector3d::Zero();
   for (const auto& f : forces_) {
     Eigen::Vector3d af;

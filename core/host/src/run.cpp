@@ -13,6 +13,7 @@
 #include <cstdio>
 #include <ctime>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 
 namespace sailforce::host {
@@ -122,11 +123,12 @@ RunOutcome run_scenario(const Scenario& sc, ComposedModels& models, const fs::pa
     const std::string epoch = astro::tt_seconds_to_utc_iso(sc.t0_tt_s + t, 3);
     const StateReport r = report_state(x);
     if (sc.output.csv)
-      csv += fmt::format("{},{:.3f},{:.9f},{:.9f},{:.9f},{:.12f},{:.12f},{:.12f},{:.9f},{:.10e},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f}\n",
+      // format_to appends in place: no temporary string per row (same format, same digits).
+      fmt::format_to(std::back_inserter(csv), "{},{:.3f},{:.9f},{:.9f},{:.9f},{:.12f},{:.12f},{:.12f},{:.9f},{:.10e},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f}\n",
                          epoch, t, x[0] / 1e3, x[1] / 1e3, x[2] / 1e3, x[3] / 1e3, x[4] / 1e3, x[5] / 1e3, r.a_km, r.e,
                          r.i_deg, r.raan_deg, r.argp_deg, r.ta_deg, r.altitude_km);
     if (sc.output.oem)
-      oem_lines += fmt::format("{} {:.9f} {:.9f} {:.9f} {:.12f} {:.12f} {:.12f}\n", epoch, x[0] / 1e3, x[1] / 1e3,
+      fmt::format_to(std::back_inserter(oem_lines), "{} {:.9f} {:.9f} {:.9f} {:.12f} {:.12f} {:.12f}\n", epoch, x[0] / 1e3, x[1] / 1e3,
                                x[2] / 1e3, x[3] / 1e3, x[4] / 1e3, x[5] / 1e3);
   };
   RunOutcome out;

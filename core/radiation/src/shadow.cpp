@@ -50,9 +50,10 @@ ShadowState conical_shadow_state(const Eigen::Vector3d& r_gcrf_m, const Eigen::V
   return ShadowState::kPenumbra;
 }
 
-double fractional_shadow_factor(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& r_sun_gcrf_m,
-                                double earth_radius_m, double sun_radius_m) {
-  const Disks k = apparent_disks(r_gcrf_m, r_sun_gcrf_m, earth_radius_m, sun_radius_m);
+namespace {
+
+// ν from the apparent disks (the body of fractional_shadow_factor()).
+double fraction_of(const Disks& k) {
   const double a = k.a, b = k.b, c = k.c;
   if (a + b <= c) return 1.0;
   if (c <= b - a) return 0.0;
@@ -66,10 +67,36 @@ double fractional_shadow_factor(const Eigen::Vector3d& r_gcrf_m, const Eigen::Ve
   return nu < 0.0 ? 0.0 : (nu > 1.0 ? 1.0 : nu);
 }
 
+}  // namespace
+
+double fractional_shadow_factor(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& r_sun_gcrf_m,
+                                double earth_radius_m, double sun_radius_m) {
+  return fraction_of(apparent_disks(r_gcrf_m, r_sun_gcrf_m, earth_radius_m, sun_radius_m));
+}
+
 double shadow_event_function(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& r_sun_gcrf_m,
                              double earth_radius_m, double sun_radius_m) {
   const Disks k = apparent_disks(r_gcrf_m, r_sun_gcrf_m, earth_radius_m, sun_radius_m);
   return k.c - (k.a + k.b);
+}
+
+ShadowSample conical_shadow_sample(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& r_sun_gcrf_m,
+                                   double earth_radius_m, double sun_radius_m) {
+  const Eigen::Vector3d sail_to_sun = r_sun_gcrf_m - r_gcrf_m;
+  const double r = r_gcrf_m.norm();
+  const double d = sail_to_sun.norm();
+  const double sin_a = sun_radius_m / d;
+  const double sin_b = earth_radius_m / r;
+  if (sin_a < 1.0 && sin_b < 1.0) {
+    const double cos_a = std::sqrt((1.0 - sin_a) * (1.0 + sin_a));
+    const double cos_b = std::sqrt((1.0 - sin_b) * (1.0 + sin_b));
+    const double cos_c = -r_gcrf_m.dot(sail_to_sun) / (r * d);
+    constexpr double kMargin = 1e-12;  // in cosine, ≥ 1e-12 rad in angle: far beyond rounding
+    if (cos_c < (cos_a * cos_b - sin_a * sin_b) - kMargin) return {1.0, true};  // c > a + b
+    if (sin_b > sin_a && cos_c > (cos_a * cos_b + sin_a * sin_b) + kMargin) return {0.0, false};  // c < b − a
+  }
+  const Disks k = apparent_disks(r_gcrf_m, r_sun_gcrf_m, earth_radius_m, sun_radius_m);
+  return {fraction_of(k), k.c - (k.a + k.b) > 0.0};
 }
 
 }  // namespace sailforce::radiation

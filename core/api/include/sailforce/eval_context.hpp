@@ -4,7 +4,33 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
+
 namespace sailforce {
+
+/// The EvalContext members a force model reads (ForceModel::needs()), beyond those the host
+/// always fills: t_tt_s, t_utc_s, r_gcrf_m, v_gcrf_mps. A bit set; combine with `|`. The host
+/// computes the union over the composed models at every right-hand-side call and leaves the
+/// other members at their defaults (identity, zero, ν = 1, sunlit), so that a run pays only for
+/// what its models use. Diagnostics (output steps, `sailprop eval`) always get everything.
+enum class EvalNeeds : std::uint32_t {
+  kNone = 0,
+  kAttitude = 1u << 0,       ///< rot_gcrf_from_body (n_hat_gcrf())
+  kSun = 1u << 1,            ///< r_sun_gcrf_m and s_hat_gcrf
+  kSunlit = 1u << 2,         ///< sunlit
+  kSunFraction = 1u << 3,    ///< sun_fraction
+  kEarthPole = 1u << 4,      ///< only rot_itrf_from_gcrf.row(2), the Earth's spin axis in GCRF
+  kEarthRotation = 1u << 5,  ///< rot_itrf_from_gcrf, every row
+  kAll = 0xffffffffu,        ///< everything, including members added later (the default)
+};
+
+constexpr EvalNeeds operator|(EvalNeeds a, EvalNeeds b) {
+  return static_cast<EvalNeeds>(static_cast<std::uint32_t>(a) | static_cast<std::uint32_t>(b));
+}
+/// True if `set` contains any of `flags`.
+constexpr bool needs_any(EvalNeeds set, EvalNeeds flags) {
+  return (static_cast<std::uint32_t>(set) & static_cast<std::uint32_t>(flags)) != 0;
+}
 
 /// Everything a force model may depend on. Frames: GCRF (inertial, Earth-centred, treated as
 /// J2000) unless named otherwise. SI units throughout.
@@ -19,6 +45,8 @@ struct EvalContext {
   Eigen::Matrix3d rot_gcrf_from_body = Eigen::Matrix3d::Identity();
   Eigen::Matrix3d rot_itrf_from_gcrf = Eigen::Matrix3d::Identity();   ///< Earth rotation
   Eigen::Vector3d r_sun_gcrf_m = Eigen::Vector3d::Zero();   ///< Earth-to-Sun vector
+  /// Sunlight direction ŝ = (r − r_sun)/|r − r_sun| (Sun → sail, unit), computed once per call.
+  Eigen::Vector3d s_hat_gcrf = Eigen::Vector3d::UnitX();
   /// ν: fraction of the solar disk visible, conical Earth shadow (Montenbruck & Gill):
   /// 0 umbra … 1 full Sun.
   double sun_fraction = 1.0;

@@ -23,6 +23,11 @@ class SAILFORCE_FORCE_API ForceModel {
   /// Acceleration [m/s²] in GCRF. Same ctx, same result.
   virtual Eigen::Vector3d acceleration_gcrf_mps2(const EvalContext& ctx) const = 0;
 
+  /// The EvalContext members this model reads (eval_context.hpp). Default: everything, so a
+  /// model that does not say stays correct; declaring less makes every evaluation cheaper. Called
+  /// once after construction; must not depend on anything but the settings.
+  virtual EvalNeeds needs() const;
+
   /// Named intermediate quantities at ctx (called at output steps only). Default: none.
   virtual void diagnostics(const EvalContext& ctx, DiagnosticSink& out) const;
 };

@@ -4,10 +4,18 @@
  * Standard layout; abi_version and info_size come first and never move. The host reads no field
  * before the check guarding it: alias present, abi_version, info_size, build_id (string equality),
  * model names, and only then create. Bump SAILFORCE_FORCE_PLUGIN_ABI (top-level CMakeLists.txt,
- * the one place) when this struct, EvalContext, PluginContext, ConfigView, ConfigNode,
+ * the one place) when this struct or the factory signature changes; bump
+ * SAILFORCE_FORCE_API_REVISION (below) when EvalContext, PluginContext, ConfigView, ConfigNode,
  * DiagnosticSink or ForceModel's virtual functions change. */
 
 #include <stdint.h>
+
+/* The revision of the C++ types behind the descriptor (EvalContext, ForceModel, PluginContext,
+ * ConfigView, DiagnosticSink) within one ABI major. It enters SAILFORCE_BUILD_ID, so a plugin
+ * built against another revision is refused at load time ("build id mismatch") while the plugin
+ * directory (plugins-<abi>) stays. Bump it when one of those types changes layout or virtuals.
+ * 2: ForceModel::needs(), EvalNeeds, EvalContext::s_hat_gcrf. */
+#define SAILFORCE_FORCE_API_REVISION 2
 
 #ifdef __cplusplus
 namespace sailforce {

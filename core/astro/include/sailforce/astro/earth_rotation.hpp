@@ -29,6 +29,11 @@ Eigen::Matrix3d rot_itrf_from_gcrf(double tt_s,
 /// Same exceptions as rot_itrf_from_gcrf().
 double gmst_rad(double tt_s);
 
+/// GMST [rad] ∈ [0, 2π) as gmst_rad(), with UT1 ≈ UTC = TT − tt_minus_utc_s given by the
+/// caller (a TtUtcOffsets value): no calendar or leap-second look-up, for per-evaluation use.
+/// Agrees with gmst_rad(tt_s) to < 1e-12 rad where the offset is the exact TT − UTC (tested).
+double gmst_rad_with_offset(double tt_s, double tt_minus_utc_s);
+
 /// Geocentric latitude and longitude on the sphere.
 struct LatLon {
   double lat_rad = 0.0;  ///< geocentric latitude ∈ [−π/2, π/2]

@@ -3,6 +3,8 @@
 /// The host's environment for one propagation: Sun position, Earth rotation and shadow, cheap to
 /// evaluate at every right-hand-side call.
 
+#include <sailforce/astro/utc_offsets.hpp>
+
 #include <Eigen/Core>
 
 #include <string>
@@ -34,17 +36,23 @@ class SunTable {
 };
 
 /// Earth rotation ITRF←GCRF: GMST about z, or the full IAU 2006/2000A matrix (precession-
-/// nutation tabulated at the start of the arc, times the Earth rotation angle).
+/// nutation tabulated at the start of the arc, times the Earth rotation angle). GMST takes UTC
+/// from TT − UTC tabulated by leap-second interval over [t_ref, t_end] (no calendar conversion
+/// per call; the exact ERFA path on leap-second days and outside the span).
 class EarthRotation {
  public:
   EarthRotation() = default;
-  EarthRotation(const std::string& model, double t_ref_tt_s, double tt_minus_utc_s);
+  EarthRotation(const std::string& model, double t_ref_tt_s, double tt_minus_utc_s, double t_end_tt_s);
   Eigen::Matrix3d rot_itrf_from_gcrf(double t_tt_s) const;
+  /// A matrix whose third row is the spin axis in GCRF, the same at every epoch of the arc (the
+  /// third row of rot_itrf_from_gcrf(t), bit for bit: R3(θ) leaves it alone), for models that
+  /// read only the pole (EvalNeeds::kEarthPole).
+  const Eigen::Matrix3d& pole_frame() const { return pn_; }
 
  private:
   bool full_ = false;
-  double tt_minus_utc_s_ = 69.184;
   Eigen::Matrix3d pn_ = Eigen::Matrix3d::Identity();  // celestial-to-intermediate (CIO based)
+  astro::TtUtcOffsets offsets_;
 };
 
 }  // namespace sailforce::host

@@ -37,9 +37,13 @@ class Dynamics {
   Dynamics(const std::vector<ForceTerm>& forces, const AttitudeLaw& law, const EnvironmentSettings& env,
            double t0_tt_s, double tt_minus_utc_s, double duration_s);
 
-  /// Full evaluation context at time t [s from the start] and state x. Uses the frozen
-  /// shadow/branch modes when set.
-  EvalContext context(double t_s, const State& x) const;
+  /// Full evaluation context at time t [s from the start] and state x (every member, for
+  /// diagnostics and `sailprop eval`). Uses the frozen shadow/branch modes when set.
+  EvalContext context(double t_s, const State& x) const { return context(t_s, x, EvalNeeds::kAll); }
+  /// The context with only the members in `needs` filled (the others keep their defaults).
+  EvalContext context(double t_s, const State& x, EvalNeeds needs) const;
+  /// The union of the composed models' needs: what each right-hand-side call fills.
+  EvalNeeds needs() const { return needs_; }
   AttitudeInput attitude_input(double t_s, const State& x) const;
   /// dx/dt. Throws ForceEvaluationError.
   void operator()(const State& x, State& dxdt, double t_s) const;
@@ -48,7 +52,7 @@ class Dynamics {
   double shadow_function(double t_s, const State& x) const;
   double switching_function(double t_s, const State& x) const;
   bool law_has_switch() const { return law_.has_switch(); }
-  bool shadow_enabled() const { return env_.shadow != "none"; }
+  bool shadow_enabled() const { return shadow_on_; }
 
   /// Mode freezing for event-located integration: -1 = decide from geometry.
   void freeze_sunlit(int sunlit) { frozen_sunlit_ = sunlit; }
@@ -66,6 +70,8 @@ class Dynamics {
   double t0_tt_s_, tt_minus_utc_s_;
   SunTable sun_;
   EarthRotation earth_;
+  bool shadow_on_ = true;  // env_.shadow != "none", decided once (not a string compare per call)
+  EvalNeeds needs_ = EvalNeeds::kNone;
   int frozen_sunlit_ = -1;
   int frozen_branch_ = 0;
 };

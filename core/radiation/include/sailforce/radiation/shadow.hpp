@@ -54,4 +54,18 @@ double shadow_event_function(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vecto
                              double earth_radius_m = kEarthRadius_m,
                              double sun_radius_m = kSunRadius_m);
 
+/// Both shadow quantities the host puts in every evaluation context, from one geometry.
+struct ShadowSample {
+  double sun_fraction = 1.0;  ///< fractional_shadow_factor()
+  bool sunlit = true;         ///< shadow_event_function() > 0
+};
+
+/// fractional_shadow_factor() and the sign of shadow_event_function() at once, equal to them bit
+/// for bit (tested). Away from the cones it decides from cosines without inverse trigonometry
+/// (c > a + b ⇔ cos c < cos(a + b) on [0, π]; the 1e-12 margin dwarfs the rounding of either
+/// form), which covers the whole sunlit arc and the deep umbra; near the cones it calls the
+/// exact functions' common code.
+ShadowSample conical_shadow_sample(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& r_sun_gcrf_m,
+                                   double earth_radius_m = kEarthRadius_m, double sun_radius_m = kSunRadius_m);
+
 }  // namespace sailforce::radiation
