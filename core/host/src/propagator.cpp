@@ -26,6 +26,11 @@ Dynamics::Dynamics(const std::vector<ForceTerm>& forces, const AttitudeLaw& law,
       earth_(env.earth_rotation, t0_tt_s, tt_minus_utc_s, t0_tt_s + duration_s),
       shadow_on_(env.shadow != "none") {
   for (const auto& f : forces_) needs_ = needs_ | f.instance->needs();
+  try {
+    utc_offsets_ = astro::TtUtcOffsets(t0_tt_s - 86400.0, t0_tt_s + duration_s + 86400.0);
+  } catch (const std::exception&) {
+    // Outside the time scales: every call takes the exact check below, which throws.
+  }
 }
 
 AttitudeInput Dynamics::attitude_input(double t_s, const State& x) const {
@@ -43,6 +48,9 @@ EvalContext Dynamics::context(double t_s, const State& x, EvalNeeds needs) const
   EvalContext ctx;
   ctx.t_tt_s = t0_tt_s_ + t_s;
   ctx.t_utc_s = ctx.t_tt_s - tt_minus_utc_s_;
+  // Epochs outside the tabulated arc (leap-second days, pre-1972, past 2100) go through the exact
+  // conversion, which throws outside UTC 1960–2100: a run there stops with an "error" status.
+  if (utc_offsets_.offset_s_or_negative(ctx.t_tt_s) < 0.0) (void)astro::tt_minus_utc_s(ctx.t_tt_s);
   ctx.r_gcrf_m = {x[0], x[1], x[2]};
   ctx.v_gcrf_mps = {x[3], x[4], x[5]};
   const bool shadow = needs_any(needs, EvalNeeds::kSunlit | EvalNeeds::kSunFraction);

@@ -13,7 +13,6 @@
 #include <cstdio>
 #include <ctime>
 #include <fstream>
-#include <iterator>
 #include <sstream>
 
 namespace sailforce::host {
@@ -116,20 +115,28 @@ RunOutcome run_scenario(const Scenario& sc, ComposedModels& models, const fs::pa
   }
   ProgressBar bar(opt.progress, sc.propagation.duration_s);
   double last_t = -1.0;
+  fmt::memory_buffer row;
   const auto on_output = [&](double t, const State& x) {
     bar.update(t);
     if (!opt.write_files || t == last_t) return;
     last_t = t;
     const std::string epoch = astro::tt_seconds_to_utc_iso(sc.t0_tt_s + t, 3);
     const StateReport r = report_state(x);
-    if (sc.output.csv)
-      // format_to appends in place: no temporary string per row (same format, same digits).
-      fmt::format_to(std::back_inserter(csv), "{},{:.3f},{:.9f},{:.9f},{:.9f},{:.12f},{:.12f},{:.12f},{:.9f},{:.10e},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f}\n",
-                         epoch, t, x[0] / 1e3, x[1] / 1e3, x[2] / 1e3, x[3] / 1e3, x[4] / 1e3, x[5] / 1e3, r.a_km, r.e,
-                         r.i_deg, r.raan_deg, r.argp_deg, r.ta_deg, r.altitude_km);
-    if (sc.output.oem)
-      fmt::format_to(std::back_inserter(oem_lines), "{} {:.9f} {:.9f} {:.9f} {:.12f} {:.12f} {:.12f}\n", epoch, x[0] / 1e3, x[1] / 1e3,
-                               x[2] / 1e3, x[3] / 1e3, x[4] / 1e3, x[5] / 1e3);
+    if (sc.output.csv) {
+      // Format into one reused buffer (no temporary string, no per-character appends to the
+      // string through an iterator), then append the row: same format, same digits.
+      row.clear();
+      fmt::format_to(fmt::appender(row), "{},{:.3f},{:.9f},{:.9f},{:.9f},{:.12f},{:.12f},{:.12f},{:.9f},{:.10e},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f}\n",
+                     epoch, t, x[0] / 1e3, x[1] / 1e3, x[2] / 1e3, x[3] / 1e3, x[4] / 1e3, x[5] / 1e3, r.a_km, r.e,
+                     r.i_deg, r.raan_deg, r.argp_deg, r.ta_deg, r.altitude_km);
+      csv.append(row.data(), row.size());
+    }
+    if (sc.output.oem) {
+      row.clear();
+      fmt::format_to(fmt::appender(row), "{} {:.9f} {:.9f} {:.9f} {:.12f} {:.12f} {:.12f}\n", epoch, x[0] / 1e3, x[1] / 1e3,
+                     x[2] / 1e3, x[3] / 1e3, x[4] / 1e3, x[5] / 1e3);
+      oem_lines.append(row.data(), row.size());
+    }
   };
   RunOutcome out;
   out.result = propagate(dyn, sc.orbit.state, sc.propagation, on_output, opt.stop);

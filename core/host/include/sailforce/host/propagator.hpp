@@ -70,6 +70,9 @@ class Dynamics {
   double t0_tt_s_, tt_minus_utc_s_;
   SunTable sun_;
   EarthRotation earth_;
+  // TT − UTC by leap-second interval over the arc: an epoch outside it is checked against the
+  // time scales (an "error" status past 2100 even when no model reads the Earth's rotation).
+  astro::TtUtcOffsets utc_offsets_;
   bool shadow_on_ = true;  // env_.shadow != "none", decided once (not a string compare per call)
   EvalNeeds needs_ = EvalNeeds::kNone;
   int frozen_sunlit_ = -1;
