@@ -22,3 +22,8 @@ target_compile_definitions(gridded_accuracy PRIVATE SAILFORCE_SOURCE_DIR="${CMAK
 add_executable(bench_forces bench_forces.cpp)
 target_link_libraries(bench_forces PRIVATE sailforce::geopotential sailforce::astro benchmark::benchmark)
 target_compile_definitions(bench_forces PRIVATE SAILFORCE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The whole right-hand side of the default job through the plugin host, its parts, and a bare
+# Odeint dopri5 two-body run of the same span and tolerance (the floor; scripts/bench.sh ratio).
+add_executable(bench_rhs bench_rhs.cpp)
+target_link_libraries(bench_rhs PRIVATE sailforce::sailforce benchmark::benchmark)
+target_compile_definitions(bench_rhs PRIVATE SAILFORCE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")

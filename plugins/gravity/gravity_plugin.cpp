@@ -20,6 +20,11 @@ class Gravity final : public sailforce::ForceModel {
     if (field_) a += sailforce::gravity::field_acceleration_gcrf_mps2(*field_, ctx.r_gcrf_m, ctx.rot_itrf_from_gcrf);
     return a;
   }
+  // Point mass and zonal terms about the GCRF z axis read the position only; a field is evaluated
+  // in Earth-fixed coordinates and needs the whole Earth rotation.
+  sailforce::EvalNeeds needs() const override {
+    return field_ ? sailforce::EvalNeeds::kEarthRotation : sailforce::EvalNeeds::kNone;
+  }
   void diagnostics(const sailforce::EvalContext& ctx, sailforce::DiagnosticSink& out) const override {
     out.vector("a_point_mass_gcrf_mps2", sailforce::gravity::point_mass_acceleration_mps2(ctx.r_gcrf_m, s_.mu_m3ps2));
     out.vector("a_zonal_gcrf_mps2", sailforce::gravity::zonal_acceleration_mps2(ctx.r_gcrf_m, s_));

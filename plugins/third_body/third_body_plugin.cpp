@@ -26,6 +26,10 @@ class ThirdBody final : public sailforce::ForceModel {
                                         kMoonMuDe440_m3ps2);
     return a;
   }
+  // The Sun from the host's ephemeris; the Moon computed here from the epoch.
+  sailforce::EvalNeeds needs() const override {
+    return s_.sun ? sailforce::EvalNeeds::kSun : sailforce::EvalNeeds::kNone;
+  }
   void diagnostics(const sailforce::EvalContext& ctx, sailforce::DiagnosticSink& out) const override {
     if (s_.sun) {
       out.vector("a_sun_gcrf_mps2", third_body_acceleration_mps2(ctx.r_gcrf_m, ctx.r_sun_gcrf_m, kSunMuDe440_m3ps2));
