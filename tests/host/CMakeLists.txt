@@ -31,7 +31,7 @@ sailforce_add_gtest(test_host_toml_input SOURCES test_toml_input.cpp LIBS sailfo
 sailforce_add_gtest(test_host_eval_needs SOURCES test_eval_needs.cpp LIBS sailforce::sailforce)
 if(TARGET test_host_eval_needs)
   target_compile_definitions(test_host_eval_needs PRIVATE SAILFORCE_TEST_PLUGIN_DIR="$<TARGET_FILE_DIR:gravity>")
-  add_dependencies(test_host_eval_needs gravity srp_optical prp_spherical_optical prp_spherical_ideal)
+  add_dependencies(test_host_eval_needs gravity srp_optical prp_spherical_optical prp_spherical_ideal drag third_body)
   if(TARGET prp_gridded)
     add_dependencies(test_host_eval_needs prp_gridded)
   endif()

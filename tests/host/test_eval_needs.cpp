@@ -38,8 +38,9 @@ TEST_P(EvalNeedsScenario, ReducedContextGivesTheSameAccelerations) {
   int checked = 0;
   host::propagate(dyn, sc.orbit.state, ps, [&](double t, const State& x) {
     const EvalContext full = dyn.context(t, x);
-    const EvalContext reduced = dyn.context(t, x, dyn.needs());
     for (const auto& f : models.forces) {
+      // Each model with only what it declares: another model's needs must not mask a missing one.
+      const EvalContext reduced = dyn.context(t, x, f.instance->needs());
       const Eigen::Vector3d a_full = f.instance->acceleration_gcrf_mps2(full);
       const Eigen::Vector3d a_reduced = f.instance->acceleration_gcrf_mps2(reduced);
       ASSERT_EQ(a_full, a_reduced) << f.model << " at t = " << t;
@@ -51,7 +52,8 @@ TEST_P(EvalNeedsScenario, ReducedContextGivesTheSameAccelerations) {
 
 INSTANTIATE_TEST_SUITE_P(Shipped, EvalNeedsScenario,
                          ::testing::Values("acs3-orbit-raising.toml", "acs3-j2.toml", "acs3-paper-base.toml",
-                                           "acs3-orbit-raising-gridded.toml", "two-body-leo.toml"));
+                                           "acs3-orbit-raising-gridded.toml", "two-body-leo.toml",
+                                           "acs3-with-drag.toml", "acs3-full-forces.toml"));
 
 // A model that does not override needs() keeps getting every member.
 class Silent final : public ForceModel {
