@@ -77,6 +77,13 @@ install(DIRECTORY share/ DESTINATION "${CMAKE_INSTALL_DATADIR}/sailforce")
 install(FILES README.md LICENSE DESTINATION "${CMAKE_INSTALL_DOCDIR}")
 install(DIRECTORY docs/ DESTINATION "${CMAKE_INSTALL_DOCDIR}")
 
+# --- The layering rule: plugins and the math libraries never link the host -----------------------
+include(SailforceLayers)
+get_property(_plugin_targets GLOBAL PROPERTY SAILFORCE_FORCE_PLUGIN_TARGETS)
+set(_math_targets sailforce_io sailforce_force_api sailforce_plugin_api sailforce_astro sailforce_radiation
+                  sailforce_earth sailforce_steering sailforce_geopotential)
+sailforce_check_layers(HOST sailforce TARGETS ${_math_targets} ${_plugin_targets})
+
 # --- Installation and the CMake package for plugin authors (docs/writing-a-plugin.md) -----------
 # Installed layout: bin/sailprop, lib/libsailforce_force_api.so*, lib/sailforce/plugins-<abi>/,
 # include/sailforce/ (plugin API only), share/sailforce/, lib/cmake/sailforce/.

@@ -50,6 +50,8 @@ function(sailforce_add_force_plugin name)
   endif()
 
   add_library(${name} MODULE ${sources})
+  # Recorded for the configure-time layering check (SailforceLayers.cmake).
+  set_property(GLOBAL APPEND PROPERTY SAILFORCE_FORCE_PLUGIN_TARGETS ${name})
   target_link_libraries(${name} PRIVATE sailforce::plugin_api)
   set_target_properties(${name} PROPERTIES
     PREFIX "lib"
