@@ -6,6 +6,7 @@
 // - results written to a full disk (/dev/full) are an error, not exit 0.
 // The child is started with fork/exec and an argument vector (no shell).
 #include <damaged_elf.hpp>
+#include <sanitizers.hpp>
 
 #include <nlohmann/json.hpp>
 
@@ -76,7 +77,7 @@ class SailpropCli : public ::testing::Test {
       const int i = ::open("/dev/null", O_RDONLY);
       if (o < 0 || e < 0 || i < 0 || ::dup2(o, 1) < 0 || ::dup2(e, 2) < 0 || ::dup2(i, 0) < 0) ::_exit(126);
       const rlimit lim{kAddressSpaceLimit, kAddressSpaceLimit};
-      if (::setrlimit(RLIMIT_AS, &lim) != 0) ::_exit(126);
+      if (!sailforce::test::kAddressSanitizer && ::setrlimit(RLIMIT_AS, &lim) != 0) ::_exit(126);
       ::execv(argv[0], argv.data());
       ::_exit(127);
     }

@@ -12,6 +12,8 @@
 #include <functional>
 #include <string>
 
+#include "sanitizers.hpp"
+
 namespace sailforce::test {
 
 struct ChildLimits {
@@ -45,7 +47,7 @@ inline ChildOutcome run_in_child(const std::function<std::string()> &body,
     ::close(fds[0]);
     if (limits.alarm_s)
       ::alarm(limits.alarm_s);
-    if (limits.address_space_bytes) {
+    if (limits.address_space_bytes && !kAddressSanitizer) {
       const rlimit r{limits.address_space_bytes, limits.address_space_bytes};
       ::setrlimit(RLIMIT_AS, &r);
     }
