@@ -2,6 +2,7 @@
 // fsync'ed), reading it back against the grid, and the results directory (lock, fingerprint).
 #include "sweep_internal.hpp"
 
+#include <sailforce/io/files.hpp>
 #include <sailforce/io/names.hpp>
 
 #include <nlohmann/json.hpp>
@@ -113,10 +114,11 @@ std::string spec_fingerprint(const SweepSpec& spec) {
   s += std::to_string(expand_cases(spec).size());
   for (const auto& m : spec.models) s += "|" + m.label;
   for (const auto& l : spec.laws) s += "|" + l;
-  std::ifstream a(spec.file), b(spec.base_scenario);
-  std::stringstream buf;
-  buf << a.rdbuf() << b.rdbuf();
-  s += "|" + std::to_string(std::hash<std::string>{}(buf.str()));
+  // Both files were validated when the spec was loaded; read them again as bounded regular files
+  // (one swapped for a FIFO since then must not hang the sweep).
+  const std::string text = io::read_regular_file(spec.file, io::kMaxTextFileBytes, "sweep") +
+                           io::read_regular_file(spec.base_scenario, io::kMaxTextFileBytes, "base scenario");
+  s += "|" + std::to_string(std::hash<std::string>{}(text));
   return s;
 }
 
