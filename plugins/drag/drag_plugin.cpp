@@ -30,9 +30,11 @@ class Drag final : public sailforce::ForceModel {
   Eigen::Vector3d acceleration_gcrf_mps2(const sailforce::EvalContext& ctx) const override {
     return sailforce::drag::evaluate_drag(s_, ctx).acceleration_mps2;
   }
-  // The projected area reads the sail normal; the Harris–Priester bulge the Sun. The pole is the
-  // GCRF z axis (docs/model.md §14), so no Earth rotation is needed.
-  sailforce::EvalNeeds needs() const override { return sailforce::EvalNeeds::kAttitude | sailforce::EvalNeeds::kSun; }
+  // The projected area reads the sail normal, the Harris–Priester bulge the Sun, and the height
+  // above the ellipsoid the Earth-fixed position (the co-rotation itself is about GCRF z).
+  sailforce::EvalNeeds needs() const override {
+    return sailforce::EvalNeeds::kAttitude | sailforce::EvalNeeds::kSun | sailforce::EvalNeeds::kEarthRotation;
+  }
   void diagnostics(const sailforce::EvalContext& ctx, sailforce::DiagnosticSink& out) const override {
     const sailforce::drag::DragState d = sailforce::drag::evaluate_drag(s_, ctx);
     out.text("atmosphere", atmosphere_name(s_.atmosphere));

@@ -190,7 +190,8 @@ py::dict sweep(const fs::path& sweep_file, const fs::path& output_dir, int jobs,
     // As `sailprop sweep` (finish_sweep) does, minus the printing: reports from
     // cases.jsonl.
     if (!o.interrupted)
-      table = host::write_sweep_reports(spec, output_dir, host::read_case_results(output_dir), o.wall_time_s);
+      table = host::write_sweep_reports(spec, output_dir, host::read_case_log(output_dir, host::expand_cases(spec)),
+                                        o.errors, o.wall_time_s);
   });
   py::dict out;
   out["name"] = spec.name;

@@ -35,7 +35,7 @@ class BatchContext {
         law_(law),
         // As Dynamics: padded by a day each side, laid out from its start.
         sun_(env_.sun_ephemeris, t0_tt_s_ - 86400.0, t0_tt_s_ + duration_s + 86400.0),
-        earth_(env_.earth_rotation, t0_tt_s_, tt_minus_utc_s_) {}
+        earth_(env_.earth_rotation, t0_tt_s_, tt_minus_utc_s_, t0_tt_s_ + duration_s) {}
 
   EvalContext at(double t_s, const host::State& x) {
     EvalContext ctx;
