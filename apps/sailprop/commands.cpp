@@ -5,6 +5,7 @@
 #include <sailforce/host/scenario.hpp>
 #include <sailforce/host/sweep.hpp>
 
+#include <algorithm>
 #include <thread>
 
 #include <nlohmann/json.hpp>
@@ -199,8 +200,9 @@ int cmd_sweep(const GlobalOptions& g, const fs::path& sweep_file, const fs::path
   std::signal(SIGINT, on_signal);
   std::signal(SIGTERM, on_signal);
   const auto cases = expand_cases(spec);
-  g.logger->info("{}: {} cases ({} LTANs x {} dates x {} laws x {} models), {} jobs, output {}", spec.name,
-                 cases.size(), spec.ltan_h.size(), spec.start_utc.size(), spec.laws.size(), spec.models.size(),
+  g.logger->info("{}: {} cases ({} altitudes x {} LTANs x {} dates x {} laws x {} models), {} jobs, output {}",
+                 spec.name, cases.size(), std::max<std::size_t>(1, spec.altitude_km.size()), spec.ltan_h.size(),
+                 spec.start_utc.size(), spec.laws.size(), spec.models.size(),
                  sweep_worker_count(opt.jobs, cases.size()), opt.output_dir.string());
   const SweepOutcome o = run_sweep(spec, reg, g.logger, opt);  // holds the folder's lock until the reports are out
   return finish_sweep(spec, opt.output_dir, o, stdout);

@@ -98,8 +98,10 @@ int main(int argc, char** argv) {
 
   int jobs = 0;
   bool resume = false;
-  auto* sweep = app.add_subcommand("sweep", "Run a grid of cases (LTAN x start date x law x PRP model) and the "
-                                            "relative error of each model against the reference (paper Fig. 3)");
+  auto* sweep = app.add_subcommand("sweep",
+                                   "Run a grid of cases ([altitude x] LTAN x start date x law x model label) "
+                                   "and the relative error of each model against the reference (paper "
+                                   "Fig. 3) or its differences against a baseline label");
   sweep->add_option("sweep", scenario, "Sweep file (TOML)")->required();
   sweep->add_option("--output,-o", output, "Output directory (default results/<sweep-name>/)");
   sweep

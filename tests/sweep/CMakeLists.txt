@@ -24,3 +24,9 @@ endif()
 sailforce_add_gtest(test_sweep_paper SOURCES test_sweep_paper.cpp LIBS sailforce::io LABELS long)
 add_dependencies(test_sweep_paper sailprop)
 target_compile_definitions(test_sweep_paper PRIVATE SAILPROP_EXE="$<TARGET_FILE:sailprop>")
+
+# Study sweeps (force lists per label, altitude axis, differences report) and the Fig. 3 style:
+# tiny sweeps, seconds.
+sailforce_add_gtest(test_sweep_study SOURCES test_sweep_study.cpp LIBS sailforce::sailforce nlohmann_json::nlohmann_json)
+add_dependencies(test_sweep_study sailprop)
+target_compile_definitions(test_sweep_study PRIVATE SAILPROP_EXE="$<TARGET_FILE:sailprop>")

@@ -37,6 +37,7 @@ json case_json(const CaseResult& r) {
             {"steps", r.steps},
             {"evaluations", r.evaluations},
             {"run_time_s", r.run_time_s}};
+  if (r.c.has_altitude) j["altitude_km"] = r.c.altitude_km;  // informative: read back from the grid
   if (!r.message.empty()) j["message"] = r.message;
   return j;
 }
@@ -113,6 +114,7 @@ std::string spec_fingerprint(const SweepSpec& spec) {
   s += std::to_string(expand_cases(spec).size());
   for (const auto& m : spec.models) s += "|" + m.label;
   for (const auto& l : spec.laws) s += "|" + l;
+  for (double h : spec.altitude_km) s += "|alt=" + exact_decimal(h);
   std::ifstream a(spec.file), b(spec.base_scenario);
   std::stringstream buf;
   buf << a.rdbuf() << b.rdbuf();

@@ -3,6 +3,7 @@
 #include "sweep_internal.hpp"
 
 #include <sailforce/astro/time.hpp>
+#include <sailforce/constants.hpp>
 #include <sailforce/host/scenario.hpp>
 #include <sailforce/host/toml_reader.hpp>
 #include <sailforce/io/names.hpp>
@@ -135,10 +136,13 @@ void read_laws(const fs::path& file, const ConfigView& grid, SweepSpec& spec) {
   }
 }
 
+/// A label's force tables: `model = ...` in the label's own table (one force, the single-model
+/// form), or `forces = [...]` (inline tables or [[models.<label>.forces]]); `replaces` names
+/// models of the base scenario to remove first. A model may appear once per label.
 void read_models(const fs::path& file, const ConfigView& top, SweepSpec& spec) {
   const ConfigView models = top.child("models");
   if (!models.valid() || models.keys().empty())
-    top.fail("models", "missing: one [models.<label>] table per PRP model (an empty table: PRP neglected)");
+    top.fail("models", "missing: one [models.<label>] table per model label (an empty table adds no force)");
   std::set<std::string> labels;
   for (const auto& [label, node] : models.node()->entries()) {
     if (!safe_token(label))
@@ -151,32 +155,120 @@ void read_models(const fs::path& file, const ConfigView& top, SweepSpec& spec) {
     const ConfigView m = models.child(label);
     SweepModel sm;
     sm.label = label;
-    sm.has_force = m.has("model");
-    if (sm.has_force) {
+    if (m.has("replaces"))
+      for (const ConfigNode* r : read_strings(file, m, "replaces")) sm.replaces.push_back(r->as_string());
+    if (m.has("model") && m.has("forces"))
+      m.fail("forces", "give either `model = ...` (one force table) or `forces = [...]` (a list), not both");
+    if (m.has("model")) {
       (void)m.text("model");
-      sm.force = node;
+      ConfigNode force = ConfigNode::table(node.position());
+      for (const auto& [k, v] : node.entries())
+        if (k != "replaces") force.set(k, v);
+      sm.forces.push_back(std::move(force));
+    } else if (m.has("forces")) {
+      m.allow_only({"forces", "replaces"});
+      const ConfigNode* list = node.find("forces");
+      if (list->kind() != ConfigNode::Kind::kArray || list->items().empty())
+        fail_at(
+            file, list, "models." + label + ": \"forces\"", list->to_display(),
+            "must be a non-empty array of force tables ({ model = \"...\", ... } or [[models." + label + ".forces]])");
+      for (std::size_t i = 0; i < list->items().size(); ++i) {
+        const ConfigNode& f = list->items()[i];
+        const std::string what = fmt::format("models.{}: \"forces\"[{}]", label, i);
+        const ConfigNode* model = f.kind() == ConfigNode::Kind::kTable ? f.find("model") : nullptr;
+        if (!model || model->kind() != ConfigNode::Kind::kString)
+          fail_at(file, &f, what, f.to_display(), "must be a table with a string `model = \"...\"`");
+        for (std::size_t j = 0; j < i; ++j)
+          if (list->items()[j].find("model")->as_string() == model->as_string())
+            fail_at(file, model, what + ": \"model\"", in_quotes(model->as_string()),
+                    fmt::format("listed twice in this label (also \"forces\"[{}]), so it would be summed twice", j));
+        sm.forces.push_back(f);
+      }
+    } else {
+      m.allow_only({"replaces"});
     }
     spec.models.push_back(std::move(sm));
   }
 }
 
-/// The base scenario must not bring a PRP model of its own: the sweep adds one per label, and
-/// both would be summed.
+std::string model_name(const ConfigNode& force) { return force.find("model")->as_string(); }
+
+/// The base scenario must not bring a PRP model of its own, nor any model a label adds without
+/// replacing it: both would be summed. A label's `replaces` must name a model of the base.
 void refuse_base_prp(const SweepSpec& spec) {
   const ConfigNode* forces = spec.base_root.find("forces");
-  if (!forces || forces->kind() != ConfigNode::Kind::kArray) return;
-  std::set<std::string> sweep_models;
+  std::set<std::string> base_models;
+  if (forces && forces->kind() == ConfigNode::Kind::kArray)
+    for (std::size_t i = 0; i < forces->items().size(); ++i) {
+      const ConfigNode* model = forces->items()[i].find("model");
+      if (!model || model->kind() != ConfigNode::Kind::kString) continue;
+      const std::string& name = model->as_string();
+      base_models.insert(name);
+      std::string adder;
+      for (const auto& m : spec.models)
+        for (const auto& f : m.forces)
+          if (model_name(f) == name && std::find(m.replaces.begin(), m.replaces.end(), name) == m.replaces.end())
+            adder = m.label;
+      if (name.rfind("prp.", 0) == 0 || !adder.empty())
+        fail_at(spec.base_scenario, model, fmt::format("forces[{}]: \"model\"", i), in_quotes(name),
+                fmt::format("the base scenario of sweep {} already holds this {}model, and the sweep adds its own "
+                            "per [models.<label>] table{}, so it would be summed twice: remove it from the base "
+                            "scenario{}",
+                            spec.file.string(), name.rfind("prp.", 0) == 0 ? "PRP " : "",
+                            adder.empty() ? "" : " (label " + in_quotes(adder) + ")",
+                            adder.empty() ? "" : " or list it in the label's `replaces`"));
+    }
   for (const auto& m : spec.models)
-    if (m.has_force) sweep_models.insert(m.force.find("model")->as_string());
-  for (std::size_t i = 0; i < forces->items().size(); ++i) {
-    const ConfigNode* model = forces->items()[i].find("model");
-    if (!model || model->kind() != ConfigNode::Kind::kString) continue;
-    const std::string& name = model->as_string();
-    if (name.rfind("prp.", 0) == 0 || sweep_models.count(name))
-      fail_at(spec.base_scenario, model, fmt::format("forces[{}]: \"model\"", i), in_quotes(name),
-              fmt::format("the base scenario of sweep {} already holds this {}model, and the sweep adds its own "
-                          "per [models.<label>] table, so it would be summed twice: remove it from the base scenario",
-                          spec.file.string(), name.rfind("prp.", 0) == 0 ? "PRP " : ""));
+    for (const auto& r : m.replaces)
+      if (!base_models.count(r))
+        throw ConfigError(
+            fmt::format("{}: models.{}: \"replaces\" = {}: the base scenario {} has no such model "
+                        "in its [[forces]]",
+                        spec.file.string(), m.label, in_quotes(r), spec.base_scenario.string()));
+}
+
+/// [grid] altitude_km: each in (0, 1e5) km and distinct.
+void read_altitudes(const fs::path& file, const ConfigView& grid, SweepSpec& spec) {
+  const ConfigNode* n = grid.node()->find("altitude_km");
+  if (!n) return;
+  spec.altitude_km = grid.numbers("altitude_km");
+  grid.require(!spec.altitude_km.empty(), "altitude_km", "must not be empty (leave it out for the base orbit)");
+  for (std::size_t i = 0; i < spec.altitude_km.size(); ++i) {
+    const double h = spec.altitude_km[i];
+    const ConfigNode* at = &n->items()[i];
+    const std::string what = fmt::format("grid: \"altitude_km\"[{}]", i);
+    if (!(h > 0.0 && h < 1e5)) fail_at(file, at, what, exact_decimal(h), "every altitude must be in (0, 1e5) km");
+    for (std::size_t j = 0; j < i; ++j)
+      if (spec.altitude_km[j] == h)
+        fail_at(file, at, what, exact_decimal(h),
+                fmt::format("listed twice (also \"altitude_km\"[{}]); each altitude may appear once", j));
+  }
+  spec.sun_synchronous =
+      grid.choice("inclination", {"sun-synchronous", "base"}, "sun-synchronous") == "sun-synchronous";
+  if (spec.sun_synchronous)
+    for (std::size_t i = 0; i < spec.altitude_km.size(); ++i) try {
+        (void)sun_synchronous_inclination_deg(spec.altitude_km[i]);
+      } catch (const std::exception& e) {
+        fail_at(file, &n->items()[i], fmt::format("grid: \"altitude_km\"[{}]", i), exact_decimal(spec.altitude_km[i]),
+                e.what());
+      }
+}
+
+void read_report(const fs::path& file, const ConfigView& top, SweepSpec& spec) {
+  const ConfigView r = top.child("report");
+  if (!r.valid()) return;
+  r.allow_only({"kind", "paper_figures", "beside"});
+  spec.report = r.choice("kind", {"relative-error", "differences"}, "relative-error") == "differences"
+                    ? SweepReportKind::kDifferences
+                    : SweepReportKind::kRelativeError;
+  spec.paper_figures = r.boolean_or("paper_figures", false);
+  spec.set_beside = r.text_or("beside", "");
+  if (!spec.set_beside.empty()) {
+    bool found = false;
+    for (const auto& m : spec.models) found = found || m.label == spec.set_beside;
+    if (!found)
+      fail_at(file, r.node()->find("beside"), "report: \"beside\"", in_quotes(spec.set_beside),
+              "must name one of the [models.<label>] tables");
   }
 }
 
@@ -193,11 +285,12 @@ SweepSpec load_sweep(const fs::path& file) {
   spec.file = file;
   ConfigNode root = read_toml_file(file);
   const ConfigView top(&root, "");
-  top.allow_only({"name", "description", "base_scenario", "reference", "grid", "models", "propagation"});
+  top.allow_only({"name", "description", "base_scenario", "reference", "grid", "models", "propagation", "report"});
   spec.name = top.text_or("name", file.stem().string());
   if (const auto why = io::file_component_problem(spec.name))
     fail_at(file, root.find("name"), top.has("name") ? "\"name\"" : "sweep name (the file stem)", in_quotes(spec.name),
             "names the output folder results/<name>/, so it must be one path component: " + *why);
+  spec.description = top.text_or("description", "");
   const fs::path base = top.text("base_scenario");
   spec.base_scenario = base.is_absolute() ? base : file.parent_path() / base;
   try {
@@ -207,8 +300,11 @@ SweepSpec load_sweep(const fs::path& file) {
   }
   const ConfigView grid = top.child("grid");
   if (!grid.valid()) top.fail("grid", "missing table [grid] with ltan_h, start_utc, laws");
-  grid.allow_only({"ltan_h", "start_utc", "laws"});
+  grid.allow_only({"ltan_h", "start_utc", "laws", "altitude_km", "inclination"});
+  if (grid.has("inclination") && !grid.has("altitude_km"))
+    grid.fail("inclination", "only with altitude_km (the base orbit keeps its own inclination)");
   spec.ltan_h = read_ltans(file, grid);
+  read_altitudes(file, grid, spec);
   read_start_dates(file, grid, spec);
   read_laws(file, grid, spec);
   read_models(file, top, spec);
@@ -216,6 +312,11 @@ SweepSpec load_sweep(const fs::path& file) {
   bool found = false;
   for (const auto& m : spec.models) found = found || m.label == spec.reference;
   if (!found) top.fail("reference", "must name one of the [models.<label>] tables");
+  read_report(file, top, spec);
+  if (!spec.altitude_km.empty() && spec.report != SweepReportKind::kDifferences)
+    grid.fail("altitude_km",
+              "an altitude axis needs [report] kind = \"differences\" (the relative-error report "
+              "and its Fig. 3 bands have no altitude axis)");
   if (const ConfigView p = top.child("propagation"); p.valid()) spec.propagation_overrides = *p.node();
   refuse_base_prp(spec);
 
@@ -235,21 +336,40 @@ SweepSpec load_sweep(const fs::path& file) {
 
 std::vector<SweepCase> expand_cases(const SweepSpec& spec) {
   std::vector<SweepCase> out;
+  const bool has_alt = !spec.altitude_km.empty();
+  const std::vector<double> alts = has_alt ? spec.altitude_km : std::vector<double>{0.0};
   for (const auto& m : spec.models)
-    for (const auto& law : spec.laws)
-      for (const auto& start : spec.start_utc)
-        for (double l : spec.ltan_h) {
-          SweepCase c;
-          c.ltan_h = l;
-          c.start_utc = start;
-          c.law = law;
-          c.model = m.label;
-          const std::string hours = exact_decimal(l);
-          const std::string padded = (hours.find('.') == 1 || hours.size() == 1 ? "0" : "") + hours;
-          c.id = "ltan=" + padded + "|start=" + start + "|law=" + law + "|model=" + m.label;
-          out.push_back(std::move(c));
-        }
+    for (double h : alts)
+      for (const auto& law : spec.laws)
+        for (const auto& start : spec.start_utc)
+          for (double l : spec.ltan_h) {
+            SweepCase c;
+            c.ltan_h = l;
+            c.has_altitude = has_alt;
+            c.altitude_km = h;
+            c.start_utc = start;
+            c.law = law;
+            c.model = m.label;
+            const std::string hours = exact_decimal(l);
+            const std::string padded = (hours.find('.') == 1 || hours.size() == 1 ? "0" : "") + hours;
+            c.id = (has_alt ? "alt=" + exact_decimal(h) + "|" : std::string()) + "ltan=" + padded + "|start=" + start +
+                   "|law=" + law + "|model=" + m.label;
+            out.push_back(std::move(c));
+          }
   return out;
+}
+
+double sun_synchronous_inclination_deg(double altitude_km) {
+  const double a = kEarthRadius_m + altitude_km * 1e3;
+  const double node_rate = 2.0 * kPi / (365.2422 * 86400.0);  // rad/s: the mean Sun's
+  const double cos_i = -(2.0 / 3.0) * node_rate * std::pow(a, 3.5) /
+                       (kEarthJ2 * kEarthRadius_m * kEarthRadius_m * std::sqrt(kEarthMu_m3ps2));
+  if (!(std::abs(cos_i) <= 1.0))
+    throw ConfigError(
+        fmt::format("no sun-synchronous circular orbit at {} km under J2 (cos i = {:.4f}); use "
+                    "[grid] inclination = \"base\"",
+                    exact_decimal(altitude_km), cos_i));
+  return std::acos(cos_i) / kDegToRad;
 }
 
 double relative_error(double reference_final, double model_final, double initial) {
@@ -284,9 +404,18 @@ ConfigNode case_tree(const SweepSpec& spec, const SweepCase& c) {
   root.set("epoch", epoch);
   if (ConfigNode* orbit = root.find("orbit")) {
     ConfigNode o = ConfigNode::table(orbit->position());
-    for (const auto& [k, v] : orbit->entries())
-      if (k != "raan_deg" && k != "ltan_h") o.set(k, v);
+    for (const auto& [k, v] : orbit->entries()) {
+      if (k == "raan_deg" || k == "ltan_h") continue;
+      if (c.has_altitude && (k == "semi_major_axis_km" || k == "altitude_km")) continue;
+      if (c.has_altitude && spec.sun_synchronous && k == "inclination_deg") continue;
+      o.set(k, v);
+    }
     o.set("ltan_h", ConfigNode::number(c.ltan_h));
+    if (c.has_altitude) {
+      o.set("altitude_km", ConfigNode::number(c.altitude_km));
+      if (spec.sun_synchronous)
+        o.set("inclination_deg", ConfigNode::number(sun_synchronous_inclination_deg(c.altitude_km)));
+    }
     *orbit = o;
   }
   if (ConfigNode* att = root.find("attitude")) {
@@ -300,10 +429,18 @@ ConfigNode case_tree(const SweepSpec& spec, const SweepCase& c) {
     }
   }
   for (const auto& m : spec.models)
-    if (m.label == c.model && m.has_force) {
+    if (m.label == c.model && (!m.forces.empty() || !m.replaces.empty())) {
       ConfigNode* forces = root.find("forces");
       if (!forces) forces = &root.set("forces", ConfigNode::array());
-      forces->push_back(m.force);
+      ConfigNode kept = ConfigNode::array(forces->position());
+      for (const auto& f : forces->items()) {
+        const ConfigNode* name = f.find("model");
+        const bool replaced = name && name->kind() == ConfigNode::Kind::kString &&
+                              std::find(m.replaces.begin(), m.replaces.end(), name->as_string()) != m.replaces.end();
+        if (!replaced) kept.push_back(f);
+      }
+      for (const auto& f : m.forces) kept.push_back(f);
+      *forces = kept;
     }
   ConfigNode* prop = root.find("propagation");
   if (!prop && !spec.propagation_overrides.entries().empty()) prop = &root.set("propagation", ConfigNode::table());

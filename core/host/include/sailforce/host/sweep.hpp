@@ -23,28 +23,50 @@
 
 namespace sailforce::host {
 
-/// One PRP model of the sweep: a label and the [[forces]] table to add (none: PRP neglected).
-/// Labels name files (band_<law>_<label>.csv): they must match [A-Za-z0-9._-]+.
+/// One model label of the sweep: the [[forces]] tables it adds to the base scenario's forces
+/// (none: e.g. PRP neglected), and the base scenario's models it replaces (removed before its
+/// forces are added). Labels name files (band_<law>_<label>.csv): they must match [A-Za-z0-9._-]+.
 struct SweepModel {
   std::string label;
-  bool has_force = false;
-  ConfigNode force;  ///< the [[forces]] entry (with `model = ...`)
+  std::vector<ConfigNode> forces;     ///< the [[forces]] entries (each with `model = ...`)
+  std::vector<std::string> replaces;  ///< model names of the base scenario's forces to remove
+};
+
+/// What the reports of a sweep compare (share/scenarios/README.md, "[report]").
+enum class SweepReportKind {
+  kRelativeError,  ///< paper Eq. 32 against the reference label, Fig. 3 bands
+  kDifferences,    ///< Δ(a − R) and Δi of each label minus the reference label's, same case
 };
 
 /// A parsed and checked sweep file (keys: share/scenarios/README.md, "Sweep keys").
 struct SweepSpec {
   std::filesystem::path file;
   std::string name;                     ///< one path component: results/<name>/
+  std::string description;              ///< free text; the plots' titles (the name when empty)
   std::filesystem::path base_scenario;  ///< resolved path
   ConfigNode base_root;                 ///< the base scenario's tree
   std::vector<double> ltan_h;
+  /// [grid] altitude_km: circular-orbit altitudes above R = 6378.1363 km overriding the base
+  /// orbit's; empty: the base scenario's orbit (and case ids without `alt=`).
+  std::vector<double> altitude_km;
+  /// With altitude_km: the inclination from the J2 sun-synchronous condition at each altitude
+  /// (sun_synchronous_inclination_deg), or the base scenario's (`[grid] inclination = "base"`).
+  bool sun_synchronous = true;
   std::vector<std::string> start_utc;
   std::vector<SourcePosition> start_utc_pos;  ///< where each start date is written
   std::vector<std::string> laws;
   std::vector<SweepModel> models;
-  std::string reference;  ///< label of the reference model
+  std::string reference;  ///< label of the reference model (the baseline of a differences report)
   ConfigNode propagation_overrides = ConfigNode::table();
+  SweepReportKind report = SweepReportKind::kRelativeError;
+  bool paper_figures = false;  ///< [report] paper_figures: the paper's maxima beside the table
+  std::string set_beside;      ///< [report] beside: label whose change each row is set beside
 };
+
+/// The inclination (deg) of a circular orbit of altitude h above R = 6378.1363 km whose node
+/// precesses with the mean Sun (360° per 365.2422 days) under J2 = 1.08263e-3:
+/// cos i = −(2/3) Ω̇ a^{7/2} / (J2 R² √μ). Throws when no such orbit exists (|cos i| > 1).
+double sun_synchronous_inclination_deg(double altitude_km);
 
 /// Reads and checks a sweep file, writing nothing: ConfigError (file:line: key = value: rule) for
 /// a name that is no folder name, duplicate grid values (LTAN, start date, law, model label),
@@ -54,11 +76,14 @@ SweepSpec load_sweep(const std::filesystem::path& file);
 
 /// One propagation of the grid.
 struct SweepCase {
-  /// "ltan=06.004|start=2023-01-15T00:00:00|law=orbit-raising|model=optical". The LTAN is the
-  /// shortest decimal that reads back as the same double (hours padded to two digits), so two
-  /// distinct LTANs never share an id.
+  /// "ltan=06.004|start=2023-01-15T00:00:00|law=orbit-raising|model=optical", preceded by
+  /// "alt=715|" when the grid has an altitude axis. The LTAN and the altitude are the shortest
+  /// decimals that read back as the same double (hours padded to two digits), so two distinct
+  /// values never share an id.
   std::string id;
   double ltan_h = 0;
+  bool has_altitude = false;  ///< the grid has an altitude axis
+  double altitude_km = 0;     ///< its value (when has_altitude)
   std::string start_utc, law, model;
 };
 std::vector<SweepCase> expand_cases(const SweepSpec& spec);
