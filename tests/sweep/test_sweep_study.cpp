@@ -118,9 +118,8 @@ TEST(SweepStudy, LabelsWithForceListsOverAltitudesGiveTheDifferencesReport) {
   EXPECT_LT(std::abs(field), 3e4);
   // The plot script: title from the description, through gnuplot literals.
   const std::string gp = read_text(out / "differences.gp");
-  EXPECT_NE(gp.find("'tiny study: changes against the paper''s forces: orbit-raising, change against paper'"),
-            std::string::npos)
-      << gp;
+  EXPECT_NE(gp.find("title 'tiny study: changes against the paper''s forces' noenhanced"), std::string::npos) << gp;
+  EXPECT_NE(gp.find("'orbit-raising: change against paper'"), std::string::npos) << gp;
   fs::remove_all(dir);
 }
 

@@ -65,8 +65,9 @@ LineStyle style_for(const std::string& label, std::size_t other_index) {
   if (label == "ideal") return {"#D55E00", 2};    // vermillion, dashed
   if (label == "none") return {"#009E73", 4};     // bluish green, dash-dot
   if (label == "gridded") return {"#000000", 1};
+  // Yellow last: it is hard to see on white.
   constexpr LineStyle kOthers[] = {{"#E69F00", 1}, {"#56B4E9", 2}, {"#CC79A7", 3}, {"#000000", 4},
-                                   {"#F0E442", 5}, {"#0072B2", 3}, {"#D55E00", 5}, {"#009E73", 3}};
+                                   {"#0072B2", 3}, {"#D55E00", 5}, {"#009E73", 3}, {"#F0E442", 5}};
   return kOthers[other_index % (sizeof kOthers / sizeof kOthers[0])];
 }
 
@@ -183,38 +184,40 @@ std::string diff_file(const std::string& law, const std::string& label) { return
 
 struct Stats {
   std::size_t n = 0;
-  double sum = 0, lo = 0, hi = 0;
+  double sum = 0, abs_sum = 0, lo = 0, hi = 0;
   void add(double v) {
+    abs_sum += std::abs(v);
     lo = n ? std::min(lo, v) : v;
     hi = n ? std::max(hi, v) : v;
     sum += v;
     ++n;
   }
   double mean() const { return n ? sum / n : std::nan(""); }
+  double mean_abs() const { return n ? abs_sum / n : std::nan(""); }
 };
 
 /// |mean| of the law's metric against altitude, log scale, one line per label, a panel per law.
 std::string differences_script(const SweepSpec& spec, const std::map<std::string, std::set<std::string>>& with_data) {
   using io::gnuplot_string;
   const std::vector<std::string> laws = paper_law_order(spec);
-  std::string body = fmt::format("set multiplot layout {},1\n", laws.size());
+  std::string body =
+      fmt::format("set multiplot layout {},1 title {} noenhanced\n", laws.size(), gnuplot_string(plot_title(spec)));
   for (const auto& law : laws) {
     const bool inc = metric_for_law(law) == "inclination";
-    body += "set title " + gnuplot_string(plot_title(spec) + ": " + law + ", change against " + spec.reference) +
-            " noenhanced\n";
-    body += "set ylabel " +
-            gnuplot_string(inc ? "|change in Δi| (mdeg), mean over cases" : "|change in Δ(a−R)| (m), mean over cases") +
-            "\n";
+    body += "set title " + gnuplot_string(law + ": change against " + spec.reference) + " noenhanced\n";
+    body += "set ylabel " + gnuplot_string(inc ? "mean |change in Δi| (mdeg)" : "mean |change in Δ(a−R)| (m)") + "\n";
     std::string plot;
     std::size_t k = 0;
     const auto it = with_data.find(law);
     for (const auto& m : spec.models) {
       if (m.label == spec.reference) continue;
-      const LineStyle st = style_for("", k++);
+      // The label set beside the others (PRP) in black, solid and thicker.
+      const bool beside = m.label == spec.set_beside;
+      const LineStyle st = beside ? LineStyle{"#000000", 1} : style_for("", k++);
       if (it == with_data.end() || !it->second.count(m.label)) continue;
-      plot += fmt::format("{} using 1:2 with linespoints lc rgb {} dt {} lw 2 pt {} title {}, ",
-                          gnuplot_string(diff_file(law, m.label)), gnuplot_string(st.color), st.dash, 5 + k % 8,
-                          gnuplot_string(m.label));
+      plot += fmt::format("{} using 1:2 with linespoints lc rgb {} dt {} lw {} pt {} title {}, ",
+                          gnuplot_string(diff_file(law, m.label)), gnuplot_string(st.color), st.dash, beside ? 4 : 2,
+                          beside ? 7 : 5 + k % 8, gnuplot_string(m.label));
     }
     if (plot.empty())
       plot = "[0:1] [1:10] -1 notitle";
@@ -307,7 +310,9 @@ std::string write_differences(const SweepSpec& spec, const fs::path& dir, const 
   const std::string beside_label = beside < spec.models.size() ? spec.models[beside].label : "";
   std::string table = fmt::format(
       "change of each label against {} in the same case (mean [min, max] over LTANs and dates){}:\n", spec.reference,
-      beside_label.empty() ? "" : "; x" + beside_label + ": |mean| over |mean| of " + beside_label + "'s");
+      beside_label.empty() ? ""
+                           : "; x" + beside_label + ": mean |change| over mean |change| of " + beside_label +
+                                 ", in Delta(a-R) for orbit raising, Delta-i for inclination change");
   table += fmt::format("{:>8} {:<20} {:<12} {:>4} {:>30} {:>30} {:>9}\n", "alt km", "law", "model", "n",
                        "d Delta(a-R) m", "d Delta-i mdeg", beside_label.empty() ? "" : ("x" + beside_label).c_str());
   std::map<std::string, std::map<std::string, std::vector<std::string>>> plot_rows;  // law → label → rows
@@ -333,9 +338,11 @@ std::string write_differences(const SweepSpec& spec, const fs::path& dir, const 
         const std::string& label = spec.models[m].label;
         double ratio = std::nan("");
         if (beside < spec.models.size() && dh[a][law][beside].n) {
-          const double num = inc ? i.mean() : h.mean();
-          const double den = inc ? di[a][law][beside].mean() : dh[a][law][beside].mean();
-          if (den != 0.0) ratio = std::abs(num) / std::abs(den);
+          // Mean magnitudes, not magnitudes of means: a change that flips sign with the LTAN
+          // (the Sun and Moon on i) must not average away.
+          const double num = inc ? i.mean_abs() : h.mean_abs();
+          const double den = inc ? di[a][law][beside].mean_abs() : dh[a][law][beside].mean_abs();
+          if (den != 0.0) ratio = num / den;
         }
         table += fmt::format("{:>8} {:<20} {:<12} {:>4} {:>30} {:>30} {:>9}\n", alt_text(a), law, label, h.n,
                              fmt::format("{:.2f} [{:.2f}, {:.2f}]", h.mean(), h.lo, h.hi),
@@ -346,7 +353,7 @@ std::string write_differences(const SweepSpec& spec, const fs::path& dir, const 
                    {"d_inclination_change_mdeg", {{"mean", i.mean()}, {"min", i.lo}, {"max", i.hi}}}};
         if (!std::isnan(ratio)) jm["ratio_to_" + beside_label] = ratio;
         js[label] = jm;
-        const double metric = std::abs(inc ? i.mean() : h.mean());
+        const double metric = inc ? i.mean_abs() : h.mean_abs();
         if (!spec.altitude_km.empty() && metric > 0)
           plot_rows[law][label].push_back(fmt::format("{},{:.9g}", exact_decimal(spec.altitude_km[a]), metric));
       }
