@@ -38,6 +38,7 @@ json case_json(const CaseResult& r) {
             {"steps", r.steps},
             {"evaluations", r.evaluations},
             {"run_time_s", r.run_time_s}};
+  if (r.c.has_altitude) j["altitude_km"] = r.c.altitude_km;  // informative: read back from the grid
   if (!r.message.empty()) j["message"] = r.message;
   return j;
 }
@@ -114,6 +115,7 @@ std::string spec_fingerprint(const SweepSpec& spec) {
   s += std::to_string(expand_cases(spec).size());
   for (const auto& m : spec.models) s += "|" + m.label;
   for (const auto& l : spec.laws) s += "|" + l;
+  for (double h : spec.altitude_km) s += "|alt=" + exact_decimal(h);
   // Both files were validated when the spec was loaded; read them again as bounded regular files
   // (one swapped for a FIFO since then must not hang the sweep).
   const std::string text = io::read_regular_file(spec.file, io::kMaxTextFileBytes, "sweep") +
