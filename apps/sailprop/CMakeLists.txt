@@ -1,6 +1,7 @@
 add_executable(sailprop
   main.cpp
-  commands.cpp)
+  commands.cpp
+  plot.cpp)
 target_link_libraries(sailprop PRIVATE sailforce::sailforce CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads)
 # The built app finds the built plugins at ../lib/sailforce/plugins-<abi> (build tree = install tree).
 add_dependencies(sailprop gravity srp_optical prp_spherical_optical prp_spherical_ideal prp_gridded)

@@ -22,5 +22,7 @@ int cmd_eval(const GlobalOptions& g, const std::filesystem::path& scenario, bool
 int cmd_plugins(const GlobalOptions& g, bool json);
 int cmd_sweep(const GlobalOptions& g, const std::filesystem::path& sweep, const std::filesystem::path& output_dir,
               int jobs, bool resume);
+/// Draws the run plots of a results folder (plot.cpp).
+int cmd_plot(const GlobalOptions& g, const std::filesystem::path& results_dir);
 
 }  // namespace sailprop

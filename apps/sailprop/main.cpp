@@ -108,6 +108,10 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1 << 30));
   sweep->add_flag("--resume", resume, "Complete an interrupted sweep in the same output directory");
 
+  std::string results_dir;
+  auto* plot = app.add_subcommand("plot", "Plot a run's results folder with gnuplot (run_elements, run_accelerations)");
+  plot->add_option("results_dir", results_dir, "Results folder of a run (with trajectory.csv)")->required();
+
   // Extras are kept at the top level only, so that usage_error() can name an unknown subcommand;
   // each subcommand still refuses its own (allow_extras is inherited when a subcommand is added).
   app.allow_extras();
@@ -128,6 +132,7 @@ int main(int argc, char** argv) {
     if (*eval) rc = sailprop::cmd_eval(g, scenario, json);
     if (*plugins) rc = sailprop::cmd_plugins(g, json);
     if (*sweep) rc = sailprop::cmd_sweep(g, scenario, output, jobs, resume);
+    if (*plot) rc = sailprop::cmd_plot(g, results_dir);
   } catch (const std::exception& e) {
     std::cerr << "sailprop: error: " << e.what() << "\n";
     rc = 2;

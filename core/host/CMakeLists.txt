@@ -14,7 +14,9 @@ add_library(sailforce STATIC
   src/sweep_spec.cpp
   src/sweep_log.cpp
   src/sweep_run.cpp
-  src/sweep_report.cpp)
+  src/sweep_report.cpp
+  src/dependent.cpp
+  src/run_plots.cpp)
 add_library(sailforce::sailforce ALIAS sailforce)
 target_include_directories(sailforce PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>")
 target_link_libraries(sailforce

@@ -187,14 +187,14 @@ TEST_F(SailpropCli, EvalRunsBesideDamagedPlugins) {
 TEST_F(SailpropCli, UnknownSubcommandIsNamedWithTheValidOnes) {
   const Outcome r = run({"frobnicate"});
   EXPECT_EQ(r.exit_code, 2) << r.all();
-  EXPECT_CONTAINS(r.err, "sailprop: error: unknown subcommand \"frobnicate\"; valid: run, eval, plugins, sweep\n");
+  EXPECT_CONTAINS(r.err, "sailprop: error: unknown subcommand \"frobnicate\"; valid: run, eval, plugins, sweep, plot\n");
   EXPECT_EQ(r.err.find("did you mean"), std::string::npos) << r.err;
 }
 
 TEST_F(SailpropCli, MisspelledSubcommandGetsTheNearestSpelling) {
   const Outcome r = run({"--plugin-dir", tmp_.string(), "plugns", "--json"});
   EXPECT_EQ(r.exit_code, 2) << r.all();
-  EXPECT_CONTAINS(r.err, "unknown subcommand \"plugns\"; valid: run, eval, plugins, sweep (did you mean \"plugins\"?)");
+  EXPECT_CONTAINS(r.err, "unknown subcommand \"plugns\"; valid: run, eval, plugins, sweep, plot (did you mean \"plugins\"?)");
 }
 
 TEST_F(SailpropCli, PluginOptionsTakeOneValueEach) {
@@ -209,7 +209,7 @@ TEST_F(SailpropCli, PluginOptionsTakeOneValueEach) {
 TEST_F(SailpropCli, MissingSubcommandListsTheValidOnes) {
   const Outcome r = run({});
   EXPECT_EQ(r.exit_code, 2) << r.all();
-  EXPECT_CONTAINS(r.err, "sailprop: error: a subcommand is required; valid: run, eval, plugins, sweep");
+  EXPECT_CONTAINS(r.err, "sailprop: error: a subcommand is required; valid: run, eval, plugins, sweep, plot");
 }
 
 TEST_F(SailpropCli, UnknownSubcommandAfterAnUnknownOptionIsNamed) {

@@ -24,8 +24,10 @@ bad_plugin(test_no_entry no_entry.cpp)
 bad_plugin(test_unresolved unresolved.cpp)
 # Loads fine; its models throw, return NaN/Inf or throw from the factory (run-time faults).
 bad_plugin(test_fault fault_models.cpp)
+# Loads fine; test.along_track returns a constant acceleration along v (dependent variables).
+bad_plugin(test_along_track along_track.cpp)
 # A text file with a plugin's name.
 file(WRITE "${BAD_PLUGIN_DIR}/libsailforce_force_junk.so" "this is not an ELF file\n")
 
 add_custom_target(bad_plugins DEPENDS test_counter test_bad_abi test_bad_size test_bad_build_id test_bad_name
-  test_old_alias test_throwing test_zz_duplicate test_no_entry test_unresolved test_fault)
+  test_old_alias test_throwing test_zz_duplicate test_no_entry test_unresolved test_fault test_along_track)

@@ -36,3 +36,10 @@ if(TARGET test_host_eval_needs)
     add_dependencies(test_host_eval_needs prp_gridded)
   endif()
 endif()
+# Dependent variables (dependent.csv): RTN of known forces, columns of the default job, the step.
+sailforce_add_gtest(test_host_dependent SOURCES test_dependent.cpp LIBS sailforce::sailforce)
+if(TARGET test_host_dependent)
+  target_compile_definitions(test_host_dependent PRIVATE SAILFORCE_TEST_PLUGIN_DIR="$<TARGET_FILE_DIR:gravity>"
+    SAILFORCE_ALONG_TRACK_PLUGIN="$<TARGET_FILE:test_along_track>")
+  add_dependencies(test_host_dependent gravity srp_optical prp_spherical_optical test_along_track)
+endif()

@@ -1,8 +1,10 @@
+#include <sailforce/host/dependent.hpp>
 #include <sailforce/host/run.hpp>
+#include <sailforce/host/run_plots.hpp>
+#include <sailforce/host/spacecraft_keys.hpp>
 #include <sailforce/io/files.hpp>
 #include <sailforce/io/folders.hpp>
 #include <sailforce/io/names.hpp>
-#include <sailforce/host/spacecraft_keys.hpp>
 
 #include <sailforce/astro/elements.hpp>
 #include <sailforce/astro/time.hpp>
@@ -17,6 +19,7 @@
 #include <cstdio>
 #include <ctime>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 namespace sailforce::host {
@@ -73,6 +76,8 @@ void prepare_run_folder(const fs::path& out_dir) {
   // Whatever this run does not write (csv = false, ...) must not survive from an earlier run
   // beside the new summary; summary.json goes first, so a run stopped half-way leaves none.
   for (const std::string& f : run_output_files()) io::remove_if_exists(out_dir / f);
+  io::remove_if_exists(out_dir / "dependent.csv");
+  for (const std::string& f : run_plot_files()) io::remove_if_exists(out_dir / f);
 }
 
 void remove_stale_summary(const fs::path& out_dir) noexcept {
@@ -144,8 +149,13 @@ RunOutcome run_scenario(const Scenario& sc, ComposedModels& models, const fs::pa
   // The output folder is checked (and emptied of earlier outputs) before the propagation, so a
   // long run is never lost because its results cannot be written.
   const std::string object = opt.write_files && sc.output.oem ? oem_object_name(sc) : std::string();
+  if (opt.write_files && sc.output.plots) require_gnuplot();  // before the run, not after it
   if (opt.write_files) prepare_run_folder(out_dir);
   Dynamics dyn(models.forces, *models.law, sc.environment, sc.t0_tt_s, sc.tt_minus_utc_s, sc.propagation.duration_s);
+  std::optional<DependentRecorder> dependent;
+  if (opt.write_files && sc.output.dependent)
+    dependent.emplace(dyn, sc.output.dependent_step_s > 0 ? sc.output.dependent_step_s : sc.propagation.output_step_s,
+                      sc.t0_tt_s);
   std::string csv, oem_lines;
   if (opt.write_files) {
     csv.reserve(1 << 20);
@@ -157,6 +167,7 @@ RunOutcome run_scenario(const Scenario& sc, ComposedModels& models, const fs::pa
   const auto on_output = [&](double t, const State& x) {
     bar.update(t);
     if (opt.on_output) opt.on_output(t, x);
+    if (dependent) dependent->sample(t, x);
     if (!opt.write_files || t == last_t) return;
     last_t = t;
     const std::string epoch = astro::tt_seconds_to_utc_iso(sc.t0_tt_s + t, 3);
@@ -245,7 +256,9 @@ RunOutcome run_scenario(const Scenario& sc, ComposedModels& models, const fs::pa
       oem += oem_lines;
       write_file_atomic(out_dir / "trajectory.oem", oem);
     }
+    if (dependent) write_file_atomic(out_dir / "dependent.csv", dependent->finish());
     write_file_atomic(out_dir / "summary.json", j.dump(2) + "\n");
+    if (sc.output.plots) write_run_plots(out_dir);
   }
   return out;
 }

@@ -7,6 +7,8 @@
 #include <sailforce/host/toml_reader.hpp>
 #include <sailforce/io/names.hpp>
 
+#include <fmt/format.h>
+
 #include <cmath>
 #include <map>
 
@@ -203,6 +205,21 @@ void check_forces(const ConfigView& top, const ConfigNode& forces) {
   }
 }
 
+// [output] dependent_step_s: dependent.csv is sampled from the run's output samples, so its step
+// is a whole multiple of output_step_s (with output_step_s = 0, every sample: the key must be absent).
+void parse_dependent_step(Scenario& sc, const ConfigView& out) {
+  const double out_step = sc.propagation.output_step_s;
+  sc.output.dependent_step_s = out.number_or("dependent_step_s", out_step);
+  const double d = sc.output.dependent_step_s;
+  if (out.has("dependent_step_s") && out_step == 0.0)
+    out.fail("dependent_step_s", "needs [propagation] output_step_s > 0 (with 0 every output sample is written)");
+  if (!out.has("dependent_step_s")) return;
+  out.require(std::isfinite(d) && d > 0.0, "dependent_step_s", "must be > 0 s");
+  const double q = d / out_step;
+  out.require(q >= 1.0 - 1e-9 && std::abs(q - std::round(q)) <= 1e-9 * q, "dependent_step_s",
+              fmt::format("must be a whole multiple of [propagation] output_step_s = {} s", out_step));
+}
+
 }  // namespace
 
 Scenario scenario_from_tree(ConfigNode root, const std::filesystem::path& file) {
@@ -228,9 +245,13 @@ Scenario scenario_from_tree(ConfigNode root, const std::filesystem::path& file) 
   parse_propagation(sc, top.child("propagation"));
   parse_environment(sc, top.child("environment"));
   if (const ConfigView out = top.child("output"); out.valid()) {
-    out.allow_only({"csv", "oem"});
+    out.allow_only({"csv", "oem", "dependent", "dependent_step_s", "plots"});
     sc.output.csv = out.boolean_or("csv", true);
     sc.output.oem = out.boolean_or("oem", true);
+    sc.output.plots = out.boolean_or("plots", false);
+    sc.output.dependent = out.boolean_or("dependent", false);
+    parse_dependent_step(sc, out);
+    if (sc.output.plots && !sc.output.csv) out.fail("plots", "needs csv = true (the plots read trajectory.csv)");
   }
   return sc;
 }

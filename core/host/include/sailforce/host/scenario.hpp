@@ -37,6 +37,9 @@ struct Scenario {
   struct Output {
     bool csv = true, oem = true;
     bool diagnostics = false;  ///< add model diagnostics at each output step? (not yet in CSV)
+    bool dependent = false;    ///< write dependent.csv (host/dependent.hpp)
+    double dependent_step_s = 0.0;  ///< a multiple of propagation.output_step_s (0: that step)
+    bool plots = false;             ///< draw the run plots (host/run_plots.hpp) at the end of the run
   } output;
 
   ConfigView root_view() const { return ConfigView(&root, ""); }
