@@ -72,15 +72,26 @@ std::vector<double> dependent_values(const Dynamics& dyn, double t_s, const Stat
   const Eigen::Vector3d n = ctx.n_hat_gcrf();
   std::vector<double> out;
   for (const ForceTerm& f : dyn.forces()) {
-    const Eigen::Vector3d a = f.instance->acceleration_gcrf_mps2(ctx);
-    const Eigen::Vector3d rtn = rtn_components(r, v, a);
-    out.insert(out.end(), {a.x(), a.y(), a.z(), rtn.x(), rtn.y(), rtn.z()});
-    if (is_prp(f.model)) {
-      ScalarSink sink;
-      f.instance->diagnostics(ctx, sink);
-      out.push_back(sink.get("flux_albedo_wpm2"));
-      out.push_back(sink.get("flux_infrared_wpm2"));
-      out.push_back(clamped_acos(-n.dot(r.normalized())) * kRadToDeg);  // nadir = −r̂
+    // A model that throws here ends the run like a fault in the right-hand side, named.
+    const auto fault = [&](const std::string& what) {
+      return ForceEvaluationError(fmt::format("dependent variables: model \"{}\" (plugin {}) at t = {} s: {}", f.model,
+                                              f.plugin.empty() ? "?" : f.plugin, t_s, what));
+    };
+    try {
+      const Eigen::Vector3d a = f.instance->acceleration_gcrf_mps2(ctx);
+      const Eigen::Vector3d rtn = rtn_components(r, v, a);
+      out.insert(out.end(), {a.x(), a.y(), a.z(), rtn.x(), rtn.y(), rtn.z()});
+      if (is_prp(f.model)) {
+        ScalarSink sink;
+        f.instance->diagnostics(ctx, sink);
+        out.push_back(sink.get("flux_albedo_wpm2"));
+        out.push_back(sink.get("flux_infrared_wpm2"));
+        out.push_back(clamped_acos(-n.dot(r.normalized())) * kRadToDeg);  // nadir = −r̂
+      }
+    } catch (const std::exception& e) {
+      throw fault(e.what());
+    } catch (...) {
+      throw fault("a non-standard exception");
     }
   }
   const ConeClock cc = cone_clock_of_normal(n, ctx.s_hat_gcrf, r.cross(v));

@@ -1,10 +1,10 @@
-#include <sailforce/host/dependent.hpp>
 #include <sailforce/host/run.hpp>
-#include <sailforce/host/run_plots.hpp>
-#include <sailforce/host/spacecraft_keys.hpp>
 #include <sailforce/io/files.hpp>
 #include <sailforce/io/folders.hpp>
 #include <sailforce/io/names.hpp>
+#include <sailforce/host/spacecraft_keys.hpp>
+#include <sailforce/host/dependent.hpp>
+#include <sailforce/host/run_plots.hpp>
 
 #include <sailforce/astro/elements.hpp>
 #include <sailforce/astro/time.hpp>
