@@ -179,7 +179,7 @@ if "drag.exponential" in {p["model"] for p in ref.get("plugins", [])}:
     errors.append("leo-gravity-only must not use drag.exponential")
 
 a0, a1 = drag["initial"]["semi_major_axis_km"], drag["final"]["semi_major_axis_km"]
-h0, h1 = drag["initial"]["altitude_km"], drag["final"]["altitude_km"]
+h0, h1 = drag["initial"]["radial_altitude_km"], drag["final"]["radial_altitude_km"]
 r0, r1 = ref["initial"]["semi_major_axis_km"], ref["final"]["semi_major_axis_km"]
 print(f"  with drag:    a {a0:.6f} -> {a1:.6f} km (change {a1 - a0:+.6f} km), "
       f"altitude {h0:.3f} -> {h1:.3f} km")

@@ -77,11 +77,26 @@ int cmd_run(const GlobalOptions& g, const fs::path& scenario_file, const fs::pat
   const auto& j = r.summary;
   std::printf("%s: %s\n", sc.name.c_str(), r.result.status.c_str());
   if (!r.result.message.empty()) std::printf("  %s\n", r.result.message.c_str());
-  std::printf("  altitude      %.6f km -> %.6f km (change %+.6f km)\n", j["initial"]["altitude_km"].get<double>(),
-              j["final"]["altitude_km"].get<double>(), j["altitude_change_km"].get<double>());
-  std::printf("  inclination   %.6f deg -> %.6f deg (change %+.6f deg)\n",
-              j["initial"]["inclination_deg"].get<double>(), j["final"]["inclination_deg"].get<double>(),
-              j["inclination_change_deg"].get<double>());
+  // The headline: h = a - R of the osculating elements (as the sweeps), and i (GCRF equator).
+  std::printf("  altitude change (a - R): %+.3f km, inclination change: %+.5f deg\n",
+              j["altitude_change_km"].get<double>(), j["inclination_change_deg"].get<double>());
+  const auto& mean = j["mean_elements"];
+  if (!mean["initial"].is_null() && !mean["final"].is_null()) {
+    std::printf("  mean elements (one-period averages, GCRF):\n");
+    std::printf("    %-8s %12s %10s %11s %11s %11s\n", "", "a [km]", "e", "i [deg]", "RAAN [deg]", "argp [deg]");
+    for (const char* which : {"initial", "final"}) {
+      const auto& m = mean[which];
+      std::printf("    %-8s %12.3f %10.7f %11.5f %11.5f %11.5f\n", which, m["a_km"].get<double>(), m["e"].get<double>(),
+                  m["i_deg"].get<double>(), m["raan_deg"].get<double>(), m["argp_deg"].get<double>());
+    }
+    std::printf("  mean altitude change: %+.3f km\n", j["mean_altitude_change_km"].get<double>());
+  } else {
+    std::printf("  mean elements: none (%s)\n", mean["reason"].get<std::string>().c_str());
+  }
+  const auto& ecl = j["eclipses"];
+  std::printf("  eclipses: %d penumbra, %d umbra entries; %.1f s in shadow, %.1f s in umbra\n",
+              ecl["penumbra_entries"].get<int>(), ecl["umbra_entries"].get<int>(),
+              ecl["time_in_shadow_s"].get<double>(), ecl["time_in_umbra_s"].get<double>());
   std::printf("  steps %lld, evaluations %lld, run time %.2f s\n", r.result.steps, r.result.evaluations,
               r.result.wall_time_s);
   std::printf("  wrote %s\n", (out / "summary.json").string().c_str());

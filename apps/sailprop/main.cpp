@@ -82,6 +82,7 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   app.add_option("--log-level", g.log_level, "Log level: trace, debug, info, warn, error, off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}));
+  app.set_version_flag("--version", "sailprop " SAILFORCE_VERSION, "Print the version and exit");
 
   std::string scenario, output;
   bool json = false;
@@ -108,6 +109,9 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 1 << 30));
   sweep->add_flag("--resume", resume, "Complete an interrupted sweep in the same output directory");
 
+  // The global options are accepted after the subcommand too (`sailprop run x.toml --log-level
+  // warn`): a subcommand passes the options it does not know to the top level.
+  for (auto* sub : {run, eval, plugins, sweep}) sub->fallthrough();
   // Extras are kept at the top level only, so that usage_error() can name an unknown subcommand;
   // each subcommand still refuses its own (allow_extras is inherited when a subcommand is added).
   app.allow_extras();

@@ -23,5 +23,7 @@ target_link_libraries(sailforce
   PRIVATE tomlplusplus::tomlplusplus Boost::filesystem Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(sailforce PRIVATE SAILFORCE_SOURCE_SHARE_DIR="${PROJECT_SOURCE_DIR}/share"
   SAILFORCE_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
+# summary.json "sailforce_version": the version of project().
+set_source_files_properties(src/run.cpp PROPERTIES COMPILE_DEFINITIONS SAILFORCE_VERSION="${PROJECT_VERSION}")
 # The TOML reader's nesting pre-scan (before toml++ sees the text).
 target_sources(sailforce PRIVATE src/toml_nesting.cpp)

@@ -147,15 +147,15 @@ py::dict run(PyScenario& s, const fs::path& output_dir, bool write_files, const 
   // The columns of trajectory.csv, in its units, computed as run.cpp computes
   // them (no rounding).
   const std::size_t n = t_s.size();
-  static const char* kNames[] = {"x_km", "y_km",  "z_km",     "vx_km_s",  "vy_km_s", "vz_km_s",    "a_km",
-                                 "e",    "i_deg", "raan_deg", "argp_deg", "ta_deg",  "altitude_km"};
+  static const char* kNames[] = {"x_km", "y_km",  "z_km",     "vx_km_s",  "vy_km_s", "vz_km_s",           "a_km",
+                                 "e",    "i_deg", "raan_deg", "argp_deg", "ta_deg",  "radial_altitude_km"};
   std::vector<std::vector<double>> cols(std::size(kNames), std::vector<double>(n));
   py::list epochs;
   for (std::size_t k = 0; k < n; ++k) {
     const host::State& x = xs[k];
     const host::StateReport r = host::report_state(x);
-    const double v[] = {x[0] / 1e3, x[1] / 1e3, x[2] / 1e3, x[3] / 1e3, x[4] / 1e3, x[5] / 1e3,   r.a_km,
-                        r.e,        r.i_deg,    r.raan_deg, r.argp_deg, r.ta_deg,   r.altitude_km};
+    const double v[] = {x[0] / 1e3, x[1] / 1e3, x[2] / 1e3, x[3] / 1e3, x[4] / 1e3, x[5] / 1e3,          r.a_km,
+                        r.e,        r.i_deg,    r.raan_deg, r.argp_deg, r.ta_deg,   r.radial_altitude_km};
     for (std::size_t c = 0; c < std::size(kNames); ++c) cols[c][k] = v[c];
     epochs.append(astro::tt_seconds_to_utc_iso(sc.t0_tt_s + t_s[k], 3));
   }

@@ -26,3 +26,11 @@ if(TARGET test_app_sailprop_outputs)
     SAILFORCE_BAD_PLUGIN_DIR="${SAILFORCE_BAD_PLUGIN_DIR}")
   add_dependencies(test_app_sailprop_outputs sailprop gravity bad_plugins srp_optical prp_spherical_optical)
 endif()
+# The analyst's outputs (issue 14): events.csv against eclipse geometry, mean elements (two-body,
+# J2 secular theory), the headline, OEM INTERPOLATION/OBJECT_ID, --version, options after the subcommand.
+sailforce_add_gtest(test_app_sailprop_analysis SOURCES test_sailprop_analysis.cpp LIBS nlohmann_json::nlohmann_json)
+if(TARGET test_app_sailprop_analysis)
+  target_compile_definitions(test_app_sailprop_analysis PRIVATE SAILPROP_EXECUTABLE="$<TARGET_FILE:sailprop>"
+    SAILFORCE_PROJECT_VERSION="${PROJECT_VERSION}")
+  add_dependencies(test_app_sailprop_analysis sailprop gravity)
+endif()

@@ -125,8 +125,8 @@ TEST_F(Sailprop, RunTwoBodyLeoWritesDocumentedOutputs) {
   const json j = json::parse(read_file(out / "summary.json"));
   EXPECT_EQ(j.at("scenario"), "two-body-leo");
   EXPECT_EQ(j.at("status"), "completed");
-  const char* element_keys[] = {"semi_major_axis_km", "eccentricity",     "inclination_deg", "raan_deg",
-                                "arg_perigee_deg",    "true_anomaly_deg", "altitude_km"};
+  const char* element_keys[] = {"semi_major_axis_km", "eccentricity",     "inclination_deg",   "raan_deg",
+                                "arg_perigee_deg",    "true_anomaly_deg", "radial_altitude_km"};
   for (const char* side : {"initial", "final"})
     for (const char* k : element_keys) EXPECT_TRUE(j.at(side).contains(k)) << side << "." << k;
   for (const char* k : {"altitude_change_km", "inclination_change_deg", "run_time_s", "steps", "function_evaluations"})
@@ -140,17 +140,18 @@ TEST_F(Sailprop, RunTwoBodyLeoWritesDocumentedOutputs) {
   const double ta0 = ini.at("true_anomaly_deg").get<double>();
   EXPECT_LT(std::min(ta0, 360.0 - ta0), 1e-6);
   // At perigee: r = a (1 − e) = 6993 km → 614.8637 km above the 6378.1363 km sphere.
-  EXPECT_NEAR(ini.at("altitude_km").get<double>(), kA_km * (1 - kE) - kRe_km, 1e-9);
+  EXPECT_NEAR(ini.at("radial_altitude_km").get<double>(), kA_km * (1 - kE) - kRe_km, 1e-9);
   // Two-body: the final state is the Kepler state one day later (r = a (1 − e cos E)).
   const auto rf = kepler_position_km(kDuration_s);
   const double alt_f = std::sqrt(rf[0] * rf[0] + rf[1] * rf[1] + rf[2] * rf[2]) - kRe_km;
   const json& fin = j.at("final");
-  EXPECT_NEAR(fin.at("altitude_km").get<double>(), alt_f, 1e-3);
+  EXPECT_NEAR(fin.at("radial_altitude_km").get<double>(), alt_f, 1e-3);
   EXPECT_NEAR(fin.at("semi_major_axis_km").get<double>(), kA_km, 1e-6);
   EXPECT_NEAR(fin.at("inclination_deg").get<double>(), kInc_deg, 1e-8);
-  EXPECT_NEAR(j.at("altitude_change_km").get<double>(), alt_f - (kA_km * (1 - kE) - kRe_km), 1e-3);
+  // The altitude change is that of h = a − R (two-body: none), not of the radial altitude.
+  EXPECT_NEAR(j.at("altitude_change_km").get<double>(), 0.0, 1e-6);
   EXPECT_NEAR(j.at("altitude_change_km").get<double>(),
-              fin.at("altitude_km").get<double>() - ini.at("altitude_km").get<double>(), 1e-12);
+              fin.at("semi_major_axis_km").get<double>() - ini.at("semi_major_axis_km").get<double>(), 1e-12);
   EXPECT_NEAR(j.at("inclination_change_deg").get<double>(), 0.0, 1e-8);
   EXPECT_GE(j.at("run_time_s").get<double>(), 0.0);
   const long long steps = j.at("steps").get<long long>();
@@ -168,8 +169,9 @@ TEST_F(Sailprop, RunTwoBodyLeoWritesDocumentedOutputs) {
   // --- trajectory.csv
   const auto csv = lines_of(read_file(out / "trajectory.csv"));
   ASSERT_FALSE(csv.empty());
-  EXPECT_EQ(csv[0],
-            "epoch_utc,t_s,x_km,y_km,z_km,vx_km_s,vy_km_s,vz_km_s,a_km,e,i_deg,raan_deg,argp_deg,ta_deg,altitude_km");
+  EXPECT_EQ(
+      csv[0],
+      "epoch_utc,t_s,x_km,y_km,z_km,vx_km_s,vy_km_s,vz_km_s,a_km,e,i_deg,raan_deg,argp_deg,ta_deg,radial_altitude_km");
   const std::size_t rows = static_cast<std::size_t>(kDuration_s / kOutputStep_s) + 1;  // 1441
   ASSERT_EQ(csv.size() - 1, rows);
   std::vector<std::string> csv_epochs;

@@ -196,7 +196,7 @@ TEST_F(SailpropFaults, FaultTriggeredByAltitudeNamesThatState) {
   const json j = summary();
   expect_names_plugin_model_epoch_state(j.at("message"), "fault.inf_after");
   // Apogee altitude 1889.9 km, perigee 953.9 km; the fault comes on the way down, near 1000 km.
-  const double alt = j.at("final").at("altitude_km").get<double>();
+  const double alt = j.at("final").at("radial_altitude_km").get<double>();
   EXPECT_GT(alt, 1000.0);
   EXPECT_LT(alt, 1200.0);
 }
@@ -276,7 +276,7 @@ TEST_F(SailpropFaults, ImpactStopsAtTheMinimumAltitude) {
   expect_failed_summary("impact");
   const json j = summary();
   EXPECT_CONTAINS(j.at("message").get<std::string>(), "altitude fell below 100.000000 km");
-  EXPECT_NEAR(j.at("final").at("altitude_km").get<double>(), 100.0, 1e-3);  // located event
+  EXPECT_NEAR(j.at("final").at("radial_altitude_km").get<double>(), 100.0, 1e-3);  // located event
   EXPECT_GE(j.at("events").get<long long>(), 1);
 }
 

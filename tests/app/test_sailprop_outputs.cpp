@@ -158,12 +158,12 @@ TEST_F(SailpropOutputs, PlantedSymlinksAreNeverFollowed) {
   std::ofstream(victim) << "precious\n";
   fs::create_directories(out_);
   for (const std::string f : {"summary.json.tmp", "trajectory.csv.tmp", "trajectory.oem.tmp", ".summary.json.tmp",
-                              "summary.json", "trajectory.csv", "trajectory.oem"})
+                              "summary.json", "trajectory.csv", "trajectory.oem", "events.csv"})
     fs::create_symlink(victim, out_ / f);
   const Result r = run(write(Scenario{}), out_);
   ASSERT_EQ(r.exit_code, 0) << r.all();
   EXPECT_EQ(read_file(victim), "precious\n");
-  for (const std::string f : {"summary.json", "trajectory.csv", "trajectory.oem"}) {
+  for (const std::string f : {"summary.json", "trajectory.csv", "trajectory.oem", "events.csv"}) {
     EXPECT_FALSE(fs::is_symlink(out_ / f)) << f;
     EXPECT_TRUE(fs::is_regular_file(out_ / f)) << f;
   }

@@ -19,10 +19,16 @@ CSV_FORMATS = {
     "t_s": ".3f", "x_km": ".9f", "y_km": ".9f", "z_km": ".9f",
     "vx_km_s": ".12f", "vy_km_s": ".12f", "vz_km_s": ".12f",
     "a_km": ".9f", "e": ".10e", "i_deg": ".9f", "raan_deg": ".9f", "argp_deg": ".9f",
-    "ta_deg": ".9f", "altitude_km": ".9f",
+    "ta_deg": ".9f", "radial_altitude_km": ".9f",
 }
 # Fields of summary.json that differ between any two runs.
 VOLATILE = {"created_utc", "run_time_s"}
+
+
+def unsigned_zero(text):
+    """trajectory.csv prints a number that rounds to zero without a sign (no "-0.000")."""
+    mantissa = text[1:].split("e")[0]
+    return text[1:] if text.startswith("-") and set(mantissa) <= {"0", "."} else text
 
 
 def read_csv(path):
@@ -52,7 +58,7 @@ def test_run_equals_cli_to_the_last_digit(scenario_file, tmp_path):
     for i, row in enumerate(rows):
         assert traj["epoch_utc"][i] == row["epoch_utc"]
         for col, spec in CSV_FORMATS.items():
-            assert format(traj[col][i], spec) == row[col], (i, col)
+            assert unsigned_zero(format(traj[col][i], spec)) == row[col], (i, col)
     assert res.dependent == {} and res.events == {}
 
 

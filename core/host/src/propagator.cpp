@@ -133,6 +133,8 @@ void Dynamics::operator()(const State& x, State& dxdt, double t_s) const {
   dxdt = {x[3], x[4], x[5], a.x(), a.y(), a.z()};
 }
 
+Eigen::Vector3d Dynamics::sun_gcrf_m(double t_s) const { return sun_.position_gcrf_m(t0_tt_s_ + t_s); }
+
 double Dynamics::shadow_function(double t_s, const State& x) const {
   const Eigen::Vector3d r{x[0], x[1], x[2]};
   return radiation::shadow_event_function(r, sun_.position_gcrf_m(t0_tt_s_ + t_s));

@@ -5,17 +5,22 @@
 #include <sailforce/host/spacecraft_keys.hpp>
 
 #include <sailforce/astro/elements.hpp>
+#include <sailforce/astro/mean_elements.hpp>
 #include <sailforce/astro/time.hpp>
 #include <sailforce/config_key_recorder.hpp>
 #include <sailforce/constants.hpp>
+#include <sailforce/radiation/eclipse_events.hpp>
 #include <sailforce/radiation/optics.hpp>
 
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <deque>
 #include <fstream>
 #include <sstream>
 
@@ -64,7 +69,7 @@ StateReport report_state(const State& x) {
 void write_file_atomic(const fs::path& file, const std::string& text) { io::write_file_atomic(file, text); }
 
 const std::vector<std::string>& run_output_files() {
-  static const std::vector<std::string> files = {"summary.json", "trajectory.csv", "trajectory.oem"};
+  static const std::vector<std::string> files = {"summary.json", "trajectory.csv", "trajectory.oem", "events.csv"};
   return files;
 }
 
@@ -87,9 +92,88 @@ namespace {
 
 nlohmann::json elements_json(const State& x) {
   const StateReport r = report_state(x);
-  return {{"semi_major_axis_km", r.a_km}, {"eccentricity", r.e},       {"inclination_deg", r.i_deg},
-          {"raan_deg", r.raan_deg},       {"arg_perigee_deg", r.argp_deg}, {"true_anomaly_deg", r.ta_deg},
-          {"altitude_km", r.altitude_km}};
+  return {{"semi_major_axis_km", r.a_km},
+          {"eccentricity", r.e},
+          {"inclination_deg", r.i_deg},
+          {"raan_deg", r.raan_deg},
+          {"arg_perigee_deg", r.argp_deg},
+          {"true_anomaly_deg", r.ta_deg},
+          {"radial_altitude_km", r.radial_altitude_km}};
+}
+
+// The samples the mean elements need, in bounded memory: every sample of the first two
+// Keplerian periods (of the first sample's osculating a) and a sliding window of the last two
+// periods (of the latest sample's a). The averaging window is one period of the mean a, which
+// differs from the osculating period by O(J2) and the sail's drift over one orbit: two periods
+// hold it with a wide margin.
+class MeanElementSamples {
+ public:
+  void add(double t, const State& x) {
+    const astro::CartesianState cs{{x[0], x[1], x[2]}, {x[3], x[4], x[5]}};
+    const double a = astro::cartesian_to_elements(cs, kEarthMu_m3ps2).semi_major_axis_m;
+    const double period = a > 0.0 && std::isfinite(a) ? astro::orbital_period_s(a, kEarthMu_m3ps2) : 0.0;
+    if (head_t_.empty()) head_span_s_ = 2.0 * period;
+    if (t - (head_t_.empty() ? t : head_t_.front()) <= head_span_s_) {
+      head_t_.push_back(t);
+      head_x_.push_back(cs);
+    }
+    tail_.push_back({t, cs});
+    if (period > 0.0)
+      while (tail_.size() > 2 && t - tail_[1].first >= 2.0 * period) tail_.pop_front();
+  }
+  std::optional<astro::MeanElements> initial() const {
+    return astro::mean_elements_one_period(head_t_, head_x_, false, kEarthMu_m3ps2);
+  }
+  std::optional<astro::MeanElements> last() const {
+    std::vector<double> t;
+    std::vector<astro::CartesianState> x;
+    for (const auto& [ti, xi] : tail_) {
+      t.push_back(ti);
+      x.push_back(xi);
+    }
+    return astro::mean_elements_one_period(t, x, true, kEarthMu_m3ps2);
+  }
+  /// Why there are no mean elements (the checks of mean_elements_over, named for the user).
+  std::string reason(double output_step_s) const {
+    if (head_t_.empty()) return "no output samples";
+    const astro::CartesianState& x0 = head_x_.front();
+    const double a = astro::cartesian_to_elements(x0, kEarthMu_m3ps2).semi_major_axis_m;
+    if (!(a > 0.0) || !std::isfinite(a)) return "the initial osculating orbit is not an ellipse";
+    const double period = astro::orbital_period_s(a, kEarthMu_m3ps2);
+    const double span = tail_.back().first - head_t_.front();
+    if (span < period)
+      return fmt::format("the run ({:.1f} s) is shorter than one orbital period ({:.1f} s)", span, period);
+    const auto in_period =
+        std::count_if(head_t_.begin(), head_t_.end(), [&](double t) { return t <= head_t_.front() + period; });
+    if (in_period < 8)
+      return fmt::format(
+          "{} output samples in one orbital period ({:.1f} s), at least 8 needed "
+          "([propagation] output_step_s = {} s; at most {:.1f} s)",
+          in_period, period, output_step_s, period / 8.0);
+    return "the osculating orbit is not an ellipse over the averaging window";
+  }
+
+ private:
+  std::vector<double> head_t_;
+  std::vector<astro::CartesianState> head_x_;
+  double head_span_s_ = 0.0;
+  std::deque<std::pair<double, astro::CartesianState>> tail_;
+};
+
+nlohmann::json mean_json(const astro::MeanElements& m) {
+  return {{"a_km", m.semi_major_axis_m / 1e3},
+          {"e", m.eccentricity},
+          {"i_deg", m.inclination_rad * kRadToDeg},
+          {"raan_deg", m.raan_rad * kRadToDeg},
+          {"argp_deg", m.arg_perigee_rad * kRadToDeg},
+          {"window_start_s", m.t_start_s},
+          {"window_end_s", m.t_end_s}};
+}
+
+// OEM INTERPOLATION_DEGREE: Hermite on position and velocity at n consecutive samples has degree
+// 2n − 1; three samples (degree 5) is what the file recommends, fewer when it has fewer.
+int oem_hermite_degree(std::size_t samples) {
+  return static_cast<int>(std::clamp<std::size_t>(2 * std::max<std::size_t>(samples, 1) - 1, 1, 5));
 }
 
 // OBJECT_NAME/OBJECT_ID of the OEM. Loaded scenarios have a checked object_name
@@ -97,6 +181,9 @@ nlohmann::json elements_json(const State& x) {
 // header (empty, several lines) is refused rather than written.
 std::string oem_object_name(const Scenario& sc) {
   const std::string& name = sc.object_name.empty() ? sc.name : sc.object_name;
+  const std::string id = sc.object_id.empty() ? "UNKNOWN" : sc.object_id;
+  if (const auto problem = io::single_line_problem(id))
+    throw std::invalid_argument("OEM OBJECT_ID \"" + io::clip_for_message(id) + "\": " + *problem);
   if (name.empty()) throw std::invalid_argument("OEM OBJECT_NAME: the spacecraft and the scenario have no name");
   if (const auto problem = io::single_line_problem(name))
     throw std::invalid_argument("OEM OBJECT_NAME \"" + io::clip_for_message(name) + "\": " + *problem);
@@ -140,16 +227,43 @@ class ProgressBar {
 
 }  // namespace
 
+void append_without_negative_zeros(std::string& out, std::string_view row) {
+  std::size_t i = 0;
+  while (i < row.size()) {
+    std::size_t end = row.find_first_of(", \n", i);
+    if (end == std::string_view::npos) end = row.size();
+    std::string_view word = row.substr(i, end - i);
+    if (word.size() > 1 && word[0] == '-') {
+      const std::string_view mantissa = word.substr(1, word.find_first_of("eE") - 1);
+      const bool zero =
+          mantissa.find_first_not_of("0.") == std::string_view::npos && mantissa.find('0') != std::string_view::npos;
+      if (zero) word.remove_prefix(1);
+    }
+    out.append(word);
+    if (end < row.size()) out.push_back(row[end]);
+    i = end + 1;
+  }
+}
+
 RunOutcome run_scenario(const Scenario& sc, ComposedModels& models, const fs::path& out_dir, const RunOptions& opt) {
   // The output folder is checked (and emptied of earlier outputs) before the propagation, so a
   // long run is never lost because its results cannot be written.
   const std::string object = opt.write_files && sc.output.oem ? oem_object_name(sc) : std::string();
+  const std::string object_id = sc.object_id.empty() ? "UNKNOWN" : sc.object_id;
   if (opt.write_files) prepare_run_folder(out_dir);
   Dynamics dyn(models.forces, *models.law, sc.environment, sc.t0_tt_s, sc.tt_minus_utc_s, sc.propagation.duration_s);
   std::string csv, oem_lines;
+  std::size_t oem_samples = 0;
+  // Every output sample feeds the eclipse search (geometry of the run's Sun ephemeris, whatever
+  // the shadow model) and the mean elements.
+  radiation::EclipseLocator eclipses([&dyn](double t) { return dyn.sun_gcrf_m(t); });
+  MeanElementSamples samples;
+  double last_sample_t = -1.0;
   if (opt.write_files) {
     csv.reserve(1 << 20);
-    csv += "epoch_utc,t_s,x_km,y_km,z_km,vx_km_s,vy_km_s,vz_km_s,a_km,e,i_deg,raan_deg,argp_deg,ta_deg,altitude_km\n";
+    csv +=
+        "epoch_utc,t_s,x_km,y_km,z_km,vx_km_s,vy_km_s,vz_km_s,a_km,e,i_deg,raan_deg,argp_deg,ta_deg,radial_altitude_"
+        "km\n";
   }
   ProgressBar bar(opt.progress, sc.propagation.duration_s);
   double last_t = -1.0;
@@ -157,6 +271,11 @@ RunOutcome run_scenario(const Scenario& sc, ComposedModels& models, const fs::pa
   const auto on_output = [&](double t, const State& x) {
     bar.update(t);
     if (opt.on_output) opt.on_output(t, x);
+    if (t != last_sample_t) {  // the end may come twice
+      last_sample_t = t;
+      eclipses.add_sample(t, {x[0], x[1], x[2]}, {x[3], x[4], x[5]});
+      samples.add(t, x);
+    }
     if (!opt.write_files || t == last_t) return;
     last_t = t;
     const std::string epoch = astro::tt_seconds_to_utc_iso(sc.t0_tt_s + t, 3);
@@ -165,16 +284,19 @@ RunOutcome run_scenario(const Scenario& sc, ComposedModels& models, const fs::pa
       // Format into one reused buffer (no temporary string, no per-character appends to the
       // string through an iterator), then append the row: same format, same digits.
       row.clear();
-      fmt::format_to(fmt::appender(row), "{},{:.3f},{:.9f},{:.9f},{:.9f},{:.12f},{:.12f},{:.12f},{:.9f},{:.10e},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f}\n",
-                     epoch, t, x[0] / 1e3, x[1] / 1e3, x[2] / 1e3, x[3] / 1e3, x[4] / 1e3, x[5] / 1e3, r.a_km, r.e,
-                     r.i_deg, r.raan_deg, r.argp_deg, r.ta_deg, r.altitude_km);
-      csv.append(row.data(), row.size());
+      fmt::format_to(
+          fmt::appender(row),
+          "{},{:.3f},{:.9f},{:.9f},{:.9f},{:.12f},{:.12f},{:.12f},{:.9f},{:.10e},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f}\n",
+          epoch, t, x[0] / 1e3, x[1] / 1e3, x[2] / 1e3, x[3] / 1e3, x[4] / 1e3, x[5] / 1e3, r.a_km, r.e, r.i_deg,
+          r.raan_deg, r.argp_deg, r.ta_deg, r.radial_altitude_km);
+      append_without_negative_zeros(csv, std::string_view(row.data(), row.size()));
     }
     if (sc.output.oem) {
       row.clear();
       fmt::format_to(fmt::appender(row), "{} {:.9f} {:.9f} {:.9f} {:.12f} {:.12f} {:.12f}\n", epoch, x[0] / 1e3, x[1] / 1e3,
                      x[2] / 1e3, x[3] / 1e3, x[4] / 1e3, x[5] / 1e3);
-      oem_lines.append(row.data(), row.size());
+      append_without_negative_zeros(oem_lines, std::string_view(row.data(), row.size()));
+      ++oem_samples;
     }
   };
   RunOutcome out;
@@ -192,11 +314,31 @@ RunOutcome run_scenario(const Scenario& sc, ComposedModels& models, const fs::pa
   j["duration_done_days"] = res.t_end_s / 86400.0;
   j["initial"] = elements_json(sc.orbit.state);
   j["final"] = elements_json(res.x_end);
-  j["altitude_change_km"] = j["final"]["altitude_km"].get<double>() - j["initial"]["altitude_km"].get<double>();
+  // The altitude of the headline (and of the sweeps) is h = a − R⊕ of the osculating a: its change
+  // is the change of a. The radial altitude |r| − R⊕ swings with e over an orbit.
+  const double h0_km = j["initial"]["semi_major_axis_km"].get<double>() - kEarthRadius_m / 1e3;
+  const double h1_km = j["final"]["semi_major_axis_km"].get<double>() - kEarthRadius_m / 1e3;
+  j["altitude_change_km"] = h1_km - h0_km;
   j["semi_major_axis_change_km"] =
       j["final"]["semi_major_axis_km"].get<double>() - j["initial"]["semi_major_axis_km"].get<double>();
   j["inclination_change_deg"] =
       j["final"]["inclination_deg"].get<double>() - j["initial"]["inclination_deg"].get<double>();
+  {
+    const auto m0 = samples.initial(), m1 = samples.last();
+    nlohmann::json mean = {{"initial", m0 ? mean_json(*m0) : nlohmann::json(nullptr)},
+                           {"final", m1 ? mean_json(*m1) : nlohmann::json(nullptr)}};
+    if (!m0 || !m1) mean["reason"] = samples.reason(sc.propagation.output_step_s);
+    j["mean_elements"] = mean;
+    j["mean_altitude_change_km"] =
+        m0 && m1 ? nlohmann::json((m1->semi_major_axis_m - m0->semi_major_axis_m) / 1e3) : nlohmann::json(nullptr);
+  }
+  {
+    const radiation::EclipseTotals e = eclipses.totals();
+    j["eclipses"] = {{"penumbra_entries", e.penumbra_entries},
+                     {"umbra_entries", e.umbra_entries},
+                     {"time_in_shadow_s", e.time_in_shadow_s},
+                     {"time_in_umbra_s", e.time_in_umbra_s}};
+  }
   j["final_state_gcrf"] = {{"position_km", {res.x_end[0] / 1e3, res.x_end[1] / 1e3, res.x_end[2] / 1e3}},
                            {"velocity_km_s", {res.x_end[3] / 1e3, res.x_end[4] / 1e3, res.x_end[5] / 1e3}}};
   j["integrator"] = {{"name", sc.propagation.integrator},
@@ -222,10 +364,15 @@ RunOutcome run_scenario(const Scenario& sc, ComposedModels& models, const fs::pa
                       {"earth_rotation", sc.environment.earth_rotation},
                       {"shadow", sc.environment.shadow}};
   j["created_utc"] = now_utc_iso();
-  j["sailforce_version"] = "0.1.0";
+  j["sailforce_version"] = SAILFORCE_VERSION;
   out.summary = j;
 
   if (opt.write_files) {
+    std::string events = "epoch_utc,t_s,event\n";
+    for (const radiation::EclipseEvent& e : eclipses.events())
+      events += fmt::format("{},{:.3f},{}\n", astro::tt_seconds_to_utc_iso(sc.t0_tt_s + e.t_s, 3), e.t_s,
+                            radiation::to_string(e.kind));
+    write_file_atomic(out_dir / "events.csv", events);
     if (sc.output.csv) write_file_atomic(out_dir / "trajectory.csv", csv);
     if (sc.output.oem) {
       std::string oem;
@@ -234,12 +381,14 @@ RunOutcome run_scenario(const Scenario& sc, ComposedModels& models, const fs::pa
       oem += "ORIGINATOR = sailforce\n\n";
       oem += "META_START\n";
       oem += "OBJECT_NAME = " + object + "\n";
-      oem += "OBJECT_ID = " + object + "\n";
+      oem += "OBJECT_ID = " + object_id + "\n";
       oem += "CENTER_NAME = EARTH\n";
       oem += "REF_FRAME = GCRF\n";
       oem += "TIME_SYSTEM = UTC\n";
       oem += "START_TIME = " + astro::tt_seconds_to_utc_iso(sc.t0_tt_s, 3) + "\n";
       oem += "STOP_TIME = " + astro::tt_seconds_to_utc_iso(sc.t0_tt_s + res.t_end_s, 3) + "\n";
+      oem += "INTERPOLATION = HERMITE\n";
+      oem += "INTERPOLATION_DEGREE = " + std::to_string(oem_hermite_degree(oem_samples)) + "\n";
       oem += "META_STOP\n\n";
       oem += "COMMENT position km, velocity km/s; propagated by sailprop (scenario " + sc.name + ")\n";
       oem += oem_lines;

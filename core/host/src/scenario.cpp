@@ -179,6 +179,10 @@ void parse_object_name(Scenario& sc, const ConfigView& spacecraft) {
   if (sc.object_name.empty()) spacecraft.fail("name", "must not be empty (it is the OEM OBJECT_NAME)");
   if (const auto problem = io::single_line_problem(sc.object_name))
     spacecraft.fail("name", "cannot be the OEM OBJECT_NAME: " + *problem + " (one line of 1-200 bytes)");
+  sc.object_id = spacecraft.text_or("object_id", "UNKNOWN");
+  if (sc.object_id.empty()) spacecraft.fail("object_id", "must not be empty (it is the OEM OBJECT_ID)");
+  if (const auto problem = io::single_line_problem(sc.object_id))
+    spacecraft.fail("object_id", "cannot be the OEM OBJECT_ID: " + *problem + " (one line of 1-200 bytes)");
 }
 
 // Every [[forces]] table is one term of the sum of accelerations: the same model in two tables

@@ -5,8 +5,8 @@
 namespace sailforce::host {
 
 const std::vector<std::string>& base_spacecraft_keys() {
-  static const std::vector<std::string> keys = {"name", "optics", "characteristic_acceleration_mm_s2", "mass_kg",
-                                                "sail_area_m2"};
+  static const std::vector<std::string> keys = {"name",    "object_id",   "optics", "characteristic_acceleration_mm_s2",
+                                                "mass_kg", "sail_area_m2"};
   return keys;
 }
 

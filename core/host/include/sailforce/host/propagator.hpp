@@ -71,6 +71,8 @@ class Dynamics {
   void freeze_branch(int branch) { frozen_branch_ = branch; }
 
   double t0_tt_s() const { return t0_tt_s_; }
+  /// Earth → Sun vector [m], GCRF, at t [s from the start], from the run's Sun table.
+  Eigen::Vector3d sun_gcrf_m(double t_s) const;
   double tt_minus_utc_s() const { return tt_minus_utc_s_; }
   const std::vector<ForceTerm>& forces() const { return forces_; }
   const AttitudeLaw& law() const { return law_; }

@@ -15,6 +15,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace sailforce::host {
@@ -29,9 +30,10 @@ struct ComposedModels {
 ComposedModels compose(const Scenario& sc, const PluginRegistry& registry, const std::shared_ptr<spdlog::logger>& log,
                        const std::vector<std::filesystem::path>& data_dirs);
 
-/// Osculating elements and altitude of a state, for outputs.
+/// Osculating elements (GCRF-referenced: i against the GCRF equator) and the radial altitude
+/// |r| − R⊕ of a state, for outputs. The altitude of the headline is a − R⊕, not this one.
 struct StateReport {
-  double a_km, e, i_deg, raan_deg, argp_deg, ta_deg, altitude_km;
+  double a_km, e, i_deg, raan_deg, argp_deg, ta_deg, radial_altitude_km;
 };
 StateReport report_state(const State& x);
 
@@ -62,11 +64,16 @@ void prepare_run_folder(const std::filesystem::path& out_dir);
 void remove_stale_summary(const std::filesystem::path& out_dir) noexcept;
 
 /// Propagates a composed scenario. With write_files, first prepares `out_dir`
-/// (prepare_run_folder: before any propagation), then writes trajectory.csv, trajectory.oem and
-/// summary.json, each atomically (an exclusive temporary renamed: no planted link is followed);
-/// summary.json is written last, so a summary with "status": "completed" means a complete run.
+/// (prepare_run_folder: before any propagation), then writes trajectory.csv, trajectory.oem,
+/// events.csv (eclipse entries and exits, every run) and summary.json, each atomically (an exclusive temporary renamed:
+/// no planted link is followed); summary.json is written last, so a summary with "status": "completed" means a complete
+/// run.
 RunOutcome run_scenario(const Scenario& sc, ComposedModels& models, const std::filesystem::path& out_dir,
                         const RunOptions& options);
+
+/// Appends `row` to `out` without the sign of a number printed as zero ("-0.000000" becomes
+/// "0.000000", "-0.0e+00" becomes "0.0e+00"); numbers are separated by ',', ' ' or '\n'.
+void append_without_negative_zeros(std::string& out, std::string_view row);
 
 /// Writes `text` to `file` atomically (temporary name + rename).
 void write_file_atomic(const std::filesystem::path& file, const std::string& text);

@@ -27,6 +27,7 @@ struct Scenario {
   std::filesystem::path file;
   std::string name;           ///< `name` key, or the file stem: one path component (output folder)
   std::string object_name;    ///< [spacecraft] `name`, or `name`: one line, not empty (OEM OBJECT_NAME)
+  std::string object_id;      ///< [spacecraft] `object_id` (default UNKNOWN): one line (OEM OBJECT_ID)
   ConfigNode root;            ///< owns the whole tree; every view below points into it
   std::string epoch_utc;      ///< as written
   double t0_tt_s = 0.0;       ///< TT seconds since J2000
