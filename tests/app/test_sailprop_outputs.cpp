@@ -290,7 +290,7 @@ TEST_F(SailpropOutputs, ImpactIsImpactEvenWhenAModelFaultsBelowTheImpactRadius) 
     const json j = json::parse(read_file(out_ / "summary.json"));
     EXPECT_EQ(j.at("status"), "impact") << j.dump(2);
     EXPECT_CONTAINS(j.at("message").get<std::string>(), "altitude fell below");
-    EXPECT_NEAR(j.at("final").at("altitude_km").get<double>(), c.min_altitude_km, 1e-3);  // located
+    EXPECT_NEAR(j.at("final").at("radial_altitude_km").get<double>(), c.min_altitude_km, 1e-3);  // located
     EXPECT_GE(j.at("events").get<long long>(), 1);
     EXPECT_LT(j.at("duration_done_days").get<double>(), 0.1);
   }
