@@ -82,6 +82,7 @@ int main(int argc, char** argv) {
       ->allow_extra_args(false);
   app.add_option("--log-level", g.log_level, "Log level: trace, debug, info, warn, error, off")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "critical", "off"}));
+  app.set_version_flag("--version", "sailprop " SAILFORCE_VERSION, "Print the version and exit");
 
   std::string scenario, output;
   bool json = false;
@@ -114,6 +115,9 @@ int main(int argc, char** argv) {
   auto* plot = app.add_subcommand("plot", "Plot a run's results folder with gnuplot (run_elements, run_accelerations)");
   plot->add_option("results_dir", results_dir, "Results folder of a run (with trajectory.csv)")->required();
 
+  // The global options are accepted after the subcommand too (`sailprop run x.toml --log-level
+  // warn`): a subcommand passes the options it does not know to the top level.
+  for (auto* sub : {run, eval, plugins, sweep, plot}) sub->fallthrough();
   // Extras are kept at the top level only, so that usage_error() can name an unknown subcommand;
   // each subcommand still refuses its own (allow_extras is inherited when a subcommand is added).
   app.allow_extras();

@@ -158,12 +158,12 @@ TEST_F(SailpropOutputs, PlantedSymlinksAreNeverFollowed) {
   std::ofstream(victim) << "precious\n";
   fs::create_directories(out_);
   for (const std::string f : {"summary.json.tmp", "trajectory.csv.tmp", "trajectory.oem.tmp", ".summary.json.tmp",
-                              "summary.json", "trajectory.csv", "trajectory.oem"})
+                              "summary.json", "trajectory.csv", "trajectory.oem", "events.csv"})
     fs::create_symlink(victim, out_ / f);
   const Result r = run(write(Scenario{}), out_);
   ASSERT_EQ(r.exit_code, 0) << r.all();
   EXPECT_EQ(read_file(victim), "precious\n");
-  for (const std::string f : {"summary.json", "trajectory.csv", "trajectory.oem"}) {
+  for (const std::string f : {"summary.json", "trajectory.csv", "trajectory.oem", "events.csv"}) {
     EXPECT_FALSE(fs::is_symlink(out_ / f)) << f;
     EXPECT_TRUE(fs::is_regular_file(out_ / f)) << f;
   }
@@ -290,7 +290,7 @@ TEST_F(SailpropOutputs, ImpactIsImpactEvenWhenAModelFaultsBelowTheImpactRadius) 
     const json j = json::parse(read_file(out_ / "summary.json"));
     EXPECT_EQ(j.at("status"), "impact") << j.dump(2);
     EXPECT_CONTAINS(j.at("message").get<std::string>(), "altitude fell below");
-    EXPECT_NEAR(j.at("final").at("altitude_km").get<double>(), c.min_altitude_km, 1e-3);  // located
+    EXPECT_NEAR(j.at("final").at("radial_altitude_km").get<double>(), c.min_altitude_km, 1e-3);  // located
     EXPECT_GE(j.at("events").get<long long>(), 1);
     EXPECT_LT(j.at("duration_done_days").get<double>(), 0.1);
   }
