@@ -49,20 +49,22 @@ class BatchContext {
       rot_itrf_ = earth_.rot_itrf_from_gcrf(ctx.t_tt_s);
     }
     ctx.r_sun_gcrf_m = r_sun_;
+    ctx.s_hat_gcrf = (ctx.r_gcrf_m - ctx.r_sun_gcrf_m).normalized();  // as Dynamics::context
     ctx.rot_itrf_from_gcrf = rot_itrf_;
     if (env_.shadow == "none") {
       ctx.sun_fraction = 1.0;
       ctx.sunlit = true;
     } else {
-      ctx.sun_fraction = radiation::fractional_shadow_factor(ctx.r_gcrf_m, ctx.r_sun_gcrf_m);
-      ctx.sunlit = radiation::shadow_event_function(ctx.r_gcrf_m, ctx.r_sun_gcrf_m) > 0.0;
+      const radiation::ShadowSample sh = radiation::conical_shadow_sample(ctx.r_gcrf_m, ctx.r_sun_gcrf_m);
+      ctx.sun_fraction = sh.sun_fraction;
+      ctx.sunlit = sh.sunlit;
     }
     if (law_) {
       host::AttitudeInput in;
       in.t_tt_s = ctx.t_tt_s;
       in.r_gcrf_m = ctx.r_gcrf_m;
       in.v_gcrf_mps = ctx.v_gcrf_mps;
-      in.s_hat_gcrf = (ctx.r_gcrf_m - ctx.r_sun_gcrf_m).normalized();
+      in.s_hat_gcrf = ctx.s_hat_gcrf;
       ctx.rot_gcrf_from_body = law_->rot_gcrf_from_body(in);
     }
     return ctx;

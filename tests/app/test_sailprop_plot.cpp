@@ -152,6 +152,8 @@ TEST_F(SailpropPlot, WithoutDependentOrEventsOnlyTheElements) {
   if (!have_gnuplot()) GTEST_SKIP() << "gnuplot not installed";
   const fs::path out = tmp_ / "out";
   ASSERT_EQ(sailprop({"run", write_scenario("").string(), "--output", out.string()}).exit_code, 0);
+  // Every run writes events.csv; a results folder without it (an older run) plots unshaded.
+  ASSERT_TRUE(fs::remove(out / "events.csv"));
   const Result r = sailprop({"plot", out.string()});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   expect_plots(out, false);

@@ -29,7 +29,7 @@ def test_a_junk_plugin_is_reported_not_fatal(tmp_path, scenario_file):
     assert report.search_dirs[0] == str(junk)
     (bad,) = report.refused
     assert bad.file == str(junk / "libsailforce_force_junk.so")
-    assert bad.status == "refused" and bad.stage == "open" and "cannot load" in bad.message
+    assert bad.status == "refused" and bad.stage == "file check" and "not an ELF file" in bad.message
     cli = sailprop_json("--plugin-dir", junk, "plugins", "--json")
     assert [f for f in cli["files"] if f["status"] == "refused"] == [
         {k: getattr(bad, k) for k in FIELDS}
