@@ -31,8 +31,8 @@ timed() {  # timed LABEL CMD...: runs CMD, logs to WORK/LABEL.log, prints its wa
 normalise() {
   local dir=$1 out=$2 f
   mkdir -p "$out"
-  # cases.csv: run_time_s is the last column.
-  sed -E 's/,[^,]*$//' "$dir/cases.csv" | LC_ALL=C sort >"$out/cases.csv"
+  # cases.csv: run_time_s is the second-to-last column (grid_altitude_km follows it).
+  sed -E 's/,[^,]*(,[^,]*)$/\1/' "$dir/cases.csv" | LC_ALL=C sort >"$out/cases.csv"
   sed -E 's/,"run_time_s":[^,}]*//' "$dir/cases.jsonl" | LC_ALL=C sort >"$out/cases.jsonl"
   grep -vE '"(wall_time_s|mean_run_time_s)":' "$dir/summary.json" | sed -E 's/,$//' >"$out/summary.json"
   for f in "$dir"/errors.csv "$dir"/band_*.csv "$dir"/fig3.gp "$dir"/fig3.svg; do
