@@ -111,5 +111,7 @@ install(FILES
   core/cmake/SailforceForcePlugin.cmake
   DESTINATION "${SAILFORCE_CMAKE_INSTALL_DIR}")
 # The same plugin API for builds without CMake: pkg-config sailforce-plugin-api.
+file(RELATIVE_PATH SAILFORCE_PC_PREFIX_REL "/${CMAKE_INSTALL_LIBDIR}/pkgconfig" "/")
+string(REGEX REPLACE "/$" "" SAILFORCE_PC_PREFIX_REL "${SAILFORCE_PC_PREFIX_REL}")
 configure_file(core/cmake/sailforce-plugin-api.pc.in "${CMAKE_CURRENT_BINARY_DIR}/sailforce-plugin-api.pc" @ONLY)
 install(FILES "${CMAKE_CURRENT_BINARY_DIR}/sailforce-plugin-api.pc" DESTINATION "${CMAKE_INSTALL_LIBDIR}/pkgconfig")

@@ -76,7 +76,8 @@ done
 if command -v pkg-config >/dev/null; then
   pc_flags="$(PKG_CONFIG_PATH="$PREFIX/lib/pkgconfig" pkg-config --cflags --libs sailforce-plugin-api)" ||
     fail "pkg-config cannot resolve sailforce-plugin-api from $PREFIX/lib/pkgconfig"
-  [[ "$pc_flags" == *"-I$PREFIX/include"* && "$pc_flags" == *"-lsailforce_force_api"* ]] ||
+  pc_include="$(PKG_CONFIG_PATH="$PREFIX/lib/pkgconfig" pkg-config --variable=includedir sailforce-plugin-api)"
+  [[ "$(realpath "$pc_include")" == "$(realpath "$PREFIX/include")" && "$pc_flags" == *"-lsailforce_force_api"* ]] ||
     fail "pkg-config flags do not point into the prefix: $pc_flags"
 fi
 [[ ! -e "$PREFIX/include/sailforce/host" ]] || fail "host headers must not be installed (plugins see only the API)"
