@@ -182,7 +182,7 @@ std::vector<Case> damaged_cases() {
                    [](const fs::path& f) { fs::create_symlink("/dev/zero", f); },
                    {"not a regular file (a character device)"}});
   cases.push_back({"sparse 300 MiB file",
-                   [&](const fs::path& f) {
+                   [good](const fs::path& f) {  // by value: the case outlives this function
                      write_bytes(f, good);
                      fs::resize_file(f, 300ull << 20);
                    },
