@@ -20,8 +20,8 @@
 #include <benchmark/benchmark.h>
 
 #include <array>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <map>
 #include <memory>
@@ -34,7 +34,7 @@ namespace {
 using namespace sailforce;
 using Eigen::Vector3d;
 
-constexpr std::size_t kCases = 64;  // power of two
+constexpr std::size_t kCases = 64;     // power of two
 constexpr double kTutc = 727012800.0;  // 2023-01-15T00:00 UTC
 
 struct Inputs {

@@ -110,8 +110,7 @@ void BM_SrpPrecomputedResponse(benchmark::State& state) {
   std::size_t i = 0;
   for (auto _ : state) {
     const std::size_t j = i++ & (kCases - 1);
-    Eigen::Vector3d a =
-        rad::srp_acceleration_mps2(kAcs3Response, kAc_mps2, in.n_hat[j], in.s_hat[j]);
+    Eigen::Vector3d a = rad::srp_acceleration_mps2(kAcs3Response, kAc_mps2, in.n_hat[j], in.s_hat[j]);
     benchmark::DoNotOptimize(a);
   }
 }

@@ -98,8 +98,8 @@ int main(int argc, char** argv) {
 
   // 2023-01-15T00:00 UTC: between the December and January month centres.
   const double t_utc_s = 727012800.0;
-  const earth::MonthBlend blend = earth::month_blend(earth::fractional_month_from_utc_seconds(t_utc_s), 12,
-                                                     earth::TimeInterpolation::kLinear);
+  const earth::MonthBlend blend =
+      earth::month_blend(earth::fractional_month_from_utc_seconds(t_utc_s), 12, earth::TimeInterpolation::kLinear);
   const std::vector<Geometry> geo = geometries();
   auto eval = [&](const Geometry& g, const earth::GriddedQuadrature& q) {
     earth::GriddedExitance ex;
@@ -123,12 +123,12 @@ int main(int argc, char** argv) {
   std::printf("# %s, bilinear, linear in time; reference n_beta=400 n_psi=800;\n",
               std::getenv("GRIDDED_ACCURACY_SMOOTH") ? "smooth synthetic fields" : "CERES OLR + albedo");
   std::printf("# reference check |a(300,600) - a_ref|/|a_ref| max = %.2e\n", ref_check);
-  std::printf("%7s %6s %9s %12s %12s %14s %12s %10s\n", "n_beta", "n_psi", "elements", "max_err|a|",
-              "median|a|", "max|a|,pca!~90", "max_err_vec", "us/eval");
+  std::printf("%7s %6s %9s %12s %12s %14s %12s %10s\n", "n_beta", "n_psi", "elements", "max_err|a|", "median|a|",
+              "max|a|,pca!~90", "max_err_vec", "us/eval");
   // n_psi = 2 n_beta (the default's ratio) and 4 n_beta: at 715 km the outer rings are ~3 times
   // longer than the cap is wide, so the azimuth needs more nodes than the radius.
-  const int res[][2] = {{6, 12}, {8, 16}, {8, 32}, {12, 24}, {12, 48}, {16, 24}, {16, 32}, {16, 64}, {20, 40},
-                        {24, 48}, {24, 96}, {32, 64}, {32, 128}, {48, 96}, {64, 128}};
+  const int res[][2] = {{6, 12},  {8, 16},  {8, 32},  {12, 24}, {12, 48},  {16, 24}, {16, 32}, {16, 64},
+                        {20, 40}, {24, 48}, {24, 96}, {32, 64}, {32, 128}, {48, 96}, {64, 128}};
   for (const auto& rr : res) {
     const earth::GriddedQuadrature q({rr[0], rr[1]});
     std::vector<double> err_mag;
@@ -159,8 +159,8 @@ int main(int argc, char** argv) {
       std::printf("  worst: pca %.0f deg, Sun angle %.0f deg, sub-sail %zu\n", geo[worst].pca_deg,
                   geo[worst].sun_angle_deg, worst / 50);
     std::printf("%7d %6d %9ld %12.2e %12.2e %14.2e %12.2e %10.2f%s\n", rr[0], rr[1],
-                elements / static_cast<long>(geo.size()), err_mag.back(), err_mag[err_mag.size() / 2],
-                err_not90, err_vec, 1e6 * dt / (reps * static_cast<double>(geo.size())), sink == 0.123 ? " " : "");
+                elements / static_cast<long>(geo.size()), err_mag.back(), err_mag[err_mag.size() / 2], err_not90,
+                err_vec, 1e6 * dt / (reps * static_cast<double>(geo.size())), sink == 0.123 ? " " : "");
   }
   return 0;
 }

@@ -18,8 +18,7 @@ namespace {
 
 using namespace sailforce::earth;
 
-const char* kMonthNames[12] = {"Jan", "Feb", "Mar", "Apr", "May", "Jun",
-                               "Jul", "Aug", "Sep", "Oct", "Nov", "Dec"};
+const char* kMonthNames[12] = {"Jan", "Feb", "Mar", "Apr", "May", "Jun", "Jul", "Aug", "Sep", "Oct", "Nov", "Dec"};
 
 MapEncoding encoding_from(const std::string& s) {
   return s == "float32" ? MapEncoding::kFloat32 : MapEncoding::kUint16;
@@ -33,28 +32,27 @@ int cmd_convert_ceres(const std::string& in, const std::string& out, double s0, 
   const CeresMaps maps = convert_ceres_climatology(in, o);
   std::filesystem::create_directories(out);
   const auto olr_path = std::filesystem::path(out) / std::filesystem::path(kShippedOlrMap).filename();
-  const auto alb_path =
-      std::filesystem::path(out) / std::filesystem::path(kShippedAlbedoMap).filename();
+  const auto alb_path = std::filesystem::path(out) / std::filesystem::path(kShippedAlbedoMap).filename();
   maps.olr.save(olr_path.string(), encoding_from(encoding));
   maps.albedo.save(alb_path.string(), encoding_from(encoding));
   // Read back what was written, so the table describes the shipped (quantised) files.
   const EarthMap olr = EarthMap::load(olr_path.string());
   const EarthMap alb = EarthMap::load(alb_path.string());
   std::printf("wrote %s (%ju bytes)\nwrote %s (%ju bytes)\n", olr_path.string().c_str(),
-              static_cast<std::uintmax_t>(std::filesystem::file_size(olr_path)),
-              alb_path.string().c_str(),
+              static_cast<std::uintmax_t>(std::filesystem::file_size(olr_path)), alb_path.string().c_str(),
               static_cast<std::uintmax_t>(std::filesystem::file_size(alb_path)));
   std::printf("S0 = %.1f W/m^2, polar-night threshold Q < %.3g W/m^2\n\n", s0, threshold);
-  std::printf("| month | years | OLR W/m^2 | SW W/m^2 | Q W/m^2 | SW/Q | albedo (area) | albedo (Q-weighted) "
-              "| polar-night rows | clamped > 1 |\n|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| month | years | OLR W/m^2 | SW W/m^2 | Q W/m^2 | SW/Q | albedo (area) | albedo (Q-weighted) "
+      "| polar-night rows | clamped > 1 |\n|---|---|---|---|---|---|---|---|---|---|\n");
   double s_olr = 0, s_sw = 0, s_q = 0, s_aa = 0, s_aq = 0, s_aqw = 0;
   for (int m = 0; m < 12; ++m) {
     const CeresMonthReport& r = maps.report[m];
     const double olr_mean = olr.global_mean(m), alb_mean = alb.global_mean(m);
     const double aq = insolation_weighted_mean(alb, m);
-    std::printf("| %s | %d | %.2f | %.2f | %.2f | %.4f | %.4f | %.4f | %d | %d |\n", kMonthNames[m],
-                r.year_count, olr_mean, r.sw_mean_wpm2, r.insolation_mean_wpm2, r.planetary_albedo,
-                alb_mean, aq, r.polar_night_rows, r.clamped_high);
+    std::printf("| %s | %d | %.2f | %.2f | %.2f | %.4f | %.4f | %.4f | %d | %d |\n", kMonthNames[m], r.year_count,
+                olr_mean, r.sw_mean_wpm2, r.insolation_mean_wpm2, r.planetary_albedo, alb_mean, aq, r.polar_night_rows,
+                r.clamped_high);
     s_olr += olr_mean / 12;
     s_sw += r.sw_mean_wpm2 / 12;
     s_q += r.insolation_mean_wpm2 / 12;
@@ -62,24 +60,24 @@ int cmd_convert_ceres(const std::string& in, const std::string& out, double s0, 
     s_aq += aq * r.insolation_mean_wpm2;
     s_aqw += r.insolation_mean_wpm2;
   }
-  std::printf("| annual | | %.2f | %.2f | %.2f | %.4f | %.4f | %.4f | | |\n", s_olr, s_sw, s_q,
-              s_sw / s_q, s_aa, s_aq / s_aqw);
+  std::printf("| annual | | %.2f | %.2f | %.2f | %.4f | %.4f | %.4f | | |\n", s_olr, s_sw, s_q, s_sw / s_q, s_aa,
+              s_aq / s_aqw);
   return 0;
 }
 
 int cmd_convert_basilisk(const std::string& in, const std::string& out, const std::string& encoding) {
   const EarthMap map = read_basilisk_albedo_csv(in);
   map.save(out, encoding_from(encoding));
-  std::printf("wrote %s: %d x %d albedo map, area-weighted mean %.4f\n", out.c_str(), map.nlat(),
-              map.nlon(), EarthMap::load(out).global_mean(0));
+  std::printf("wrote %s: %d x %d albedo map, area-weighted mean %.4f\n", out.c_str(), map.nlat(), map.nlon(),
+              EarthMap::load(out).global_mean(0));
   return 0;
 }
 
 int cmd_info(const std::string& file, int fit_degree) {
   const EarthMap map = EarthMap::load(file);
   const MapHeader& h = map.header();
-  std::printf("file        %s\nquantity    %s\nunits       %s\ndescription %s\n", file.c_str(),
-              h.quantity.c_str(), h.units.c_str(), h.description.c_str());
+  std::printf("file        %s\nquantity    %s\nunits       %s\ndescription %s\n", file.c_str(), h.quantity.c_str(),
+              h.units.c_str(), h.description.c_str());
   std::printf("grid        %d months x %d rows x %d columns\n", h.nmonths, h.nlat, h.nlon);
   std::printf("rows        lat0 = %.6g deg, dlat = %.6g deg\ncolumns     lon0 = %.6g deg, dlon = %.6g deg\n",
               h.lat0_deg, h.dlat_deg, h.lon0_deg, h.dlon_deg);
@@ -120,17 +118,16 @@ int main(int argc, char** argv) {
 
   std::string input, output, encoding = "uint16";
   double s0 = 1361.0, threshold = CeresConversionOptions{}.polar_night_threshold_wpm2;
-  auto* ceres = app.add_subcommand(
-      "convert-ceres",
-      "Convert the CERES SYN1deg Ed4A monthly climatology (toa_lw_all_olr_monthMM.grid[.gz], "
-      "toa_sw_all_reflected_monthMM.grid[.gz]) to 12-month OLR and albedo maps");
+  auto* ceres =
+      app.add_subcommand("convert-ceres",
+                         "Convert the CERES SYN1deg Ed4A monthly climatology (toa_lw_all_olr_monthMM.grid[.gz], "
+                         "toa_sw_all_reflected_monthMM.grid[.gz]) to 12-month OLR and albedo maps");
   ceres->add_option("--input", input, "Directory with the 24 CERES .grid[.gz] files")->required();
   ceres->add_option("--output", output, "Output directory")->required();
   ceres->add_option("--s0", s0, "Solar irradiance for the insolation Q [W/m^2]")->capture_default_str();
   ceres->add_option("--polar-night-threshold", threshold,
                     "Rows with monthly-mean Q below this [W/m^2] take the nearest valid row's zonal mean");
-  ceres->add_option("--encoding", encoding, "uint16 (default) or float32")
-      ->check(CLI::IsMember({"uint16", "float32"}));
+  ceres->add_option("--encoding", encoding, "uint16 (default) or float32")->check(CLI::IsMember({"uint16", "float32"}));
 
   auto* basilisk = app.add_subcommand(
       "convert-basilisk",

@@ -19,12 +19,12 @@
 #include <sailforce/host/registry.hpp>
 #include <sailforce/host/sweep.hpp>
 
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 #include <mpi.h>
-#include <nlohmann/json.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include <unistd.h>
 
@@ -95,7 +95,7 @@ int coordinate(const SweepSpec& spec, const SweepPlan& plan, const Options& opt,
                const std::shared_ptr<spdlog::logger>& log, std::chrono::steady_clock::time_point wall0) {
   const std::string fingerprint = spec_fingerprint(spec);
   SweepRecorder recorder(opt.output, plan, true);
-  std::size_t next = 0;                        // into plan.todo
+  std::size_t next = 0;  // into plan.todo
   int hellos = 0;
   std::size_t handed_out = 0;                         // cases given and not yet reported back
   std::map<int, std::vector<std::size_t>> in_flight;  // rank → case indices it holds
@@ -157,8 +157,10 @@ int coordinate(const SweepSpec& spec, const SweepPlan& plan, const Options& opt,
       replies = std::max(1, h.value("threads", 1));
       log->debug("rank {} on {}: {} thread(s)", src, h.value("host", "?"), replies);
       if (h.value("fingerprint", "") != fingerprint && fatal.empty())
-        fatal = fmt::format("rank {} on {} read a different sweep definition (the sweep file or its base scenario "
-                            "differ between nodes)", src, h.value("host", "?"));
+        fatal = fmt::format(
+            "rank {} on {} read a different sweep definition (the sweep file or its base scenario "
+            "differ between nodes)",
+            src, h.value("host", "?"));
     } else if (!settle(src, index)) {
       if (fatal.empty()) fatal = fmt::format("rank {} reported case {} it was not given: {}", src, index, msg);
     } else if (kind == 'C') {
@@ -290,8 +292,9 @@ int main(int argc, char** argv) {
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   MPI_Comm_size(MPI_COMM_WORLD, &ranks);
 
-  CLI::App app{"sailprop-mpi: `sailprop sweep` across MPI ranks; rank 0 coordinates, the others run cases "
-               "(launch with mpirun -np N, N >= 2; docs/mpi.md)"};
+  CLI::App app{
+      "sailprop-mpi: `sailprop sweep` across MPI ranks; rank 0 coordinates, the others run cases "
+      "(launch with mpirun -np N, N >= 2; docs/mpi.md)"};
   Options opt;
   app.add_option("--plugin-dir", opt.plugin_dirs, "Directory to search for force plugins (repeatable; searched first)");
   app.add_option("--plugin", opt.plugin_files, "Load this plugin file (repeatable; before any directory)");
@@ -313,9 +316,8 @@ int main(int argc, char** argv) {
   }
 
   auto sink = std::make_shared<spdlog::sinks::stderr_color_sink_mt>();
-  auto log = std::make_shared<spdlog::logger>(rank == 0 ? std::string("sailprop-mpi")
-                                                        : fmt::format("sailprop-mpi[{}]", rank),
-                                              sink);
+  auto log = std::make_shared<spdlog::logger>(
+      rank == 0 ? std::string("sailprop-mpi") : fmt::format("sailprop-mpi[{}]", rank), sink);
   log->set_level(spdlog::level::from_str(opt.log_level));
   log->set_pattern("[%l] %n: %v");
   std::signal(SIGINT, on_signal);
@@ -376,10 +378,11 @@ int main(int argc, char** argv) {
   if (ready) {
     try {
       if (rank == 0) {
-        log->info("{}: {} cases ({} LTANs x {} dates x {} laws x {} models), {} to run on {} worker rank(s) x {} "
-                  "thread(s), output {}",
-                  spec.name, plan.cases.size(), spec.ltan_h.size(), spec.start_utc.size(), spec.laws.size(),
-                  spec.models.size(), plan.todo.size(), ranks - 1, opt.threads, opt.output.string());
+        log->info(
+            "{}: {} cases ({} LTANs x {} dates x {} laws x {} models), {} to run on {} worker rank(s) x {} "
+            "thread(s), output {}",
+            spec.name, plan.cases.size(), spec.ltan_h.size(), spec.start_utc.size(), spec.laws.size(),
+            spec.models.size(), plan.todo.size(), ranks - 1, opt.threads, opt.output.string());
         code = coordinate(spec, plan, opt, ranks, log, wall0);
       } else {
         work(spec, *runner, opt);

@@ -152,8 +152,8 @@ int cmd_eval(const GlobalOptions& g, const fs::path& scenario_file, bool json) {
   if (json)
     std::cout << out.dump(2) << "\n";
   else
-    std::printf("%-24s a = [% .9e, % .9e, % .9e] m/s^2   |a| = %.9e m/s^2\n", "total", total.x(), total.y(),
-                total.z(), total.norm());
+    std::printf("%-24s a = [% .9e, % .9e, % .9e] m/s^2   |a| = %.9e m/s^2\n", "total", total.x(), total.y(), total.z(),
+                total.norm());
   return 0;
 }
 

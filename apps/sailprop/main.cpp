@@ -3,9 +3,9 @@
 
 #include <sailforce/config.hpp>
 
-#include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include <algorithm>
 #include <cerrno>
@@ -70,7 +70,8 @@ int usage_error(const CLI::App& app) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"sailprop: solar-sail propagation with plugin force models (gravity, SRP, planetary radiation pressure)"};
+  CLI::App app{
+      "sailprop: solar-sail propagation with plugin force models (gravity, SRP, planetary radiation pressure)"};
   // At most one subcommand; none, or a word that is none, is reported by usage_error().
   app.require_subcommand(0, 1);
   sailprop::GlobalOptions g;

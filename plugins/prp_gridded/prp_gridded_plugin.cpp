@@ -45,8 +45,8 @@ struct Settings {
 };
 
 Settings parse(const ConfigView& cfg, const PluginContext& ctx) {
-  cfg.allow_only({"model", "olr_map", "albedo_map", "map_spatial_interpolation", "map_time_interpolation",
-                  "n_beta", "n_psi", "albedo", "infrared", "scale_sun_distance"});
+  cfg.allow_only({"model", "olr_map", "albedo_map", "map_spatial_interpolation", "map_time_interpolation", "n_beta",
+                  "n_psi", "albedo", "infrared", "scale_sun_distance"});
   Settings s;
   s.sail = radiation::parse_optical_sail(ctx.spacecraft);
   s.a_c_mps2 = radiation::parse_characteristic_acceleration_mps2(ctx.spacecraft);
@@ -70,9 +70,8 @@ Settings parse(const ConfigView& cfg, const PluginContext& ctx) {
 }
 
 // Loads and checks one map; every failure names the key (and, through the loader, the file).
-std::unique_ptr<const earth::PairedMonthMap> load_map(const ConfigView& cfg, const PluginContext& ctx,
-                                                      const char* key, const char* fallback,
-                                                      earth::MapQuantity quantity,
+std::unique_ptr<const earth::PairedMonthMap> load_map(const ConfigView& cfg, const PluginContext& ctx, const char* key,
+                                                      const char* fallback, earth::MapQuantity quantity,
                                                       earth::SpatialInterpolation space) {
   const std::string file = cfg.text_or(key, fallback);
   const auto path = ctx.resolve_data(file, cfg, key);
@@ -105,9 +104,7 @@ class PrpGridded final : public ForceModel {
   }
 
   // The maps are Earth-fixed (the whole rotation), lit by the Sun, seen by the attitude.
-  EvalNeeds needs() const override {
-    return EvalNeeds::kAttitude | EvalNeeds::kSun | EvalNeeds::kEarthRotation;
-  }
+  EvalNeeds needs() const override { return EvalNeeds::kAttitude | EvalNeeds::kSun | EvalNeeds::kEarthRotation; }
 
   void diagnostics(const EvalContext& ctx, DiagnosticSink& out) const override {
     const earth::GriddedPrp p = evaluate(ctx);

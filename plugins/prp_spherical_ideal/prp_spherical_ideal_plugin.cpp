@@ -11,7 +11,8 @@ using namespace sailforce;
 
 class PrpSphericalIdeal final : public ForceModel {
  public:
-  PrpSphericalIdeal(const ConfigView& cfg, const PluginContext& ctx) : s_(earth::parse_spherical_prp_settings(cfg, ctx)) {}
+  PrpSphericalIdeal(const ConfigView& cfg, const PluginContext& ctx)
+      : s_(earth::parse_spherical_prp_settings(cfg, ctx)) {}
   Eigen::Vector3d acceleration_gcrf_mps2(const EvalContext& ctx) const override {
     const double flux = earth::flux_at(s_.flux, ctx).total_wpm2();
     return radiation::ideal_spherical_prp_mps2(ctx.r_gcrf_m, ctx.n_hat_gcrf(), flux, s_.a_c_mps2);
@@ -41,5 +42,4 @@ class PrpSphericalIdeal final : public ForceModel {
 };
 }  // namespace
 
-SAILFORCE_FORCE_PLUGIN("prp_spherical_ideal", "1.0.0",
-                       sailforce::model_entry<PrpSphericalIdeal>("prp.spherical.ideal"))
+SAILFORCE_FORCE_PLUGIN("prp_spherical_ideal", "1.0.0", sailforce::model_entry<PrpSphericalIdeal>("prp.spherical.ideal"))

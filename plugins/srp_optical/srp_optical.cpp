@@ -17,9 +17,12 @@ SrpSettings parse_srp_settings(const ConfigView& cfg, const ConfigView& spacecra
 
 double shadow_factor(const SrpSettings& s, const EvalContext& ctx) {
   switch (s.shadow) {
-    case ShadowUse::kConicalHard: return ctx.sunlit ? 1.0 : 0.0;
-    case ShadowUse::kConical: return ctx.sun_fraction;
-    case ShadowUse::kNone: return 1.0;
+    case ShadowUse::kConicalHard:
+      return ctx.sunlit ? 1.0 : 0.0;
+    case ShadowUse::kConical:
+      return ctx.sun_fraction;
+    case ShadowUse::kNone:
+      return 1.0;
   }
   return 1.0;
 }

@@ -22,9 +22,9 @@ enum class ShadowUse {
 
 struct SrpSettings {
   radiation::OpticalSail sail;
-  double a_c_mps2 = 4.5e-5;          ///< characteristic acceleration at 1 AU
+  double a_c_mps2 = 4.5e-5;  ///< characteristic acceleration at 1 AU
   ShadowUse shadow = ShadowUse::kConicalHard;
-  bool scale_sun_distance = false;   ///< multiply by (1 AU / d)² (off in the paper)
+  bool scale_sun_distance = false;  ///< multiply by (1 AU / d)² (off in the paper)
 };
 
 /// Keys of the [[forces]] table: shadow ("conical-hard" | "conical" | "none"), scale_sun_distance

@@ -23,9 +23,12 @@ class SrpOptical final : public ForceModel {
   EvalNeeds needs() const override {
     const EvalNeeds base = EvalNeeds::kAttitude | EvalNeeds::kSun;
     switch (s_.shadow) {
-      case srp_optical::ShadowUse::kConicalHard: return base | EvalNeeds::kSunlit;
-      case srp_optical::ShadowUse::kConical: return base | EvalNeeds::kSunFraction;
-      case srp_optical::ShadowUse::kNone: return base;
+      case srp_optical::ShadowUse::kConicalHard:
+        return base | EvalNeeds::kSunlit;
+      case srp_optical::ShadowUse::kConical:
+        return base | EvalNeeds::kSunFraction;
+      case srp_optical::ShadowUse::kNone:
+        return base;
     }
     return EvalNeeds::kAll;
   }

@@ -56,11 +56,16 @@ ConfigNode tree_from_python(const py::handle& obj, const std::string& path) {
 
 py::object tree_to_python(const ConfigNode& node) {
   switch (node.kind()) {
-    case ConfigNode::Kind::kNull: return py::none();
-    case ConfigNode::Kind::kBool: return py::bool_(node.as_bool());
-    case ConfigNode::Kind::kInteger: return py::int_(node.as_integer());
-    case ConfigNode::Kind::kNumber: return py::float_(node.as_number());
-    case ConfigNode::Kind::kString: return py::str(node.as_string());
+    case ConfigNode::Kind::kNull:
+      return py::none();
+    case ConfigNode::Kind::kBool:
+      return py::bool_(node.as_bool());
+    case ConfigNode::Kind::kInteger:
+      return py::int_(node.as_integer());
+    case ConfigNode::Kind::kNumber:
+      return py::float_(node.as_number());
+    case ConfigNode::Kind::kString:
+      return py::str(node.as_string());
     case ConfigNode::Kind::kArray: {
       py::list l;
       for (const auto& item : node.items()) l.append(tree_to_python(item));

@@ -188,14 +188,16 @@ TEST_F(SailpropCli, EvalRunsBesideDamagedPlugins) {
 TEST_F(SailpropCli, UnknownSubcommandIsNamedWithTheValidOnes) {
   const Outcome r = run({"frobnicate"});
   EXPECT_EQ(r.exit_code, 2) << r.all();
-  EXPECT_CONTAINS(r.err, "sailprop: error: unknown subcommand \"frobnicate\"; valid: run, eval, plugins, sweep, plot\n");
+  EXPECT_CONTAINS(r.err,
+                  "sailprop: error: unknown subcommand \"frobnicate\"; valid: run, eval, plugins, sweep, plot\n");
   EXPECT_EQ(r.err.find("did you mean"), std::string::npos) << r.err;
 }
 
 TEST_F(SailpropCli, MisspelledSubcommandGetsTheNearestSpelling) {
   const Outcome r = run({"--plugin-dir", tmp_.string(), "plugns", "--json"});
   EXPECT_EQ(r.exit_code, 2) << r.all();
-  EXPECT_CONTAINS(r.err, "unknown subcommand \"plugns\"; valid: run, eval, plugins, sweep, plot (did you mean \"plugins\"?)");
+  EXPECT_CONTAINS(r.err,
+                  "unknown subcommand \"plugns\"; valid: run, eval, plugins, sweep, plot (did you mean \"plugins\"?)");
 }
 
 TEST_F(SailpropCli, PluginOptionsTakeOneValueEach) {

@@ -187,8 +187,9 @@ TEST_F(SailpropFaults, InfAfterSomeCallsStopsMidRunWithTheLastGoodState) {
 TEST_F(SailpropFaults, FaultTriggeredByAltitudeNamesThatState) {
   // Eccentric orbit from apogee: the model faults once the sail is below 1000 km.
   Scenario s;
-  s.orbit = "[orbit]\nsemi_major_axis_km = 7800.0\neccentricity = 0.06\ninclination_deg = 51.6\nraan_deg = 30.0\n"
-            "true_anomaly_deg = 180.0\n";
+  s.orbit =
+      "[orbit]\nsemi_major_axis_km = 7800.0\neccentricity = 0.06\ninclination_deg = 51.6\nraan_deg = 30.0\n"
+      "true_anomaly_deg = 180.0\n";
   s.forces += "\n[[forces]]\nmodel = \"fault.inf_after\"\nbelow_altitude_km = 1000.0\n";
   const Result r = run(write(s));
   EXPECT_EQ(r.exit_code, 3) << r.all();
@@ -268,8 +269,9 @@ TEST_F(SailpropFaults, ImpactStopsAtTheMinimumAltitude) {
   // From apogee of a = 6500 km, e = 0.0125 (perigee 6418.75 km = 40.6 km altitude) with
   // min_altitude_km = 100: the descent crosses 100 km before perigee.
   Scenario s;
-  s.orbit = "[orbit]\nsemi_major_axis_km = 6500.0\neccentricity = 0.0125\ninclination_deg = 51.6\nraan_deg = 30.0\n"
-            "true_anomaly_deg = 180.0\n";
+  s.orbit =
+      "[orbit]\nsemi_major_axis_km = 6500.0\neccentricity = 0.0125\ninclination_deg = 51.6\nraan_deg = 30.0\n"
+      "true_anomaly_deg = 180.0\n";
   s.propagation = "[propagation]\nduration_days = 0.1\nmin_altitude_km = 100.0\n";
   const Result r = run(write(s), false);
   EXPECT_EQ(r.exit_code, 3) << r.all();
@@ -325,7 +327,8 @@ TEST_F(SailpropFaults, SigtermEndsTheRunAsInterruptedWithAFreshSummary) {
   const std::string cmd = "sh -c '" + std::string(SAILPROP_EXECUTABLE) + " run \"" + file.string() + "\" --output \"" +
                           out_.string() + "\" > \"" + o.string() + "\" 2> \"" + e.string() +
                           "\" < /dev/null & pid=$!; n=0; "
-                          "while ! grep -q \"model(s)\" \"" + e.string() +
+                          "while ! grep -q \"model(s)\" \"" +
+                          e.string() +
                           "\" && [ $n -lt 600 ]; do sleep 0.05; n=$((n+1)); done; "
                           "sleep 1; kill -TERM $pid; wait $pid'";
   const Result r = finish(std::system(cmd.c_str()), o, e);

@@ -3,8 +3,8 @@
 #include <sailforce/astro/time.hpp>
 #include <sailforce/constants.hpp>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <limits>
@@ -32,8 +32,7 @@ double julian_date_0h(int y, int m, int d) {
 // θ = 67310.54841 s + (876600 h + 8640184.812866 s) T + 0.093104 s T² − 6.2e-6 s T³.
 double gmst82_deg(double jd_ut1) {
   const double t = (jd_ut1 - 2451545.0) / 36525.0;
-  const double sec =
-      67310.54841 + (876600.0 * 3600.0 + 8640184.812866) * t + 0.093104 * t * t - 6.2e-6 * t * t * t;
+  const double sec = 67310.54841 + (876600.0 * 3600.0 + 8640184.812866) * t + 0.093104 * t * t - 6.2e-6 * t * t * t;
   return std::fmod(std::fmod(sec, 86400.0) / 240.0 + 360.0, 360.0);
 }
 
@@ -52,19 +51,20 @@ TEST(Gmst, MatchesTheIau1982FormulaAtKnownEpochs) {
   EXPECT_NEAR(gmst82_deg(2451545.0), 280.46061837, 1e-8);
   const struct {
     int y, m, d, hh, mm;
-  } epochs[] = {{2000, 1, 1, 12, 0},  {1992, 8, 20, 12, 14},  // Vallado Example 3-5
-                {2023, 1, 15, 0, 0},  {2023, 6, 21, 14, 57}, {2075, 11, 30, 18, 5}};
+  } epochs[] = {{2000, 1, 1, 12, 0},
+                {1992, 8, 20, 12, 14},  // Vallado Example 3-5
+                {2023, 1, 15, 0, 0},
+                {2023, 6, 21, 14, 57},
+                {2075, 11, 30, 18, 5}};
   for (const auto& e : epochs) {
     SCOPED_TRACE(e.y);
     const double t = sa::utc_calendar_to_tt_seconds_j2000(e.y, e.m, e.d, e.hh, e.mm, 0.0);
     const double jd_ut1 = julian_date_0h(e.y, e.m, e.d) + (e.hh * 60.0 + e.mm) / 1440.0;
-    EXPECT_NEAR(std::remainder(sa::gmst_rad(t) * kRadToDeg - gmst82_deg(jd_ut1), 360.0), 0.0,
-                e.y < 2050 ? 2e-5 : 1e-4);
+    EXPECT_NEAR(std::remainder(sa::gmst_rad(t) * kRadToDeg - gmst82_deg(jd_ut1), 360.0), 0.0, e.y < 2050 ? 2e-5 : 1e-4);
   }
   // Vallado, Fundamentals of Astrodynamics, Example 3-5: 1992-08-20 12:14 UT1 → 152.578788°.
-  EXPECT_NEAR(sa::gmst_rad(sa::utc_calendar_to_tt_seconds_j2000(1992, 8, 20, 12, 14, 0.0)) *
-                  kRadToDeg,
-              152.578788, 2e-5);
+  EXPECT_NEAR(sa::gmst_rad(sa::utc_calendar_to_tt_seconds_j2000(1992, 8, 20, 12, 14, 0.0)) * kRadToDeg, 152.578788,
+              2e-5);
 }
 
 TEST(EarthRotation, GmstModelIsARotationAboutTheZAxis) {
@@ -72,8 +72,7 @@ TEST(EarthRotation, GmstModelIsARotationAboutTheZAxis) {
   const double g = sa::gmst_rad(t);
   const Eigen::Matrix3d rot = sa::rot_itrf_from_gcrf(t, sa::EarthRotationModel::kGmst);
   // The Greenwich meridian is at right ascension GMST: x̂_gcrf has Earth-fixed longitude −GMST.
-  EXPECT_NEAR((rot * Eigen::Vector3d::UnitX() - Eigen::Vector3d(std::cos(g), -std::sin(g), 0)).norm(),
-              0.0, 1e-15);
+  EXPECT_NEAR((rot * Eigen::Vector3d::UnitX() - Eigen::Vector3d(std::cos(g), -std::sin(g), 0)).norm(), 0.0, 1e-15);
   EXPECT_NEAR((rot * Eigen::Vector3d::UnitZ() - Eigen::Vector3d::UnitZ()).norm(), 0.0, 1e-15);
 }
 
@@ -151,8 +150,7 @@ TEST(LatLon, GeocentricAnglesOfSimpleVectors) {
 }
 
 TEST(EarthRotation, InvalidTimesThrow) {
-  EXPECT_THROW((void)sa::rot_itrf_from_gcrf(std::numeric_limits<double>::quiet_NaN()),
-               std::invalid_argument);
+  EXPECT_THROW((void)sa::rot_itrf_from_gcrf(std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
   EXPECT_THROW((void)sa::gmst_rad(-1.6e9), std::out_of_range);  // 1949
   EXPECT_THROW((void)sa::rot_itrf_from_gcrf(3.3e9, sa::EarthRotationModel::kIau2006),
                std::out_of_range);  // 2104

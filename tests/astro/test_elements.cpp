@@ -1,8 +1,8 @@
 #include <sailforce/astro/elements.hpp>
 #include <sailforce/constants.hpp>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <limits>
@@ -33,10 +33,8 @@ void expect_in_range(const sa::KeplerElements& el) {
 
 // Relative tolerance on |r| and |v|: conversions lose a few ulps, more for high e.
 void expect_states_near(const sa::CartesianState& a, const sa::CartesianState& b, double rel) {
-  EXPECT_LT((a.r_m - b.r_m).norm(), rel * b.r_m.norm())
-      << a.r_m.transpose() << " vs " << b.r_m.transpose();
-  EXPECT_LT((a.v_mps - b.v_mps).norm(), rel * b.v_mps.norm())
-      << a.v_mps.transpose() << " vs " << b.v_mps.transpose();
+  EXPECT_LT((a.r_m - b.r_m).norm(), rel * b.r_m.norm()) << a.r_m.transpose() << " vs " << b.r_m.transpose();
+  EXPECT_LT((a.v_mps - b.v_mps).norm(), rel * b.v_mps.norm()) << a.v_mps.transpose() << " vs " << b.v_mps.transpose();
 }
 
 }  // namespace
@@ -71,8 +69,7 @@ TEST(Elements, PolarOrbitAtTheNodeByHand) {
   // so the velocity at the ascending node is along ĥ × N̂ = x̂ × ŷ = +z.
   const double r = 7.0e6;
   const double vc = std::sqrt(kMu / r);
-  const sa::CartesianState s =
-      sa::elements_to_cartesian({r, 0.0, 90 * kDegToRad, 90 * kDegToRad, 0.0, 0.0}, kMu);
+  const sa::CartesianState s = sa::elements_to_cartesian({r, 0.0, 90 * kDegToRad, 90 * kDegToRad, 0.0, 0.0}, kMu);
   EXPECT_NEAR((s.r_m - Eigen::Vector3d(0, r, 0)).norm(), 0.0, 1e-8);
   EXPECT_NEAR((s.v_mps - Eigen::Vector3d(0, 0, vc)).norm(), 0.0, 1e-11);
   EXPECT_NEAR(sa::argument_of_latitude_rad(s), 0.0, 1e-15);
@@ -90,20 +87,17 @@ TEST(Elements, EllipseAtPerigeeAndApogeeFollowsVisViva) {
     EXPECT_NEAR(s.v_mps.norm(), std::sqrt(kMu * (2 / r_expected - 1 / a)), 1e-9);  // vis-viva
     EXPECT_NEAR(s.r_m.dot(s.v_mps) / (s.r_m.norm() * s.v_mps.norm()), 0.0, 1e-15);
     const Eigen::Vector3d h_hat = s.r_m.cross(s.v_mps).normalized();
-    const Eigen::Vector3d h_expected(std::sin(i) * std::sin(raan), -std::sin(i) * std::cos(raan),
-                                     std::cos(i));
+    const Eigen::Vector3d h_expected(std::sin(i) * std::sin(raan), -std::sin(i) * std::cos(raan), std::cos(i));
     EXPECT_NEAR((h_hat - h_expected).norm(), 0.0, 1e-15);
   }
 }
 
 TEST(Elements, RandomEllipticRoundTripsRecoverTheElements) {
   std::mt19937_64 rng(20230115);
-  std::uniform_real_distribution<double> ua(6.6e6, 4.5e7), ue(1e-3, 0.9),
-      ui(1e-3, kPi - 1e-3), uang(0.0, kTwoPi);
+  std::uniform_real_distribution<double> ua(6.6e6, 4.5e7), ue(1e-3, 0.9), ui(1e-3, kPi - 1e-3), uang(0.0, kTwoPi);
   for (int k = 0; k < 2000; ++k) {
     const sa::KeplerElements el{ua(rng), ue(rng), ui(rng), uang(rng), uang(rng), uang(rng)};
-    const sa::KeplerElements back =
-        sa::cartesian_to_elements(sa::elements_to_cartesian(el, kMu), kMu);
+    const sa::KeplerElements back = sa::cartesian_to_elements(sa::elements_to_cartesian(el, kMu), kMu);
     expect_in_range(back);
     EXPECT_NEAR(back.semi_major_axis_m / el.semi_major_axis_m, 1.0, 1e-12);
     EXPECT_NEAR(back.eccentricity, el.eccentricity, 1e-12);
@@ -171,8 +165,9 @@ TEST(Elements, NearDegenerateRandomStatesRoundTrip) {
   std::mt19937_64 rng(99);
   std::uniform_real_distribution<double> uang(0.0, kTwoPi), ua(6.7e6, 3.0e7);
   const double eccs[] = {0.0, 1e-14, 1e-12, 1e-11, 1e-9, 1e-6, 0.01, 0.7};
-  const double incs[] = {0.0,       1e-14,           1e-12,  1e-10,        1e-6, 89.999 * kDegToRad,
-                         kPi / 2, 98.249 * kDegToRad, 150 * kDegToRad, kPi - 1e-9, kPi};
+  const double incs[] = {
+      0.0,        1e-14, 1e-12, 1e-10, 1e-6, 89.999 * kDegToRad, kPi / 2, 98.249 * kDegToRad, 150 * kDegToRad,
+      kPi - 1e-9, kPi};
   for (double e : eccs) {
     for (double i : incs) {
       for (int k = 0; k < 20; ++k) {
@@ -188,11 +183,10 @@ TEST(Elements, NearDegenerateRandomStatesRoundTrip) {
         // and either side of the threshold may be taken): not checked there.
         const double sin_i = std::sin(i);
         if (sin_i > 0.1 * sa::kEquatorialSinInclination && sin_i < 1e-6) continue;
-        const double u_expected = sin_i < sa::kEquatorialSinInclination
-                                      ? (i < 1.0 ? in.raan_rad + in.arg_perigee_rad
-                                                 : in.arg_perigee_rad - in.raan_rad) +
-                                            in.true_anomaly_rad
-                                      : in.arg_perigee_rad + in.true_anomaly_rad;
+        const double u_expected =
+            sin_i < sa::kEquatorialSinInclination
+                ? (i < 1.0 ? in.raan_rad + in.arg_perigee_rad : in.arg_perigee_rad - in.raan_rad) + in.true_anomaly_rad
+                : in.arg_perigee_rad + in.true_anomaly_rad;
         EXPECT_NEAR(angle_diff(sa::argument_of_latitude_rad(s), u_expected), 0.0, 1e-9);
       }
     }
@@ -204,23 +198,22 @@ TEST(Elements, HyperbolicStateConvertsWithoutCrashing) {
   // v = 1.2 v_esc → r v²/μ = 1.44 · 2 = 2.88: e = 1.88, a = −r/0.88.
   const double r = 7.0e6;
   const double v = 1.2 * std::sqrt(2 * kMu / r);
-  const sa::KeplerElements el =
-      sa::cartesian_to_elements({Eigen::Vector3d(r, 0, 0), Eigen::Vector3d(0, v, 0)}, kMu);
+  const sa::KeplerElements el = sa::cartesian_to_elements({Eigen::Vector3d(r, 0, 0), Eigen::Vector3d(0, v, 0)}, kMu);
   EXPECT_NEAR(el.eccentricity, 1.88, 1e-12);
   EXPECT_NEAR(el.semi_major_axis_m, -r / 0.88, 1e-4);
   EXPECT_NEAR(angle_diff(el.true_anomaly_rad, 0.0), 0.0, 1e-12);
   EXPECT_EQ(el.inclination_rad, 0.0);
 
   // Escaping away from periapsis, inclined.
-  const sa::KeplerElements el2 = sa::cartesian_to_elements(
-      {Eigen::Vector3d(9e6, 2e6, -3e6), Eigen::Vector3d(3000, 11000, 4000)}, kMu);
+  const sa::KeplerElements el2 =
+      sa::cartesian_to_elements({Eigen::Vector3d(9e6, 2e6, -3e6), Eigen::Vector3d(3000, 11000, 4000)}, kMu);
   EXPECT_GT(el2.eccentricity, 1.0);
   EXPECT_LT(el2.semi_major_axis_m, 0.0);
   expect_in_range(el2);
 
   // Parabolic: exactly escape speed → e = 1, |a| huge or infinite; must not throw.
-  const sa::KeplerElements el3 = sa::cartesian_to_elements(
-      {Eigen::Vector3d(r, 0, 0), Eigen::Vector3d(0, std::sqrt(2 * kMu / r), 0)}, kMu);
+  const sa::KeplerElements el3 =
+      sa::cartesian_to_elements({Eigen::Vector3d(r, 0, 0), Eigen::Vector3d(0, std::sqrt(2 * kMu / r), 0)}, kMu);
   EXPECT_NEAR(el3.eccentricity, 1.0, 1e-12);
   EXPECT_GT(std::abs(el3.semi_major_axis_m), 1e12);
 }
@@ -231,19 +224,15 @@ TEST(Elements, InvalidInputsThrow) {
   EXPECT_THROW((void)sa::elements_to_cartesian({7e6, -0.1, 0, 0, 0, 0}, kMu), std::invalid_argument);
   EXPECT_THROW((void)sa::elements_to_cartesian({-7e6, 0.1, 0, 0, 0, 0}, kMu), std::invalid_argument);
   EXPECT_THROW((void)sa::elements_to_cartesian({0.0, 0.1, 0, 0, 0, 0}, kMu), std::invalid_argument);
-  EXPECT_THROW((void)sa::elements_to_cartesian({7e6, 0.1, std::nan(""), 0, 0, 0}, kMu),
-               std::invalid_argument);
+  EXPECT_THROW((void)sa::elements_to_cartesian({7e6, 0.1, std::nan(""), 0, 0, 0}, kMu), std::invalid_argument);
   EXPECT_THROW((void)sa::elements_to_cartesian({7e6, 0.1, 0, 0, 0, 0}, 0.0), std::invalid_argument);
   // Rectilinear (v ∥ r) and r = 0: the plane is undefined.
-  EXPECT_THROW((void)sa::cartesian_to_elements(
-                   {Eigen::Vector3d(7e6, 0, 0), Eigen::Vector3d(100, 0, 0)}, kMu),
+  EXPECT_THROW((void)sa::cartesian_to_elements({Eigen::Vector3d(7e6, 0, 0), Eigen::Vector3d(100, 0, 0)}, kMu),
                std::invalid_argument);
-  EXPECT_THROW((void)sa::cartesian_to_elements({Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 1, 0)},
-                                               kMu),
+  EXPECT_THROW((void)sa::cartesian_to_elements({Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 1, 0)}, kMu),
                std::invalid_argument);
   EXPECT_THROW((void)sa::argument_of_latitude_rad(
-                   {Eigen::Vector3d(7e6, 0, 0),
-                    Eigen::Vector3d(std::numeric_limits<double>::infinity(), 0, 0)}),
+                   {Eigen::Vector3d(7e6, 0, 0), Eigen::Vector3d(std::numeric_limits<double>::infinity(), 0, 0)}),
                std::invalid_argument);
 }
 
@@ -253,8 +242,7 @@ TEST(Elements, ArgumentOfLatitudeIsNinetyDegreesAtMaximumLatitude) {
   const double r = 6.8e6;
   const double vc = std::sqrt(kMu / r);
   // Node along x, so at u = 90° the position is r (0, cos i, sin i), velocity −vc x̂.
-  const sa::CartesianState s{r * Eigen::Vector3d(0, std::cos(i), std::sin(i)),
-                             Eigen::Vector3d(-vc, 0, 0)};
+  const sa::CartesianState s{r * Eigen::Vector3d(0, std::cos(i), std::sin(i)), Eigen::Vector3d(-vc, 0, 0)};
   EXPECT_NEAR(sa::argument_of_latitude_rad(s), kPi / 2, 1e-15);
   const sa::KeplerElements el = sa::cartesian_to_elements(s, kMu);
   EXPECT_NEAR(el.inclination_rad, i, 1e-15);

@@ -2,8 +2,8 @@
 #include <sailforce/astro/time.hpp>
 #include <sailforce/constants.hpp>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <limits>
@@ -116,8 +116,7 @@ TEST(SunEphemeris, MontenbruckGillSeriesIsAccurateNearJ2000AndDriftsAfter) {
 }
 
 TEST(SunEphemeris, NonFiniteTimeThrows) {
-  EXPECT_THROW((void)sa::sun_position_gcrf_m(std::numeric_limits<double>::quiet_NaN()),
-               std::invalid_argument);
+  EXPECT_THROW((void)sa::sun_position_gcrf_m(std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
 }
 
 TEST(LtanToRaan, NoonLtanReproducesTheModelCheckValues) {
@@ -180,15 +179,14 @@ TEST(LtanToRaan, RotationToJ2000RemovesThePrecessionInRightAscension) {
     for (double ltan : {0.0, 6.0, 10.5, 18.0}) {
       const double of_date = sa::ltan_to_raan_rad(ltan, t);
       const double j2000 = sa::ltan_to_raan_rad(ltan, t, sa::LtanSun::kMean, sa::LtanFrame::kJ2000);
-      EXPECT_NEAR(wrap180((of_date - j2000) * kRadToDeg), 1.28116 * t / kSecondsPerCentury,
-                  1e-3);
+      EXPECT_NEAR(wrap180((of_date - j2000) * kRadToDeg), 1.28116 * t / kSecondsPerCentury, 1e-3);
     }
   }
   // In 2023 that is ≈ 0.30°, the offset the default (unrotated) convention accepts.
   const double t = tt("2023-06-15");
-  const double off = wrap180((sa::ltan_to_raan_rad(12, t) -
-                              sa::ltan_to_raan_rad(12, t, sa::LtanSun::kMean, sa::LtanFrame::kJ2000)) *
-                             kRadToDeg);
+  const double off =
+      wrap180((sa::ltan_to_raan_rad(12, t) - sa::ltan_to_raan_rad(12, t, sa::LtanSun::kMean, sa::LtanFrame::kJ2000)) *
+              kRadToDeg);
   EXPECT_GT(off, 0.29);
   EXPECT_LT(off, 0.31);
 }

@@ -55,21 +55,16 @@ TEST(UtcToTt, FractionalSecondsKeepMicroseconds) {
   const double t0 = sa::utc_iso_to_tt_seconds_j2000("2023-01-15T00:00:00");
   // Spacing of doubles near 7.3e8 s is 1.2e-7 s.
   EXPECT_NEAR(sa::utc_iso_to_tt_seconds_j2000("2023-01-15T00:00:00.000001") - t0, 1e-6, 2.5e-7);
-  EXPECT_NEAR(sa::utc_iso_to_tt_seconds_j2000("2023-01-15T13:45:07.25") - t0,
-              13 * 3600.0 + 45 * 60.0 + 7.25, 2.5e-7);
+  EXPECT_NEAR(sa::utc_iso_to_tt_seconds_j2000("2023-01-15T13:45:07.25") - t0, 13 * 3600.0 + 45 * 60.0 + 7.25, 2.5e-7);
 }
 
 TEST(UtcToTt, LeapSecondHistoryFromTheIersTable) {
   // TAI − UTC: 10 s from 1972-01-01, 32 s from 1999-01-01, 36 s from 2015-07-01, 37 s from
   // 2017-01-01 (IERS Bulletin C); TT − UTC adds 32.184 s.
-  EXPECT_NEAR(sa::tt_minus_utc_s(sa::utc_iso_to_tt_seconds_j2000("1972-01-01T00:00:00")),
-              42.184, 1e-9);
-  EXPECT_NEAR(sa::tt_minus_utc_s(sa::utc_iso_to_tt_seconds_j2000("1999-01-01T00:00:00")),
-              64.184, 1e-9);
-  EXPECT_NEAR(sa::tt_minus_utc_s(sa::utc_iso_to_tt_seconds_j2000("2016-12-31T12:00:00")),
-              68.184, 1e-9);
-  EXPECT_NEAR(sa::tt_minus_utc_s(sa::utc_iso_to_tt_seconds_j2000("2017-01-01T00:00:00")),
-              69.184, 1e-9);
+  EXPECT_NEAR(sa::tt_minus_utc_s(sa::utc_iso_to_tt_seconds_j2000("1972-01-01T00:00:00")), 42.184, 1e-9);
+  EXPECT_NEAR(sa::tt_minus_utc_s(sa::utc_iso_to_tt_seconds_j2000("1999-01-01T00:00:00")), 64.184, 1e-9);
+  EXPECT_NEAR(sa::tt_minus_utc_s(sa::utc_iso_to_tt_seconds_j2000("2016-12-31T12:00:00")), 68.184, 1e-9);
+  EXPECT_NEAR(sa::tt_minus_utc_s(sa::utc_iso_to_tt_seconds_j2000("2017-01-01T00:00:00")), 69.184, 1e-9);
 }
 
 TEST(UtcToTt, LeapSecondDayHas86401Seconds) {
@@ -85,9 +80,8 @@ TEST(UtcToTt, LeapSecondDayHas86401Seconds) {
 }
 
 TEST(TtToUtc, IsoRoundTrips) {
-  for (const char* iso : {"2023-01-15T00:00:00.000Z", "2023-07-04T13:45:12.345Z",
-                          "1999-12-31T23:59:59.999Z", "2100-12-31T23:59:59.000Z",
-                          "1960-01-01T00:00:01.000Z", "2024-02-29T06:30:00.000Z"}) {
+  for (const char* iso : {"2023-01-15T00:00:00.000Z", "2023-07-04T13:45:12.345Z", "1999-12-31T23:59:59.999Z",
+                          "2100-12-31T23:59:59.000Z", "1960-01-01T00:00:01.000Z", "2024-02-29T06:30:00.000Z"}) {
     EXPECT_EQ(sa::tt_seconds_to_utc_iso(sa::utc_iso_to_tt_seconds_j2000(iso), 3), iso);
   }
   const double t = sa::utc_iso_to_tt_seconds_j2000("2023-07-04T13:45:12.345678");
@@ -113,8 +107,7 @@ TEST(TtEpoch, SplitsWholeDaysAndFraction) {
   EXPECT_EQ(e.jd1, 2459959.0);
   EXPECT_NEAR(e.jd2, 43269.184 / 86400.0, 1e-12);  // tt_s itself carries ≈ 6e-8 s of rounding
   EXPECT_NEAR(sa::tt_seconds_j2000(e), kTt20230115, 1e-7);
-  EXPECT_NEAR(sa::tt_seconds_j2000(sa::Epoch{2400000.5, 59959.0 + 69.184 / 86400.0}),
-              kTt20230115, 1e-6);
+  EXPECT_NEAR(sa::tt_seconds_j2000(sa::Epoch{2400000.5, 59959.0 + 69.184 / 86400.0}), kTt20230115, 1e-6);
   const sa::Epoch before = sa::epoch_from_tt_seconds(-1.0);
   EXPECT_EQ(before.jd1, 2451544.0);
   EXPECT_NEAR(before.jd2, 1.0 - 1.0 / 86400.0, 1e-14);
@@ -123,10 +116,8 @@ TEST(TtEpoch, SplitsWholeDaysAndFraction) {
 TEST(UtcToTt, CalendarFieldsMatchIso) {
   EXPECT_EQ(sa::utc_calendar_to_tt_seconds_j2000(2023, 1, 15, 0, 0, 0.0),
             sa::utc_iso_to_tt_seconds_j2000("2023-01-15"));
-  EXPECT_THROW((void)sa::utc_calendar_to_tt_seconds_j2000(2023, 2, 29, 0, 0, 0.0),
-               std::invalid_argument);
-  EXPECT_THROW((void)sa::utc_calendar_to_tt_seconds_j2000(2023, 1, 1, 0, 0, std::nan("")),
-               std::invalid_argument);
+  EXPECT_THROW((void)sa::utc_calendar_to_tt_seconds_j2000(2023, 2, 29, 0, 0, 0.0), std::invalid_argument);
+  EXPECT_THROW((void)sa::utc_calendar_to_tt_seconds_j2000(2023, 1, 1, 0, 0, std::nan("")), std::invalid_argument);
 }
 
 TEST(UtcToTt, BadStringsAreRejectedWithTheReason) {
@@ -163,10 +154,8 @@ TEST(TimeScales, OutOfRangeAndNonFiniteInputsThrow) {
   EXPECT_THROW((void)sa::tt_minus_utc_s(t1950), std::out_of_range);
   EXPECT_THROW((void)sa::tt_seconds_to_utc_iso(t1950, 3), std::out_of_range);
   EXPECT_THROW((void)sa::tt_seconds_to_julian_date_utc(-t1950 * 2.1), std::out_of_range);
-  EXPECT_THROW((void)sa::tt_minus_utc_s(std::numeric_limits<double>::quiet_NaN()),
-               std::invalid_argument);
-  EXPECT_THROW((void)sa::tdb_minus_tt_s(std::numeric_limits<double>::infinity()),
-               std::invalid_argument);
+  EXPECT_THROW((void)sa::tt_minus_utc_s(std::numeric_limits<double>::quiet_NaN()), std::invalid_argument);
+  EXPECT_THROW((void)sa::tdb_minus_tt_s(std::numeric_limits<double>::infinity()), std::invalid_argument);
   EXPECT_THROW((void)sa::tt_seconds_to_utc_iso(0.0, 10), std::invalid_argument);
   EXPECT_THROW((void)sa::tt_seconds_to_utc_iso(0.0, -1), std::invalid_argument);
 }

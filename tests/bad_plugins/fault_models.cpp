@@ -79,5 +79,6 @@ struct ThrowInFactory final : ForceModel {
 }  // namespace
 
 SAILFORCE_FORCE_PLUGIN("test_fault", "0.0.1", sailforce::model_entry<ThrowOnEval>("fault.throw_on_eval"),
-                       sailforce::model_entry<NaNModel>("fault.nan"), sailforce::model_entry<InfAfter>("fault.inf_after"),
+                       sailforce::model_entry<NaNModel>("fault.nan"),
+                       sailforce::model_entry<InfAfter>("fault.inf_after"),
                        sailforce::model_entry<ThrowInFactory>("fault.throw_in_factory"))

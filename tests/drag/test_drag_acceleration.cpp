@@ -3,8 +3,8 @@
 // edge-on, 45°, the co-rotation of the atmosphere, and its diagnostics.
 #include <sailforce/host/registry.hpp>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <filesystem>

@@ -105,7 +105,8 @@ TEST_F(DragConfig, SpacecraftKeyOfAModelNotComposedIsRefused) {
   const std::string msg = compose_error(t);
   EXPECT_EQ(msg.rfind(at("drag_coefficient = 2.2") + "spacecraft: \"drag_coefficient\" = 2.2: unknown key", 0), 0u)
       << msg;
-  EXPECT_CONTAINS(msg, "valid keys: name, object_id, optics, characteristic_acceleration_mm_s2, mass_kg, sail_area_m2;");
+  EXPECT_CONTAINS(msg,
+                  "valid keys: name, object_id, optics, characteristic_acceleration_mm_s2, mass_kg, sail_area_m2;");
 }
 
 TEST_F(DragConfig, MisspeltSpacecraftKeySuggestsTheKeyAModelRead) {

@@ -19,8 +19,7 @@ struct CapMeans {
 };
 
 template <class F>
-CapMeans cap_means(const Eigen::Vector3d& r_hat, double H, F f, int n_gamma = 1000,
-                   int n_psi = 1000) {
+CapMeans cap_means(const Eigen::Vector3d& r_hat, double H, F f, int n_gamma = 1000, int n_psi = 1000) {
   const double pi = 3.14159265358979323846;
   const Eigen::Vector3d z = r_hat.normalized();
   const Eigen::Vector3d e1 = z.unitOrthogonal();

@@ -20,20 +20,27 @@ const double kH715 = 6378.1363 / (6378.1363 + 715.0);
 // Legendre P_n by the explicit polynomials (independent of the library's recurrence).
 double p_explicit(int n, double x) {
   switch (n) {
-    case 0: return 1;
-    case 1: return x;
-    case 2: return (3 * x * x - 1) / 2;
-    case 3: return (5 * x * x * x - 3 * x) / 2;
-    case 4: return (35 * std::pow(x, 4) - 30 * x * x + 3) / 8;
-    case 5: return (63 * std::pow(x, 5) - 70 * std::pow(x, 3) + 15 * x) / 8;
-    case 6: return (231 * std::pow(x, 6) - 315 * std::pow(x, 4) + 105 * x * x - 5) / 16;
+    case 0:
+      return 1;
+    case 1:
+      return x;
+    case 2:
+      return (3 * x * x - 1) / 2;
+    case 3:
+      return (5 * x * x * x - 3 * x) / 2;
+    case 4:
+      return (35 * std::pow(x, 4) - 30 * x * x + 3) / 8;
+    case 5:
+      return (63 * std::pow(x, 5) - 70 * std::pow(x, 3) + 15 * x) / 8;
+    case 6:
+      return (231 * std::pow(x, 6) - 315 * std::pow(x, 4) + 105 * x * x - 5) / 16;
   }
   return NAN;
 }
 
 Eigen::Vector3d unit_from_lat_lon(double lat_deg, double lon_deg) {
-  return {std::cos(lat_deg * kDeg) * std::cos(lon_deg * kDeg),
-          std::cos(lat_deg * kDeg) * std::sin(lon_deg * kDeg), std::sin(lat_deg * kDeg)};
+  return {std::cos(lat_deg * kDeg) * std::cos(lon_deg * kDeg), std::cos(lat_deg * kDeg) * std::sin(lon_deg * kDeg),
+          std::sin(lat_deg * kDeg)};
 }
 
 TEST(CapAverages, AnchorValuesAt715KmFromModelMd) {
@@ -64,8 +71,7 @@ TEST(CapAverages, SolidAngleFactorsHaveTheHemisphereAndGrazingLimits) {
   // F_3 = 2∫x P3 dx = 2∫(5x⁴ − 3x²)/2 dx = 1 − 1 = 0.
   EXPECT_NEAR(cap_legendre_factor(3, 1e-6, CapWeighting::kSolidAngle), 0.0, 1e-5);
   // H → 1: the cap shrinks to the sub-sail point, every factor → 1.
-  for (int n = 1; n <= 5; ++n)
-    EXPECT_NEAR(cap_legendre_factor(n, 1 - 1e-9, CapWeighting::kSolidAngle), 1.0, 1e-6) << n;
+  for (int n = 1; n <= 5; ++n) EXPECT_NEAR(cap_legendre_factor(n, 1 - 1e-9, CapWeighting::kSolidAngle), 1.0, 1e-6) << n;
 }
 
 class CapLegendre : public ::testing::TestWithParam<double> {};
@@ -76,12 +82,11 @@ TEST_P(CapLegendre, PnAveragesMatchQuadratureForBothWeights) {
   const Eigen::Vector3d r_hat = unit_from_lat_lon(lat_s, 20.0);
   const Eigen::Vector3d pole = Eigen::Vector3d::UnitZ();
   for (int n = 0; n <= 6; ++n) {
-    const auto q = cap_means(r_hat, H, [&](const Eigen::Vector3d& P) { return p_explicit(n, P.dot(pole)); },
-                             600, 600);
+    const auto q = cap_means(
+        r_hat, H, [&](const Eigen::Vector3d& P) { return p_explicit(n, P.dot(pole)); }, 600, 600);
     const double s = std::sin(lat_s * kDeg);
     EXPECT_NEAR(cap_average_pn(n, s, H, CapWeighting::kArea), q.area, 2e-6) << "n = " << n;
-    EXPECT_NEAR(cap_average_pn(n, s, H, CapWeighting::kSolidAngle), q.solid_angle, 2e-6)
-        << "n = " << n;
+    EXPECT_NEAR(cap_average_pn(n, s, H, CapWeighting::kSolidAngle), q.solid_angle, 2e-6) << "n = " << n;
     if (n == 1) {
       EXPECT_NEAR(cap_average_p1(s, H), q.area, 2e-6);
       EXPECT_NEAR(cap_average_p1(s, H, CapWeighting::kSolidAngle), q.solid_angle, 2e-6);
@@ -112,28 +117,25 @@ TEST_P(SunCosine, ClippedZenithCosineMatchesQuadratureInEveryBranch) {
   const Eigen::Vector3d sun = Eigen::AngleAxisd(psi_deg * kDeg, axis) * r_hat;
   const auto q = cap_means(r_hat, H, [&](const Eigen::Vector3d& P) { return std::max(0.0, P.dot(sun)); });
   EXPECT_NEAR(cap_sun_cosine_average(psi_deg * kDeg, H, CapWeighting::kArea), q.area, 2e-6);
-  EXPECT_NEAR(cap_sun_cosine_average(psi_deg * kDeg, H, CapWeighting::kSolidAngle), q.solid_angle,
-              2e-6);
+  EXPECT_NEAR(cap_sun_cosine_average(psi_deg * kDeg, H, CapWeighting::kSolidAngle), q.solid_angle, 2e-6);
 }
 
 // For each H: fully lit (Ψ ≤ 90° − γm), partial, dark (Ψ ≥ 90° + γm). γm = 60°, 25.95°, 11.48°.
-INSTANTIATE_TEST_SUITE_P(
-    Branches, SunCosine,
-    ::testing::Values(SunCase{0.5, 0}, SunCase{0.5, 20}, SunCase{0.5, 45}, SunCase{0.5, 90},
-                      SunCase{0.5, 140}, SunCase{0.5, 151}, SunCase{0.5, 180},
-                      SunCase{kH715, 0}, SunCase{kH715, 10}, SunCase{kH715, 25}, SunCase{kH715, 30},
-                      SunCase{kH715, 60}, SunCase{kH715, 90}, SunCase{kH715, 105},
-                      SunCase{kH715, 115}, SunCase{kH715, 116}, SunCase{kH715, 170},
-                      SunCase{0.98, 70}, SunCase{0.98, 85}, SunCase{0.98, 95}, SunCase{0.98, 101},
-                      SunCase{0.98, 102}));
+INSTANTIATE_TEST_SUITE_P(Branches, SunCosine,
+                         ::testing::Values(SunCase{0.5, 0}, SunCase{0.5, 20}, SunCase{0.5, 45}, SunCase{0.5, 90},
+                                           SunCase{0.5, 140}, SunCase{0.5, 151}, SunCase{0.5, 180}, SunCase{kH715, 0},
+                                           SunCase{kH715, 10}, SunCase{kH715, 25}, SunCase{kH715, 30},
+                                           SunCase{kH715, 60}, SunCase{kH715, 90}, SunCase{kH715, 105},
+                                           SunCase{kH715, 115}, SunCase{kH715, 116}, SunCase{kH715, 170},
+                                           SunCase{0.98, 70}, SunCase{0.98, 85}, SunCase{0.98, 95}, SunCase{0.98, 101},
+                                           SunCase{0.98, 102}));
 
 TEST(CapAverages, SunCosineIsContinuousAcrossBranchBoundaries) {
   for (double H : {0.5, kH715, 0.98}) {
     const double gm = std::acos(H);
     for (CapWeighting w : {CapWeighting::kArea, CapWeighting::kSolidAngle}) {
       const double lit_edge = 0.5 * kPi - gm, dark_edge = 0.5 * kPi + gm;
-      EXPECT_NEAR(cap_sun_cosine_average(lit_edge - 1e-9, H, w),
-                  cap_sun_cosine_average(lit_edge + 1e-9, H, w), 1e-8);
+      EXPECT_NEAR(cap_sun_cosine_average(lit_edge - 1e-9, H, w), cap_sun_cosine_average(lit_edge + 1e-9, H, w), 1e-8);
       EXPECT_NEAR(cap_sun_cosine_average(dark_edge - 1e-9, H, w), 0.0, 1e-8);
       EXPECT_EQ(cap_sun_cosine_average(dark_edge + 1e-9, H, w), 0.0);
     }
@@ -172,21 +174,18 @@ TEST_P(ExactAlbedo, LatitudeDependentAlbedoMatchesQuadrature) {
   // Knocke-like albedo with a strong hemispheric term: 0.34 + 0.10 P1 + 0.29 P2.
   const std::vector<double> a = {0.34, 0.10, 0.29};
   const auto albedo = [&](double s) { return 0.34 + 0.10 * s + 0.29 * (3 * s * s - 1) / 2; };
-  const auto q = cap_means(r_hat, kH715, [&](const Eigen::Vector3d& P) {
-    return albedo(P.dot(pole)) * std::max(0.0, P.dot(sun));
-  });
-  EXPECT_NEAR(cap_albedo_cosine_average_exact(a, r_hat, sun, pole, kH715, CapWeighting::kArea),
-              q.area, 2e-6);
-  EXPECT_NEAR(cap_albedo_cosine_average_exact(a, r_hat, sun, pole, kH715, CapWeighting::kSolidAngle),
-              q.solid_angle, 2e-6);
+  const auto q = cap_means(r_hat, kH715,
+                           [&](const Eigen::Vector3d& P) { return albedo(P.dot(pole)) * std::max(0.0, P.dot(sun)); });
+  EXPECT_NEAR(cap_albedo_cosine_average_exact(a, r_hat, sun, pole, kH715, CapWeighting::kArea), q.area, 2e-6);
+  EXPECT_NEAR(cap_albedo_cosine_average_exact(a, r_hat, sun, pole, kH715, CapWeighting::kSolidAngle), q.solid_angle,
+              2e-6);
 }
 
 // Sub-sail latitude, Sun declination and longitude (sail at longitude 0): lit, terminator
 // (Ψ ≈ 90°), almost dark, Sun along r̂.
 INSTANTIATE_TEST_SUITE_P(Geometries, ExactAlbedo,
-                         ::testing::Values(AlbedoCase{0, 0, 0}, AlbedoCase{60, 23, 40},
-                                           AlbedoCase{70, -23, 90}, AlbedoCase{-55, 10, 95},
-                                           AlbedoCase{80, 20, 180}, AlbedoCase{30, -5, 110},
+                         ::testing::Values(AlbedoCase{0, 0, 0}, AlbedoCase{60, 23, 40}, AlbedoCase{70, -23, 90},
+                                           AlbedoCase{-55, 10, 95}, AlbedoCase{80, 20, 180}, AlbedoCase{30, -5, 110},
                                            AlbedoCase{-89, -23, 60}));
 
 TEST(CapAverages, BadHeightIsRefused) {

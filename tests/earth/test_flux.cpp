@@ -25,8 +25,7 @@ constexpr double kFeb1st2023_s = (8401.0 + 31.0 - 0.5) * 86400.0;
 Eigen::Vector3d sail_at(double lat_deg, double lon_deg) {
   const double r = kEarthRadius_m + kAltitude_m;
   return r * Eigen::Vector3d(std::cos(lat_deg * kDeg) * std::cos(lon_deg * kDeg),
-                             std::cos(lat_deg * kDeg) * std::sin(lon_deg * kDeg),
-                             std::sin(lat_deg * kDeg));
+                             std::cos(lat_deg * kDeg) * std::sin(lon_deg * kDeg), std::sin(lat_deg * kDeg));
 }
 
 Eigen::Vector3d sun_at(double dec_deg, double ra_deg) {
@@ -38,14 +37,14 @@ Eigen::Vector3d sun_at(double dec_deg, double ra_deg) {
 TEST(Knocke, ValuesAtTheEpochAreThoseQuotedInModelMd) {
   const KnockeCoefficients k;
   // At the epoch cos ωΔt = 1: a1 = c1 = 0.10, e1 = k1 = −0.07. P2(0) = −1/2, P2(±1) = 1.
-  EXPECT_NEAR(knocke_albedo(k, 0.0, kKnockeEpoch_s), 0.34 - 0.145, 1e-12);          // 0.195
-  EXPECT_NEAR(knocke_albedo(k, kPi / 2, kKnockeEpoch_s), 0.34 + 0.10 + 0.29, 1e-12); // 0.73
+  EXPECT_NEAR(knocke_albedo(k, 0.0, kKnockeEpoch_s), 0.34 - 0.145, 1e-12);            // 0.195
+  EXPECT_NEAR(knocke_albedo(k, kPi / 2, kKnockeEpoch_s), 0.34 + 0.10 + 0.29, 1e-12);  // 0.73
   EXPECT_NEAR(knocke_albedo(k, -kPi / 2, kKnockeEpoch_s), 0.34 - 0.10 + 0.29, 1e-12);
   EXPECT_NEAR(knocke_emissivity(k, 0.0, kKnockeEpoch_s), 0.68 + 0.09, 1e-12);
   // IR exitance e E_sun/4 with E_sun = 1367: ≈ 263 at the equator, ≈ 171 mean at the poles.
   EXPECT_NEAR(knocke_emissivity(k, 0.0, kKnockeEpoch_s) * 1367.0 / 4, 263.15, 0.005);
-  const double poles = 0.5 * (knocke_emissivity(k, kPi / 2, kKnockeEpoch_s) +
-                              knocke_emissivity(k, -kPi / 2, kKnockeEpoch_s));
+  const double poles =
+      0.5 * (knocke_emissivity(k, kPi / 2, kKnockeEpoch_s) + knocke_emissivity(k, -kPi / 2, kKnockeEpoch_s));
   EXPECT_NEAR(poles * 1367.0 / 4, 170.9, 0.05);
   // North (boreal winter) has the higher albedo and the lower emissivity in December.
   EXPECT_GT(knocke_albedo(k, 1.0, kKnockeEpoch_s), knocke_albedo(k, -1.0, kKnockeEpoch_s));
@@ -93,22 +92,17 @@ TEST_P(KnockeFlux, InfraredAndAlbedoMatchCapQuadratureOfTheZonalFields) {
   const double H = kEarthRadius_m / r.norm();
   FluxModel m;
   m.weighting = w;
-  const auto e_field = [&](const Eigen::Vector3d& P) {
-    return knocke_emissivity(k, std::asin(P.z()), t) * 1367.0 / 4;
-  };
+  const auto e_field = [&](const Eigen::Vector3d& P) { return knocke_emissivity(k, std::asin(P.z()), t) * 1367.0 / 4; };
   const auto a_field = [&](const Eigen::Vector3d& P) { return knocke_albedo(k, std::asin(P.z()), t); };
   const auto ir_q = cap_means(r.normalized(), H, e_field);
   const auto a_q = cap_means(r.normalized(), H, a_field);
-  const auto c_q = cap_means(r.normalized(), H, [&](const Eigen::Vector3d& P) {
-    return std::max(0.0, P.dot(sun_hat));
-  });
-  const auto ac_q = cap_means(r.normalized(), H, [&](const Eigen::Vector3d& P) {
-    return a_field(P) * std::max(0.0, P.dot(sun_hat)) * 1367.0;
-  });
+  const auto c_q =
+      cap_means(r.normalized(), H, [&](const Eigen::Vector3d& P) { return std::max(0.0, P.dot(sun_hat)); });
+  const auto ac_q = cap_means(
+      r.normalized(), H, [&](const Eigen::Vector3d& P) { return a_field(P) * std::max(0.0, P.dot(sun_hat)) * 1367.0; });
   const FluxSplit product = planetary_flux(m, r, sun, t);
   EXPECT_NEAR(product.infrared_wpm2, solid ? ir_q.solid_angle : ir_q.area, 1e-3);
-  const double product_q =
-      1367.0 * (solid ? a_q.solid_angle * c_q.solid_angle : a_q.area * c_q.area);
+  const double product_q = 1367.0 * (solid ? a_q.solid_angle * c_q.solid_angle : a_q.area * c_q.area);
   EXPECT_NEAR(product.albedo_wpm2, product_q, 1e-3);
   m.albedo_integration = AlbedoCapIntegration::kExactQuadrature;
   const FluxSplit exact = planetary_flux(m, r, sun, t);
@@ -116,8 +110,7 @@ TEST_P(KnockeFlux, InfraredAndAlbedoMatchCapQuadratureOfTheZonalFields) {
   EXPECT_EQ(exact.infrared_wpm2, product.infrared_wpm2);
 }
 
-INSTANTIATE_TEST_SUITE_P(Weights, KnockeFlux,
-                         ::testing::Values(CapWeighting::kArea, CapWeighting::kSolidAngle));
+INSTANTIATE_TEST_SUITE_P(Weights, KnockeFlux, ::testing::Values(CapWeighting::kArea, CapWeighting::kSolidAngle));
 
 TEST(PlanetaryFlux, AlbedoVanishesWhenTheCapIsDarkButInfraredRemains) {
   FluxModel m;
@@ -177,9 +170,7 @@ TEST(PlanetaryFlux, MapZonalUsesTheFitsBlendedBetweenMonths) {
   const double H = kEarthRadius_m / r.norm();
   const Eigen::Vector3d sun_hat = sun.normalized();
   const auto aq = cap_means(r.normalized(), H, [](const Eigen::Vector3d& P) { return 0.3 + 0.1 * P.z(); });
-  const auto cq = cap_means(r.normalized(), H, [&](const Eigen::Vector3d& P) {
-    return std::max(0.0, P.dot(sun_hat));
-  });
+  const auto cq = cap_means(r.normalized(), H, [&](const Eigen::Vector3d& P) { return std::max(0.0, P.dot(sun_hat)); });
   EXPECT_NEAR(f.albedo_wpm2, 1367.0 * aq.area * cq.area, 2e-3);
 }
 
@@ -192,8 +183,7 @@ TEST(PlanetaryFlux, BadModelsAndPositionsAreRefused) {
   m.albedo_enabled = false;
   EXPECT_THROW(validate_flux_model(m), std::invalid_argument);  // OLR fit not in W/m^2
   FluxModel k;
-  EXPECT_THROW(planetary_flux(k, Eigen::Vector3d(6.0e6, 0, 0), sun_at(0, 0), 0.0),
-               std::invalid_argument);
+  EXPECT_THROW(planetary_flux(k, Eigen::Vector3d(6.0e6, 0, 0), sun_at(0, 0), 0.0), std::invalid_argument);
   k.solar_flux_1au_wpm2 = -1;
   EXPECT_THROW(validate_flux_model(k), std::invalid_argument);
   EXPECT_EQ(flux_model_kind_from_name("map-zonal"), FluxModelKind::kMapZonal);

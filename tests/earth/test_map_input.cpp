@@ -29,19 +29,17 @@ using namespace sailforce::earth;
 using sailforce::test::ChildLimits;
 using sailforce::test::run_in_child;
 
-#define EXPECT_CONTAINS(haystack, needle)                                      \
-  EXPECT_NE(std::string(haystack).find(needle), std::string::npos)             \
+#define EXPECT_CONTAINS(haystack, needle)                          \
+  EXPECT_NE(std::string(haystack).find(needle), std::string::npos) \
       << "message: " << (haystack) << "\nwanted: " << (needle)
 
-constexpr rlim_t kChildMemory = rlim_t{512}
-                                << 20; // the bomb below inflates to 200 MB
+constexpr rlim_t kChildMemory = rlim_t{512} << 20;  // the bomb below inflates to 200 MB
 
 class MapInput : public ::testing::Test {
-protected:
+ protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("sailforce-map-input-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() / ("sailforce-map-input-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -50,8 +48,7 @@ protected:
   // A valid 6 x 12 annual OLR map, float32: 256 + 288 bytes uncompressed.
   static EarthMap small_map() {
     std::vector<double> v(6 * 12);
-    for (std::size_t k = 0; k < v.size(); ++k)
-      v[k] = 200.0 + static_cast<double>(k);
+    for (std::size_t k = 0; k < v.size(); ++k) v[k] = 200.0 + static_cast<double>(k);
     return EarthMap(global_grid_header("olr", "W/m^2", 6, 12, 1), v);
   }
   // The uncompressed bytes of small_map() (header + payload), read back through
@@ -67,15 +64,14 @@ protected:
     fs::remove(p);
     return out;
   }
-  fs::path write(const std::string &name, const std::string &bytes) const {
+  fs::path write(const std::string& name, const std::string& bytes) const {
     const fs::path p = dir_ / name;
-    std::ofstream(p, std::ios::binary)
-        .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    std::ofstream(p, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
     return p;
   }
   // load() in a child with an alarm and 512 MB of address space; its message
   // (or "loaded").
-  static sailforce::test::ChildOutcome load_in_child(const fs::path &p) {
+  static sailforce::test::ChildOutcome load_in_child(const fs::path& p) {
     return run_in_child(
         [&] {
           rusage before{}, after{};
@@ -83,12 +79,11 @@ protected:
           try {
             (void)EarthMap::load(p.string());
             return std::string("loaded");
-          } catch (const std::runtime_error &e) {
+          } catch (const std::runtime_error& e) {
             ::getrusage(RUSAGE_SELF, &after);
             // Peak memory while loading, in MB (ru_maxrss is in KiB).
             return std::string(e.what()) + " [peak growth " +
-                   std::to_string((after.ru_maxrss - before.ru_maxrss) / 1024) +
-                   " MB]";
+                   std::to_string((after.ru_maxrss - before.ru_maxrss) / 1024) + " MB]";
           }
         },
         ChildLimits{.alarm_s = 20, .address_space_bytes = kChildMemory});
@@ -98,18 +93,18 @@ protected:
 
 // One gzip member holding `head` followed by `zeros` zero bytes (the zeros are
 // never in memory).
-std::string gzip_with_zeros(const std::string &head, std::size_t zeros) {
+std::string gzip_with_zeros(const std::string& head, std::size_t zeros) {
   z_stream s{};
   deflateInit2(&s, 1, Z_DEFLATED, 15 + 16, 8,
-               Z_RLE); // run-length only: fast on zeros
+               Z_RLE);  // run-length only: fast on zeros
   std::string out;
   std::array<char, 1 << 16> buf;
   static const std::string zero_block(1 << 20, '\0');
-  auto feed = [&](const char *data, std::size_t len, int flush) {
-    s.next_in = reinterpret_cast<Bytef *>(const_cast<char *>(data));
+  auto feed = [&](const char* data, std::size_t len, int flush) {
+    s.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(data));
     s.avail_in = static_cast<uInt>(len);
     do {
-      s.next_out = reinterpret_cast<Bytef *>(buf.data());
+      s.next_out = reinterpret_cast<Bytef*>(buf.data());
       s.avail_out = static_cast<uInt>(buf.size());
       deflate(&s, flush);
       out.append(buf.data(), buf.size() - s.avail_out);
@@ -129,11 +124,10 @@ std::string gzip_with_zeros(const std::string &head, std::size_t zeros) {
 // `map` (a valid map, or any head), then `mb` more gzip members of 1 MB of
 // zeros each (zlib reads concatenated members as one stream): a 200 MB bomb in
 // 200 KB, built in microseconds.
-std::string gzip_bomb_members(const std::string &map, std::size_t mb) {
+std::string gzip_bomb_members(const std::string& map, std::size_t mb) {
   std::string out = gzip_with_zeros(map, 0);
   const std::string one = gzip_with_zeros("", std::size_t{1} << 20);
-  for (std::size_t i = 0; i < mb; ++i)
-    out += one;
+  for (std::size_t i = 0; i < mb; ++i) out += one;
   return out;
 }
 
@@ -143,11 +137,9 @@ TEST_F(MapInput, GzipBombStopsInflatingAtTheSizeTheHeaderImplies) {
   // 200 MB of zeros in 200 KB of gzip members after the map; 16 MB in the map's
   // own member.
   for (bool members : {true, false}) {
-    SCOPED_TRACE(members ? "200 MB in more gzip members"
-                         : "16 MB in the map's gzip member");
-    const fs::path p = write(
-        "bomb.sfmap.gz", members ? gzip_bomb_members(map, 200)
-                                 : gzip_with_zeros(map, std::size_t{16} << 20));
+    SCOPED_TRACE(members ? "200 MB in more gzip members" : "16 MB in the map's gzip member");
+    const fs::path p =
+        write("bomb.sfmap.gz", members ? gzip_bomb_members(map, 200) : gzip_with_zeros(map, std::size_t{16} << 20));
     EXPECT_LT(fs::file_size(p), std::uintmax_t{1} << 20);
     const auto r = load_in_child(p);
     ASSERT_EQ(r.signal, 0) << r.describe();
@@ -165,24 +157,18 @@ TEST_F(MapInput, GzipBombStopsInflatingAtTheSizeTheHeaderImplies) {
 TEST_F(MapInput, PayloadLongerOrShorterThanTheHeaderIsRefused) {
   const std::string map = small_map_bytes();
   struct Case {
-    const char *name;
+    const char* name;
     std::string bytes;
-    const char *wanted;
+    const char* wanted;
   };
   const std::vector<Case> cases = {
       {"one byte more, plain", map + "x", "payload has more than 288 bytes"},
-      {"one byte more, gzip", gzip_with_zeros(map, 1),
-       "payload has more than 288 bytes"},
-      {"one byte less, plain", map.substr(0, map.size() - 1),
-       "payload has 287 bytes"},
-      {"one byte less, gzip", gzip_with_zeros(map.substr(0, map.size() - 1), 0),
-       "payload has 287 bytes"},
-      {"header only", gzip_with_zeros(map.substr(0, 256), 0),
-       "payload has 0 bytes"},
-      {"half a header", gzip_with_zeros(map.substr(0, 128), 0),
-       "file too short for the 256-byte header (128 bytes"},
-      {"gzip cut in the payload", gzip_with_zeros(map, 0).substr(0, 200),
-       "corrupt or truncated gzip stream"},
+      {"one byte more, gzip", gzip_with_zeros(map, 1), "payload has more than 288 bytes"},
+      {"one byte less, plain", map.substr(0, map.size() - 1), "payload has 287 bytes"},
+      {"one byte less, gzip", gzip_with_zeros(map.substr(0, map.size() - 1), 0), "payload has 287 bytes"},
+      {"header only", gzip_with_zeros(map.substr(0, 256), 0), "payload has 0 bytes"},
+      {"half a header", gzip_with_zeros(map.substr(0, 128), 0), "file too short for the 256-byte header (128 bytes"},
+      {"gzip cut in the payload", gzip_with_zeros(map, 0).substr(0, 200), "corrupt or truncated gzip stream"},
       {"gzip without its trailer",
        [&] {
          const std::string g = gzip_with_zeros(map, 0);
@@ -190,7 +176,7 @@ TEST_F(MapInput, PayloadLongerOrShorterThanTheHeaderIsRefused) {
        }(),
        "corrupt or truncated gzip stream"},
   };
-  for (const Case &c : cases) {
+  for (const Case& c : cases) {
     SCOPED_TRACE(c.name);
     const fs::path p = write("case.sfmap", c.bytes);
     const auto r = load_in_child(p);
@@ -199,24 +185,16 @@ TEST_F(MapInput, PayloadLongerOrShorterThanTheHeaderIsRefused) {
     EXPECT_CONTAINS(r.message, c.wanted);
   }
   // The exact bytes load, plain and gzipped.
-  EXPECT_EQ(EarthMap::load(write("ok.sfmap", map).string()).cell(0, 1, 2),
-            214.0);
-  EXPECT_EQ(
-      EarthMap::load(write("ok.sfmap.gz", gzip_with_zeros(map, 0)).string())
-          .cell(0, 1, 2),
-      214.0);
+  EXPECT_EQ(EarthMap::load(write("ok.sfmap", map).string()).cell(0, 1, 2), 214.0);
+  EXPECT_EQ(EarthMap::load(write("ok.sfmap.gz", gzip_with_zeros(map, 0)).string()).cell(0, 1, 2), 214.0);
 }
 
 TEST_F(MapInput, HugeGridsAndHugeFilesAreRefusedBeforeAnyAllocation) {
   std::string map = small_map_bytes();
   // Header claiming a 0.01 deg monthly grid (7.8e9 cells; 31 GB of float32).
   const MapHeader h = global_grid_header("olr", "W/m^2", 18000, 36000, 12);
-  auto put_u32 = [&](std::size_t at, std::uint32_t x) {
-    std::memcpy(map.data() + at, &x, 4);
-  };
-  auto put_f64 = [&](std::size_t at, double x) {
-    std::memcpy(map.data() + at, &x, 8);
-  };
+  auto put_u32 = [&](std::size_t at, std::uint32_t x) { std::memcpy(map.data() + at, &x, 4); };
+  auto put_f64 = [&](std::size_t at, double x) { std::memcpy(map.data() + at, &x, 8); };
   put_u32(16, 18000);
   put_u32(20, 36000);
   put_u32(24, 12);
@@ -226,19 +204,15 @@ TEST_F(MapInput, HugeGridsAndHugeFilesAreRefusedBeforeAnyAllocation) {
   put_f64(56, h.dlon_deg);
   auto r = load_in_child(write("huge-grid.sfmap", map));
   ASSERT_EQ(r.signal, 0) << r.describe();
-  EXPECT_CONTAINS(r.message,
-                  "grid too large: nmonths x nlat x nlon = 12 x 18000 x 36000");
-  EXPECT_CONTAINS(r.message,
-                  "the limit is " + std::to_string(kMaxMapCells) + " cells");
+  EXPECT_CONTAINS(r.message, "grid too large: nmonths x nlat x nlon = 12 x 18000 x 36000");
+  EXPECT_CONTAINS(r.message, "the limit is " + std::to_string(kMaxMapCells) + " cells");
   // A sparse file larger than any map may be, and one within the limit with
   // junk after the map.
   const fs::path big = write("big.sfmap", small_map_bytes());
   fs::resize_file(big, kMaxMapFileBytes + 1);
   r = load_in_child(big);
   ASSERT_EQ(r.signal, 0) << r.describe();
-  EXPECT_CONTAINS(r.message, "file too large (" +
-                                 std::to_string(kMaxMapFileBytes + 1) +
-                                 " bytes");
+  EXPECT_CONTAINS(r.message, "file too large (" + std::to_string(kMaxMapFileBytes + 1) + " bytes");
   fs::resize_file(big, kMaxMapFileBytes);
   r = load_in_child(big);
   ASSERT_EQ(r.signal, 0) << r.describe();
@@ -258,22 +232,20 @@ TEST_F(MapInput, NonRegularMapAndSourceFilesAreRefusedWithoutBlocking) {
       {dir_, "directory"},
       {dir_ / "missing.sfmap.gz", "no such file"},
   };
-  using Reader = void (*)(const std::string &);
-  const std::vector<std::pair<const char *, Reader>> readers = {
-      {"EarthMap::load", [](const std::string &p) { (void)EarthMap::load(p); }},
-      {"read_ceres_grid",
-       [](const std::string &p) { (void)read_ceres_grid(p); }},
-      {"read_basilisk_albedo_csv",
-       [](const std::string &p) { (void)read_basilisk_albedo_csv(p); }},
+  using Reader = void (*)(const std::string&);
+  const std::vector<std::pair<const char*, Reader>> readers = {
+      {"EarthMap::load", [](const std::string& p) { (void)EarthMap::load(p); }},
+      {"read_ceres_grid", [](const std::string& p) { (void)read_ceres_grid(p); }},
+      {"read_basilisk_albedo_csv", [](const std::string& p) { (void)read_basilisk_albedo_csv(p); }},
   };
-  for (const auto &[reader_name, reader] : readers)
-    for (const auto &[p, reason] : cases) {
+  for (const auto& [reader_name, reader] : readers)
+    for (const auto& [p, reason] : cases) {
       SCOPED_TRACE(std::string(reader_name) + " " + p.string());
       const auto r = run_in_child(
           [&, reader = reader] {
             try {
               reader(p.string());
-            } catch (const std::runtime_error &e) {
+            } catch (const std::runtime_error& e) {
               return std::string(e.what());
             }
             return std::string("read without error");
@@ -296,7 +268,7 @@ TEST_F(MapInput, SourceTextThatInflatesPastTheTextLimitIsRefused) {
               (void)read_basilisk_albedo_csv(p.string());
             else
               (void)read_ceres_grid(p.string());
-          } catch (const std::runtime_error &e) {
+          } catch (const std::runtime_error& e) {
             return std::string(e.what());
           }
           return std::string("read without error");
@@ -305,27 +277,23 @@ TEST_F(MapInput, SourceTextThatInflatesPastTheTextLimitIsRefused) {
     ASSERT_EQ(r.signal, 0) << r.describe();
     EXPECT_CONTAINS(r.message, p.string());
     EXPECT_CONTAINS(r.message,
-                    "more than " +
-                        std::to_string(sailforce::io::kMaxTextFileBytes) +
-                        " bytes once decompressed");
+                    "more than " + std::to_string(sailforce::io::kMaxTextFileBytes) + " bytes once decompressed");
   }
 }
 
 // ---- writing: a failed save leaves the previous map as it was ----
 
-std::string slurp(const fs::path &p) {
+std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
 // Names in `dir` other than `keep`: a temporary left behind would show here.
-std::vector<std::string> other_files(const fs::path &dir,
-                                     const std::vector<std::string> &keep) {
+std::vector<std::string> other_files(const fs::path& dir, const std::vector<std::string>& keep) {
   std::vector<std::string> out;
-  for (const auto &e : fs::directory_iterator(dir)) {
+  for (const auto& e : fs::directory_iterator(dir)) {
     const std::string n = e.path().filename().string();
-    if (std::find(keep.begin(), keep.end(), n) == keep.end())
-      out.push_back(n);
+    if (std::find(keep.begin(), keep.end(), n) == keep.end()) out.push_back(n);
   }
   return out;
 }
@@ -338,14 +306,13 @@ TEST_F(MapInput, AFailedSaveLeavesTheExistingMapByteIdenticalAndNoTemporary) {
   // A bigger map, written with the file size limited below its compressed size
   // (EFBIG: what a full disk does to write()).
   std::vector<double> v(90 * 180, 0.0);
-  for (std::size_t k = 0; k < v.size(); ++k)
-    v[k] = 100.0 + static_cast<double>((k * 7919) % 30000) / 100.0;
+  for (std::size_t k = 0; k < v.size(); ++k) v[k] = 100.0 + static_cast<double>((k * 7919) % 30000) / 100.0;
   const EarthMap big(global_grid_header("olr", "W/m^2", 90, 180, 1), v);
   const auto r = run_in_child(
       [&] {
         try {
           big.save(target.string(), MapEncoding::kFloat32);
-        } catch (const std::runtime_error &e) {
+        } catch (const std::runtime_error& e) {
           return std::string(e.what());
         }
         return std::string("saved");
@@ -364,10 +331,8 @@ TEST_F(MapInput, SaveIntoAFolderThatCannotHoldItFailsCleanly) {
   try {
     small_map().save((file / "x.sfmap.gz").string());
     ADD_FAILURE() << "saved under a regular file";
-  } catch (const std::runtime_error &e) {
-    EXPECT_CONTAINS(e.what(),
-                    (file / "x.sfmap.gz").string() +
-                        ": cannot write the map: cannot create a temporary");
+  } catch (const std::runtime_error& e) {
+    EXPECT_CONTAINS(e.what(), (file / "x.sfmap.gz").string() + ": cannot write the map: cannot create a temporary");
   }
   EXPECT_EQ(slurp(file), "not a folder");
   // A symlink planted at the target is replaced, its target never written
@@ -377,8 +342,7 @@ TEST_F(MapInput, SaveIntoAFolderThatCannotHoldItFailsCleanly) {
   small_map().save((dir_ / "link.sfmap.gz").string());
   EXPECT_EQ(slurp(victim), "precious");
   EXPECT_FALSE(fs::is_symlink(dir_ / "link.sfmap.gz"));
-  EXPECT_EQ(EarthMap::load((dir_ / "link.sfmap.gz").string()).cell(0, 1, 2),
-            214.0);
+  EXPECT_EQ(EarthMap::load((dir_ / "link.sfmap.gz").string()).cell(0, 1, 2), 214.0);
 }
 
-} // namespace
+}  // namespace

@@ -112,14 +112,12 @@ std::string load_error(const fs::path& p) {
   return "(no error)";
 }
 
-EarthMap random_map(std::string quantity, std::string units, int nlat, int nlon, int nmonths,
-                    double lo, double hi) {
+EarthMap random_map(std::string quantity, std::string units, int nlat, int nlon, int nmonths, double lo, double hi) {
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> u(lo, hi);
   std::vector<double> v(static_cast<std::size_t>(nlat) * nlon * nmonths);
   for (double& x : v) x = u(rng);
-  return EarthMap(global_grid_header(std::move(quantity), std::move(units), nlat, nlon, nmonths),
-                  std::move(v));
+  return EarthMap(global_grid_header(std::move(quantity), std::move(units), nlat, nlon, nmonths), std::move(v));
 }
 
 TEST(MapFormat, FileWrittenFromTheReadmeSpecIsLoadedPlainAndGzipped) {
@@ -167,8 +165,8 @@ TEST(MapFormat, SaveAndLoadRoundTripInBothEncodings) {
     worst32 = std::max(worst32, std::abs(b32.values()[k] - a.values()[k]));
     worst16 = std::max(worst16, std::abs(b16.values()[k] - a.values()[k]));
   }
-  EXPECT_LT(worst32, 6e-8);               // float32 rounding of values ≤ 1
-  EXPECT_LE(worst16, std::ldexp(1.0, -16)); // half the 2^-15 albedo step
+  EXPECT_LT(worst32, 6e-8);                  // float32 rounding of values ≤ 1
+  EXPECT_LE(worst16, std::ldexp(1.0, -16));  // half the 2^-15 albedo step
   const EarthMap o = random_map("olr", "W/m^2", 18, 36, 1, 90.0, 340.0);
   o.save((d / "o16.sfmap.gz").string());
   const EarthMap p = EarthMap::load((d / "o16.sfmap.gz").string());
@@ -308,8 +306,7 @@ TEST(MapLoader, InMemoryMapsAreValidatedToo) {
     EarthMap(global_grid_header("albedo", "1", 18, 36, 1), v, "memory-map");
     FAIL() << "no error";
   } catch (const std::runtime_error& e) {
-    EXPECT_NE(std::string(e.what()).find("memory-map: bad cell: month 1 of 1, row 2, column 28"),
-              std::string::npos)
+    EXPECT_NE(std::string(e.what()).find("memory-map: bad cell: month 1 of 1, row 2, column 28"), std::string::npos)
         << e.what();
   }
   EXPECT_THROW(EarthMap(global_grid_header("albedo", "1", 18, 36, 1), std::vector<double>(10, 0.2)),
@@ -341,8 +338,7 @@ TEST(MapInterpolation, CellCentresReturnTheCellValue) {
         EXPECT_NEAR(m.value(lat, lon, mo), m.cell(mo, i, j), 1e-12);
         EXPECT_EQ(m.value(lat, lon, mo, SpatialInterpolation::kNearest), m.cell(mo, i, j));
         // Off-centre but inside the cell: nearest still returns the cell.
-        EXPECT_EQ(m.value(lat + 2.4 * kDeg, lon - 4.9 * kDeg, mo, SpatialInterpolation::kNearest),
-                  m.cell(mo, i, j));
+        EXPECT_EQ(m.value(lat + 2.4 * kDeg, lon - 4.9 * kDeg, mo, SpatialInterpolation::kNearest), m.cell(mo, i, j));
       }
 }
 
@@ -356,8 +352,7 @@ TEST(MapInterpolation, LongitudeWrapsAndLatitudeClampsAtThePoles) {
   EXPECT_NEAR(m.value(lat, kPi + 4 * kPi, 0), m.value(lat, kPi, 0), 1e-12);
   EXPECT_NEAR(m.value(lat, m.longitude_deg(3) * kDeg + 2 * kPi, 0), m.cell(0, 4, 3), 1e-12);
   // Quarter of the way from column 35 (175°) to column 0 (185° ≡ −175°): 177.5°.
-  EXPECT_NEAR(m.value(lat, 177.5 * kDeg, 0), 0.75 * m.cell(0, 4, last) + 0.25 * m.cell(0, 4, 0),
-              1e-12);
+  EXPECT_NEAR(m.value(lat, 177.5 * kDeg, 0), 0.75 * m.cell(0, 4, last) + 0.25 * m.cell(0, 4, 0), 1e-12);
   EXPECT_EQ(m.value(lat, 179.9 * kDeg, 0, SpatialInterpolation::kNearest), m.cell(0, 4, last));
   EXPECT_EQ(m.value(lat, 180.1 * kDeg, 0, SpatialInterpolation::kNearest), m.cell(0, 4, 0));
   // Poleward of the outer centres (±85°) the outer row is used.
@@ -393,8 +388,7 @@ TEST(TimeHelpers, FractionalMonthFromUtcAndDayOfYear) {
   EXPECT_NEAR(fractional_month_from_utc_seconds((8401.0 + 31 - 0.5) * 86400.0), 1.0, 1e-12);
   EXPECT_NEAR(fractional_month_from_utc_seconds((8401.0 + 365 + 31 + 29 - 0.5) * 86400.0), 2.0, 1e-12);
   // 2024-02-15T00:00: 14 days into a 29-day February.
-  EXPECT_NEAR(fractional_month_from_utc_seconds((8401.0 + 365 + 31 + 14 - 0.5) * 86400.0),
-              1.0 + 14.0 / 29.0, 1e-12);
+  EXPECT_NEAR(fractional_month_from_utc_seconds((8401.0 + 365 + 31 + 14 - 0.5) * 86400.0), 1.0 + 14.0 / 29.0, 1e-12);
   // Before 2000: 1999-12-31T12:00 → December, 30.5 d in.
   EXPECT_NEAR(fractional_month_from_utc_seconds(-86400.0), 11.0 + 30.5 / 31, 1e-12);
   EXPECT_DOUBLE_EQ(fractional_month_from_day_of_year(2023, 1.0), 0.0);
@@ -469,7 +463,7 @@ TEST(Insolation, DailyMeanHasTheTextbookLimitsAndGlobalMean) {
   const double dec = 23.44 * kDeg;
   // Polar day: the Sun circles at elevation δ, Q = S0 sin δ / d².
   EXPECT_NEAR(daily_mean_insolation_wpm2(kPi / 2, dec, 1.0167, s0), s0 * std::sin(dec) / (1.0167 * 1.0167), 1e-9);
-  EXPECT_EQ(daily_mean_insolation_wpm2(-kPi / 2, dec, 1.0, s0), 0.0);   // polar night
+  EXPECT_EQ(daily_mean_insolation_wpm2(-kPi / 2, dec, 1.0, s0), 0.0);  // polar night
   EXPECT_EQ(daily_mean_insolation_wpm2(-80 * kDeg, dec, 1.0, s0), 0.0);
   EXPECT_NEAR(daily_mean_insolation_wpm2(0.0, 0.0, 1.0, s0), s0 / kPi, 1e-9);  // equator, equinox
   // Any declination: the area mean over the sphere is S0/(4 d²) (midpoint rule in sin lat).

@@ -28,48 +28,46 @@ namespace {
 namespace fs = std::filesystem;
 using sailforce::earth::EarthMap;
 
-#define EXPECT_CONTAINS(haystack, needle)                                      \
-  EXPECT_NE(std::string(haystack).find(needle), std::string::npos)             \
+#define EXPECT_CONTAINS(haystack, needle)                          \
+  EXPECT_NE(std::string(haystack).find(needle), std::string::npos) \
       << "output: " << (haystack) << "\nwanted: " << (needle)
 
 // Pseudo-random digits (an LCG): map data that does not compress to a few
 // bytes.
-unsigned next_random(unsigned &state) {
+unsigned next_random(unsigned& state) {
   state = state * 1664525u + 1013904223u;
   return state >> 8;
 }
 
-std::string slurp(const fs::path &p) {
+std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
 struct ToolRun {
-  int exit_code = -1; // -1: killed by a signal
-  int signal = 0;     // SIGALRM: it hung
-  std::string output; // stdout and stderr
+  int exit_code = -1;  // -1: killed by a signal
+  int signal = 0;      // SIGALRM: it hung
+  std::string output;  // stdout and stderr
 };
 
 // Runs sailforce-maps with `args`; stdout and stderr go to `log`. The child
 // gets an alarm (so a hang fails the test) and, if file_size_limit > 0,
 // RLIMIT_FSIZE with SIGXFSZ ignored.
-ToolRun run_tool(const std::vector<std::string> &args, const fs::path &log,
-                 rlim_t file_size_limit = 0) {
+ToolRun run_tool(const std::vector<std::string>& args, const fs::path& log, rlim_t file_size_limit = 0) {
   const pid_t pid = ::fork();
   if (pid == 0) {
     const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     ::dup2(fd, 1);
     ::dup2(fd, 2);
-    ::alarm(30); // survives exec
+    ::alarm(30);  // survives exec
     if (file_size_limit) {
       ::signal(SIGXFSZ,
-               SIG_IGN); // inherited by exec: write() then fails with EFBIG
+               SIG_IGN);  // inherited by exec: write() then fails with EFBIG
       const rlimit r{file_size_limit, file_size_limit};
       ::setrlimit(RLIMIT_FSIZE, &r);
     }
-    std::vector<char *> argv{const_cast<char *>(SAILFORCE_MAPS_EXECUTABLE)};
-    for (const auto &a : args)
-      argv.push_back(const_cast<char *>(a.c_str()));
+    std::vector<char*> argv{const_cast<char*>(SAILFORCE_MAPS_EXECUTABLE)};
+    for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
     argv.push_back(nullptr);
     ::execv(argv[0], argv.data());
     ::_exit(127);
@@ -77,20 +75,17 @@ ToolRun run_tool(const std::vector<std::string> &args, const fs::path &log,
   int status = 0;
   ::waitpid(pid, &status, 0);
   ToolRun r;
-  if (WIFEXITED(status))
-    r.exit_code = WEXITSTATUS(status);
-  if (WIFSIGNALED(status))
-    r.signal = WTERMSIG(status);
+  if (WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) r.signal = WTERMSIG(status);
   r.output = slurp(log);
   return r;
 }
 
 class MapsTool : public ::testing::Test {
-protected:
+ protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("sailforce-maps-tool-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() / ("sailforce-maps-tool-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     log_ = dir_ / "log.txt";
@@ -99,23 +94,19 @@ protected:
 
   // A Basilisk-style albedo CSV, nlat x 2 nlat, with varied values (so its map
   // compresses to tens of KB).
-  fs::path basilisk_csv(const std::string &name, int nlat) const {
+  fs::path basilisk_csv(const std::string& name, int nlat) const {
     const fs::path p = dir_ / name;
     std::ofstream out(p);
     unsigned state = 1;
     for (int i = 0; i < nlat; ++i)
-      for (int j = 0; j < 2 * nlat; ++j)
-        out << (next_random(state) % 10000) / 1e4
-            << (j + 1 < 2 * nlat ? "," : "\n");
+      for (int j = 0; j < 2 * nlat; ++j) out << (next_random(state) % 10000) / 1e4 << (j + 1 < 2 * nlat ? "," : "\n");
     return p;
   }
   // Files in `dir` besides `keep`: a leftover temporary would show here.
-  static std::vector<std::string> others(const fs::path &dir,
-                                         const std::vector<std::string> &keep) {
+  static std::vector<std::string> others(const fs::path& dir, const std::vector<std::string>& keep) {
     std::vector<std::string> out;
-    for (const auto &e : fs::directory_iterator(dir))
-      if (std::find(keep.begin(), keep.end(), e.path().filename().string()) ==
-          keep.end())
+    for (const auto& e : fs::directory_iterator(dir))
+      if (std::find(keep.begin(), keep.end(), e.path().filename().string()) == keep.end())
         out.push_back(e.path().filename().string());
     return out;
   }
@@ -130,18 +121,13 @@ TEST_F(MapsTool, InputsThatAreNotRegularFilesAreRefusedWithoutBlocking) {
       {{"info", fifo.string()}, "FIFO"},
       {{"info", "/dev/zero"}, "character device"},
       {{"info", dir_.string()}, "directory"},
-      {{"convert-basilisk", "--input", fifo.string(), "--output",
-        (dir_ / "o.sfmap.gz").string()},
-       "FIFO"},
-      {{"convert-basilisk", "--input", "/dev/zero", "--output",
-        (dir_ / "o.sfmap.gz").string()},
-       "character device"},
+      {{"convert-basilisk", "--input", fifo.string(), "--output", (dir_ / "o.sfmap.gz").string()}, "FIFO"},
+      {{"convert-basilisk", "--input", "/dev/zero", "--output", (dir_ / "o.sfmap.gz").string()}, "character device"},
   };
-  for (const auto &[args, reason] : cases) {
+  for (const auto& [args, reason] : cases) {
     SCOPED_TRACE(args[0] + " " + args[args.size() > 2 ? 2 : 1]);
     const ToolRun r = run_tool(args, log_);
-    ASSERT_EQ(r.signal, 0) << "killed by signal " << r.signal
-                           << (r.signal == SIGALRM ? " (hung)" : "");
+    ASSERT_EQ(r.signal, 0) << "killed by signal " << r.signal << (r.signal == SIGALRM ? " (hung)" : "");
     EXPECT_EQ(r.exit_code, 2) << r.output;
     EXPECT_CONTAINS(r.output, "sailforce-maps: error: ");
     EXPECT_CONTAINS(r.output, reason);
@@ -151,36 +137,26 @@ TEST_F(MapsTool, InputsThatAreNotRegularFilesAreRefusedWithoutBlocking) {
 
 TEST_F(MapsTool, ConvertBasiliskThatCannotWriteKeepsTheExistingMap) {
   const fs::path out = dir_ / "albedo.sfmap.gz";
-  ToolRun r = run_tool({"convert-basilisk", "--input",
-                        basilisk_csv("small.csv", 18).string(), "--output",
-                        out.string()},
-                       log_);
+  ToolRun r =
+      run_tool({"convert-basilisk", "--input", basilisk_csv("small.csv", 18).string(), "--output", out.string()}, log_);
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string good = slurp(out);
   // A bigger conversion whose output exceeds the file size limit.
   const fs::path big = basilisk_csv("big.csv", 90);
-  r = run_tool(
-      {"convert-basilisk", "--input", big.string(), "--output", out.string()},
-      log_, 4096);
+  r = run_tool({"convert-basilisk", "--input", big.string(), "--output", out.string()}, log_, 4096);
   ASSERT_EQ(r.signal, 0) << "killed by signal " << r.signal;
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_CONTAINS(r.output, out.string());
   EXPECT_CONTAINS(r.output, "File too large");
   EXPECT_TRUE(slurp(out) == good) << "the existing map was changed";
-  EXPECT_EQ(
-      others(dir_, {"albedo.sfmap.gz", "small.csv", "big.csv", "log.txt"}),
-      std::vector<std::string>{});
+  EXPECT_EQ(others(dir_, {"albedo.sfmap.gz", "small.csv", "big.csv", "log.txt"}), std::vector<std::string>{});
   EXPECT_EQ(EarthMap::load(out.string()).nlat(), 18);
   // Output under a regular file: refused, nothing created.
-  r = run_tool({"convert-basilisk", "--input", big.string(), "--output",
-                (big / "x.sfmap.gz").string()},
-               log_);
+  r = run_tool({"convert-basilisk", "--input", big.string(), "--output", (big / "x.sfmap.gz").string()}, log_);
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_CONTAINS(r.output, "cannot create a temporary");
   // Without the limit the same conversion replaces the map.
-  r = run_tool(
-      {"convert-basilisk", "--input", big.string(), "--output", out.string()},
-      log_);
+  r = run_tool({"convert-basilisk", "--input", big.string(), "--output", out.string()}, log_);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(EarthMap::load(out.string()).nlat(), 90);
 }
@@ -190,8 +166,7 @@ TEST_F(MapsTool, ConvertCeresThatCannotWriteKeepsBothExistingMaps) {
   const fs::path in = dir_ / "ceres";
   fs::create_directories(in);
   for (int m = 1; m <= 12; ++m)
-    for (const char *stem :
-         {"toa_lw_all_olr_month", "toa_sw_all_reflected_month"}) {
+    for (const char* stem : {"toa_lw_all_olr_month", "toa_sw_all_reflected_month"}) {
       char name[64];
       std::snprintf(name, sizeof name, "%s%02d.grid", stem, m);
       std::ofstream f(in / name);
@@ -199,20 +174,15 @@ TEST_F(MapsTool, ConvertCeresThatCannotWriteKeepsBothExistingMaps) {
       unsigned state = static_cast<unsigned>(m);
       for (int r = 0; r < 360; ++r)
         for (int k = 0; k < 180; ++k)
-          f << (lw ? 150 : 20) + (next_random(state) % 8000) / 100.0
-            << (k + 1 < 180 ? " " : "\n");
+          f << (lw ? 150 : 20) + (next_random(state) % 8000) / 100.0 << (k + 1 < 180 ? " " : "\n");
     }
   const fs::path out = dir_ / "out";
   fs::create_directories(out);
-  const std::string olr =
-      fs::path(sailforce::earth::kShippedOlrMap).filename().string();
-  const std::string alb =
-      fs::path(sailforce::earth::kShippedAlbedoMap).filename().string();
+  const std::string olr = fs::path(sailforce::earth::kShippedOlrMap).filename().string();
+  const std::string alb = fs::path(sailforce::earth::kShippedAlbedoMap).filename().string();
   std::ofstream(out / olr) << "previous olr map";
   std::ofstream(out / alb) << "previous albedo map";
-  const ToolRun r = run_tool(
-      {"convert-ceres", "--input", in.string(), "--output", out.string()}, log_,
-      64 << 10);
+  const ToolRun r = run_tool({"convert-ceres", "--input", in.string(), "--output", out.string()}, log_, 64 << 10);
   ASSERT_EQ(r.signal, 0) << "killed by signal " << r.signal;
   EXPECT_EQ(r.exit_code, 2) << r.output;
   EXPECT_CONTAINS(r.output, "File too large");
@@ -221,4 +191,4 @@ TEST_F(MapsTool, ConvertCeresThatCannotWriteKeepsBothExistingMaps) {
   EXPECT_EQ(others(out, {olr, alb}), std::vector<std::string>{});
 }
 
-} // namespace
+}  // namespace

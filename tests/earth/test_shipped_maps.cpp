@@ -41,8 +41,7 @@ std::array<std::array<double, 180>, 12> monthly_insolation(double s0) {
         const double lat = (-89.5 + i) * kDeg;
         const double c = -std::tan(lat) * std::tan(dec);
         const double h0 = c <= -1 ? kPi : c >= 1 ? 0.0 : std::acos(c);
-        q[m][i] += s0 / kPi * e *
-                   (h0 * std::sin(lat) * std::sin(dec) + std::cos(lat) * std::cos(dec) * std::sin(h0)) /
+        q[m][i] += s0 / kPi * e * (h0 * std::sin(lat) * std::sin(dec) + std::cos(lat) * std::cos(dec) * std::sin(h0)) /
                    kDays[m];
       }
     }
@@ -65,8 +64,7 @@ TEST(ShippedMaps, GridAndHeadersAreTheDocumentedOnes) {
 TEST(ShippedMaps, OlrGlobalMeansMatchTheCeresValuesWithin2Percent) {
   // data README / share/maps/README.md: cos-lat weighted global means of the CERES SYN1deg
   // Ed4A climatology, Jan … Dec, and the annual mean.
-  const double ceres[12] = {235.9, 236.4, 236.7, 237.4, 239.2, 241.4,
-                            242.8, 242.8, 241.2, 238.8, 236.5, 235.5};
+  const double ceres[12] = {235.9, 236.4, 236.7, 237.4, 239.2, 241.4, 242.8, 242.8, 241.2, 238.8, 236.5, 235.5};
   double annual = 0.0;
   for (int m = 0; m < 12; ++m) {
     const double mean = olr().global_mean(m);

@@ -77,10 +77,8 @@ TEST(ZonalFit, LegendreHelpersMatchExplicitPolynomials) {
 TEST(ZonalFit, BadInputsAreRefused) {
   EXPECT_THROW(fit_legendre({0.1, 0.2}, {1.0, 2.0}, {1.0, 1.0}, 2), std::invalid_argument);
   EXPECT_THROW(fit_legendre({0.1}, {1.0, 2.0}, {1.0}, 0), std::invalid_argument);
-  EXPECT_THROW(ZonalFitSeries("olr", "W/m^2", 2, std::vector<std::vector<double>>(12, {1.0})),
-               std::invalid_argument);
-  EXPECT_THROW(ZonalFitSeries("olr", "W/m^2", 0, std::vector<std::vector<double>>(5, {1.0})),
-               std::invalid_argument);
+  EXPECT_THROW(ZonalFitSeries("olr", "W/m^2", 2, std::vector<std::vector<double>>(12, {1.0})), std::invalid_argument);
+  EXPECT_THROW(ZonalFitSeries("olr", "W/m^2", 0, std::vector<std::vector<double>>(5, {1.0})), std::invalid_argument);
 }
 
 }  // namespace

@@ -19,8 +19,9 @@ namespace {
 const std::string& scratch_path() {
   static const std::string path = [] {
     std::error_code ec;
-    const std::filesystem::path dir =
-        std::filesystem::is_directory("/dev/shm", ec) ? std::filesystem::path("/dev/shm") : std::filesystem::temp_directory_path();
+    const std::filesystem::path dir = std::filesystem::is_directory("/dev/shm", ec)
+                                          ? std::filesystem::path("/dev/shm")
+                                          : std::filesystem::temp_directory_path();
     return (dir / ("sailforce-fuzz-map-" + std::to_string(::getpid()) + ".sfmap")).string();
   }();
   return path;
@@ -37,7 +38,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const sailforce::earth::EarthMap m = sailforce::earth::EarthMap::load(path);
     double biggest = 0.0;
     for (double v : m.values()) biggest = std::max(biggest, std::abs(v));
-    const double pts[][2] = {{0.0, 0.0}, {1.5707963267948966, 3.0}, {-1.5707963267948966, -3.0}, {0.3, 7.0}, {-0.7, -12.5}};
+    const double pts[][2] = {
+        {0.0, 0.0}, {1.5707963267948966, 3.0}, {-1.5707963267948966, -3.0}, {0.3, 7.0}, {-0.7, -12.5}};
     for (const auto& p : pts)
       for (int month = 0; month < m.nmonths(); month += 5) {
         const double v = m.value(p[0], p[1], month);

@@ -33,16 +33,16 @@ fs::path dir() {
   return d;
 }
 
-fs::path write(const std::string &name, const std::string &text) {
+fs::path write(const std::string& name, const std::string& text) {
   const fs::path p = dir() / name;
   std::ofstream(p) << text;
   return p;
 }
 
-std::string error_of(const fs::path &p) {
+std::string error_of(const fs::path& p) {
   try {
     read_attitude_table(p, 0.0);
-  } catch (const ConfigError &e) {
+  } catch (const ConfigError& e) {
     return e.what();
   }
   return "";
@@ -52,10 +52,10 @@ std::string error_of(const fs::path &p) {
 
 TEST(AttitudeTable, EveryBadFileNamesItsLine) {
   struct Case {
-    const char *name;
-    const char *text;
-    const char *line;  // ":N:" expected in the message
-    const char *says;
+    const char* name;
+    const char* text;
+    const char* line;  // ":N:" expected in the message
+    const char* says;
   };
   const Case cases[] = {
       {"unsorted.csv", "t_s,cone_deg,clock_deg\n0,10,0\n100,20,0\n50,30,0\n", ":4:", "strictly increasing"},
@@ -75,7 +75,7 @@ TEST(AttitudeTable, EveryBadFileNamesItsLine) {
        "00:00,1,0\n",
        ":2:", "epoch_utc"},
   };
-  for (const auto &c : cases) {
+  for (const auto& c : cases) {
     const std::string m = error_of(write(c.name, c.text));
     EXPECT_NE(m.find(c.name), std::string::npos) << c.name << ": " << m;
     EXPECT_NE(m.find(c.line), std::string::npos) << c.name << ": " << m;
@@ -128,7 +128,7 @@ sailforce::host::AttitudeInput input() {
   return in;
 }
 
-std::unique_ptr<sailforce::host::AttitudeLaw> law(ConfigNode &cfg, double duration_s) {
+std::unique_ptr<sailforce::host::AttitudeLaw> law(ConfigNode& cfg, double duration_s) {
   return sailforce::host::builtin_attitude_laws().create(ConfigView(&cfg, "attitude"), ConfigView(),
                                                          {1000.0, duration_s});
 }
@@ -160,7 +160,7 @@ TEST(AttitudeTable, ATableShorterThanTheRunIsRefused) {
   try {
     law(table, 86400);
     FAIL() << "a 100 s table for a one-day run must be refused";
-  } catch (const ConfigError &e) {
+  } catch (const ConfigError& e) {
     EXPECT_NE(std::string(e.what()).find("covers"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("86400"), std::string::npos) << e.what();
   }

@@ -161,11 +161,16 @@ TEST(J2, SecularRaanDriftMatchesClassicalRateOverTenDays) {
 long double legendre(int n, long double x) {
   const long double x2 = x * x;
   switch (n) {
-    case 2: return (3 * x2 - 1) / 2;
-    case 3: return x * (5 * x2 - 3) / 2;
-    case 4: return (35 * x2 * x2 - 30 * x2 + 3) / 8;
-    case 5: return x * (63 * x2 * x2 - 70 * x2 + 15) / 8;
-    case 6: return (231 * x2 * x2 * x2 - 315 * x2 * x2 + 105 * x2 - 5) / 16;
+    case 2:
+      return (3 * x2 - 1) / 2;
+    case 3:
+      return x * (5 * x2 - 3) / 2;
+    case 4:
+      return (35 * x2 * x2 - 30 * x2 + 3) / 8;
+    case 5:
+      return x * (63 * x2 * x2 - 70 * x2 + 15) / 8;
+    case 6:
+      return (231 * x2 * x2 * x2 - 315 * x2 * x2 + 105 * x2 - 5) / 16;
   }
   return 0;
 }
@@ -212,8 +217,8 @@ std::vector<Eigen::Vector3d> test_positions() {
   for (double r : radii)
     for (double lat : lats)
       for (double lon : lons)
-        out.emplace_back(r * std::cos(lat * kDeg) * std::cos(lon * kDeg), r * std::cos(lat * kDeg) * std::sin(lon * kDeg),
-                         r * std::sin(lat * kDeg));
+        out.emplace_back(r * std::cos(lat * kDeg) * std::cos(lon * kDeg),
+                         r * std::cos(lat * kDeg) * std::sin(lon * kDeg), r * std::sin(lat * kDeg));
   return out;
 }
 

@@ -27,7 +27,7 @@ constexpr double kInc_rad = 98.2490 * kDeg;
 
 class IdentityLaw final : public sailforce::host::AttitudeLaw {
  public:
-  Eigen::Matrix3d rot_gcrf_from_body(const sailforce::host::AttitudeInput &) const override {
+  Eigen::Matrix3d rot_gcrf_from_body(const sailforce::host::AttitudeInput&) const override {
     return Eigen::Matrix3d::Identity();
   }
   std::string name() const override { return "identity"; }
@@ -65,7 +65,7 @@ Track propagate_j2(double days) {
   const double v = std::sqrt(kMu_m3ps2 / kA_m);
   const State x0{kA_m, 0.0, 0.0, 0.0, v * std::cos(kInc_rad), v * std::sin(kInc_rad)};
   Track tr;
-  const auto res = sailforce::host::propagate(dyn, x0, s, [&](double tt, const State &x) {
+  const auto res = sailforce::host::propagate(dyn, x0, s, [&](double tt, const State& x) {
     tr.t.push_back(tt);
     tr.x.push_back({Eigen::Vector3d(x[0], x[1], x[2]), Eigen::Vector3d(x[3], x[4], x[5])});
   });
@@ -73,7 +73,7 @@ Track propagate_j2(double days) {
   return tr;
 }
 
-const Track &two_day_track() {
+const Track& two_day_track() {
   static const Track tr = propagate_j2(2.0);
   return tr;
 }
@@ -85,7 +85,7 @@ const Track &two_day_track() {
 // = sin²i (1 − cos 2u)/2, so to first order in J2 a_osc − ⟨a⟩ = (3/2)(J2 R²/a)
 // sin²i cos 2u: +9.12 km at the node (u = 0).
 TEST(MeanElements, ShortPeriodSwingOfAMatchesTheEnergyIdentity) {
-  const Track &tr = two_day_track();
+  const Track& tr = two_day_track();
   const auto m = astro::mean_elements_one_period(tr.t, tr.x, false, kMu_m3ps2);
   ASSERT_TRUE(m);
   const double a0 = astro::cartesian_to_elements(tr.x.front(), kMu_m3ps2).semi_major_axis_m;
@@ -101,12 +101,12 @@ TEST(MeanElements, ShortPeriodSwingOfAMatchesTheEnergyIdentity) {
 // cos i (Vallado, Eq. 9-41) with the *mean* a. The osculating a swings by 18 km
 // and i by 1e-4 rad meanwhile.
 TEST(MeanElements, J2OrbitKeepsMeanAAndIAndTurnsTheNodeAtTheSecularRate) {
-  const Track &tr = two_day_track();
+  const Track& tr = two_day_track();
   const auto first = astro::mean_elements_one_period(tr.t, tr.x, false, kMu_m3ps2);
   const auto last = astro::mean_elements_one_period(tr.t, tr.x, true, kMu_m3ps2);
   ASSERT_TRUE(first && last);
   double a_min = 1e300, a_max = -1e300;
-  for (const auto &x : tr.x) {
+  for (const auto& x : tr.x) {
     const double a = astro::cartesian_to_elements(x, kMu_m3ps2).semi_major_axis_m;
     a_min = std::min(a_min, a);
     a_max = std::max(a_max, a);
@@ -132,7 +132,7 @@ TEST(MeanElements, J2OrbitKeepsMeanAAndIAndTurnsTheNodeAtTheSecularRate) {
 // The window ends are interpolated: a shift by a fraction of a sample changes
 // the mean by far less than the short-period swing.
 TEST(MeanElements, WindowEndsAreInterpolatedNotSnappedToSamples) {
-  const Track &tr = two_day_track();
+  const Track& tr = two_day_track();
   const double period = astro::orbital_period_s(kA_m, kMu_m3ps2);
   const auto m0 = astro::mean_elements_over(tr.t, tr.x, 600.0, 600.0 + period, kMu_m3ps2);
   const auto m1 = astro::mean_elements_over(tr.t, tr.x, 630.0, 630.0 + period, kMu_m3ps2);

@@ -106,11 +106,13 @@ std::string describe(const EvalContext& ctx) {
   std::ostringstream os;
   os.precision(17);
   os << "r = [" << ctx.r_gcrf_m.transpose() << "] m (alt " << (ctx.r_gcrf_m.norm() - kR) / 1e3 << " km), n = ["
-     << ctx.n_hat_gcrf().transpose() << "], r_sun = [" << ctx.r_sun_gcrf_m.transpose() << "], nu = " << ctx.sun_fraction;
+     << ctx.n_hat_gcrf().transpose() << "], r_sun = [" << ctx.r_sun_gcrf_m.transpose()
+     << "], nu = " << ctx.sun_fraction;
   return os.str();
 }
 
-const std::vector<double> kAltitudesKm = {150, 151, 200, 300, 500, 715, 1000, 2000, 5000, 10000, 20000, 35786, 50000, 100000};
+const std::vector<double> kAltitudesKm = {150,  151,  200,   300,   500,   715,   1000,
+                                          2000, 5000, 10000, 20000, 35786, 50000, 100000};
 
 // Unit directions: ±axes, the 8 cube diagonals, and a deterministic spread (Fibonacci sphere).
 std::vector<Eigen::Vector3d> directions(int spread) {
@@ -254,8 +256,8 @@ void continuous_across(const Built& b, const Eigen::Vector3d& r, const Eigen::Ve
   const double eps = 1e-9;
   const double tiny = (acc(alpha_b + eps) - acc(alpha_b - eps)).norm();
   EXPECT_LE(tiny, 3.0 * slope * 2 * eps + floor)
-      << b.c.label << ": jump within ±1e-9 rad of " << which << " at alt " << (r.norm() - kR) / 1e3
-      << " km: " << tiny << " (relative " << tiny / scale << "), slope x 2e-9 = " << slope * 2 * eps;
+      << b.c.label << ": jump within ±1e-9 rad of " << which << " at alt " << (r.norm() - kR) / 1e3 << " km: " << tiny
+      << " (relative " << tiny / scale << "), slope x 2e-9 = " << slope * 2 * eps;
   const Eigen::Vector3d at = acc(alpha_b);
   EXPECT_TRUE(at.allFinite()) << b.c.label << " exactly on " << which;
 }
@@ -305,7 +307,8 @@ void run_all(const ModelCase& c, int spread = 40) {
 class ShippedModel : public ::testing::TestWithParam<ModelCase> {};
 
 TEST_P(ShippedModel, FiniteOnTheWholeGridAndContinuousAcrossCaseBoundaries) {
-  ASSERT_TRUE(registry().has_model(GetParam().model)) << GetParam().model << " not loaded from " << SAILFORCE_TEST_PLUGIN_DIR;
+  ASSERT_TRUE(registry().has_model(GetParam().model))
+      << GetParam().model << " not loaded from " << SAILFORCE_TEST_PLUGIN_DIR;
   run_all(GetParam());
 }
 

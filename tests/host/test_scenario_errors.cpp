@@ -8,16 +8,16 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
-#include <functional>
-#include <vector>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <string>
-#include <unistd.h>
+#include <vector>
 
 #ifndef SAILFORCE_TEST_PLUGIN_DIR
 #error "SAILFORCE_TEST_PLUGIN_DIR must name the directory of the built gravity plugin"
@@ -40,8 +40,7 @@ struct Toml {
   std::string forces = "[[forces]]\nmodel = \"gravity\"\n";
   std::string propagation = "[propagation]\nduration_days = 1.0\nrel_tol = 1e-12\n";
   std::string text() const {
-    return top + "\n" + epoch + "\n" + orbit + "\n" + spacecraft + "\n" + attitude + "\n" + forces + "\n" +
-           propagation;
+    return top + "\n" + epoch + "\n" + orbit + "\n" + spacecraft + "\n" + attitude + "\n" + forces + "\n" + propagation;
   }
 };
 
@@ -106,7 +105,9 @@ class ScenarioErrors : public ::testing::Test {
     return {};
   }
   // "FILE:LINE: " of the given line of the last text.
-  std::string at(const std::string& line) const { return file_.string() + ":" + std::to_string(line_of(last_text_, line)) + ": "; }
+  std::string at(const std::string& line) const {
+    return file_.string() + ":" + std::to_string(line_of(last_text_, line)) + ": ";
+  }
 
   static sailforce::host::PluginRegistry* registry_;
   fs::path dir_, file_;
@@ -115,8 +116,9 @@ class ScenarioErrors : public ::testing::Test {
 
 sailforce::host::PluginRegistry* ScenarioErrors::registry_ = nullptr;
 
-#define EXPECT_CONTAINS(haystack, needle) \
-  EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << "message: " << (haystack) << "\nwanted: " << (needle)
+#define EXPECT_CONTAINS(haystack, needle)                          \
+  EXPECT_NE(std::string(haystack).find(needle), std::string::npos) \
+      << "message: " << (haystack) << "\nwanted: " << (needle)
 #define EXPECT_STARTS_WITH(haystack, prefix) \
   EXPECT_EQ(std::string(haystack).rfind(prefix, 0), 0u) << "message: " << (haystack) << "\nwanted prefix: " << (prefix)
 
@@ -196,7 +198,8 @@ TEST_F(ScenarioErrors, MissingForceModel) {
   const std::string text = t.text();
   const std::size_t second = text.find("[[forces]]", text.find("[[forces]]") + 1);
   const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(second), '\n'));
-  EXPECT_STARTS_WITH(msg, file_.string() + ":" + std::to_string(line) + ": forces[1]: \"model\": missing (required key)");
+  EXPECT_STARTS_WITH(msg,
+                     file_.string() + ":" + std::to_string(line) + ": forces[1]: \"model\": missing (required key)");
 }
 
 TEST_F(ScenarioErrors, StringWhereNumberExpected) {
@@ -219,15 +222,16 @@ TEST_F(ScenarioErrors, NonPositiveDuration) {
     Toml t;
     t.propagation = "[propagation]\nduration_days = " + v + "\n";
     const std::string msg = load_error(t.text());
-    EXPECT_STARTS_WITH(msg, at("duration_days = " + v) + "propagation: \"duration_days\" = " + v +
-                                ": must be in (0, 3650]");
+    EXPECT_STARTS_WITH(msg,
+                       at("duration_days = " + v) + "propagation: \"duration_days\" = " + v + ": must be in (0, 3650]");
   }
 }
 
 TEST_F(ScenarioErrors, EccentricityOfOneOrMore) {
   for (const std::string v : {"1.0", "1.5"}) {
     Toml t;
-    t.orbit = "[orbit]\nsemi_major_axis_km = 70000.0\neccentricity = " + v + "\ninclination_deg = 51.6\nraan_deg = 30.0\n";
+    t.orbit =
+        "[orbit]\nsemi_major_axis_km = 70000.0\neccentricity = " + v + "\ninclination_deg = 51.6\nraan_deg = 30.0\n";
     const std::string msg = load_error(t.text());
     const std::string shown = v == "1.0" ? "1" : v;  // 1.0 is the double 1
     EXPECT_STARTS_WITH(msg, at("eccentricity = " + v) + "orbit: \"eccentricity\" = " + shown + ": must be in [0, 1)");
@@ -239,7 +243,8 @@ TEST_F(ScenarioErrors, PerigeeBelowTheSurface) {
   Toml t;
   t.orbit = "[orbit]\nsemi_major_axis_km = 7000.0\neccentricity = 0.1\ninclination_deg = 51.6\nraan_deg = 30.0\n";
   const std::string msg = load_error(t.text());
-  EXPECT_STARTS_WITH(msg, at("semi_major_axis_km = 7000.0") + "orbit: \"semi_major_axis_km\" = 7000: perigee must be above");
+  EXPECT_STARTS_WITH(msg,
+                     at("semi_major_axis_km = 7000.0") + "orbit: \"semi_major_axis_km\" = 7000: perigee must be above");
 }
 
 TEST_F(ScenarioErrors, InclinationAbove180) {
@@ -279,7 +284,8 @@ TEST_F(ScenarioErrors, UnknownModelListsAvailableAndSuggestsNearest) {
   Toml t;
   t.forces = "[[forces]]\nmodel = \"gravty\"\n";
   const std::string msg = compose_error(t.text());
-  EXPECT_STARTS_WITH(msg, at("model = \"gravty\"") + "forces[0] (gravty): \"model\" = \"gravty\": unknown model; available: ");
+  EXPECT_STARTS_WITH(
+      msg, at("model = \"gravty\"") + "forces[0] (gravty): \"model\" = \"gravty\": unknown model; available: ");
   EXPECT_CONTAINS(msg, "gravity");
   EXPECT_CONTAINS(msg, "(did you mean \"gravity\"?)");
 }
@@ -293,7 +299,6 @@ TEST_F(ScenarioErrors, MissingFileIsNamed) {
     EXPECT_STARTS_WITH(std::string(e.what()), p.string() + ": cannot read");
   }
 }
-
 
 // ---- Issue 7: the remaining kinds of bad input, table-driven. Each case changes the valid base
 // text in one place; the message must start with "FILE:LINE: " of the line that case wrote (or
@@ -312,11 +317,15 @@ void with_ac(Toml& t) { t.spacecraft += "characteristic_acceleration_mm_s2 = 0.0
 
 std::vector<BadInput> bad_inputs(const fs::path& dir) {
   const std::string orbit_tail = "inclination_deg = 51.6\nraan_deg = 30.0\n";
-  const auto prop = [](const std::string& lines) { return [lines](Toml& t) { t.propagation = "[propagation]\n" + lines; }; };
+  const auto prop = [](const std::string& lines) {
+    return [lines](Toml& t) { t.propagation = "[propagation]\n" + lines; };
+  };
   const auto orbit = [orbit_tail](const std::string& lines) {
     return [lines, orbit_tail](Toml& t) { t.orbit = "[orbit]\n" + lines + orbit_tail; };
   };
-  const auto env = [](const std::string& lines) { return [lines](Toml& t) { t.propagation += "\n[environment]\n" + lines; }; };
+  const auto env = [](const std::string& lines) {
+    return [lines](Toml& t) { t.propagation += "\n[environment]\n" + lines; };
+  };
   const auto sail = [](const std::string& lines) {
     return [lines](Toml& t) {
       t.spacecraft = "[spacecraft]\nname = \"sail\"\n" + lines;
@@ -333,214 +342,435 @@ std::vector<BadInput> bad_inputs(const fs::path& dir) {
   return {
       // --- malformed TOML: line and column
       {"unterminated string", [](Toml& t) { t.top = "name = \"errors\n"; }, "", {":1:", "malformed TOML"}},
-      {"unclosed table header", [](Toml& t) { t.propagation = "[propagation\nduration_days = 1.0\n"; }, "[propagation",
+      {"unclosed table header",
+       [](Toml& t) { t.propagation = "[propagation\nduration_days = 1.0\n"; },
+       "[propagation",
        {"malformed TOML"}},
-      {"duplicated table", [](Toml& t) { t.propagation += "\n[propagation]\nrel_tol = 1e-11\n"; }, "",
+      {"duplicated table",
+       [](Toml& t) { t.propagation += "\n[propagation]\nrel_tol = 1e-11\n"; },
+       "",
        {"malformed TOML", "propagation"}},
       {"key without value", prop("duration_days =\n"), "duration_days =", {"malformed TOML"}},
       {"bare word value", prop("duration_days = ten\n"), "duration_days = ten", {"malformed TOML"}},
       // --- wrong types
-      {"bool for a number", prop("duration_days = 1.0\nrel_tol = true\n"), "rel_tol = true",
+      {"bool for a number",
+       prop("duration_days = 1.0\nrel_tol = true\n"),
+       "rel_tol = true",
        {"propagation: \"rel_tol\" = true: must be a number, found a boolean"}},
-      {"array for a number", prop("duration_days = [1, 2]\n"), "duration_days = [1, 2]",
+      {"array for a number",
+       prop("duration_days = [1, 2]\n"),
+       "duration_days = [1, 2]",
        {"\"duration_days\" = [1, 2]: must be a number, found an array"}},
-      {"number for a string", prop("duration_days = 1.0\nintegrator = 5\n"), "integrator = 5",
+      {"number for a string",
+       prop("duration_days = 1.0\nintegrator = 5\n"),
+       "integrator = 5",
        {"\"integrator\" = 5: must be a string, found an integer"}},
-      {"float for an integer", prop("duration_days = 1.0\nmax_steps = 5.5\n"), "max_steps = 5.5",
+      {"float for an integer",
+       prop("duration_days = 1.0\nmax_steps = 5.5\n"),
+       "max_steps = 5.5",
        {"\"max_steps\" = 5.5: must be an integer, found a number"}},
-      {"integer for a boolean", prop("duration_days = 1.0\nshadow_events = 1\n"), "shadow_events = 1",
+      {"integer for a boolean",
+       prop("duration_days = 1.0\nshadow_events = 1\n"),
+       "shadow_events = 1",
        {"\"shadow_events\" = 1: must be true or false, found an integer"}},
-      {"number for a table", [](Toml& t) { t.top += "environment = 3\n"; }, "environment = 3",
+      {"number for a table",
+       [](Toml& t) { t.top += "environment = 3\n"; },
+       "environment = 3",
        {"\"environment\" = 3: must be a table, found an integer"}},
-      {"string for [[forces]]", [](Toml& t) { t.top += "forces = \"gravity\"\n"; t.forces = ""; }, "forces = \"gravity\"",
+      {"string for [[forces]]",
+       [](Toml& t) {
+         t.top += "forces = \"gravity\"\n";
+         t.forces = "";
+       },
+       "forces = \"gravity\"",
        {"\"forces\" = \"gravity\": must be an array of tables"}},
-      {"empty forces array", [](Toml& t) { t.top += "forces = []\n"; t.forces = ""; }, "forces = []",
+      {"empty forces array",
+       [](Toml& t) {
+         t.top += "forces = []\n";
+         t.forces = "";
+       },
+       "forces = []",
        {"\"forces\" = []: must contain at least one [[forces]] table"}},
-      {"2-vector position", [](Toml& t) { t.orbit = "[orbit]\nposition_km = [7000.0, 0.0]\nvelocity_km_s = [0.0, 7.5, 0.0]\n"; },
-       "position_km = [7000.0, 0.0]", {"orbit: \"position_km\" = [7000, 0]: must be an array of 3 numbers"}},
-      {"nan tolerance", prop("duration_days = 1.0\nabs_tol = nan\n"), "abs_tol = nan",
+      {"2-vector position",
+       [](Toml& t) { t.orbit = "[orbit]\nposition_km = [7000.0, 0.0]\nvelocity_km_s = [0.0, 7.5, 0.0]\n"; },
+       "position_km = [7000.0, 0.0]",
+       {"orbit: \"position_km\" = [7000, 0]: must be an array of 3 numbers"}},
+      {"nan tolerance",
+       prop("duration_days = 1.0\nabs_tol = nan\n"),
+       "abs_tol = nan",
        {"\"abs_tol\" = nan: must be a finite number"}},
-      {"infinite duration", prop("duration_days = inf\n"), "duration_days = inf",
+      {"infinite duration",
+       prop("duration_days = inf\n"),
+       "duration_days = inf",
        {"\"duration_days\" = inf: must be a finite number"}},
       // --- out of range
-      {"negative abs_tol", prop("duration_days = 1.0\nabs_tol = -1e-9\n"), "abs_tol = -1e-9",
+      {"negative abs_tol",
+       prop("duration_days = 1.0\nabs_tol = -1e-9\n"),
+       "abs_tol = -1e-9",
        {"\"abs_tol\" = -1e-09: must be > 0"}},
       {"zero abs_tol", prop("duration_days = 1.0\nabs_tol = 0.0\n"), "abs_tol = 0.0", {"\"abs_tol\" = 0: must be > 0"}},
-      {"rel_tol of one", prop("duration_days = 1.0\nrel_tol = 1.0\n"), "rel_tol = 1.0", {"\"rel_tol\" = 1: must be in (0, 1)"}},
-      {"duration above ten years", prop("duration_days = 4000.0\n"), "duration_days = 4000.0",
+      {"rel_tol of one",
+       prop("duration_days = 1.0\nrel_tol = 1.0\n"),
+       "rel_tol = 1.0",
+       {"\"rel_tol\" = 1: must be in (0, 1)"}},
+      {"duration above ten years",
+       prop("duration_days = 4000.0\n"),
+       "duration_days = 4000.0",
        {"\"duration_days\" = 4000: must be in (0, 3650]"}},
-      {"negative output step", prop("duration_days = 1.0\noutput_step_s = -60.0\n"), "output_step_s = -60.0",
+      {"negative output step",
+       prop("duration_days = 1.0\noutput_step_s = -60.0\n"),
+       "output_step_s = -60.0",
        {"\"output_step_s\" = -60: must be >= 0"}},
-      {"zero initial step", prop("duration_days = 1.0\ninitial_step_s = 0.0\n"), "initial_step_s = 0.0",
+      {"zero initial step",
+       prop("duration_days = 1.0\ninitial_step_s = 0.0\n"),
+       "initial_step_s = 0.0",
        {"\"initial_step_s\" = 0: must be > 0"}},
-      {"zero max_steps", prop("duration_days = 1.0\nmax_steps = 0\n"), "max_steps = 0", {"\"max_steps\" = 0: must be > 0"}},
-      {"negative min_step_s", prop("duration_days = 1.0\nmin_step_s = -1.0\n"), "min_step_s = -1.0",
+      {"zero max_steps",
+       prop("duration_days = 1.0\nmax_steps = 0\n"),
+       "max_steps = 0",
+       {"\"max_steps\" = 0: must be > 0"}},
+      {"negative min_step_s",
+       prop("duration_days = 1.0\nmin_step_s = -1.0\n"),
+       "min_step_s = -1.0",
        {"\"min_step_s\" = -1: must be > 0"}},
-      {"negative min altitude", prop("duration_days = 1.0\nmin_altitude_km = -5.0\n"), "min_altitude_km = -5.0",
+      {"negative min altitude",
+       prop("duration_days = 1.0\nmin_altitude_km = -5.0\n"),
+       "min_altitude_km = -5.0",
        {"\"min_altitude_km\" = -5: must be >= 0"}},
-      {"altitude below the surface", orbit("altitude_km = -100.0\n"), "altitude_km = -100.0",
+      {"altitude below the surface",
+       orbit("altitude_km = -100.0\n"),
+       "altitude_km = -100.0",
        {"orbit: \"altitude_km\" = -100: perigee must be above the Earth's surface"}},
-      {"zero altitude", orbit("altitude_km = 0.0\n"), "altitude_km = 0.0", {"\"altitude_km\" = 0: perigee must be above"}},
-      {"both a and altitude", orbit("semi_major_axis_km = 7000.0\naltitude_km = 600.0\n"), "semi_major_axis_km = 7000.0",
+      {"zero altitude",
+       orbit("altitude_km = 0.0\n"),
+       "altitude_km = 0.0",
+       {"\"altitude_km\" = 0: perigee must be above"}},
+      {"both a and altitude",
+       orbit("semi_major_axis_km = 7000.0\naltitude_km = 600.0\n"),
+       "semi_major_axis_km = 7000.0",
        {"give exactly one of semi_major_axis_km or altitude_km"}},
       // found by fuzzing (tests/fuzz): values finite in km but not in m, or absurd
-      {"semi-major axis 1e306 km", orbit("semi_major_axis_km = 1e306\n"), "semi_major_axis_km = 1e306",
+      {"semi-major axis 1e306 km",
+       orbit("semi_major_axis_km = 1e306\n"),
+       "semi_major_axis_km = 1e306",
        {"orbit: \"semi_major_axis_km\" = 1e+306: must give an orbit within 1e8 km of the Earth"}},
-      {"position 1e306 km", [](Toml& t) { t.orbit = "[orbit]\nposition_km = [1e306, 0.0, 0.0]\nvelocity_km_s = [0.0, 7.5, 0.0]\n"; },
-       "position_km = [1e306, 0.0, 0.0]", {"\"position_km\" = [1e+306, 0, 0]: must be within 1e8 km of the Earth"}},
-      {"velocity above c", [](Toml& t) { t.orbit = "[orbit]\nposition_km = [7000.0, 0.0, 0.0]\nvelocity_km_s = [0.0, 4e5, 0.0]\n"; },
-       "velocity_km_s = [0.0, 4e5, 0.0]", {"\"velocity_km_s\" = [0, 4e+05, 0]: must be below the speed of light"}},
-      {"negative eccentricity", orbit("semi_major_axis_km = 7000.0\neccentricity = -0.1\n"), "eccentricity = -0.1",
+      {"position 1e306 km",
+       [](Toml& t) { t.orbit = "[orbit]\nposition_km = [1e306, 0.0, 0.0]\nvelocity_km_s = [0.0, 7.5, 0.0]\n"; },
+       "position_km = [1e306, 0.0, 0.0]",
+       {"\"position_km\" = [1e+306, 0, 0]: must be within 1e8 km of the Earth"}},
+      {"velocity above c",
+       [](Toml& t) { t.orbit = "[orbit]\nposition_km = [7000.0, 0.0, 0.0]\nvelocity_km_s = [0.0, 4e5, 0.0]\n"; },
+       "velocity_km_s = [0.0, 4e5, 0.0]",
+       {"\"velocity_km_s\" = [0, 4e+05, 0]: must be below the speed of light"}},
+      {"negative eccentricity",
+       orbit("semi_major_axis_km = 7000.0\neccentricity = -0.1\n"),
+       "eccentricity = -0.1",
        {"\"eccentricity\" = -0.1: must be in [0, 1)"}},
       {"position inside the Earth",
        [](Toml& t) { t.orbit = "[orbit]\nposition_km = [6000.0, 0.0, 0.0]\nvelocity_km_s = [0.0, 7.5, 0.0]\n"; },
-       "position_km = [6000.0, 0.0, 0.0]", {"\"position_km\" = [6000, 0, 0]: must be above the Earth's surface"}},
-      {"negative inclination", [](Toml& t) { t.orbit = "[orbit]\naltitude_km = 700.0\ninclination_deg = -1.0\nltan_h = 6.0\n"; },
-       "inclination_deg = -1.0", {"\"inclination_deg\" = -1: must be in [0, 180]"}},
-      {"ltan of 24 h", [](Toml& t) { t.orbit = "[orbit]\naltitude_km = 700.0\ninclination_deg = 98.0\nltan_h = 24.0\n"; },
-       "ltan_h = 24.0", {"\"ltan_h\" = 24: must be in [0, 24)"}},
-      {"neither raan nor ltan", [](Toml& t) { t.orbit = "[orbit]\naltitude_km = 700.0\ninclination_deg = 98.0\n"; }, "",
+       "position_km = [6000.0, 0.0, 0.0]",
+       {"\"position_km\" = [6000, 0, 0]: must be above the Earth's surface"}},
+      {"negative inclination",
+       [](Toml& t) { t.orbit = "[orbit]\naltitude_km = 700.0\ninclination_deg = -1.0\nltan_h = 6.0\n"; },
+       "inclination_deg = -1.0",
+       {"\"inclination_deg\" = -1: must be in [0, 180]"}},
+      {"ltan of 24 h",
+       [](Toml& t) { t.orbit = "[orbit]\naltitude_km = 700.0\ninclination_deg = 98.0\nltan_h = 24.0\n"; },
+       "ltan_h = 24.0",
+       {"\"ltan_h\" = 24: must be in [0, 24)"}},
+      {"neither raan nor ltan",
+       [](Toml& t) { t.orbit = "[orbit]\naltitude_km = 700.0\ninclination_deg = 98.0\n"; },
+       "",
        {"\"raan_deg\"", "give exactly one of raan_deg or ltan_h"}},
       // --- epochs outside the time scales' validity (UTC 1960-2100)
-      {"epoch before 1960", [](Toml& t) { t.epoch = "[epoch]\nutc = \"1950-06-01T00:00:00\"\n"; },
-       "utc = \"1950-06-01T00:00:00\"", {"epoch: \"utc\" = \"1950-06-01T00:00:00\": ", "1960", "2100"}},
-      {"epoch after 2100", [](Toml& t) { t.epoch = "[epoch]\nutc = \"2150-01-01T00:00:00\"\n"; },
-       "utc = \"2150-01-01T00:00:00\"", {"\"utc\" = \"2150-01-01T00:00:00\"", "1960", "2100"}},
+      {"epoch before 1960",
+       [](Toml& t) { t.epoch = "[epoch]\nutc = \"1950-06-01T00:00:00\"\n"; },
+       "utc = \"1950-06-01T00:00:00\"",
+       {"epoch: \"utc\" = \"1950-06-01T00:00:00\": ", "1960", "2100"}},
+      {"epoch after 2100",
+       [](Toml& t) { t.epoch = "[epoch]\nutc = \"2150-01-01T00:00:00\"\n"; },
+       "utc = \"2150-01-01T00:00:00\"",
+       {"\"utc\" = \"2150-01-01T00:00:00\"", "1960", "2100"}},
       {"run ending after 2100",
        [](Toml& t) {
          t.epoch = "[epoch]\nutc = \"2100-06-01T00:00:00\"\n";
          t.propagation = "[propagation]\nduration_days = 365.0\n";
        },
-       "duration_days = 365.0", {"propagation: \"duration_days\" = 365: the run from 2100-06-01T00:00:00 would end after 2100"}},
-      {"epoch as a number", [](Toml& t) { t.epoch = "[epoch]\nutc = 2023\n"; }, "utc = 2023",
+       "duration_days = 365.0",
+       {"propagation: \"duration_days\" = 365: the run from 2100-06-01T00:00:00 would end after 2100"}},
+      {"epoch as a number",
+       [](Toml& t) { t.epoch = "[epoch]\nutc = 2023\n"; },
+       "utc = 2023",
        {"\"utc\" = 2023: must be a string, found an integer"}},
       // --- unknown names and keys (with the valid list)
-      {"unknown integrator", prop("duration_days = 1.0\nintegrator = \"rk4\"\n"), "integrator = \"rk4\"",
+      {"unknown integrator",
+       prop("duration_days = 1.0\nintegrator = \"rk4\"\n"),
+       "integrator = \"rk4\"",
        {"\"integrator\" = \"rk4\": must be one of: dp54, rkf78"}},
-      {"unknown sun ephemeris", env("sun_ephemeris = \"de440\"\n"), "sun_ephemeris = \"de440\"",
+      {"unknown sun ephemeris",
+       env("sun_ephemeris = \"de440\"\n"),
+       "sun_ephemeris = \"de440\"",
        {"environment: \"sun_ephemeris\" = \"de440\": must be one of: erfa, almanac, montenbruck-gill"}},
-      {"unknown shadow model", env("shadow = \"cylindrical\"\n"), "shadow = \"cylindrical\"",
+      {"unknown shadow model",
+       env("shadow = \"cylindrical\"\n"),
+       "shadow = \"cylindrical\"",
        {"\"shadow\" = \"cylindrical\": must be one of: conical, none"}},
-      {"unknown earth rotation", env("earth_rotation = \"iau1980\"\n"), "earth_rotation = \"iau1980\"",
+      {"unknown earth rotation",
+       env("earth_rotation = \"iau1980\"\n"),
+       "earth_rotation = \"iau1980\"",
        {"must be one of: gmst, iau2006"}},
-      {"unknown environment key", env("shadows = \"none\"\n"), "shadows = \"none\"",
+      {"unknown environment key",
+       env("shadows = \"none\"\n"),
+       "shadows = \"none\"",
        {"environment: \"shadows\" = \"none\": unknown key (did you mean \"shadow\"?)"}},
-      {"unknown epoch key", [](Toml& t) { t.epoch += "tai = \"x\"\n"; }, "tai = \"x\"", {"epoch: \"tai\" = \"x\": unknown key"}},
-      {"unknown output key", [](Toml& t) { t.propagation += "\n[output]\ncsv = true\njson = true\n"; }, "json = true",
+      {"unknown epoch key",
+       [](Toml& t) { t.epoch += "tai = \"x\"\n"; },
+       "tai = \"x\"",
+       {"epoch: \"tai\" = \"x\": unknown key"}},
+      {"unknown output key",
+       [](Toml& t) { t.propagation += "\n[output]\ncsv = true\njson = true\n"; },
+       "json = true",
        {"output: \"json\" = true: unknown key; valid keys: csv, oem"}},
-      {"unknown orbit key", orbit("semi_major_axis_km = 7000.0\nmean_anomaly_deg = 10.0\n"), "mean_anomaly_deg = 10.0",
+      {"unknown orbit key",
+       orbit("semi_major_axis_km = 7000.0\nmean_anomaly_deg = 10.0\n"),
+       "mean_anomaly_deg = 10.0",
        {"orbit: \"mean_anomaly_deg\" = 10: unknown key"}},
-      {"unknown top-level key", [](Toml& t) { t.top += "author = \"me\"\n"; }, "author = \"me\"",
+      {"unknown top-level key",
+       [](Toml& t) { t.top += "author = \"me\"\n"; },
+       "author = \"me\"",
        {"\"author\" = \"me\": unknown key"}},
       // --- compose(): models, optics, law, data files
-      {"unknown gravity key", [](Toml& t) { t.forces = "[[forces]]\nmodel = \"gravity\"\nj7 = 1e-6\n"; }, "j7 = 1e-6",
-       {"forces[0] (gravity): \"j7\" = 1e-06: unknown key"}, true},
-      {"gravity zonal degree 9", [](Toml& t) { t.forces = "[[forces]]\nmodel = \"gravity\"\nzonal_degree = 9\n"; },
-       "zonal_degree = 9", {"\"zonal_degree\" = 9: must be 0 (point mass) or 2..6"}, true},
-      {"negative mu", [](Toml& t) { t.forces = "[[forces]]\nmodel = \"gravity\"\nmu_km3_s2 = -1.0\n"; }, "mu_km3_s2 = -1.0",
-       {"\"mu_km3_s2\" = -1: must be > 0"}, true},
-      {"reflectivity above one", sail("[spacecraft.optics]\npreset = \"acs3\"\n[spacecraft.optics.front]\nreflectivity = 1.2\n"),
-       "reflectivity = 1.2", {"\"reflectivity\" = 1.2: must be in [0, 1]"}, true},
-      {"negative emissivity", sail("[spacecraft.optics]\n[spacecraft.optics.back]\nemissivity = -0.1\n"),
-       "emissivity = -0.1", {"\"emissivity\" = -0.1: must be in [0, 1]"}, true},
-      {"unknown optics preset", sail("optics = \"mylar\"\n"), "optics = \"mylar\"",
-       {"spacecraft: \"optics\" = \"mylar\": unknown optics preset; valid: ", "acs3", "ideal"}, true},
-      {"unknown optical side key", sail("[spacecraft.optics]\n[spacecraft.optics.front]\nreflectance = 0.9\n"),
-       "reflectance = 0.9", {"\"reflectance\" = 0.9: unknown key; valid keys: reflectivity, specular_fraction"}, true},
-      {"zero characteristic acceleration", sail("characteristic_acceleration_mm_s2 = 0.0\n"),
-       "characteristic_acceleration_mm_s2 = 0.0", {"\"characteristic_acceleration_mm_s2\" = 0: must be > 0"}, true},
-      {"unknown spacecraft key", [](Toml& t) { t.spacecraft += "colour = \"silver\"\n"; }, "colour = \"silver\"",
-       {"spacecraft: \"colour\" = \"silver\": unknown key"}, true},
-      {"unknown srp key", [](Toml& t) { with_ac(t); t.forces += "\n[[forces]]\nmodel = \"srp.optical\"\nshadow = \"soft\"\n"; },
-       "shadow = \"soft\"", {"forces[1] (srp.optical): \"shadow\" = \"soft\": must be one of: "}, true},
-      {"unknown flux model", [](Toml& t) { with_ac(t); t.forces += "\n[[forces]]\nmodel = \"prp.spherical.ideal\"\nflux = \"ceres\"\n"; },
-       "flux = \"ceres\"", {"forces[1] (prp.spherical.ideal): \"flux\" = \"ceres\": must be one of: knocke, constant, map-zonal"},
+      {"unknown gravity key",
+       [](Toml& t) { t.forces = "[[forces]]\nmodel = \"gravity\"\nj7 = 1e-6\n"; },
+       "j7 = 1e-6",
+       {"forces[0] (gravity): \"j7\" = 1e-06: unknown key"},
+       true},
+      {"gravity zonal degree 9",
+       [](Toml& t) { t.forces = "[[forces]]\nmodel = \"gravity\"\nzonal_degree = 9\n"; },
+       "zonal_degree = 9",
+       {"\"zonal_degree\" = 9: must be 0 (point mass) or 2..6"},
+       true},
+      {"negative mu",
+       [](Toml& t) { t.forces = "[[forces]]\nmodel = \"gravity\"\nmu_km3_s2 = -1.0\n"; },
+       "mu_km3_s2 = -1.0",
+       {"\"mu_km3_s2\" = -1: must be > 0"},
+       true},
+      {"reflectivity above one",
+       sail("[spacecraft.optics]\npreset = \"acs3\"\n[spacecraft.optics.front]\nreflectivity = 1.2\n"),
+       "reflectivity = 1.2",
+       {"\"reflectivity\" = 1.2: must be in [0, 1]"},
+       true},
+      {"negative emissivity",
+       sail("[spacecraft.optics]\n[spacecraft.optics.back]\nemissivity = -0.1\n"),
+       "emissivity = -0.1",
+       {"\"emissivity\" = -0.1: must be in [0, 1]"},
+       true},
+      {"unknown optics preset",
+       sail("optics = \"mylar\"\n"),
+       "optics = \"mylar\"",
+       {"spacecraft: \"optics\" = \"mylar\": unknown optics preset; valid: ", "acs3", "ideal"},
+       true},
+      {"unknown optical side key",
+       sail("[spacecraft.optics]\n[spacecraft.optics.front]\nreflectance = 0.9\n"),
+       "reflectance = 0.9",
+       {"\"reflectance\" = 0.9: unknown key; valid keys: reflectivity, specular_fraction"},
+       true},
+      {"zero characteristic acceleration",
+       sail("characteristic_acceleration_mm_s2 = 0.0\n"),
+       "characteristic_acceleration_mm_s2 = 0.0",
+       {"\"characteristic_acceleration_mm_s2\" = 0: must be > 0"},
+       true},
+      {"unknown spacecraft key",
+       [](Toml& t) { t.spacecraft += "colour = \"silver\"\n"; },
+       "colour = \"silver\"",
+       {"spacecraft: \"colour\" = \"silver\": unknown key"},
+       true},
+      {"unknown srp key",
+       [](Toml& t) {
+         with_ac(t);
+         t.forces += "\n[[forces]]\nmodel = \"srp.optical\"\nshadow = \"soft\"\n";
+       },
+       "shadow = \"soft\"",
+       {"forces[1] (srp.optical): \"shadow\" = \"soft\": must be one of: "},
+       true},
+      {"unknown flux model",
+       [](Toml& t) {
+         with_ac(t);
+         t.forces += "\n[[forces]]\nmodel = \"prp.spherical.ideal\"\nflux = \"ceres\"\n";
+       },
+       "flux = \"ceres\"",
+       {"forces[1] (prp.spherical.ideal): \"flux\" = \"ceres\": must be one of: knocke, constant, map-zonal"},
        true},
       {"constant flux out of range",
        [](Toml& t) {
          with_ac(t);
-         t.forces += "\n[[forces]]\nmodel = \"prp.spherical.ideal\"\nflux = \"constant\"\nalbedo_W_m2 = -1.0\ninfrared_W_m2 = 230.0\n";
+         t.forces +=
+             "\n[[forces]]\nmodel = \"prp.spherical.ideal\"\nflux = \"constant\"\nalbedo_W_m2 = -1.0\ninfrared_W_m2 = "
+             "230.0\n";
        },
-       "albedo_W_m2 = -1.0", {"\"albedo_W_m2\" = -1: must be in [0, 2000)"}, true},
-      {"map file missing", prp_map("no-such-map.sfmap.gz"), "olr_map = \"no-such-map.sfmap.gz\"",
-       {"forces[1] (prp.spherical.optical): \"olr_map\" = \"no-such-map.sfmap.gz\": file not found; searched: "}, true},
+       "albedo_W_m2 = -1.0",
+       {"\"albedo_W_m2\" = -1: must be in [0, 2000)"},
+       true},
+      {"map file missing",
+       prp_map("no-such-map.sfmap.gz"),
+       "olr_map = \"no-such-map.sfmap.gz\"",
+       {"forces[1] (prp.spherical.optical): \"olr_map\" = \"no-such-map.sfmap.gz\": file not found; searched: "},
+       true},
       {"map file is a directory", prp_map("."), "olr_map = \".\"", {"\"olr_map\" = \".\": file not found"}, true},
-      {"map file truncated gzip", prp_map("truncated.sfmap.gz"), "olr_map = \"truncated.sfmap.gz\"",
-       {"\"olr_map\" = \"truncated.sfmap.gz\": ", "truncated.sfmap.gz: corrupt or truncated gzip stream"}, true},
-      {"map file too short", prp_map("short.sfmap"), "olr_map = \"short.sfmap\"",
-       {"short.sfmap: file too short for the 256-byte header"}, true},
-      {"map file not a map", prp_map("text.sfmap"), "olr_map = \"text.sfmap\"",
-       {"text.sfmap: not a sailforce map (magic \"SAILFMAP\" missing)"}, true},
-      {"map payload truncated", prp_map("cut.sfmap"), "olr_map = \"cut.sfmap\"",
-       {"cut.sfmap: wrong dimensions: payload has "}, true},
-      {"unknown attitude key", [](Toml& t) { t.attitude = "[attitude]\nlaw = \"sun-pointing\"\ncone_deg = 10.0\n"; },
-       "cone_deg = 10.0", {"attitude: \"cone_deg\" = 10: unknown key"}, true},
+      {"map file truncated gzip",
+       prp_map("truncated.sfmap.gz"),
+       "olr_map = \"truncated.sfmap.gz\"",
+       {"\"olr_map\" = \"truncated.sfmap.gz\": ", "truncated.sfmap.gz: corrupt or truncated gzip stream"},
+       true},
+      {"map file too short",
+       prp_map("short.sfmap"),
+       "olr_map = \"short.sfmap\"",
+       {"short.sfmap: file too short for the 256-byte header"},
+       true},
+      {"map file not a map",
+       prp_map("text.sfmap"),
+       "olr_map = \"text.sfmap\"",
+       {"text.sfmap: not a sailforce map (magic \"SAILFMAP\" missing)"},
+       true},
+      {"map payload truncated",
+       prp_map("cut.sfmap"),
+       "olr_map = \"cut.sfmap\"",
+       {"cut.sfmap: wrong dimensions: payload has "},
+       true},
+      {"unknown attitude key",
+       [](Toml& t) { t.attitude = "[attitude]\nlaw = \"sun-pointing\"\ncone_deg = 10.0\n"; },
+       "cone_deg = 10.0",
+       {"attitude: \"cone_deg\" = 10: unknown key"},
+       true},
       // --- issue 12: names used as the output folder (results/<name>) must be one path component
-      {"name ..", [](Toml& t) { t.top = "name = \"..\"\n"; }, "name = \"..\"",
+      {"name ..",
+       [](Toml& t) { t.top = "name = \"..\"\n"; },
+       "name = \"..\"",
        {"\"name\" = \"..\": cannot be the output folder name results/<name>: \"..\" names a folder"}},
-      {"name .", [](Toml& t) { t.top = "name = \".\"\n"; }, "name = \".\"", {"\"name\" = \".\": cannot be the output folder"}},
-      {"name ../x", [](Toml& t) { t.top = "name = \"../x\"\n"; }, "name = \"../x\"",
+      {"name .",
+       [](Toml& t) { t.top = "name = \".\"\n"; },
+       "name = \".\"",
+       {"\"name\" = \".\": cannot be the output folder"}},
+      {"name ../x",
+       [](Toml& t) { t.top = "name = \"../x\"\n"; },
+       "name = \"../x\"",
        {"\"name\" = \"../x\": cannot be the output folder name", "path separator ('/')"}},
       {"name a/b", [](Toml& t) { t.top = "name = \"a/b\"\n"; }, "name = \"a/b\"", {"path separator ('/')"}},
       {"name /abs", [](Toml& t) { t.top = "name = \"/tmp/x\"\n"; }, "name = \"/tmp/x\"", {"path separator ('/')"}},
       {"name with a backslash", [](Toml& t) { t.top = "name = 'a\\b'\n"; }, "name = 'a\\b'", {"path separator ('\\')"}},
-      {"empty name", [](Toml& t) { t.top = "name = \"\"\n"; }, "name = \"\"", {"\"name\" = \"\": cannot be the output folder name", "it is empty"}},
-      {"name with a newline", [](Toml& t) { t.top = "name = \"a\\nb\"\n"; }, "name = \"a\\nb\"",
+      {"empty name",
+       [](Toml& t) { t.top = "name = \"\"\n"; },
+       "name = \"\"",
+       {"\"name\" = \"\": cannot be the output folder name", "it is empty"}},
+      {"name with a newline",
+       [](Toml& t) { t.top = "name = \"a\\nb\"\n"; },
+       "name = \"a\\nb\"",
        {"\"name\" = \"a\\nb\": cannot be the output folder name", "control character (0x0a)"}},
-      {"name with a bell", [](Toml& t) { t.top = "name = \"a\\u0007\"\n"; }, "name = \"a\\u0007\"", {"control character (0x07)"}},
-      {"name with DEL", [](Toml& t) { t.top = "name = \"a\\u007f\"\n"; }, "name = \"a\\u007f\"", {"control character (0x7f)"}},
-      {"name of 201 bytes", [](Toml& t) { t.top = "name = \"" + std::string(201, 'n') + "\"\n"; },
-       "name = \"" + std::string(201, 'n') + "\"", {"longer than 200 bytes (201)"}},
+      {"name with a bell",
+       [](Toml& t) { t.top = "name = \"a\\u0007\"\n"; },
+       "name = \"a\\u0007\"",
+       {"control character (0x07)"}},
+      {"name with DEL",
+       [](Toml& t) { t.top = "name = \"a\\u007f\"\n"; },
+       "name = \"a\\u007f\"",
+       {"control character (0x7f)"}},
+      {"name of 201 bytes",
+       [](Toml& t) { t.top = "name = \"" + std::string(201, 'n') + "\"\n"; },
+       "name = \"" + std::string(201, 'n') + "\"",
+       {"longer than 200 bytes (201)"}},
       {"name not a string", [](Toml& t) { t.top = "name = 5\n"; }, "name = 5", {"\"name\" = 5: must be a string"}},
       // --- issue 12: strings written into the OEM header: one line, not empty
       {"spacecraft name injecting an OEM line",
        [](Toml& t) { t.spacecraft = "[spacecraft]\nname = \"sail\\nREF_FRAME = ITRF\"\n"; },
        "name = \"sail\\nREF_FRAME = ITRF\"",
-       {"spacecraft: \"name\" = \"sail\\nREF_FRAME = ITRF\": cannot be the OEM OBJECT_NAME", "control character (0x0a)"}},
-      {"spacecraft name with CR", [](Toml& t) { t.spacecraft = "[spacecraft]\nname = \"sail\\r\"\n"; }, "name = \"sail\\r\"",
+       {"spacecraft: \"name\" = \"sail\\nREF_FRAME = ITRF\": cannot be the OEM OBJECT_NAME",
+        "control character (0x0a)"}},
+      {"spacecraft name with CR",
+       [](Toml& t) { t.spacecraft = "[spacecraft]\nname = \"sail\\r\"\n"; },
+       "name = \"sail\\r\"",
        {"spacecraft: \"name\" = \"sail\\r\": cannot be the OEM OBJECT_NAME", "(0x0d)"}},
-      {"spacecraft name with a tab", [](Toml& t) { t.spacecraft = "[spacecraft]\nname = \"a\\tb\"\n"; }, "name = \"a\\tb\"",
+      {"spacecraft name with a tab",
+       [](Toml& t) { t.spacecraft = "[spacecraft]\nname = \"a\\tb\"\n"; },
+       "name = \"a\\tb\"",
        {"(0x09)"}},
-      {"empty spacecraft name", [](Toml& t) { t.spacecraft = "[spacecraft]\nname = \"\"\n"; }, "name = \"\"",
+      {"empty spacecraft name",
+       [](Toml& t) { t.spacecraft = "[spacecraft]\nname = \"\"\n"; },
+       "name = \"\"",
        {"spacecraft: \"name\" = \"\": must not be empty (it is the OEM OBJECT_NAME)"}},
-      {"spacecraft name of 201 bytes", [](Toml& t) { t.spacecraft = "[spacecraft]\nname = \"" + std::string(201, 's') + "\"\n"; },
-       "name = \"" + std::string(201, 's') + "\"", {"spacecraft: \"name\" = ", "longer than 200 bytes (201)"}},
-      {"spacecraft name not a string", [](Toml& t) { t.spacecraft = "[spacecraft]\nname = [1]\n"; }, "name = [1]",
+      {"spacecraft name of 201 bytes",
+       [](Toml& t) { t.spacecraft = "[spacecraft]\nname = \"" + std::string(201, 's') + "\"\n"; },
+       "name = \"" + std::string(201, 's') + "\"",
+       {"spacecraft: \"name\" = ", "longer than 200 bytes (201)"}},
+      {"spacecraft name not a string",
+       [](Toml& t) { t.spacecraft = "[spacecraft]\nname = [1]\n"; },
+       "name = [1]",
        {"\"name\" = [1]: must be a string"}},
-      {"model name with a newline", [](Toml& t) { t.forces = "[[forces]]\nmodel = \"gravity\\nx\"\n"; },
-       "model = \"gravity\\nx\"", {"forces[0]: \"model\" = \"gravity\\nx\": is not a model name", "(0x0a)"}},
-      {"description not a string", [](Toml& t) { t.top += "description = 3\n"; }, "description = 3",
+      {"model name with a newline",
+       [](Toml& t) { t.forces = "[[forces]]\nmodel = \"gravity\\nx\"\n"; },
+       "model = \"gravity\\nx\"",
+       {"forces[0]: \"model\" = \"gravity\\nx\": is not a model name", "(0x0a)"}},
+      {"description not a string",
+       [](Toml& t) { t.top += "description = 3\n"; },
+       "description = 3",
        {"\"description\" = 3: must be a string"}},
       // --- issue 12: Cartesian states without elements; vector keys of any scale
-      {"zero velocity", [](Toml& t) { t.orbit = "[orbit]\nposition_km = [7000.0, 0.0, 0.0]\nvelocity_km_s = [0.0, 0.0, 0.0]\n"; },
+      {"zero velocity",
+       [](Toml& t) { t.orbit = "[orbit]\nposition_km = [7000.0, 0.0, 0.0]\nvelocity_km_s = [0.0, 0.0, 0.0]\n"; },
        "velocity_km_s = [0.0, 0.0, 0.0]",
        {"orbit: \"velocity_km_s\" = [0, 0, 0]: the state gives no orbit: ", "rectilinear motion"}},
-      {"rectilinear velocity", [](Toml& t) { t.orbit = "[orbit]\nposition_km = [7000.0, 0.0, 0.0]\nvelocity_km_s = [7.5, 0.0, 0.0]\n"; },
-       "velocity_km_s = [7.5, 0.0, 0.0]", {"orbit: \"velocity_km_s\" = [7.5, 0, 0]: the state gives no orbit: ", "rectilinear"}},
-      {"radial inward velocity", [](Toml& t) { t.orbit = "[orbit]\nposition_km = [0.0, 0.0, 7000.0]\nvelocity_km_s = [0.0, 0.0, -3.0]\n"; },
-       "velocity_km_s = [0.0, 0.0, -3.0]", {"\"velocity_km_s\" = [0, 0, -3]: the state gives no orbit"}},
+      {"rectilinear velocity",
+       [](Toml& t) { t.orbit = "[orbit]\nposition_km = [7000.0, 0.0, 0.0]\nvelocity_km_s = [7.5, 0.0, 0.0]\n"; },
+       "velocity_km_s = [7.5, 0.0, 0.0]",
+       {"orbit: \"velocity_km_s\" = [7.5, 0, 0]: the state gives no orbit: ", "rectilinear"}},
+      {"radial inward velocity",
+       [](Toml& t) { t.orbit = "[orbit]\nposition_km = [0.0, 0.0, 7000.0]\nvelocity_km_s = [0.0, 0.0, -3.0]\n"; },
+       "velocity_km_s = [0.0, 0.0, -3.0]",
+       {"\"velocity_km_s\" = [0, 0, -3]: the state gives no orbit"}},
       {"position 1e200 km (|r|^2 overflows)",
        [](Toml& t) { t.orbit = "[orbit]\nposition_km = [1e200, 0.0, 0.0]\nvelocity_km_s = [0.0, 7.5, 0.0]\n"; },
-       "position_km = [1e200, 0.0, 0.0]", {"\"position_km\" = [1e+200, 0, 0]: must be within 1e8 km"}},
+       "position_km = [1e200, 0.0, 0.0]",
+       {"\"position_km\" = [1e+200, 0, 0]: must be within 1e8 km"}},
       {"position 1e-200 km (|r|^2 underflows)",
        [](Toml& t) { t.orbit = "[orbit]\nposition_km = [1e-200, 0.0, 0.0]\nvelocity_km_s = [0.0, 7.5, 0.0]\n"; },
-       "position_km = [1e-200, 0.0, 0.0]", {"\"position_km\" = [1e-200, 0, 0]: must be above the Earth's surface"}},
-      {"velocity 1e200 km/s", [](Toml& t) { t.orbit = "[orbit]\nposition_km = [7000.0, 0.0, 0.0]\nvelocity_km_s = [0.0, 1e200, 1e200]\n"; },
-       "velocity_km_s = [0.0, 1e200, 1e200]", {"\"velocity_km_s\" = [0, 1e+200, 1e+200]: must be below the speed of light"}},
-      {"zero normal", [](Toml& t) { t.attitude = "[attitude]\nlaw = \"fixed-inertial\"\nnormal = [0.0, 0.0, 0.0]\n"; },
-       "normal = [0.0, 0.0, 0.0]", {"attitude: \"normal\" = [0, 0, 0]: must be a non-zero vector"}, true},
-      {"negative zero normal", [](Toml& t) { t.attitude = "[attitude]\nlaw = \"fixed-inertial\"\nnormal = [-0.0, 0.0, -0.0]\n"; },
-       "normal = [-0.0, 0.0, -0.0]", {"\"normal\" = [-0, 0, -0]: must be a non-zero vector"}, true},
-      {"subnormal-only normal", [](Toml& t) { t.attitude = "[attitude]\nlaw = \"fixed-inertial\"\nnormal = [4.9e-324, 0.0, 1e-310]\n"; },
-       "normal = [4.9e-324, 0.0, 1e-310]", {"attitude: \"normal\" = [5e-324, 0, 1e-310]: ", "subnormal"}, true},
-      {"infinite normal", [](Toml& t) { t.attitude = "[attitude]\nlaw = \"fixed-inertial\"\nnormal = [inf, 0.0, 0.0]\n"; },
-       "normal = [inf, 0.0, 0.0]", {"\"normal\" = [inf, 0, 0]: must contain finite numbers"}, true},
-      {"nan normal", [](Toml& t) { t.attitude = "[attitude]\nlaw = \"fixed-inertial\"\nnormal = [nan, 1.0, 0.0]\n"; },
-       "normal = [nan, 1.0, 0.0]", {"\"normal\" = [nan, 1, 0]: must contain finite numbers"}, true},
-      {"2-vector normal", [](Toml& t) { t.attitude = "[attitude]\nlaw = \"fixed-inertial\"\nnormal = [1.0, 0.0]\n"; },
-       "normal = [1.0, 0.0]", {"\"normal\" = [1, 0]: must be an array of 3 numbers"}, true},
+       "position_km = [1e-200, 0.0, 0.0]",
+       {"\"position_km\" = [1e-200, 0, 0]: must be above the Earth's surface"}},
+      {"velocity 1e200 km/s",
+       [](Toml& t) { t.orbit = "[orbit]\nposition_km = [7000.0, 0.0, 0.0]\nvelocity_km_s = [0.0, 1e200, 1e200]\n"; },
+       "velocity_km_s = [0.0, 1e200, 1e200]",
+       {"\"velocity_km_s\" = [0, 1e+200, 1e+200]: must be below the speed of light"}},
+      {"zero normal",
+       [](Toml& t) { t.attitude = "[attitude]\nlaw = \"fixed-inertial\"\nnormal = [0.0, 0.0, 0.0]\n"; },
+       "normal = [0.0, 0.0, 0.0]",
+       {"attitude: \"normal\" = [0, 0, 0]: must be a non-zero vector"},
+       true},
+      {"negative zero normal",
+       [](Toml& t) { t.attitude = "[attitude]\nlaw = \"fixed-inertial\"\nnormal = [-0.0, 0.0, -0.0]\n"; },
+       "normal = [-0.0, 0.0, -0.0]",
+       {"\"normal\" = [-0, 0, -0]: must be a non-zero vector"},
+       true},
+      {"subnormal-only normal",
+       [](Toml& t) { t.attitude = "[attitude]\nlaw = \"fixed-inertial\"\nnormal = [4.9e-324, 0.0, 1e-310]\n"; },
+       "normal = [4.9e-324, 0.0, 1e-310]",
+       {"attitude: \"normal\" = [5e-324, 0, 1e-310]: ", "subnormal"},
+       true},
+      {"infinite normal",
+       [](Toml& t) { t.attitude = "[attitude]\nlaw = \"fixed-inertial\"\nnormal = [inf, 0.0, 0.0]\n"; },
+       "normal = [inf, 0.0, 0.0]",
+       {"\"normal\" = [inf, 0, 0]: must contain finite numbers"},
+       true},
+      {"nan normal",
+       [](Toml& t) { t.attitude = "[attitude]\nlaw = \"fixed-inertial\"\nnormal = [nan, 1.0, 0.0]\n"; },
+       "normal = [nan, 1.0, 0.0]",
+       {"\"normal\" = [nan, 1, 0]: must contain finite numbers"},
+       true},
+      {"2-vector normal",
+       [](Toml& t) { t.attitude = "[attitude]\nlaw = \"fixed-inertial\"\nnormal = [1.0, 0.0]\n"; },
+       "normal = [1.0, 0.0]",
+       {"\"normal\" = [1, 0]: must be an array of 3 numbers"},
+       true},
       // No plugin provides this model (`drag` does exist: plugins/drag).
-      {"unknown model with valid list", [](Toml& t) { t.forces = "[[forces]]\nmodel = \"drag.jacchia\"\n"; },
+      {"unknown model with valid list",
+       [](Toml& t) { t.forces = "[[forces]]\nmodel = \"drag.jacchia\"\n"; },
        "model = \"drag.jacchia\"",
        {"\"model\" = \"drag.jacchia\": unknown model; available: ", "gravity", "prp.spherical.ideal",
         "prp.spherical.optical", "srp.optical"},
@@ -551,7 +781,8 @@ std::vector<BadInput> bad_inputs(const fs::path& dir) {
 // Data files of the map cases, made from the shipped OLR map: truncated gzip, a short file, a
 // text file, and a decompressed map with its payload cut.
 void write_bad_maps(const fs::path& dir) {
-  const fs::path shipped = fs::path(SAILFORCE_SOURCE_DIR) / "share" / "maps" / "ceres_syn1deg_ed4a_olr_monthly_1deg.sfmap.gz";
+  const fs::path shipped =
+      fs::path(SAILFORCE_SOURCE_DIR) / "share" / "maps" / "ceres_syn1deg_ed4a_olr_monthly_1deg.sfmap.gz";
   std::ifstream in(shipped, std::ios::binary);
   std::ostringstream buf;
   buf << in.rdbuf();
@@ -562,7 +793,9 @@ void write_bad_maps(const fs::path& dir) {
   std::ofstream(dir / "text.sfmap", std::ios::binary) << std::string(300, 'x');
   // A valid 1 x 1 annual float32 header (share/maps/README.md) with 2 of its 4 payload bytes.
   std::string h(256, '\0');
-  auto u32 = [&](std::size_t at, std::uint32_t v) { for (int i = 0; i < 4; ++i) h[at + i] = static_cast<char>(v >> (8 * i)); };
+  auto u32 = [&](std::size_t at, std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) h[at + i] = static_cast<char>(v >> (8 * i));
+  };
   auto f64 = [&](std::size_t at, double v) {
     std::uint64_t u;
     std::memcpy(&u, &v, 8);
@@ -643,7 +876,8 @@ TEST_F(ScenarioErrors, ModelListedTwiceNamesBothTablesLines) {
   // The same model twice (adjacent or apart, with or without other keys): refused at the later table.
   const std::vector<std::string> forces = {
       "[[forces]]\nmodel = \"gravity\"\n\n[[forces]]\nmodel = \"gravity\"\n",
-      "[[forces]]\nmodel = \"gravity\"\n\n[[forces]]\nmodel = \"srp.optical\"\n\n[[forces]]\nmodel = \"gravity\"\nzonal_degree = 2\n",
+      "[[forces]]\nmodel = \"gravity\"\n\n[[forces]]\nmodel = \"srp.optical\"\n\n[[forces]]\nmodel = "
+      "\"gravity\"\nzonal_degree = 2\n",
       "[[forces]]\nmodel = \"gravity\"\n\n[[forces]]\nmodel = \"srp.optical\"\n\n[[forces]]\nmodel = \"srp.optical\"\n",
   };
   const std::vector<std::string> twice = {"gravity", "gravity", "srp.optical"};

@@ -130,7 +130,7 @@ class TwoBody : public ::testing::TestWithParam<std::string> {
                        bool shadow_events = false) {
     sailforce::host::EnvironmentSettings env;
     env.shadow = shadow_events ? "conical" : "none";
-    
+
     sailforce::host::Dynamics dyn(forces_, law_, env, kTt0_s, 69.184, duration_s);
     sailforce::host::PropagationSettings s;
     s.integrator = integrator;
@@ -169,8 +169,8 @@ TEST_P(TwoBody, EnergyAndAngularMomentumConservedOverTenDays) {
   auto check = [&](const State& x) {
     max_de = std::max(max_de, std::abs(energy(x) - e0) / std::abs(e0));
     const auto h = angular_momentum(x);
-    const double dh = std::sqrt((h[0] - h0[0]) * (h[0] - h0[0]) + (h[1] - h0[1]) * (h[1] - h0[1]) +
-                                (h[2] - h0[2]) * (h[2] - h0[2]));
+    const double dh =
+        std::sqrt((h[0] - h0[0]) * (h[0] - h0[0]) + (h[1] - h0[1]) * (h[1] - h0[1]) + (h[2] - h0[2]) * (h[2] - h0[2]));
     max_dh = std::max(max_dh, dh / h0n);
   };
   for (const auto& x : tr.x) check(x);
@@ -230,9 +230,9 @@ TEST_P(TwoBody, DenseOutputMatchesAnalyticKeplerOverOneDay) {
   for (std::size_t k = 0; k < tr.x.size(); ++k) {
     const State ref = kepler_state(kLeo, tr.t_s[k]);
     max_err = std::max(max_err, position_error_m(tr.x[k], ref));
-    const double dv = std::sqrt((tr.x[k][3] - ref[3]) * (tr.x[k][3] - ref[3]) +
-                                (tr.x[k][4] - ref[4]) * (tr.x[k][4] - ref[4]) +
-                                (tr.x[k][5] - ref[5]) * (tr.x[k][5] - ref[5]));
+    const double dv =
+        std::sqrt((tr.x[k][3] - ref[3]) * (tr.x[k][3] - ref[3]) + (tr.x[k][4] - ref[4]) * (tr.x[k][4] - ref[4]) +
+                  (tr.x[k][5] - ref[5]) * (tr.x[k][5] - ref[5]));
     max_verr = std::max(max_verr, dv);
   }
   EXPECT_LE(max_err, 1.0) << GetParam();

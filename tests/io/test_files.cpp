@@ -16,22 +16,22 @@ using sailforce::io::FileError;
 
 namespace {
 
-fs::path fresh_dir(const std::string &name) {
+fs::path fresh_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("sailforce_io_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
 }
 
-std::string slurp(const fs::path &p) {
+std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
-std::string message_of(const std::function<void()> &f) {
+std::string message_of(const std::function<void()>& f) {
   try {
     f();
-  } catch (const FileError &e) {
+  } catch (const FileError& e) {
     return e.what();
   }
   return "";
@@ -132,7 +132,7 @@ TEST(IoFiles, DirLockIsExclusiveAcrossProcesses) {
       try {
         sailforce::io::DirLock again(d);
         _exit(0);
-      } catch (const FileError &e) {
+      } catch (const FileError& e) {
         _exit(std::string(e.what()).find("in use") != std::string::npos ? 7 : 1);
       }
     }

@@ -15,19 +15,17 @@ using sailforce::io::FileError;
 
 namespace {
 
-fs::path fresh(const std::string &name) {
-  const fs::path d =
-      fs::temp_directory_path() /
-      ("sailforce_io_folders_" + name + "_" + std::to_string(::getpid()));
+fs::path fresh(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("sailforce_io_folders_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(d);
   fs::create_directories(d);
   return d;
 }
 
-std::string message_of(const fs::path &dir) {
+std::string message_of(const fs::path& dir) {
   try {
     ensure_writable_dir(dir);
-  } catch (const FileError &e) {
+  } catch (const FileError& e) {
     return e.what();
   }
   return "";
@@ -38,8 +36,8 @@ TEST(EnsureWritableDir, CreatesMissingFoldersAndLeavesNoProbe) {
   const fs::path out = d / "a" / "b";
   ensure_writable_dir(out);
   EXPECT_TRUE(fs::is_directory(out));
-  EXPECT_TRUE(fs::is_empty(out)); // the probe file is gone
-  ensure_writable_dir(out);       // an existing folder is fine
+  EXPECT_TRUE(fs::is_empty(out));  // the probe file is gone
+  ensure_writable_dir(out);        // an existing folder is fine
   fs::remove_all(d);
 }
 
@@ -52,13 +50,12 @@ TEST(EnsureWritableDir, RefusesAFileAndAFolderUnderAFile) {
   const std::string m2 = message_of(d / "plain" / "sub");
   EXPECT_NE(m2.find((d / "plain" / "sub").string()), std::string::npos) << m2;
   EXPECT_NE(m2.find("cannot be"), std::string::npos) << m2;
-  EXPECT_EQ(std::ifstream(d / "plain").get(), 'x'); // untouched
+  EXPECT_EQ(std::ifstream(d / "plain").get(), 'x');  // untouched
   fs::remove_all(d);
 }
 
 TEST(EnsureWritableDir, RefusesAReadOnlyFolder) {
-  if (::geteuid() == 0)
-    GTEST_SKIP() << "root writes into read-only folders";
+  if (::geteuid() == 0) GTEST_SKIP() << "root writes into read-only folders";
   const fs::path d = fresh("readonly");
   fs::create_directories(d / "ro");
   ::chmod((d / "ro").c_str(), 0555);
@@ -68,4 +65,4 @@ TEST(EnsureWritableDir, RefusesAReadOnlyFolder) {
   fs::remove_all(d);
 }
 
-} // namespace
+}  // namespace

@@ -6,9 +6,9 @@
 using namespace sailforce::io;
 
 TEST(IoNames, OnePathComponentOnly) {
-  for (const char *ok : {"acs3-orbit-raising", "x y", "Ünïcode", "a.b", "...", "x'; touch PWNED; echo '"})
+  for (const char* ok : {"acs3-orbit-raising", "x y", "Ünïcode", "a.b", "...", "x'; touch PWNED; echo '"})
     EXPECT_FALSE(file_component_problem(ok)) << ok;
-  for (const char *bad : {"", ".", "..", "../x", "a/b", "/abs", "a\\b", "line\nbreak", "tab\t", "cr\r", "\x7f"})
+  for (const char* bad : {"", ".", "..", "../x", "a/b", "/abs", "a\\b", "line\nbreak", "tab\t", "cr\r", "\x7f"})
     EXPECT_TRUE(file_component_problem(bad)) << bad;
   EXPECT_TRUE(file_component_problem(std::string(201, 'a')));
   EXPECT_TRUE(file_component_problem(std::string("nul\0x", 5)));

@@ -3,9 +3,9 @@
 // Each must be refused before dlopen() sees it (stage "file check", a message naming the file and
 // what is wrong with the values), and must not stop the good plugins from loading. Without the
 // check, the truncated copies kill the process with SIGBUS inside dlopen().
+#include <sailforce/plugin_abi.h>
 #include <sailforce/host/elf_check.hpp>
 #include <sailforce/host/registry.hpp>
-#include <sailforce/plugin_abi.h>
 
 #include <damaged_elf.hpp>
 

@@ -1,8 +1,8 @@
 // The plugin host against real modules: the shipped gravity plugin and the deliberately broken
 // plugins of tests/bad_plugins. Each refusal must name the file, the stage, expected and found,
 // and must not stop the other files from loading.
-#include <sailforce/host/registry.hpp>
 #include <sailforce/plugin_abi.h>
+#include <sailforce/host/registry.hpp>
 
 #include <gtest/gtest.h>
 

@@ -26,8 +26,8 @@ using namespace sailforce;
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
-constexpr double kAc = 4.5e-5;                       // m/s²
-constexpr double kR715 = kEarthRadius_m + 715e3;     // m
+constexpr double kAc = 4.5e-5;                    // m/s²
+constexpr double kR715 = kEarthRadius_m + 715e3;  // m
 
 Vector3d unit_at(double lat_deg, double lon_deg) {
   const double la = lat_deg * kDegToRad, lo = lon_deg * kDegToRad;
@@ -55,9 +55,9 @@ Vector3d integrand(const radiation::OpticalSail& sail, const Vector3d& n, const 
   const Vector3d n_ill = front ? n : Vector3d(-n);
   const double ct = std::abs(ln);
   const double e = sail.front.emissivity + sail.back.emissivity;
-  const double kappa = e > 0 ? (sail.front.emissivity * sail.front.non_lambertian -
-                                sail.back.emissivity * sail.back.non_lambertian) / e
-                             : 0.0;
+  const double kappa =
+      e > 0 ? (sail.front.emissivity * sail.front.non_lambertian - sail.back.emissivity * sail.back.non_lambertian) / e
+            : 0.0;
   return (1 + f.reflectivity * f.specular_fraction) * ct * ct * n_ill +
          (1 - f.specular_fraction) * f.reflectivity * f.non_lambertian * ct * n_ill +
          (1 - f.reflectivity) * kappa * ct * n + (1 - f.reflectivity * f.specular_fraction) * ct * (l - ct * n_ill);
@@ -263,7 +263,8 @@ TEST(GriddedPrp, ErrorDecreasesWithResolutionAndDefaultMeets1e4OnSmoothMaps) {
     return 240 + 40 * std::cos(2 * la * kDegToRad) + 15 * std::sin(la * kDegToRad) * std::cos(lo * kDegToRad - 0.5);
   });
   const earth::EarthMap alb = make_map("albedo", 180, 360, 1, [](int, double la, double lo) {
-    return 0.3 + 0.2 * std::pow(std::sin(la * kDegToRad), 2) + 0.05 * std::cos(3 * lo * kDegToRad) * std::cos(la * kDegToRad);
+    return 0.3 + 0.2 * std::pow(std::sin(la * kDegToRad), 2) +
+           0.05 * std::cos(3 * lo * kDegToRad) * std::cos(la * kDegToRad);
   });
   const earth::PairedMonthMap polr(olr, earth::SpatialInterpolation::kBilinear),
       palb(alb, earth::SpatialInterpolation::kBilinear);
@@ -281,7 +282,8 @@ TEST(GriddedPrp, ErrorDecreasesWithResolutionAndDefaultMeets1e4OnSmoothMaps) {
         const Vector3d ref = earth::gridded_prp(kR715 * rh, n, f.response, kAc, ex, fine).acceleration_mps2;
         const auto err = [&](const earth::GriddedQuadrature& q) {
           return std::abs(earth::gridded_prp(kR715 * rh, n, f.response, kAc, ex, q).acceleration_mps2.norm() -
-                          ref.norm()) / ref.norm();
+                          ref.norm()) /
+                 ref.norm();
         };
         worst_default = std::max(worst_default, err(def));
         worst_coarse = std::max(worst_coarse, err(coarse));
@@ -316,9 +318,8 @@ TEST(GriddedPrp, MirrorAndRotationSymmetries) {
 
   // Rotation about the pole, non-zonal map: positions, attitude and Sun turned by Rz(θ) in GCRF,
   // and the Earth turned with them (rot_itrf_from_gcrf · Rz(θ)ᵀ), gives Rz(θ) a.
-  const earth::EarthMap olr2 = make_map("olr", 36, 72, 1, [](int, double la, double lo) {
-    return 200 + la + 30 * std::sin(lo * kDegToRad);
-  });
+  const earth::EarthMap olr2 =
+      make_map("olr", 36, 72, 1, [](int, double la, double lo) { return 200 + la + 30 * std::sin(lo * kDegToRad); });
   const earth::PairedMonthMap polr2(olr2, earth::SpatialInterpolation::kBilinear);
   const Matrix3d earth0 = rot_z(0.4);
   const Matrix3d turn = rot_z(1.1);
@@ -367,7 +368,8 @@ TEST(GriddedPrp, RejectsPositionInsideTheEarthAndBadResolutions) {
   EXPECT_THROW(earth::GriddedQuadrature({0, 32}), std::invalid_argument);
   EXPECT_THROW(earth::GriddedQuadrature({16, 2}), std::invalid_argument);
   // No source at all: zero, not NaN.
-  const Vector3d a = earth::gridded_prp(Vector3d(kR715, 0, 0), Vector3d::UnitX(), f.response, kAc, ex, q).acceleration_mps2;
+  const Vector3d a =
+      earth::gridded_prp(Vector3d(kR715, 0, 0), Vector3d::UnitX(), f.response, kAc, ex, q).acceleration_mps2;
   EXPECT_EQ(a, Vector3d::Zero());
 }
 

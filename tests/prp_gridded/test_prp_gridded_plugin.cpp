@@ -110,7 +110,7 @@ TEST_F(PrpGriddedPlugin, DefaultsEvaluateFiniteValuesWithDiagnostics) {
     const EvalContext ctx = eval_context(r, n);
     const Vector3d a = m->acceleration_gcrf_mps2(ctx);
     EXPECT_TRUE(a.allFinite());
-    EXPECT_GT(a.norm(), 1e-8);   // ≈ 0.1–0.4 of a_c at 715 km
+    EXPECT_GT(a.norm(), 1e-8);  // ≈ 0.1–0.4 of a_c at 715 km
     EXPECT_LT(a.norm(), 4.5e-5);
     EXPECT_EQ(m->acceleration_gcrf_mps2(ctx), a);  // same context, same result
     MapSink d;
@@ -128,7 +128,8 @@ TEST_F(PrpGriddedPlugin, DefaultsEvaluateFiniteValuesWithDiagnostics) {
 // Settings wiring (a_c, optics, map keys, albedo switch) against Eq. 18: a uniform OLR map written
 // to the scenario directory, albedo off.
 TEST_F(PrpGriddedPlugin, UniformUserMapMatchesEq18) {
-  const earth::EarthMap olr(earth::global_grid_header("olr", "W/m^2", 18, 36, 12), std::vector<double>(18 * 36 * 12, 250.0));
+  const earth::EarthMap olr(earth::global_grid_header("olr", "W/m^2", 18, 36, 12),
+                            std::vector<double>(18 * 36 * 12, 250.0));
   olr.save((dir_ / "flat_olr.sfmap.gz").string());
   ConfigNode cfg = table();
   cfg.set("olr_map", ConfigNode::string("flat_olr.sfmap.gz"));
@@ -136,7 +137,8 @@ TEST_F(PrpGriddedPlugin, UniformUserMapMatchesEq18) {
   const host::ModelPtr m = create(cfg);
   const Vector3d r = (kEarthRadius_m + 715e3) * Vector3d(0.5, -0.1, 0.8).normalized();
   const auto sail = radiation::optical_preset("acs3");
-  for (const Vector3d& n : {Vector3d(0.1, 0.2, 0.97).normalized(), Vector3d(1.0, 0.0, 0.0), Vector3d(-0.3, 0.9, -0.2).normalized()}) {
+  for (const Vector3d& n :
+       {Vector3d(0.1, 0.2, 0.97).normalized(), Vector3d(1.0, 0.0, 0.0), Vector3d(-0.3, 0.9, -0.2).normalized()}) {
     const Vector3d a = m->acceleration_gcrf_mps2(eval_context(r, n));
     const Vector3d b = radiation::spherical_prp(r, n, sail, 250.0, 4.5e-5).acceleration_mps2;
     EXPECT_LT((a - b).norm() / b.norm(), 1e-6);

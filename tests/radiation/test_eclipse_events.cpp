@@ -30,14 +30,14 @@ struct Orbit {
 Orbit circular(double a) { return {a, std::sqrt(kMu / (a * a * a))}; }
 Vector3d sun(double beta_rad) { return kAu * Vector3d(std::cos(beta_rad), 0, std::sin(beta_rad)); }
 
-std::vector<sailforce::radiation::EclipseEvent> locate(const Orbit &o, double beta, double span_s, double step_s) {
+std::vector<sailforce::radiation::EclipseEvent> locate(const Orbit& o, double beta, double span_s, double step_s) {
   EclipseLocator loc([&](double) { return sun(beta); });
   for (double t = 0; t <= span_s + 1e-9; t += step_s) loc.add_sample(t, o.r(t), o.v(t));
   return loc.events();
 }
 
 // Sign changes of g along the exact orbit, every 0.01 s.
-std::vector<double> brute_force_crossings(const Orbit &o, double beta, double span_s, bool umbra) {
+std::vector<double> brute_force_crossings(const Orbit& o, double beta, double span_s, bool umbra) {
   auto g = [&](double t) {
     return umbra ? sailforce::radiation::umbra_event_function(o.r(t), sun(beta))
                  : sailforce::radiation::shadow_event_function(o.r(t), sun(beta));
@@ -59,7 +59,7 @@ TEST(EclipseEvents, LocatedTimesMatchABruteForceScanOfTheExactOrbit) {
   const double beta = 0.3, span = 4 * 2 * kPi / o.n;  // four revolutions
   const auto ev = locate(o, beta, span, 60.0);
   std::vector<double> pen, umb;
-  for (const auto &e : ev)
+  for (const auto& e : ev)
     (e.kind == EclipseEventKind::kPenumbraEntry || e.kind == EclipseEventKind::kPenumbraExit ? pen : umb)
         .push_back(e.t_s);
   const auto pen_ref = brute_force_crossings(o, beta, span, false);

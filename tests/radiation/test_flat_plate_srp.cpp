@@ -41,8 +41,8 @@ Vector3d literal_f(const Sail& sail, const Vector3d& n, const Vector3d& l) {
   const Side& f = ln > 0 ? sail.front : sail.back;
   const Vector3d n_ill = ln > 0 ? n : Vector3d(-n);
   const double ct = std::abs(ln);
-  return ((1 + f.r * f.s) * ct * ct + (1 - f.s) * f.r * f.b * ct) * n_ill +
-         (1 - f.r) * kappa_of(sail) * ct * n + (1 - f.r * f.s) * ct * (l - ct * n_ill);
+  return ((1 + f.r * f.s) * ct * ct + (1 - f.s) * f.r * f.b * ct) * n_ill + (1 - f.r) * kappa_of(sail) * ct * n +
+         (1 - f.r * f.s) * ct * (l - ct * n_ill);
 }
 
 rad::OpticalSail to_library(const Sail& s) {
@@ -109,8 +109,7 @@ TEST(FlatPlate, SwappingFacesAndFlippingTheNormalChangesNothing) {
   std::swap(b.front, b.back);
   for (int i = 0; i < 500; ++i) {
     const Vector3d n = random_unit(rng), l = random_unit(rng);
-    EXPECT_LE((rad::flat_plate_response(a, n, l) - rad::flat_plate_response(b, -n, l)).norm(),
-              1e-15);
+    EXPECT_LE((rad::flat_plate_response(a, n, l) - rad::flat_plate_response(b, -n, l)).norm(), 1e-15);
   }
 }
 
@@ -177,8 +176,7 @@ TEST(Srp, IsRotationInvariantAndLinearInShadowAndDistanceScale) {
     Vector3d s = random_unit(rng);
     if (s.dot(n) < 0) s = -s;
     const Eigen::Matrix3d q =
-        Eigen::AngleAxisd(3.0 * std::uniform_real_distribution<double>(0, 1)(rng), random_unit(rng))
-            .toRotationMatrix();
+        Eigen::AngleAxisd(3.0 * std::uniform_real_distribution<double>(0, 1)(rng), random_unit(rng)).toRotationMatrix();
     const Vector3d a = rad::srp_acceleration_mps2(resp, 4.5e-5, n, s);
     const Vector3d b = rad::srp_acceleration_mps2(resp, 4.5e-5, q * n, q * s);
     EXPECT_LE((q * a - b).norm(), 5e-15 * 4.5e-5);

@@ -141,8 +141,7 @@ TEST(Shadow, HardAndFractionalFactorsAgreeAwayFromBoundaries) {
     if (i % 2) {
       const Vector3d u = -sun.normalized();
       const Vector3d p = (dir - dir.dot(u) * u).normalized();
-      r = (kEarthRadius_m + alt) * u + std::uniform_real_distribution<double>(0, 1.1)(rng) *
-                                           kEarthRadius_m * p;
+      r = (kEarthRadius_m + alt) * u + std::uniform_real_distribution<double>(0, 1.1)(rng) * kEarthRadius_m * p;
     }
     const ShadowState st = rad::conical_shadow_state(r, sun);
     const double nu = rad::fractional_shadow_factor(r, sun);

@@ -30,8 +30,8 @@ using sailforce::kPi;
 using sailforce::kSolarFlux1Au_wpm2;
 using sailforce::radiation::test::GaussLegendre;
 
-constexpr double kAc = 4.5e-5;      // m/s²
-constexpr double kFlux = 390.0;     // W/m²
+constexpr double kAc = 4.5e-5;   // m/s²
+constexpr double kFlux = 390.0;  // W/m²
 
 // §11 presets {r̃, s, ε, B}, copied from the table.
 struct Side {
@@ -68,8 +68,7 @@ Vector3d element_integrand(const Sail& sail, const Vector3d& n, const Vector3d& 
 // which changes sign at cos ψ0 = n_z cos ζ/(n_x sin ζ), on rings beyond ζ* = atan2(|n_z|, n_x).
 // Split there (ψ0 in ψ, t² substitution beyond ζ*) so each piece is smooth.
 template <class Integrand>
-Vector3d cap_integral(const Vector3d& r_m, const Vector3d& n, double radius_m, int order,
-                      Integrand&& f) {
+Vector3d cap_integral(const Vector3d& r_m, const Vector3d& n, double radius_m, int order, Integrand&& f) {
   const GaussLegendre gl(order);
   const double r = r_m.norm();
   const Vector3d ez = r_m / r;
@@ -111,8 +110,7 @@ Vector3d cap_integral(const Vector3d& r_m, const Vector3d& n, double radius_m, i
 Vector3d reference_prp(const Sail& sail, const Vector3d& r_m, const Vector3d& n, int order = 40) {
   const double s_over_c_sigma = 0.5 * kAc * kFlux / kSolarFlux1Au_wpm2;
   return (s_over_c_sigma / kPi) *
-         cap_integral(r_m, n, kEarthRadius_m, order,
-                      [&](const Vector3d& l) { return element_integrand(sail, n, l); });
+         cap_integral(r_m, n, kEarthRadius_m, order, [&](const Vector3d& l) { return element_integrand(sail, n, l); });
 }
 
 Vector3d random_unit(std::mt19937_64& rng) {
@@ -135,25 +133,23 @@ TEST(SphericalPrp, Eq18MatchesPerElementIntegralForRandomGeometries) {
     const Vector3d n0 = random_unit(rng);
     for (const Vector3d& n : {n0, Vector3d(-n0)}) {
       for (const Sail& sail : {kAcs3, kAcs3Literal}) {
-        const rad::SphericalPrp got =
-            rad::spherical_prp(r, n, rad::optical_preset(sail.name), kFlux, kAc);
+        const rad::SphericalPrp got = rad::spherical_prp(r, n, rad::optical_preset(sail.name), kFlux, kAc);
         const Vector3d ref = reference_prp(sail, r, n);
         const double rel = (got.acceleration_mps2 - ref).norm() / ref.norm();
         worst = std::max(worst, rel);
         ++cases;
         (got.front_in ? front_in : back_in)++;
         if (got.factors.g_fns_out > 0) ++case_b;
-        EXPECT_LE(rel, 1e-8) << sail.name << " altitude " << alt << " m, n·r̂ = "
-                             << n.dot(r.normalized()) << "\n got " << got.acceleration_mps2.transpose()
-                             << "\n ref " << ref.transpose();
+        EXPECT_LE(rel, 1e-8) << sail.name << " altitude " << alt << " m, n·r̂ = " << n.dot(r.normalized()) << "\n got "
+                             << got.acceleration_mps2.transpose() << "\n ref " << ref.transpose();
       }
     }
   }
   EXPECT_GT(front_in, 0);
   EXPECT_GT(back_in, 0);
   EXPECT_GT(case_b, 0);
-  std::printf("[ Eq. 18 vs per-element integral ] %d cases (%d case b), max relative error %.3e\n",
-              cases, case_b, worst);
+  std::printf("[ Eq. 18 vs per-element integral ] %d cases (%d case b), max relative error %.3e\n", cases, case_b,
+              worst);
 }
 
 TEST(SphericalPrp, Eq18MatchesPerElementIntegralAtSpecialAttitudes) {
@@ -167,8 +163,7 @@ TEST(SphericalPrp, Eq18MatchesPerElementIntegralAtSpecialAttitudes) {
     for (double sign : {1.0, -1.0}) {
       const Vector3d n = sign * (std::cos(alpha) * rh + std::sin(alpha) * p);
       for (const Sail& sail : {kAcs3, kAcs3Literal}) {
-        const Vector3d got =
-            rad::spherical_prp(r, n, rad::optical_preset(sail.name), kFlux, kAc).acceleration_mps2;
+        const Vector3d got = rad::spherical_prp(r, n, rad::optical_preset(sail.name), kFlux, kAc).acceleration_mps2;
         const Vector3d ref = reference_prp(sail, r, n);
         EXPECT_LE((got - ref).norm() / ref.norm(), 1e-8) << sail.name << " α⊕ " << alpha;
       }
@@ -191,8 +186,7 @@ TEST(SphericalPrp, PartsPointAlongTheirDirectionsAndSumToTheTotal) {
     EXPECT_LE(std::abs(a.transversal_mps2.dot(n)), 1e-15 * kAc);
     EXPECT_LE(std::abs(a.transversal_mps2.dot(rh.cross(n))), 1e-15 * kAc);
     EXPECT_GE(a.transversal_mps2.dot(rh), 0.0);  // along +d̂, the in-plane part of r̂
-    EXPECT_LE((a.normal_mps2 + a.emission_mps2 + a.transversal_mps2 - a.acceleration_mps2).norm(),
-              1e-15 * kAc);
+    EXPECT_LE((a.normal_mps2 + a.emission_mps2 + a.transversal_mps2 - a.acceleration_mps2).norm(), 1e-15 * kAc);
     EXPECT_NEAR(a.pca_rad(), std::acos(std::abs(n.dot(rh))), 1e-7);
     EXPECT_NEAR(a.view_angle_rad(), std::asin(kEarthRadius_m / r.norm()), 1e-14);
   }
@@ -292,8 +286,7 @@ TEST(SphericalPrp, IsRotationInvariant) {
 TEST(SphericalPrp, RejectsPositionsOnOrBelowTheSurface) {
   const auto sail = rad::optical_preset("acs3");
   const Vector3d n(0, 0, 1);
-  EXPECT_THROW(rad::spherical_prp(Vector3d(kEarthRadius_m, 0, 0), n, sail, kFlux, kAc),
-               std::domain_error);
+  EXPECT_THROW(rad::spherical_prp(Vector3d(kEarthRadius_m, 0, 0), n, sail, kFlux, kAc), std::domain_error);
   EXPECT_THROW(rad::spherical_prp(Vector3d(0, 0, 1e6), n, sail, kFlux, kAc), std::domain_error);
   EXPECT_THROW(rad::ideal_spherical_prp_mps2(Vector3d::Zero(), n, kFlux, kAc), std::domain_error);
 }

@@ -59,9 +59,7 @@ Six sky_quadrature(double h, double alpha, int n) {
       const double u = c * cz - s * sz * std::cos(psi);
       return u * u;
     });
-    const double fnd = gl.integrate(a, b, [&](double psi) {
-      return std::abs(c * cz - s * sz * std::cos(psi));
-    });
+    const double fnd = gl.integrate(a, b, [&](double psi) { return std::abs(c * cz - s * sz * std::cos(psi)); });
     const double ft = gl.integrate(a, b, [&](double psi) {
       const double cp = std::cos(psi);
       return std::abs(c * cz - s * sz * cp) * (c * sz * cp + s * cz);
@@ -157,7 +155,7 @@ Six surface_quadrature(double h_ratio, double alpha, int n) {
   // One ring at view angle ζ: β(ζ), weight dβ = (dβ/dζ) dζ, azimuth pieces [a, b].
   auto ring = [&](double zeta, double wzeta, bool split) {
     const double sz = std::sin(zeta), cz = std::cos(zeta);
-    const double x = r * sz;                                  // sin(β + ζ)
+    const double x = r * sz;                                             // sin(β + ζ)
     const double cbz = std::sqrt(std::max(0.0, (1.0 - x) * (1.0 + x)));  // cos(β + ζ)
     if (cbz <= 0.0) return;  // on the horizon (a ring of zero width when ζ* rounds onto φ)
     const double sb = sz * alt * (2.0 + alt) / (r * cz + cbz);  // sin β = sin((β + ζ) − ζ)
@@ -205,9 +203,8 @@ double cos_pca(double alpha) { return alpha == kPi / 2 ? 0.0 : std::cos(alpha); 
 double h_of_altitude(double altitude_m) { return kEarthRadius_m / (kEarthRadius_m + altitude_m); }
 
 double max_abs_diff(const ViewFactors& f, const Six& g) {
-  return std::max({std::abs(f.g_fns_in - g.fns_in), std::abs(f.g_fns_out - g.fns_out),
-                   std::abs(f.g_fnd_in - g.fnd_in), std::abs(f.g_fnd_out - g.fnd_out),
-                   std::abs(f.g_ft_in - g.ft_in), std::abs(f.g_ft_out - g.ft_out)});
+  return std::max({std::abs(f.g_fns_in - g.fns_in), std::abs(f.g_fns_out - g.fns_out), std::abs(f.g_fnd_in - g.fnd_in),
+                   std::abs(f.g_fnd_out - g.fnd_out), std::abs(f.g_ft_in - g.ft_in), std::abs(f.g_ft_out - g.ft_out)});
 }
 
 std::string describe(const ViewFactors& f, const Six& g) {
@@ -215,13 +212,12 @@ std::string describe(const ViewFactors& f, const Six& g) {
   std::snprintf(buf, sizeof buf,
                 "closed: %.15f %.15f %.15f %.15f %.15f %.15f\nquad:   %.15f %.15f %.15f %.15f "
                 "%.15f %.15f",
-                f.g_fns_in, f.g_fns_out, f.g_fnd_in, f.g_fnd_out, f.g_ft_in, f.g_ft_out, g.fns_in,
-                g.fns_out, g.fnd_in, g.fnd_out, g.ft_in, g.ft_out);
+                f.g_fns_in, f.g_fns_out, f.g_fnd_in, f.g_fnd_out, f.g_ft_in, f.g_ft_out, g.fns_in, g.fns_out, g.fnd_in,
+                g.fnd_out, g.ft_in, g.ft_out);
   return buf;
 }
 
-const std::vector<double> kAltitudes_m = {1.0,     10.0,    1e3,    1e5,    3e5,   715e3,
-                                          2e6,     1e7,     2e7,    35786e3, 1e8,  4e8};
+const std::vector<double> kAltitudes_m = {1.0, 10.0, 1e3, 1e5, 3e5, 715e3, 2e6, 1e7, 2e7, 35786e3, 1e8, 4e8};
 
 std::vector<double> pca_grid(double h) {
   std::vector<double> a_deg = {0, 1e-4, 1, 5, 15, 25.95, 30, 45, 60, 75, 85, 89, 89.9, 89.999, 90};
@@ -247,8 +243,7 @@ TEST(ViewFactors, MatchSkyQuadratureFromOneMetreToFourHundredThousandKilometres)
       if (std::getenv("SAILFORCE_VERBOSE") && err > 1e-12)
         std::printf("  altitude %g m, PCA %.17g rad: %.3e\n", alt, alpha, err);
       ++cases;
-      EXPECT_LE(err, 1e-9) << "altitude " << alt << " m, PCA " << alpha << " rad\n"
-                           << describe(f, ref);
+      EXPECT_LE(err, 1e-9) << "altitude " << alt << " m, PCA " << alpha << " rad\n" << describe(f, ref);
       // With sin α⊕ given too (as spherical_prp() does from |r̂ × n̂|) the error stays at rounding
       // level even at α⊕ = 1.7e-6 rad, where cos α⊕ alone carries only ~1e-5 relative of sin α⊕.
       CapGeometry geo;
@@ -261,8 +256,10 @@ TEST(ViewFactors, MatchSkyQuadratureFromOneMetreToFourHundredThousandKilometres)
       EXPECT_LE(err_cs, 1e-12) << "altitude " << alt << " m, PCA " << alpha << " rad";
     }
   }
-  std::printf("[ sky quadrature ] %d cases, max |closed form - quadrature| = %.3e (cos form), "
-              "%.3e (cos, sin form)\n", cases, worst, worst_cs);
+  std::printf(
+      "[ sky quadrature ] %d cases, max |closed form - quadrature| = %.3e (cos form), "
+      "%.3e (cos, sin form)\n",
+      cases, worst, worst_cs);
 }
 
 TEST(ViewFactors, MatchCentralAngleSurfaceQuadrature) {
@@ -276,8 +273,7 @@ TEST(ViewFactors, MatchCentralAngleSurfaceQuadrature) {
       worst = std::max(worst, err);
       if (std::getenv("SAILFORCE_VERBOSE") && err > 1e-12)
         std::printf("  altitude %g m, PCA %.17g rad: %.3e\n", alt, alpha, err);
-      EXPECT_LE(err, 1e-9) << "altitude " << alt << " m, PCA " << alpha << " rad\n"
-                           << describe(f, ref);
+      EXPECT_LE(err, 1e-9) << "altitude " << alt << " m, PCA " << alpha << " rad\n" << describe(f, ref);
     }
   }
   std::printf("[ surface quadrature ] max |closed form - quadrature| = %.3e\n", worst);

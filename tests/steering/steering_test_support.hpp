@@ -25,8 +25,7 @@ inline FrontOptics front_optics(const sailforce::radiation::OpticalSail& sail) {
   const auto& b = sail.back;
   const double eps_sum = f.emissivity + b.emissivity;
   const double kappa =
-      eps_sum == 0.0 ? 0.0
-                     : (f.emissivity * f.non_lambertian - b.emissivity * b.non_lambertian) / eps_sum;
+      eps_sum == 0.0 ? 0.0 : (f.emissivity * f.non_lambertian - b.emissivity * b.non_lambertian) / eps_sum;
   return {f.reflectivity, f.specular_fraction, f.non_lambertian, kappa};
 }
 
@@ -50,8 +49,7 @@ inline double objective(const FrontOptics& o, double pitch, double alpha_tilde) 
 
 // Eqs. 2–5 as vectors (ν = 1, units of a_c/2), for n̂·ŝ ≥ 0:
 // a = N n̂ + T t̂ with T t̂ = (1 − r̃f sf) cos α (ŝ − cos α n̂).
-inline Eigen::Vector3d srp_force(const FrontOptics& o, const Eigen::Vector3d& n_hat,
-                                 const Eigen::Vector3d& s_hat) {
+inline Eigen::Vector3d srp_force(const FrontOptics& o, const Eigen::Vector3d& n_hat, const Eigen::Vector3d& s_hat) {
   const double c = std::min(1.0, std::max(0.0, n_hat.dot(s_hat)));
   const double pitch = std::acos(c);
   return normal_coefficient(o, pitch) * n_hat + (1.0 - o.rf * o.sf) * c * (s_hat - c * n_hat);

@@ -6,8 +6,8 @@
 #include <sailforce/radiation/optics.hpp>
 #include <sailforce/steering/attitude.hpp>
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <cmath>
 #include <random>
@@ -198,9 +198,9 @@ struct Orbit {
 Orbit orbit_from_elements(double inc, double raan, double u) {
   const double r0 = 7.0931363e6;
   const double v0 = std::sqrt(3.986004415e14 / r0);
-  const Eigen::Matrix3d rot = (Eigen::AngleAxisd(raan, Eigen::Vector3d::UnitZ()) *
-                               Eigen::AngleAxisd(inc, Eigen::Vector3d::UnitX()))
-                                  .toRotationMatrix();
+  const Eigen::Matrix3d rot =
+      (Eigen::AngleAxisd(raan, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(inc, Eigen::Vector3d::UnitX()))
+          .toRotationMatrix();
   return {rot * Eigen::Vector3d(std::cos(u), std::sin(u), 0.0) * r0,
           rot * Eigen::Vector3d(-std::sin(u), std::cos(u), 0.0) * v0, rot.col(2)};
 }

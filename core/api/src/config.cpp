@@ -1,6 +1,6 @@
 #include <sailforce/config.hpp>
-#include <sailforce/io/names.hpp>
 #include <sailforce/config_key_recorder.hpp>
+#include <sailforce/io/names.hpp>
 
 #include <algorithm>
 #include <charconv>
@@ -156,32 +156,44 @@ ConfigNode& ConfigNode::push_back(ConfigNode value) {
 
 std::string ConfigNode::to_display() const {
   switch (kind_) {
-    case Kind::kNull: return "(nothing)";
-    case Kind::kBool: return b_ ? "true" : "false";
-    case Kind::kInteger: return std::to_string(i_);
-    case Kind::kNumber: return format_number(d_);
-    case Kind::kString: return quoted_for_message(s_);
+    case Kind::kNull:
+      return "(nothing)";
+    case Kind::kBool:
+      return b_ ? "true" : "false";
+    case Kind::kInteger:
+      return std::to_string(i_);
+    case Kind::kNumber:
+      return format_number(d_);
+    case Kind::kString:
+      return quoted_for_message(s_);
     case Kind::kArray: {
       std::string out = "[";
-      for (std::size_t i = 0; i < items_.size() && i < 4; ++i)
-        out += (i ? ", " : "") + items_[i].to_display();
+      for (std::size_t i = 0; i < items_.size() && i < 4; ++i) out += (i ? ", " : "") + items_[i].to_display();
       if (items_.size() > 4) out += ", ...";
       return out + "]";
     }
-    case Kind::kTable: return "(a table)";
+    case Kind::kTable:
+      return "(a table)";
   }
   return {};
 }
 
 const char* ConfigNode::kind_name(Kind k) {
   switch (k) {
-    case Kind::kNull: return "nothing";
-    case Kind::kBool: return "a boolean";
-    case Kind::kInteger: return "an integer";
-    case Kind::kNumber: return "a number";
-    case Kind::kString: return "a string";
-    case Kind::kArray: return "an array";
-    case Kind::kTable: return "a table";
+    case Kind::kNull:
+      return "nothing";
+    case Kind::kBool:
+      return "a boolean";
+    case Kind::kInteger:
+      return "an integer";
+    case Kind::kNumber:
+      return "a number";
+    case Kind::kString:
+      return "a string";
+    case Kind::kArray:
+      return "an array";
+    case Kind::kTable:
+      return "a table";
   }
   return "?";
 }
@@ -247,9 +259,7 @@ double ConfigView::number(std::string_view key) const {
   if (!std::isfinite(v)) fail(key, "must be a finite number");
   return v;
 }
-double ConfigView::number_or(std::string_view key, double fallback) const {
-  return has(key) ? number(key) : fallback;
-}
+double ConfigView::number_or(std::string_view key, double fallback) const { return has(key) ? number(key) : fallback; }
 std::int64_t ConfigView::integer(std::string_view key) const {
   const ConfigNode& n = require_key(key);
   if (n.kind() != ConfigNode::Kind::kInteger)
@@ -265,9 +275,7 @@ bool ConfigView::boolean(std::string_view key) const {
     fail(key, std::string("must be true or false, found ") + ConfigNode::kind_name(n.kind()));
   return n.as_bool();
 }
-bool ConfigView::boolean_or(std::string_view key, bool fallback) const {
-  return has(key) ? boolean(key) : fallback;
-}
+bool ConfigView::boolean_or(std::string_view key, bool fallback) const { return has(key) ? boolean(key) : fallback; }
 std::string ConfigView::text(std::string_view key) const {
   const ConfigNode& n = require_key(key);
   if (n.kind() != ConfigNode::Kind::kString)

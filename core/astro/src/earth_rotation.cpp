@@ -24,9 +24,7 @@ Instants instants(double tt_s, const char* caller) {
   return Instants{epoch_from_tt_seconds(tt_s), detail::tt_seconds_to_utc_jd(tt_s, caller)};
 }
 
-double gmst_of(const Instants& t) {
-  return eraGmst06(t.ut1.utc1, t.ut1.utc2, t.tt.jd1, t.tt.jd2);
-}
+double gmst_of(const Instants& t) { return eraGmst06(t.ut1.utc1, t.ut1.utc2, t.tt.jd1, t.tt.jd2); }
 
 }  // namespace
 

@@ -39,8 +39,7 @@ PlaneFrame plane_frame(const CartesianState& s, const char* caller) {
   const double hn = h.norm();
   // Relative test: |r × v| against |r||v| catches rectilinear motion at any scale.
   if (!(hn > 1e-14 * rn * v.norm())) {
-    throw std::invalid_argument(std::string(caller) +
-                                ": rectilinear motion (r × v = 0), the orbit plane is undefined");
+    throw std::invalid_argument(std::string(caller) + ": rectilinear motion (r × v = 0), the orbit plane is undefined");
   }
   PlaneFrame f;
   f.h_hat = h / hn;
@@ -87,8 +86,8 @@ CartesianState elements_to_cartesian(const KeplerElements& el, double mu_m3ps2) 
     throw std::invalid_argument("elements_to_cartesian: eccentricity = " + fmt(e) +
                                 " must be in [0, 1) (elliptic orbits only)");
   }
-  if (!std::isfinite(el.inclination_rad) || !std::isfinite(el.raan_rad) ||
-      !std::isfinite(el.arg_perigee_rad) || !std::isfinite(el.true_anomaly_rad)) {
+  if (!std::isfinite(el.inclination_rad) || !std::isfinite(el.raan_rad) || !std::isfinite(el.arg_perigee_rad) ||
+      !std::isfinite(el.true_anomaly_rad)) {
     throw std::invalid_argument("elements_to_cartesian: angles must be finite");
   }
   const double p = a * (1.0 - e * e);
@@ -98,11 +97,10 @@ CartesianState elements_to_cartesian(const KeplerElements& el, double mu_m3ps2) 
   const double vp = std::sqrt(mu_m3ps2 / p);
   const Eigen::Vector3d r_pf(r * cnu, r * snu, 0.0);
   const Eigen::Vector3d v_pf(-vp * snu, vp * (e + cnu), 0.0);
-  const Eigen::Matrix3d rot =
-      (Eigen::AngleAxisd(el.raan_rad, Eigen::Vector3d::UnitZ()) *
-       Eigen::AngleAxisd(el.inclination_rad, Eigen::Vector3d::UnitX()) *
-       Eigen::AngleAxisd(el.arg_perigee_rad, Eigen::Vector3d::UnitZ()))
-          .toRotationMatrix();
+  const Eigen::Matrix3d rot = (Eigen::AngleAxisd(el.raan_rad, Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(el.inclination_rad, Eigen::Vector3d::UnitX()) *
+                               Eigen::AngleAxisd(el.arg_perigee_rad, Eigen::Vector3d::UnitZ()))
+                                  .toRotationMatrix();
   return CartesianState{rot * r_pf, rot * v_pf};
 }
 

@@ -18,7 +18,7 @@ struct Averaged {
   double a, i, raan, ex, ey;
 };
 
-Averaged lerp(const Averaged &p, const Averaged &q, double f) {
+Averaged lerp(const Averaged& p, const Averaged& q, double f) {
   return {p.a + f * (q.a - p.a), p.i + f * (q.i - p.i), p.raan + f * (q.raan - p.raan), p.ex + f * (q.ex - p.ex),
           p.ey + f * (q.ey - p.ey)};
 }
@@ -46,7 +46,7 @@ std::optional<MeanElements> mean_elements_over(std::span<const double> t_s, std:
     KeplerElements el;
     try {
       el = cartesian_to_elements(states[k], mu_m3ps2);
-    } catch (const std::invalid_argument &) {
+    } catch (const std::invalid_argument&) {
       return std::nullopt;
     }
     if (!(el.semi_major_axis_m > 0.0) || !(el.eccentricity < 1.0)) return std::nullopt;
@@ -92,11 +92,11 @@ std::optional<MeanElements> mean_elements_one_period(std::span<const double> t_s
                                                      std::span<const CartesianState> states, bool at_end,
                                                      double mu_m3ps2) {
   if (t_s.empty() || t_s.size() != states.size()) return std::nullopt;
-  const CartesianState &first = at_end ? states.back() : states.front();
+  const CartesianState& first = at_end ? states.back() : states.front();
   KeplerElements el;
   try {
     el = cartesian_to_elements(first, mu_m3ps2);
-  } catch (const std::invalid_argument &) {
+  } catch (const std::invalid_argument&) {
     return std::nullopt;
   }
   if (!(el.semi_major_axis_m > 0.0) || !(el.eccentricity < 1.0)) return std::nullopt;

@@ -48,8 +48,7 @@ Eigen::Vector3d sun_erfa(double tt_s) {
 Eigen::Vector3d sun_montenbruck_gill(double tt_s) {
   const double t = tt_s / kSecondsPerJulianCentury;
   const double m = std::fmod(357.5256 + 35999.049 * t, 360.0) * kDegToRad;
-  const double lambda =
-      282.9400 * kDegToRad + m + (6892.0 * std::sin(m) + 72.0 * std::sin(2.0 * m)) * kArcsecToRad;
+  const double lambda = 282.9400 * kDegToRad + m + (6892.0 * std::sin(m) + 72.0 * std::sin(2.0 * m)) * kArcsecToRad;
   const double r = (149.619 - 2.499 * std::cos(m) - 0.021 * std::cos(2.0 * m)) * 1e9;
   constexpr double kEps = 23.43929111 * kDegToRad;
   return Eigen::Vector3d(r * std::cos(lambda), r * std::sin(lambda) * std::cos(kEps),
@@ -71,10 +70,9 @@ Eigen::Vector3d mean_of_date_to_gcrf(const Eigen::Vector3d& v_date, double tt_s)
 Eigen::Vector3d sun_almanac(double tt_s) {
   const double n = tt_s / kSecondsPerDay;
   const double g = std::fmod(357.528 + 0.9856003 * n, 360.0) * kDegToRad;
-  const double lambda = (std::fmod(mean_longitude_deg(n), 360.0) + 1.915 * std::sin(g) +
-                         0.020 * std::sin(2.0 * g)) *
-                            kDegToRad +
-                        20.496 * kArcsecToRad;
+  const double lambda =
+      (std::fmod(mean_longitude_deg(n), 360.0) + 1.915 * std::sin(g) + 0.020 * std::sin(2.0 * g)) * kDegToRad +
+      20.496 * kArcsecToRad;
   const double r_au = 1.00014 - 0.01671 * std::cos(g) - 0.00014 * std::cos(2.0 * g);
   const double eps = (23.439 - 4.0e-7 * n) * kDegToRad;
   const double r = r_au * kAstronomicalUnit_m;
@@ -112,8 +110,7 @@ double ltan_to_raan_rad(double ltan_hours, double tt_s, LtanSun sun, LtanFrame f
   if (!std::isfinite(ltan_hours)) {
     char buf[64];
     std::snprintf(buf, sizeof buf, "%g", ltan_hours);
-    throw std::invalid_argument(std::string("ltan_to_raan_rad: LTAN = ") + buf +
-                                " h is not finite");
+    throw std::invalid_argument(std::string("ltan_to_raan_rad: LTAN = ") + buf + " h is not finite");
   }
   double alpha = 0.0;
   switch (sun) {
@@ -126,8 +123,7 @@ double ltan_to_raan_rad(double ltan_hours, double tt_s, LtanSun sun, LtanFrame f
   }
   double raan = alpha + 15.0 * kDegToRad * (ltan_hours - 12.0);
   if (frame == LtanFrame::kJ2000) {
-    const Eigen::Vector3d n_gcrf =
-        mean_of_date_to_gcrf(Eigen::Vector3d(std::cos(raan), std::sin(raan), 0.0), tt_s);
+    const Eigen::Vector3d n_gcrf = mean_of_date_to_gcrf(Eigen::Vector3d(std::cos(raan), std::sin(raan), 0.0), tt_s);
     raan = std::atan2(n_gcrf.y(), n_gcrf.x());
   }
   return wrap_two_pi(raan);

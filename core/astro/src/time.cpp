@@ -66,22 +66,19 @@ bool read_fixed_digits(std::string_view s, std::size_t& pos, std::size_t n, int&
 
 void expect_char(std::string_view text, std::size_t& pos, char c, const char* field_after) {
   if (pos >= text.size() || text[pos] != c) {
-    bad_time(text, std::string("expected '") + c + "' after the " + field_after +
-                       " at position " + std::to_string(pos + 1) +
-                       " (forms: YYYY-MM-DD or YYYY-MM-DDThh:mm:ss[.fff][Z])");
+    bad_time(text, std::string("expected '") + c + "' after the " + field_after + " at position " +
+                       std::to_string(pos + 1) + " (forms: YYYY-MM-DD or YYYY-MM-DDThh:mm:ss[.fff][Z])");
   }
   ++pos;
 }
 
 // The calendar/clock checks shared by the ISO parser and the field interface: ERFA's own
 // validation (eraDtf2d), with the status codes turned into messages.
-Epoch utc_fields_to_tt(std::string_view text, int year, int month, int day, int hour,
-                       int minute, double second) {
+Epoch utc_fields_to_tt(std::string_view text, int year, int month, int day, int hour, int minute, double second) {
   prime_leap_second_table();
   if (year < kFirstYear || year > kLastYear) {
-    bad_time(text, "year " + std::to_string(year) + " outside the supported range " +
-                       std::to_string(kFirstYear) + "–" + std::to_string(kLastYear) +
-                       " (UTC and its leap seconds are defined only there)");
+    bad_time(text, "year " + std::to_string(year) + " outside the supported range " + std::to_string(kFirstYear) + "–" +
+                       std::to_string(kLastYear) + " (UTC and its leap seconds are defined only there)");
   }
   if (!std::isfinite(second)) bad_time(text, "second is not a finite number");
 
@@ -112,7 +109,8 @@ Epoch utc_fields_to_tt(std::string_view text, int year, int month, int day, int 
     case 3:
       bad_time(text, "second " + format_double(second) +
                          " is past the end of the minute (must be < 60, or < 61 in the last "
-                         "minute of a day ending in a leap second)" + erfa);
+                         "minute of a day ending in a leap second)" +
+                         erfa);
     default:
       bad_time(text, "rejected by ERFA eraDtf2d" + erfa);
   }
@@ -131,8 +129,7 @@ namespace detail {
 
 void require_finite_tt(double tt_s, const char* caller) {
   if (!std::isfinite(tt_s)) {
-    throw std::invalid_argument(std::string(caller) + ": tt_s = " + format_double(tt_s) +
-                                " is not finite");
+    throw std::invalid_argument(std::string(caller) + ": tt_s = " + format_double(tt_s) + " is not finite");
   }
 }
 
@@ -151,9 +148,9 @@ UtcJd tt_seconds_to_utc_jd(double tt_s, const char* caller) {
   double fd = 0.0;
   const int cal = eraJd2cal(utc.utc1, utc.utc2, &iy, &im, &id, &fd);
   if (status < 0 || cal != 0 || iy < kFirstYear || iy > kLastYear) {
-    throw std::out_of_range(std::string(caller) + ": tt_s = " + format_double(tt_s) +
-                            " s is outside the UTC range " + std::to_string(kFirstYear) + "–" +
-                            std::to_string(kLastYear) + " supported by the time-scale conversions");
+    throw std::out_of_range(std::string(caller) + ": tt_s = " + format_double(tt_s) + " s is outside the UTC range " +
+                            std::to_string(kFirstYear) + "–" + std::to_string(kLastYear) +
+                            " supported by the time-scale conversions");
   }
   return utc;
 }
@@ -209,18 +206,15 @@ Epoch utc_iso_to_tt_epoch(std::string_view text) {
     if (pos < text.size() && text[pos] == 'Z') ++pos;
   }
   if (pos != text.size()) {
-    bad_time(text, "unexpected text " + quoted(text.substr(pos)) + " at position " +
-                       std::to_string(pos + 1) + " (no time-zone offsets or blanks allowed)");
+    bad_time(text, "unexpected text " + quoted(text.substr(pos)) + " at position " + std::to_string(pos + 1) +
+                       " (no time-zone offsets or blanks allowed)");
   }
   return utc_fields_to_tt(text, year, month, day, hour, minute, second);
 }
 
-double utc_iso_to_tt_seconds_j2000(std::string_view iso_utc) {
-  return tt_seconds_j2000(utc_iso_to_tt_epoch(iso_utc));
-}
+double utc_iso_to_tt_seconds_j2000(std::string_view iso_utc) { return tt_seconds_j2000(utc_iso_to_tt_epoch(iso_utc)); }
 
-double utc_calendar_to_tt_seconds_j2000(int year, int month, int day, int hour, int minute,
-                                        double second) {
+double utc_calendar_to_tt_seconds_j2000(int year, int month, int day, int hour, int minute, double second) {
   char text[96];
   std::snprintf(text, sizeof text, "%04d-%02d-%02dT%02d:%02d:%s", year, month, day, hour, minute,
                 format_double(second).c_str());
@@ -229,8 +223,7 @@ double utc_calendar_to_tt_seconds_j2000(int year, int month, int day, int hour, 
 
 double utc_julian_date_to_tt_seconds_j2000(double jd_utc) {
   if (!std::isfinite(jd_utc)) {
-    throw std::invalid_argument("utc_julian_date_to_tt_seconds_j2000: JD " +
-                                format_double(jd_utc) + " is not finite");
+    throw std::invalid_argument("utc_julian_date_to_tt_seconds_j2000: JD " + format_double(jd_utc) + " is not finite");
   }
   prime_leap_second_table();
   // Split at midnight so the UTC day ERFA sees is the calendar day.
@@ -262,8 +255,7 @@ double tt_minus_utc_s(double tt_s) {
   eraJd2cal(utc.utc1, utc.utc2, &iy, &im, &id, &fd);
   double delta_at = 0.0;
   if (eraDat(iy, im, id, fd, &delta_at) < 0) {
-    throw std::out_of_range("tt_minus_utc_s: ERFA eraDat rejected the date of tt_s = " +
-                            format_double(tt_s));
+    throw std::out_of_range("tt_minus_utc_s: ERFA eraDat rejected the date of tt_s = " + format_double(tt_s));
   }
   return delta_at + ERFA_TTMTAI;
 }
@@ -278,8 +270,7 @@ double tdb_minus_tt_s(double tt_s) {
 
 std::string tt_seconds_to_utc_iso(double tt_s, int decimals) {
   if (decimals < 0 || decimals > 9) {
-    throw std::invalid_argument("tt_seconds_to_utc_iso: decimals = " + std::to_string(decimals) +
-                                " must be in [0, 9]");
+    throw std::invalid_argument("tt_seconds_to_utc_iso: decimals = " + std::to_string(decimals) + " must be in [0, 9]");
   }
   const detail::UtcJd utc = detail::tt_seconds_to_utc_jd(tt_s, "tt_seconds_to_utc_iso");
   int iy = 0;
@@ -287,15 +278,12 @@ std::string tt_seconds_to_utc_iso(double tt_s, int decimals) {
   int id = 0;
   int ihmsf[4] = {0, 0, 0, 0};
   if (eraD2dtf("UTC", decimals, utc.utc1, utc.utc2, &iy, &im, &id, ihmsf) < 0) {
-    throw std::out_of_range("tt_seconds_to_utc_iso: ERFA eraD2dtf rejected tt_s = " +
-                            format_double(tt_s));
+    throw std::out_of_range("tt_seconds_to_utc_iso: ERFA eraD2dtf rejected tt_s = " + format_double(tt_s));
   }
   char buf[64];
-  int n = std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d", iy, im, id, ihmsf[0],
-                        ihmsf[1], ihmsf[2]);
+  int n = std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d", iy, im, id, ihmsf[0], ihmsf[1], ihmsf[2]);
   if (decimals > 0) {
-    n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ".%0*d", decimals,
-                       ihmsf[3]);
+    n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ".%0*d", decimals, ihmsf[3]);
   }
   std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), "Z");
   return buf;

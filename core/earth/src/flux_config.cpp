@@ -8,10 +8,19 @@
 namespace sailforce::earth {
 
 const std::vector<std::string>& flux_config_keys() {
-  static const std::vector<std::string> keys = {
-      "flux",        "albedo_W_m2", "infrared_W_m2", "averaging",  "albedo",       "infrared",
-      "albedo_integration", "seasonal", "scale_sun_distance", "olr_map", "albedo_map", "zonal_degree",
-      "map_time_interpolation"};
+  static const std::vector<std::string> keys = {"flux",
+                                                "albedo_W_m2",
+                                                "infrared_W_m2",
+                                                "averaging",
+                                                "albedo",
+                                                "infrared",
+                                                "albedo_integration",
+                                                "seasonal",
+                                                "scale_sun_distance",
+                                                "olr_map",
+                                                "albedo_map",
+                                                "zonal_degree",
+                                                "map_time_interpolation"};
   return keys;
 }
 
@@ -22,7 +31,7 @@ FluxModel parse_flux_model(const ConfigView& cfg, const PluginContext& ctx) {
   m.albedo_enabled = cfg.boolean_or("albedo", true);
   m.infrared_enabled = cfg.boolean_or("infrared", true);
   m.weighting = cfg.choice("averaging", {"area", "solid-angle"}, "area") == "area" ? CapWeighting::kArea
-                                                                                     : CapWeighting::kSolidAngle;
+                                                                                   : CapWeighting::kSolidAngle;
   m.albedo_integration = cfg.choice("albedo_integration", {"product", "exact"}, "product") == "product"
                              ? AlbedoCapIntegration::kProductOfAverages
                              : AlbedoCapIntegration::kExactQuadrature;
@@ -34,7 +43,8 @@ FluxModel parse_flux_model(const ConfigView& cfg, const PluginContext& ctx) {
   if (constant) {
     m.constant_albedo_wpm2 = cfg.number("albedo_W_m2");
     m.constant_infrared_wpm2 = cfg.number("infrared_W_m2");
-    cfg.require(m.constant_albedo_wpm2 >= 0.0 && m.constant_albedo_wpm2 < 2000.0, "albedo_W_m2", "must be in [0, 2000)");
+    cfg.require(m.constant_albedo_wpm2 >= 0.0 && m.constant_albedo_wpm2 < 2000.0, "albedo_W_m2",
+                "must be in [0, 2000)");
     cfg.require(m.constant_infrared_wpm2 >= 0.0 && m.constant_infrared_wpm2 < 2000.0, "infrared_W_m2",
                 "must be in [0, 2000)");
   }
@@ -51,8 +61,8 @@ FluxModel parse_flux_model(const ConfigView& cfg, const PluginContext& ctx) {
       const std::string file = cfg.text_or(key, fallback);
       const auto path = ctx.resolve_data(file, cfg, key);
       try {
-        return std::make_shared<const ZonalFitSeries>(fit_zonal_series(EarthMap::load(path.string()),
-                                                                       static_cast<int>(degree)));
+        return std::make_shared<const ZonalFitSeries>(
+            fit_zonal_series(EarthMap::load(path.string()), static_cast<int>(degree)));
       } catch (const std::exception& e) {
         cfg.fail(key, e.what());
       }

@@ -166,36 +166,36 @@ struct MapLookup {
     const int c1 = c0 + 1 == nlon ? 0 : c0 + 1;
     const double wc = fc - c0;
     const long a = static_cast<long>(r0) * nlon, b = static_cast<long>(r1) * nlon;
-    return (1.0 - wr) * ((1.0 - wc) * at(a + c0) + wc * at(a + c1)) +
-           wr * ((1.0 - wc) * at(b + c0) + wc * at(b + c1));
+    return (1.0 - wr) * ((1.0 - wc) * at(a + c0) + wc * at(a + c1)) + wr * ((1.0 - wc) * at(b + c0) + wc * at(b + c1));
   }
 };
 
 // Per-ring sums of the integrand with the ψ weights (the ring's dΩ/dψ factor applied later).
 struct RingSums {
-  double normal = 0.0;      // Σ w M f_n          (along n̂)
-  double photon_c = 0.0;    // Σ w M f_l cos ψ    (l̂ part, x̂)
-  double photon_s = 0.0;    // Σ w M f_l sin ψ    (l̂ part, ŷ)
-  double photon = 0.0;      // Σ w M f_l          (l̂ part, ẑ)
-  double albedo = 0.0;      // Σ w M_alb
-  double infrared = 0.0;    // Σ w M_IR
+  double normal = 0.0;    // Σ w M f_n          (along n̂)
+  double photon_c = 0.0;  // Σ w M f_l cos ψ    (l̂ part, x̂)
+  double photon_s = 0.0;  // Σ w M f_l sin ψ    (l̂ part, ŷ)
+  double photon = 0.0;    // Σ w M f_l          (l̂ part, ẑ)
+  double albedo = 0.0;    // Σ w M_alb
+  double infrared = 0.0;  // Σ w M_IR
   int nodes = 0;
 };
 
 // The ring's nodes are processed in batches of kBatch, in passes that each run as one SIMD loop:
 // element position → latitude and longitude; bilinear cells (indices, weights) of each map; the
 // month-blended map values (a gather); w·M with the lit albedo factor; the two-sided face response
-// summed with the weights. Nearest-cell maps take a scalar look-up instead of the middle two. On x86-64 GCC builds the vector passes are also compiled for x86-64-v3 (AVX2 + FMA) and
-// the loader picks that clone on CPUs that have it (ifunc); other builds use the baseline ISA.
+// summed with the weights. Nearest-cell maps take a scalar look-up instead of the middle two. On x86-64 GCC builds the
+// vector passes are also compiled for x86-64-v3 (AVX2 + FMA) and the loader picks that clone on CPUs that have it
+// (ifunc); other builds use the baseline ISA.
 constexpr int kBatch = 64;
 
 struct NodeBatch {
-  alignas(64) double cp[kBatch];   // cos ψ
-  alignas(64) double sp[kBatch];   // sin ψ
-  alignas(64) double w[kBatch];    // ψ weight
-  alignas(64) double lat[kBatch];  // [deg]
-  alignas(64) double lon[kBatch];  // [deg]
-  alignas(64) double wm[kBatch];   // w·M [W/m²]
+  alignas(64) double cp[kBatch];     // cos ψ
+  alignas(64) double sp[kBatch];     // sin ψ
+  alignas(64) double w[kBatch];      // ψ weight
+  alignas(64) double lat[kBatch];    // [deg]
+  alignas(64) double lon[kBatch];    // [deg]
+  alignas(64) double wm[kBatch];     // w·M [W/m²]
   alignas(64) double m_ir[kBatch];   // OLR [W/m²]
   alignas(64) double m_alb[kBatch];  // albedo coefficient, then E_sun max(0, cos ζ) a [W/m²]
 };
@@ -219,8 +219,8 @@ struct FacePair {
 
 // Pass A.
 SAILFORCE_SIMD_CLONES void element_lat_lon_deg(const RingGeometry& g, int n, const double* __restrict cp,
-                                                const double* __restrict sp, double* __restrict lat_deg,
-                                                double* __restrict lon_deg) {
+                                               const double* __restrict sp, double* __restrict lat_deg,
+                                               double* __restrict lon_deg) {
 #pragma omp simd
   for (int i = 0; i < n; ++i) {
     const double px = cp[i] * g.xs[0] + sp[i] * g.ys[0] + g.zc[0];
@@ -243,7 +243,7 @@ struct CellBatch {
 };
 
 SAILFORCE_SIMD_CLONES void bilinear_cells(const MapLookup& m, int n, const double* __restrict lat_deg,
-                                           const double* __restrict lon_deg, CellBatch& out) {
+                                          const double* __restrict lon_deg, CellBatch& out) {
   const double last_row = m.nlat - 1;
   const int max_r0 = m.nlat > 1 ? m.nlat - 2 : 0;
   const double has_rows = m.nlat > 1 ? 1.0 : 0.0;
@@ -276,8 +276,8 @@ SAILFORCE_SIMD_CLONES void bilinear_values(const MapLookup& m, const CellBatch& 
 // w·M per node, and the irradiance sums; the albedo part only where the element is lit
 // (m_ir and m_alb hold zeros for a source that is off).
 SAILFORCE_SIMD_CLONES void weigh_exitance(int n, double e_sun, double za, double zb, double zc,
-                                           const double* __restrict cp, const double* __restrict sp,
-                                           const double* __restrict w, NodeBatch& b, RingSums& sum) {
+                                          const double* __restrict cp, const double* __restrict sp,
+                                          const double* __restrict w, NodeBatch& b, RingSums& sum) {
   double s_ir = 0.0, s_alb = 0.0;
 #pragma omp simd reduction(+ : s_ir, s_alb)
   for (int i = 0; i < n; ++i) {
@@ -294,8 +294,8 @@ SAILFORCE_SIMD_CLONES void weigh_exitance(int n, double e_sun, double za, double
 
 // Nodes of one cut arc: ψ = ψ_mid + arc (t − 1/2), by the angle sum from the mid-point's cos/sin.
 SAILFORCE_SIMD_CLONES void arc_nodes(double cm, double sm, double arc, const double* __restrict t,
-                                      const double* __restrict wt, int n, double* __restrict cp,
-                                      double* __restrict sp, double* __restrict w) {
+                                     const double* __restrict wt, int n, double* __restrict cp, double* __restrict sp,
+                                     double* __restrict w) {
 #pragma omp simd
   for (int j = 0; j < n; ++j) {
     double sd, cd;
@@ -308,8 +308,8 @@ SAILFORCE_SIMD_CLONES void arc_nodes(double cm, double sm, double arc, const dou
 
 // Pass C: Σ wm f_n, Σ wm f_l (cos ψ, sin ψ, 1) with l̂·n̂ = u0 + u1 cos ψ.
 SAILFORCE_SIMD_CLONES void accumulate_response(const FacePair& faces, double u0, double u1, int n,
-                                                const double* __restrict cp, const double* __restrict sp,
-                                                const double* __restrict wm, RingSums& sum) {
+                                               const double* __restrict cp, const double* __restrict sp,
+                                               const double* __restrict wm, RingSums& sum) {
   const radiation::FaceResponse& f = faces.front;
   const radiation::FaceResponse& b = faces.back;
   double s_normal = 0.0, s_c = 0.0, s_s = 0.0, s_l = 0.0;
@@ -393,9 +393,8 @@ GriddedQuadrature::GriddedQuadrature(GriddedResolution resolution) : res_(resolu
 }
 
 GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n_hat_gcrf,
-                       const radiation::SailResponse& response, double a_c_mps2,
-                       const GriddedExitance& exitance, const GriddedQuadrature& quadrature,
-                       double earth_radius_m) {
+                       const radiation::SailResponse& response, double a_c_mps2, const GriddedExitance& exitance,
+                       const GriddedQuadrature& quadrature, double earth_radius_m) {
   const double R = earth_radius_m;
   const double r = r_gcrf_m.norm();
   if (!(r > R))
@@ -435,11 +434,11 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
   const Eigen::Vector3d& sun = exitance.sun_hat_gcrf;
   const double ux = sun.dot(ex), uy = sun.dot(ey), uz = sun.dot(ez);
   const double sin_psi_sun = std::sqrt(ux * ux + uy * uy);
-  const double psi_sun_rad = std::atan2(uy, ux);                // azimuth of the Sun
-  const double sun_angle_rad = std::atan2(sin_psi_sun, uz);     // Ψ
+  const double psi_sun_rad = std::atan2(uy, ux);             // azimuth of the Sun
+  const double sun_angle_rad = std::atan2(sin_psi_sun, uz);  // Ψ
   const bool infrared_on = exitance.olr != nullptr;
-  const bool albedo_on = exitance.albedo != nullptr && exitance.solar_flux_wpm2 > 0.0 &&
-                         sun_angle_rad < kHalfPi + gamma_m;
+  const bool albedo_on =
+      exitance.albedo != nullptr && exitance.solar_flux_wpm2 > 0.0 && sun_angle_rad < kHalfPi + gamma_m;
   const MapLookup olr = infrared_on ? MapLookup(*exitance.olr, exitance.olr_blend) : MapLookup();
   const MapLookup albedo = albedo_on ? MapLookup(*exitance.albedo, exitance.albedo_blend) : MapLookup();
   const double e_sun = exitance.solar_flux_wpm2;
@@ -496,9 +495,9 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
       if (!(disc > 0.0) || !(se > 0.0)) continue;
       const double l = r * (ce - std::sqrt(disc));
       const double sb = l * se / R, cb = (r - l * ce) / R;
-      const double d_omega = w_eta * se;               // dΩ = sin η dη dψ
-      const double lz = ce, rho = se;                  // l̂ = (−ρ cos ψ, −ρ sin ψ, lz)
-      const double u0 = lz * ndr, u1 = -rho * s;       // l̂·n̂ = u0 + u1 cos ψ
+      const double d_omega = w_eta * se;          // dΩ = sin η dη dψ
+      const double lz = ce, rho = se;             // l̂ = (−ρ cos ψ, −ρ sin ψ, lz)
+      const double u0 = lz * ndr, u1 = -rho * s;  // l̂·n̂ = u0 + u1 cos ψ
       const Eigen::Vector3d Xs = sb * X, Ys = sb * Y, Zc = cb * Z;
       const double za = sb * ux, zb = sb * uy, zc = cb * uz;  // cos ζ = za cos ψ + zb sin ψ + zc
 
@@ -570,8 +569,7 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
         for (int a = 0; a < n_psi_cut; ++a) {
           const double arc = psi_cut[a + 1] - psi_cut[a];
           if (!(arc > 0.0)) continue;
-          const int want_psi =
-              std::max(kMinNodesPerPiece, static_cast<int>(std::lround(res.n_psi * arc / kTwoPi)));
+          const int want_psi = std::max(kMinNodesPerPiece, static_cast<int>(std::lround(res.n_psi * arc / kTwoPi)));
           const GriddedQuadrature::Rule& rule_p = quadrature.rule_at_least(want_psi);
           const double half = 0.5 * arc;
           double sm, cm;

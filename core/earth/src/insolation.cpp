@@ -39,8 +39,7 @@ SunDeclination low_precision_sun(double n) {
   return s;
 }
 
-double daily_mean_insolation_wpm2(double lat_rad, double dec_rad, double distance_au,
-                                  double s0_wpm2) {
+double daily_mean_insolation_wpm2(double lat_rad, double dec_rad, double distance_au, double s0_wpm2) {
   const double sp = std::sin(lat_rad), cp = std::cos(lat_rad);
   const double sd = std::sin(dec_rad), cd = std::cos(dec_rad);
   // cos h0 = −tanφ tanδ written without the tangents so that φ = ±90° is exact.
@@ -49,22 +48,18 @@ double daily_mean_insolation_wpm2(double lat_rad, double dec_rad, double distanc
     h0 = sp * sd > 0 ? kPi : 0.0;
   else
     h0 = std::acos(std::clamp(-(sp * sd) / (cp * cd), -1.0, 1.0));
-  const double q = (s0_wpm2 / kPi) / (distance_au * distance_au) *
-                   (h0 * sp * sd + cp * cd * std::sin(h0));
+  const double q = (s0_wpm2 / kPi) / (distance_au * distance_au) * (h0 * sp * sd + cp * cd * std::sin(h0));
   return std::max(0.0, q);
 }
 
-double monthly_mean_insolation_wpm2(double lat_south_rad, double lat_north_rad, int month,
-                                    int first_year, int last_year, double s0_wpm2) {
+double monthly_mean_insolation_wpm2(double lat_south_rad, double lat_north_rad, int month, int first_year,
+                                    int last_year, double s0_wpm2) {
   if (month < 1 || month > 12 || last_year < first_year)
-    throw std::invalid_argument("monthly_mean_insolation: bad month " + std::to_string(month) +
-                                " or year range " + std::to_string(first_year) + "-" +
-                                std::to_string(last_year));
+    throw std::invalid_argument("monthly_mean_insolation: bad month " + std::to_string(month) + " or year range " +
+                                std::to_string(first_year) + "-" + std::to_string(last_year));
   // 4-point Gauss–Legendre in sin(lat) = area weighting over the band.
-  static constexpr double kX[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563,
-                                   0.8611363115940526};
-  static constexpr double kW[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461,
-                                   0.3478548451374538};
+  static constexpr double kX[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526};
+  static constexpr double kW[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538};
   const double s_lo = std::sin(lat_south_rad), s_hi = std::sin(lat_north_rad);
   double lats[4];
   for (int k = 0; k < 4; ++k)
@@ -77,8 +72,7 @@ double monthly_mean_insolation_wpm2(double lat_south_rad, double lat_north_rad, 
       const SunDeclination sun = low_precision_sun(static_cast<double>(days_from_2000(y, month, d)));
       double q = 0.0;
       for (int k = 0; k < 4; ++k)
-        q += 0.5 * kW[k] *
-             daily_mean_insolation_wpm2(lats[k], sun.declination_rad, sun.distance_au, s0_wpm2);
+        q += 0.5 * kW[k] * daily_mean_insolation_wpm2(lats[k], sun.declination_rad, sun.distance_au, s0_wpm2);
       sum += q;
     }
   }

@@ -16,8 +16,7 @@ using detail::gauss_rule;
 
 void check_h(double H, const char* who) {
   if (!(H > 0.0 && H < 1.0))
-    throw std::invalid_argument(std::string(who) + ": H = R/r = " + std::to_string(H) +
-                                " must be in (0, 1)");
+    throw std::invalid_argument(std::string(who) + ": H = R/r = " + std::to_string(H) + " must be in (0, 1)");
 }
 
 double omega_dt(const KnockeCoefficients& k, double t_utc_s) {
@@ -66,8 +65,7 @@ double cap_radial_average(double H, double sP, double cP, CapWeighting wgt, cons
 
 }  // namespace
 
-std::array<double, 3> knocke_albedo_legendre(const KnockeCoefficients& k, double t_utc_s,
-                                             bool seasonal) {
+std::array<double, 3> knocke_albedo_legendre(const KnockeCoefficients& k, double t_utc_s, bool seasonal) {
   double a1 = k.c0;
   if (seasonal) {
     const double w = omega_dt(k, t_utc_s);
@@ -76,8 +74,7 @@ std::array<double, 3> knocke_albedo_legendre(const KnockeCoefficients& k, double
   return {k.a0, a1, k.a2};
 }
 
-std::array<double, 3> knocke_emissivity_legendre(const KnockeCoefficients& k, double t_utc_s,
-                                                 bool seasonal) {
+std::array<double, 3> knocke_emissivity_legendre(const KnockeCoefficients& k, double t_utc_s, bool seasonal) {
   double e1 = k.k0;
   if (seasonal) {
     const double w = omega_dt(k, t_utc_s);
@@ -92,8 +89,7 @@ double knocke_albedo(const KnockeCoefficients& k, double lat_rad, double t_utc_s
   return c[0] + c[1] * s + c[2] * 0.5 * (3 * s * s - 1);
 }
 
-double knocke_emissivity(const KnockeCoefficients& k, double lat_rad, double t_utc_s,
-                         bool seasonal) {
+double knocke_emissivity(const KnockeCoefficients& k, double lat_rad, double t_utc_s, bool seasonal) {
   const auto c = knocke_emissivity_legendre(k, t_utc_s, seasonal);
   const double s = std::sin(lat_rad);
   return c[0] + c[1] * s + c[2] * 0.5 * (3 * s * s - 1);
@@ -125,9 +121,7 @@ double cap_legendre_factor(int n, double H, CapWeighting weighting) {
   return half * j * (1.0 + k);
 }
 
-double cap_average_p1(double sin_lat_s, double H, CapWeighting w) {
-  return sin_lat_s * cap_legendre_factor(1, H, w);
-}
+double cap_average_p1(double sin_lat_s, double H, CapWeighting w) { return sin_lat_s * cap_legendre_factor(1, H, w); }
 
 double cap_average_p2(double sin_lat_s, double H, CapWeighting w) {
   return 0.5 * (3.0 * sin_lat_s * sin_lat_s - 1.0) * cap_legendre_factor(2, H, w);
@@ -137,20 +131,17 @@ double cap_average_pn(int n, double sin_lat_s, double H, CapWeighting w) {
   return legendre_p(n, sin_lat_s) * cap_legendre_factor(n, H, w);
 }
 
-double cap_average_legendre_series(const std::vector<double>& c, double sin_lat_s, double H,
-                                   CapWeighting w) {
+double cap_average_legendre_series(const std::vector<double>& c, double sin_lat_s, double H, CapWeighting w) {
   double sum = 0.0;
   for (std::size_t n = 0; n < c.size(); ++n)
     if (c[n] != 0.0) sum += c[n] * cap_average_pn(static_cast<int>(n), sin_lat_s, H, w);
   return sum;
 }
 
-double knocke_cap_infrared_wpm2(const KnockeCoefficients& k, double sin_lat_s, double H,
-                                double t_utc_s, double e_sun_wpm2, bool seasonal,
-                                CapWeighting w) {
+double knocke_cap_infrared_wpm2(const KnockeCoefficients& k, double sin_lat_s, double H, double t_utc_s,
+                                double e_sun_wpm2, bool seasonal, CapWeighting w) {
   const auto e = knocke_emissivity_legendre(k, t_utc_s, seasonal);
-  return 0.25 * e_sun_wpm2 *
-         (e[0] + e[1] * cap_average_p1(sin_lat_s, H, w) + e[2] * cap_average_p2(sin_lat_s, H, w));
+  return 0.25 * e_sun_wpm2 * (e[0] + e[1] * cap_average_p1(sin_lat_s, H, w) + e[2] * cap_average_p2(sin_lat_s, H, w));
 }
 
 double cap_sun_cosine_average(double psi_rad, double H, CapWeighting weighting) {
@@ -183,8 +174,7 @@ double cap_sun_cosine_average(double psi_rad, double H, CapWeighting weighting) 
 }
 
 double cap_albedo_cosine_average_exact(const std::vector<double>& a, const Eigen::Vector3d& r_hat,
-                                       const Eigen::Vector3d& sun_hat,
-                                       const Eigen::Vector3d& pole_hat, double H,
+                                       const Eigen::Vector3d& sun_hat, const Eigen::Vector3d& pole_hat, double H,
                                        CapWeighting weighting) {
   check_h(H, "cap_albedo_cosine_average_exact");
   const Eigen::Vector3d z = r_hat.normalized();
@@ -215,7 +205,7 @@ double cap_albedo_cosine_average_exact(const std::vector<double>& a, const Eigen
       return mean / n_full;
     }
     const double root = std::sqrt(std::max(0.0, (sP - x) * (sP + x)));  // √(B² − A²)
-    const double psi0 = std::atan2(root, -A);                            // lit for |ψ| < ψ0
+    const double psi0 = std::atan2(root, -A);                           // lit for |ψ| < ψ0
     for (int j = 0; j < 16; ++j) mean += g.w[j] * f(psi0 * g.x[j]);
     return mean * psi0 / kTwoPi;
   };
@@ -232,32 +222,35 @@ FluxModelKind flux_model_kind_from_name(std::string_view name) {
 
 const char* flux_model_kind_name(FluxModelKind kind) {
   switch (kind) {
-    case FluxModelKind::kKnocke: return "knocke";
-    case FluxModelKind::kConstant: return "constant";
-    case FluxModelKind::kMapZonal: return "map-zonal";
+    case FluxModelKind::kKnocke:
+      return "knocke";
+    case FluxModelKind::kConstant:
+      return "constant";
+    case FluxModelKind::kMapZonal:
+      return "map-zonal";
   }
   return "?";
 }
 
 void validate_flux_model(const FluxModel& m) {
   if (!(std::isfinite(m.solar_flux_1au_wpm2) && m.solar_flux_1au_wpm2 > 0.0))
-    throw std::invalid_argument("planetary flux: solar_flux_1au_wpm2 = " +
-                                std::to_string(m.solar_flux_1au_wpm2) + " must be > 0");
+    throw std::invalid_argument("planetary flux: solar_flux_1au_wpm2 = " + std::to_string(m.solar_flux_1au_wpm2) +
+                                " must be > 0");
   if (m.kind == FluxModelKind::kKnocke && !(m.knocke.period_days > 0.0))
     throw std::invalid_argument("planetary flux: Knocke period_days must be > 0");
   if (m.kind == FluxModelKind::kConstant) {
     if (!(std::isfinite(m.constant_albedo_wpm2) && m.constant_albedo_wpm2 >= 0.0) ||
         !(std::isfinite(m.constant_infrared_wpm2) && m.constant_infrared_wpm2 >= 0.0))
-      throw std::invalid_argument("planetary flux \"constant\": albedo and infrared exitances must "
-                                  "be finite and >= 0");
+      throw std::invalid_argument(
+          "planetary flux \"constant\": albedo and infrared exitances must "
+          "be finite and >= 0");
   }
   if (m.kind == FluxModelKind::kMapZonal) {
     if (m.infrared_enabled) {
-      if (!m.zonal_olr)
-        throw std::invalid_argument("planetary flux \"map-zonal\": infrared enabled but no OLR fit");
+      if (!m.zonal_olr) throw std::invalid_argument("planetary flux \"map-zonal\": infrared enabled but no OLR fit");
       if (m.zonal_olr->units() != "W/m^2")
-        throw std::invalid_argument("planetary flux \"map-zonal\": OLR fit has units \"" +
-                                    m.zonal_olr->units() + "\", expected \"W/m^2\"");
+        throw std::invalid_argument("planetary flux \"map-zonal\": OLR fit has units \"" + m.zonal_olr->units() +
+                                    "\", expected \"W/m^2\"");
     }
     if (m.albedo_enabled) {
       if (!m.zonal_albedo)
@@ -269,9 +262,8 @@ void validate_flux_model(const FluxModel& m) {
   }
 }
 
-FluxSplit planetary_flux(const FluxModel& m, const Eigen::Vector3d& r_gcrf_m,
-                         const Eigen::Vector3d& r_sun_gcrf_m, double t_utc_s,
-                         const Eigen::Matrix3d* rot_itrf_from_gcrf) {
+FluxSplit planetary_flux(const FluxModel& m, const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& r_sun_gcrf_m,
+                         double t_utc_s, const Eigen::Matrix3d* rot_itrf_from_gcrf) {
   FluxSplit out;
   if (m.kind == FluxModelKind::kConstant) {
     if (m.albedo_enabled) out.albedo_wpm2 = m.constant_albedo_wpm2;
@@ -280,12 +272,11 @@ FluxSplit planetary_flux(const FluxModel& m, const Eigen::Vector3d& r_gcrf_m,
   }
   const double r = r_gcrf_m.norm();
   if (!(r > kEarthRadius_m))
-    throw std::invalid_argument("planetary_flux: |r| = " + std::to_string(r) +
-                                " m is not above the Earth's surface");
+    throw std::invalid_argument("planetary_flux: |r| = " + std::to_string(r) + " m is not above the Earth's surface");
   const double H = kEarthRadius_m / r;
   const Eigen::Vector3d r_hat = r_gcrf_m / r;
-  const Eigen::Vector3d pole = rot_itrf_from_gcrf ? Eigen::Vector3d(rot_itrf_from_gcrf->row(2).transpose())
-                                                  : Eigen::Vector3d::UnitZ();
+  const Eigen::Vector3d pole =
+      rot_itrf_from_gcrf ? Eigen::Vector3d(rot_itrf_from_gcrf->row(2).transpose()) : Eigen::Vector3d::UnitZ();
   const double sin_lat_s = std::clamp(r_hat.dot(pole), -1.0, 1.0);
   const double d_sun = r_sun_gcrf_m.norm();
   if (!(d_sun > 0.0)) throw std::invalid_argument("planetary_flux: zero Sun vector");
@@ -296,8 +287,8 @@ FluxSplit planetary_flux(const FluxModel& m, const Eigen::Vector3d& r_gcrf_m,
   std::vector<double> albedo_coeffs;
   if (m.kind == FluxModelKind::kKnocke) {
     if (m.infrared_enabled)
-      out.infrared_wpm2 = knocke_cap_infrared_wpm2(m.knocke, sin_lat_s, H, t_utc_s, e_sun,
-                                                   m.knocke_seasonal, m.weighting);
+      out.infrared_wpm2 =
+          knocke_cap_infrared_wpm2(m.knocke, sin_lat_s, H, t_utc_s, e_sun, m.knocke_seasonal, m.weighting);
     if (m.albedo_enabled) {
       const auto a = knocke_albedo_legendre(m.knocke, t_utc_s, m.knocke_seasonal);
       albedo_coeffs.assign(a.begin(), a.end());
@@ -307,14 +298,13 @@ FluxSplit planetary_flux(const FluxModel& m, const Eigen::Vector3d& r_gcrf_m,
       throw std::invalid_argument("planetary_flux: \"map-zonal\" without the needed zonal fit");
     const double f = fractional_month_from_utc_seconds(t_utc_s);
     if (m.infrared_enabled)
-      out.infrared_wpm2 = cap_average_legendre_series(
-          m.zonal_olr->coefficients_at(f, m.zonal_time_interpolation), sin_lat_s, H, m.weighting);
+      out.infrared_wpm2 = cap_average_legendre_series(m.zonal_olr->coefficients_at(f, m.zonal_time_interpolation),
+                                                      sin_lat_s, H, m.weighting);
     if (m.albedo_enabled) albedo_coeffs = m.zonal_albedo->coefficients_at(f, m.zonal_time_interpolation);
   }
   if (m.albedo_enabled) {
     if (m.albedo_integration == AlbedoCapIntegration::kExactQuadrature) {
-      out.albedo_wpm2 =
-          e_sun * cap_albedo_cosine_average_exact(albedo_coeffs, r_hat, sun_hat, pole, H, m.weighting);
+      out.albedo_wpm2 = e_sun * cap_albedo_cosine_average_exact(albedo_coeffs, r_hat, sun_hat, pole, H, m.weighting);
     } else {
       const double psi = std::atan2(r_hat.cross(sun_hat).norm(), r_hat.dot(sun_hat));
       const double c = cap_sun_cosine_average(psi, H, m.weighting);

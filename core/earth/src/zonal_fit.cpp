@@ -39,8 +39,7 @@ double legendre_series(const std::vector<double>& c, double x) {
 
 std::vector<double> zonal_means(const EarthMap& map, int month) {
   if (month < 0 || month >= map.nmonths())
-    throw std::out_of_range("zonal_means: month " + std::to_string(month) + " of " +
-                            std::to_string(map.nmonths()));
+    throw std::out_of_range("zonal_means: month " + std::to_string(month) + " of " + std::to_string(map.nmonths()));
   std::vector<double> z(map.nlat());
   const double* m = map.month_data(month);
   for (int i = 0; i < map.nlat(); ++i) {
@@ -51,8 +50,7 @@ std::vector<double> zonal_means(const EarthMap& map, int month) {
   return z;
 }
 
-std::vector<double> fit_legendre(const std::vector<double>& lat_rad,
-                                 const std::vector<double>& values,
+std::vector<double> fit_legendre(const std::vector<double>& lat_rad, const std::vector<double>& values,
                                  const std::vector<double>& weights, int degree) {
   const std::size_t n = lat_rad.size();
   if (degree < 0) throw std::invalid_argument("fit_legendre: negative degree");
@@ -80,8 +78,7 @@ std::vector<double> fit_legendre(const std::vector<double>& lat_rad,
 }
 
 ZonalFitSeries::ZonalFitSeries(std::string quantity, std::string units, int degree,
-                               std::vector<std::vector<double>> coefficients,
-                               std::vector<double> rms_residual)
+                               std::vector<std::vector<double>> coefficients, std::vector<double> rms_residual)
     : quantity_(std::move(quantity)),
       units_(std::move(units)),
       degree_(degree),
@@ -93,9 +90,8 @@ ZonalFitSeries::ZonalFitSeries(std::string quantity, std::string units, int degr
                                 std::to_string(coefficients_.size()));
   for (const auto& c : coefficients_) {
     if (c.size() != static_cast<std::size_t>(degree_) + 1)
-      throw std::invalid_argument("ZonalFitSeries: a month has " + std::to_string(c.size()) +
-                                  " coefficients, degree " + std::to_string(degree_) + " needs " +
-                                  std::to_string(degree_ + 1));
+      throw std::invalid_argument("ZonalFitSeries: a month has " + std::to_string(c.size()) + " coefficients, degree " +
+                                  std::to_string(degree_) + " needs " + std::to_string(degree_ + 1));
     for (double x : c)
       if (!std::isfinite(x)) throw std::invalid_argument("ZonalFitSeries: coefficient not finite");
   }
@@ -117,8 +113,7 @@ std::vector<double> ZonalFitSeries::coefficients_at(double f, TimeInterpolation 
   return c;
 }
 
-std::vector<double> ZonalFitSeries::coefficients_at_utc(double t_utc_s,
-                                                        TimeInterpolation mode) const {
+std::vector<double> ZonalFitSeries::coefficients_at_utc(double t_utc_s, TimeInterpolation mode) const {
   return coefficients_at(fractional_month_from_utc_seconds(t_utc_s), mode);
 }
 
@@ -145,8 +140,7 @@ ZonalFitSeries fit_zonal_series(const EarthMap& map, int degree) {
     }
     rms.push_back(std::sqrt(s / sw));
   }
-  return ZonalFitSeries(map.header().quantity, map.header().units, degree, std::move(coeffs),
-                        std::move(rms));
+  return ZonalFitSeries(map.header().quantity, map.header().units, degree, std::move(coeffs), std::move(rms));
 }
 
 }  // namespace sailforce::earth

@@ -31,11 +31,11 @@ std::vector<std::string_view> split(std::string_view line) {
   }
 }
 
-[[noreturn]] void fail_at(const fs::path &file, int line, const std::string &what) {
+[[noreturn]] void fail_at(const fs::path& file, int line, const std::string& what) {
   throw ConfigError(file.string() + ":" + std::to_string(line) + ": attitude table: " + what);
 }
 
-double number_at(const fs::path &file, int line, std::string_view column, std::string_view text) {
+double number_at(const fs::path& file, int line, std::string_view column, std::string_view text) {
   double v = 0.0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
   if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(v))
@@ -61,11 +61,11 @@ Eigen::Vector3d AttitudeTable::at(double t) const {
   return {cone, values[lo].y() + f * d_clock, 0.0};
 }
 
-AttitudeTable read_attitude_table(const fs::path &file, double epoch_tt_s) {
+AttitudeTable read_attitude_table(const fs::path& file, double epoch_tt_s) {
   std::string text;
   try {
     text = io::read_regular_file(file, io::kMaxTextFileBytes, "attitude table");
-  } catch (const io::FileError &e) {
+  } catch (const io::FileError& e) {
     throw ConfigError(e.what());
   }
   AttitudeTable tab;
@@ -83,7 +83,7 @@ AttitudeTable read_attitude_table(const fs::path &file, double epoch_tt_s) {
     const auto fields = split(line);
     if (header.empty()) {
       for (auto f : fields) header.emplace_back(f);
-      const auto cols = [&](std::initializer_list<const char *> want) {
+      const auto cols = [&](std::initializer_list<const char*> want) {
         return std::equal(header.begin() + 1, header.end(), want.begin(), want.end());
       };
       utc_times = header[0] == "epoch_utc";
@@ -108,7 +108,7 @@ AttitudeTable read_attitude_table(const fs::path &file, double epoch_tt_s) {
     if (utc_times) {
       try {
         t = astro::utc_iso_to_tt_seconds_j2000(fields[0]) - epoch_tt_s;
-      } catch (const std::exception &e) {
+      } catch (const std::exception& e) {
         fail_at(file, line_no, "epoch_utc \"" + io::clip_for_message(fields[0], 60) + "\": " + e.what());
       }
     } else {

@@ -75,26 +75,41 @@ std::string end_text(std::uint64_t offset, std::uint64_t length) {
 
 const char* type_name(std::uint16_t type) {
   switch (type) {
-    case ET_NONE: return "ET_NONE";
-    case ET_REL: return "ET_REL (an object file)";
-    case ET_EXEC: return "ET_EXEC (an executable)";
-    case ET_CORE: return "ET_CORE (a core dump)";
-    default: return "unknown";
+    case ET_NONE:
+      return "ET_NONE";
+    case ET_REL:
+      return "ET_REL (an object file)";
+    case ET_EXEC:
+      return "ET_EXEC (an executable)";
+    case ET_CORE:
+      return "ET_CORE (a core dump)";
+    default:
+      return "unknown";
   }
 }
 
 const char* segment_name(std::uint32_t type) {
   switch (type) {
-    case PT_LOAD: return "PT_LOAD";
-    case PT_DYNAMIC: return "PT_DYNAMIC";
-    case PT_INTERP: return "PT_INTERP";
-    case PT_NOTE: return "PT_NOTE";
-    case PT_PHDR: return "PT_PHDR";
-    case PT_TLS: return "PT_TLS";
-    case PT_GNU_EH_FRAME: return "PT_GNU_EH_FRAME";
-    case PT_GNU_RELRO: return "PT_GNU_RELRO";
-    case PT_GNU_PROPERTY: return "PT_GNU_PROPERTY";
-    default: return nullptr;
+    case PT_LOAD:
+      return "PT_LOAD";
+    case PT_DYNAMIC:
+      return "PT_DYNAMIC";
+    case PT_INTERP:
+      return "PT_INTERP";
+    case PT_NOTE:
+      return "PT_NOTE";
+    case PT_PHDR:
+      return "PT_PHDR";
+    case PT_TLS:
+      return "PT_TLS";
+    case PT_GNU_EH_FRAME:
+      return "PT_GNU_EH_FRAME";
+    case PT_GNU_RELRO:
+      return "PT_GNU_RELRO";
+    case PT_GNU_PROPERTY:
+      return "PT_GNU_PROPERTY";
+    default:
+      return nullptr;
   }
 }
 
@@ -271,11 +286,20 @@ std::string check_sections(int fd, const Elf64_Ehdr& h, const std::vector<Elf64_
     std::uint64_t entsize = 0;
     switch (s.sh_type) {
       case SHT_SYMTAB:
-      case SHT_DYNSYM: entsize = sizeof(Elf64_Sym); break;
-      case SHT_RELA: entsize = sizeof(Elf64_Rela); break;
-      case SHT_REL: entsize = sizeof(Elf64_Rel); break;
-      case SHT_DYNAMIC: entsize = sizeof(Elf64_Dyn); break;
-      default: break;
+      case SHT_DYNSYM:
+        entsize = sizeof(Elf64_Sym);
+        break;
+      case SHT_RELA:
+        entsize = sizeof(Elf64_Rela);
+        break;
+      case SHT_REL:
+        entsize = sizeof(Elf64_Rel);
+        break;
+      case SHT_DYNAMIC:
+        entsize = sizeof(Elf64_Dyn);
+        break;
+      default:
+        break;
     }
     if (entsize != 0 && (s.sh_entsize != entsize || s.sh_size % entsize != 0))
       return label + ": sh_entsize = " + str(s.sh_entsize) + " and sh_size = " + str(s.sh_size) +

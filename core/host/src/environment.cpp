@@ -30,8 +30,7 @@ Eigen::Vector3d SunTable::position_gcrf_m(double t_tt_s) const {
   return l0 * nodes_[i] + l1 * nodes_[i + 1] + l2 * nodes_[i + 2] + l3 * nodes_[i + 3];
 }
 
-EarthRotation::EarthRotation(const std::string& model, double t_ref_tt_s, double /*tt_minus_utc_s*/,
-                             double t_end_tt_s)
+EarthRotation::EarthRotation(const std::string& model, double t_ref_tt_s, double /*tt_minus_utc_s*/, double t_end_tt_s)
     : full_(model == "iau2006") {
   // One day of padding each side (adaptive steps overshoot the end). A span outside the time
   // scales leaves the table empty: every call then takes the exact path, which reports the

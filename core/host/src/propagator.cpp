@@ -94,8 +94,8 @@ std::string describe_state(double t_tt_s, const State& x) {
     os << "(outside 1960-2100, ";
   }
   os << "t = " << t_tt_s << " s TT from J2000), r = [" << x[0] << ", " << x[1] << ", " << x[2]
-     << "] m (|r| = " << std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) << " m), v = [" << x[3] << ", "
-     << x[4] << ", " << x[5] << "] m/s";
+     << "] m (|r| = " << std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]) << " m), v = [" << x[3] << ", " << x[4]
+     << ", " << x[5] << "] m/s";
   return os.str();
 }
 
@@ -122,12 +122,13 @@ void Dynamics::operator()(const State& x, State& dxdt, double t_s) const {
       throw ForceEvaluationError("model \"" + f.model + "\" (plugin " + f.plugin + ") threw: " + e.what() + " at " +
                                  describe_state(ctx.t_tt_s, x));
     } catch (...) {
-      throw ForceEvaluationError("model \"" + f.model + "\" (plugin " + f.plugin +
-                                 ") threw an unknown exception at " + describe_state(ctx.t_tt_s, x));
+      throw ForceEvaluationError("model \"" + f.model + "\" (plugin " + f.plugin + ") threw an unknown exception at " +
+                                 describe_state(ctx.t_tt_s, x));
     }
     if (!af.allFinite())
-      throw ForceEvaluationError("model \"" + f.model + "\" (plugin " + f.plugin + ") returned a non-finite acceleration " +
-                                 describe_vector(af) + " at " + describe_state(ctx.t_tt_s, x));
+      throw ForceEvaluationError("model \"" + f.model + "\" (plugin " + f.plugin +
+                                 ") returned a non-finite acceleration " + describe_vector(af) + " at " +
+                                 describe_state(ctx.t_tt_s, x));
     a += af;
   }
   dxdt = {x[3], x[4], x[5], a.x(), a.y(), a.z()};
@@ -244,7 +245,8 @@ class Rkf78 final : public Stepper {
       const double p0 = x0_[k], v0 = x0_[k + 3], a0 = f0_[k + 3];
       const double p1 = x1_[k], v1 = x1_[k + 3], a1 = f1_[k + 3];
       x[k] = h0 * p0 + h1 * h * v0 + h2 * h * h * a0 + h3 * h * h * a1 + h4 * h * v1 + h5 * p1;
-      x[k + 3] = h == 0.0 ? v0 : (d0 * p0 + d1 * h * v0 + d2 * h * h * a0 + d3 * h * h * a1 + d4 * h * v1 + d5 * p1) / h;
+      x[k + 3] =
+          h == 0.0 ? v0 : (d0 * p0 + d1 * h * v0 + d2 * h * h * a0 + d3 * h * h * a1 + d4 * h * v1 + d5 * p1) / h;
     }
   }
   // The velocity of the Hermite interpolant (its derivative) is only O(h⁵), ~1e-6..1e-5 m/s for
@@ -380,7 +382,8 @@ PropagationResult propagate(Dynamics& dyn, const State& x0, const PropagationSet
       }
       if (!stepped) {
         res.status = "step_underflow";
-        res.message = "step size fell below " + std::to_string(s.min_step_s) + " s at t = " + std::to_string(t_prev) + " s";
+        res.message =
+            "step size fell below " + std::to_string(s.min_step_s) + " s at t = " + std::to_string(t_prev) + " s";
         t = t_prev;
         x = x_prev;
         break;

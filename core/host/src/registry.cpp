@@ -1,8 +1,8 @@
 #include <sailforce/host/registry.hpp>
 
+#include <sailforce/plugin_abi.h>
 #include <sailforce/build_id.hpp>
 #include <sailforce/host/elf_check.hpp>
-#include <sailforce/plugin_abi.h>
 
 #include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
@@ -24,15 +24,24 @@ namespace fs = std::filesystem;
 
 const char* to_string(LoadStage stage) {
   switch (stage) {
-    case LoadStage::kFileCheck: return "file check";
-    case LoadStage::kOpen: return "open";
-    case LoadStage::kEntryPoint: return "entry point";
-    case LoadStage::kAbiVersion: return "abi version";
-    case LoadStage::kInfoSize: return "info size";
-    case LoadStage::kBuildId: return "build id";
-    case LoadStage::kModelName: return "model name";
-    case LoadStage::kDuplicate: return "duplicate";
-    case LoadStage::kLoaded: return "loaded";
+    case LoadStage::kFileCheck:
+      return "file check";
+    case LoadStage::kOpen:
+      return "open";
+    case LoadStage::kEntryPoint:
+      return "entry point";
+    case LoadStage::kAbiVersion:
+      return "abi version";
+    case LoadStage::kInfoSize:
+      return "info size";
+    case LoadStage::kBuildId:
+      return "build id";
+    case LoadStage::kModelName:
+      return "model name";
+    case LoadStage::kDuplicate:
+      return "duplicate";
+    case LoadStage::kLoaded:
+      return "loaded";
   }
   return "?";
 }
@@ -66,8 +75,8 @@ bool valid_model_name(const std::string& name) {
   if (name.empty() || name.size() > 64) return false;
   if (!std::islower(static_cast<unsigned char>(name.front()))) return false;
   for (char c : name)
-    if (!(std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) ||
-          c == '.' || c == '_' || c == '-'))
+    if (!(std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '.' ||
+          c == '_' || c == '-'))
       return false;
   return name.back() != '.';
 }
@@ -83,8 +92,7 @@ std::string hint_for_build_id(const std::string& expected, const std::string& fo
 
 }  // namespace
 
-SearchPath default_search_path(const std::vector<fs::path>& extra_files,
-                               const std::vector<fs::path>& extra_dirs) {
+SearchPath default_search_path(const std::vector<fs::path>& extra_files, const std::vector<fs::path>& extra_dirs) {
   SearchPath sp;
   sp.files = extra_files;
   sp.dirs = extra_dirs;
@@ -202,14 +210,14 @@ const LoadEntry& PluginRegistry::load_file(const fs::path& file_in, int tier) {
   if (info.abi_version != SAILFORCE_FORCE_PLUGIN_ABI) {
     entry.expected = std::to_string(SAILFORCE_FORCE_PLUGIN_ABI);
     entry.found = std::to_string(info.abi_version);
-    return finish(LoadStage::kAbiVersion, "plugin ABI version mismatch: expected " + entry.expected +
-                                              ", found " + entry.found);
+    return finish(LoadStage::kAbiVersion,
+                  "plugin ABI version mismatch: expected " + entry.expected + ", found " + entry.found);
   }
   if (info.info_size != sizeof(sailforce_force_plugin_info)) {
     entry.expected = std::to_string(sizeof(sailforce_force_plugin_info));
     entry.found = std::to_string(info.info_size);
-    return finish(LoadStage::kInfoSize, "descriptor size mismatch: expected " + entry.expected +
-                                            " bytes, found " + entry.found);
+    return finish(LoadStage::kInfoSize,
+                  "descriptor size mismatch: expected " + entry.expected + " bytes, found " + entry.found);
   }
   entry.expected = host_build_id();
   entry.found = info.build_id ? info.build_id : "(null)";
@@ -239,10 +247,9 @@ const LoadEntry& PluginRegistry::load_file(const fs::path& file_in, int tier) {
       const LoadEntry& other = report_[it->second.entry_index];
       const bool same_tier = it->second.tier == tier;
       entry.found = other.file.string();
-      return finish(LoadStage::kDuplicate,
-                    "model \"" + name + "\" is already provided by " + other.file.string() +
-                        (same_tier ? " (same search directory: an error; remove one of them)"
-                                   : " (earlier in the search path; this file is ignored)"));
+      return finish(LoadStage::kDuplicate, "model \"" + name + "\" is already provided by " + other.file.string() +
+                                               (same_tier ? " (same search directory: an error; remove one of them)"
+                                                          : " (earlier in the search path; this file is ignored)"));
     }
   }
   const std::size_t index = report_.size();

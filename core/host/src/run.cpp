@@ -1,10 +1,10 @@
+#include <sailforce/host/dependent.hpp>
 #include <sailforce/host/run.hpp>
+#include <sailforce/host/run_plots.hpp>
+#include <sailforce/host/spacecraft_keys.hpp>
 #include <sailforce/io/files.hpp>
 #include <sailforce/io/folders.hpp>
 #include <sailforce/io/names.hpp>
-#include <sailforce/host/spacecraft_keys.hpp>
-#include <sailforce/host/dependent.hpp>
-#include <sailforce/host/run_plots.hpp>
 
 #include <sailforce/astro/elements.hpp>
 #include <sailforce/astro/mean_elements.hpp>
@@ -55,7 +55,7 @@ ComposedModels compose(const Scenario& sc, const PluginRegistry& registry, const
     out.forces.push_back(std::move(term));
   }
   out.law = builtin_attitude_laws().create(sc.attitude(), sc.spacecraft(),
-                                          AttitudeRunInfo{sc.t0_tt_s, sc.propagation.duration_s});
+                                           AttitudeRunInfo{sc.t0_tt_s, sc.propagation.duration_s});
   // Unknown keys: the host's own plus those a composed model read, even if no radiation model reads them.
   check_spacecraft_keys(sc.spacecraft(), spacecraft_reads.keys());
   return out;
@@ -64,8 +64,12 @@ ComposedModels compose(const Scenario& sc, const PluginRegistry& registry, const
 StateReport report_state(const State& x) {
   astro::CartesianState cs{{x[0], x[1], x[2]}, {x[3], x[4], x[5]}};
   const astro::KeplerElements el = astro::cartesian_to_elements(cs, kEarthMu_m3ps2);
-  return {el.semi_major_axis_m / 1e3, el.eccentricity,          el.inclination_rad * kRadToDeg,
-          el.raan_rad * kRadToDeg,    el.arg_perigee_rad * kRadToDeg, el.true_anomaly_rad * kRadToDeg,
+  return {el.semi_major_axis_m / 1e3,
+          el.eccentricity,
+          el.inclination_rad * kRadToDeg,
+          el.raan_rad * kRadToDeg,
+          el.arg_perigee_rad * kRadToDeg,
+          el.true_anomaly_rad * kRadToDeg,
           (cs.r_m.norm() - kEarthRadius_m) / 1e3};
 }
 
@@ -304,8 +308,8 @@ RunOutcome run_scenario(const Scenario& sc, ComposedModels& models, const fs::pa
     }
     if (sc.output.oem) {
       row.clear();
-      fmt::format_to(fmt::appender(row), "{} {:.9f} {:.9f} {:.9f} {:.12f} {:.12f} {:.12f}\n", epoch, x[0] / 1e3, x[1] / 1e3,
-                     x[2] / 1e3, x[3] / 1e3, x[4] / 1e3, x[5] / 1e3);
+      fmt::format_to(fmt::appender(row), "{} {:.9f} {:.9f} {:.9f} {:.12f} {:.12f} {:.12f}\n", epoch, x[0] / 1e3,
+                     x[1] / 1e3, x[2] / 1e3, x[3] / 1e3, x[4] / 1e3, x[5] / 1e3);
       append_without_negative_zeros(oem_lines, std::string_view(row.data(), row.size()));
       ++oem_samples;
     }

@@ -38,7 +38,7 @@ std::vector<std::string> Scenario::force_model_names() const {
 
 namespace {
 
-constexpr double kMaxOrbitRadius_m = 1e11;        // 1e8 km
+constexpr double kMaxOrbitRadius_m = 1e11;  // 1e8 km
 constexpr double kSpeedOfLight_mps = 299792458.0;
 
 void parse_epoch(Scenario& sc, const ConfigView& epoch) {
@@ -78,11 +78,13 @@ void parse_orbit(Scenario& sc, const ConfigView& orbit) {
   orbit.allow_only({"semi_major_axis_km", "altitude_km", "eccentricity", "inclination_deg", "raan_deg", "ltan_h",
                     "arg_perigee_deg", "true_anomaly_deg"});
   if (orbit.has("semi_major_axis_km") == orbit.has("altitude_km"))
-    orbit.fail("semi_major_axis_km", "give exactly one of semi_major_axis_km or altitude_km (circular-orbit altitude "
-                                     "above the 6378.1363 km sphere)");
+    orbit.fail("semi_major_axis_km",
+               "give exactly one of semi_major_axis_km or altitude_km (circular-orbit altitude "
+               "above the 6378.1363 km sphere)");
   o.semi_major_axis_m = orbit.has("semi_major_axis_km") ? orbit.number("semi_major_axis_km") * 1e3
                                                         : kEarthRadius_m + orbit.number("altitude_km") * 1e3;
-  orbit.require(o.semi_major_axis_m < kMaxOrbitRadius_m, orbit.has("semi_major_axis_km") ? "semi_major_axis_km" : "altitude_km",
+  orbit.require(o.semi_major_axis_m < kMaxOrbitRadius_m,
+                orbit.has("semi_major_axis_km") ? "semi_major_axis_km" : "altitude_km",
                 "must give an orbit within 1e8 km of the Earth (a < 1e8 km)");
   o.eccentricity = orbit.number_or("eccentricity", 0.0);
   orbit.require(o.eccentricity >= 0.0 && o.eccentricity < 1.0, "eccentricity", "must be in [0, 1) (elliptic orbits)");
@@ -105,7 +107,7 @@ void parse_orbit(Scenario& sc, const ConfigView& orbit) {
   o.arg_perigee_rad = orbit.number_or("arg_perigee_deg", 0.0) * kDegToRad;
   o.true_anomaly_rad = orbit.number_or("true_anomaly_deg", 0.0) * kDegToRad;
   const char* a_key = orbit.has("semi_major_axis_km") ? "semi_major_axis_km" : "altitude_km";
-  astro::KeplerElements el{o.semi_major_axis_m, o.eccentricity, o.inclination_rad,
+  astro::KeplerElements el{o.semi_major_axis_m, o.eccentricity,    o.inclination_rad,
                            o.raan_rad,          o.arg_perigee_rad, o.true_anomaly_rad};
   astro::CartesianState cs;
   try {
@@ -120,8 +122,8 @@ void parse_orbit(Scenario& sc, const ConfigView& orbit) {
 
 void parse_propagation(Scenario& sc, const ConfigView& p) {
   if (!p.valid()) sc.root_view().fail("propagation", "missing table [propagation] (duration_days is required)");
-  p.allow_only({"duration_days", "integrator", "rel_tol", "abs_tol", "output_step_s", "initial_step_s",
-                "shadow_events", "switch_events", "max_steps", "min_step_s", "min_altitude_km"});
+  p.allow_only({"duration_days", "integrator", "rel_tol", "abs_tol", "output_step_s", "initial_step_s", "shadow_events",
+                "switch_events", "max_steps", "min_step_s", "min_altitude_km"});
   PropagationSettings& s = sc.propagation;
   const double days = p.number("duration_days");
   p.require(days > 0.0 && days <= 3650.0, "duration_days", "must be in (0, 3650]");
@@ -260,9 +262,7 @@ Scenario scenario_from_tree(ConfigNode root, const std::filesystem::path& file) 
   return sc;
 }
 
-Scenario load_scenario(const std::filesystem::path& file) {
-  return scenario_from_tree(read_toml_file(file), file);
-}
+Scenario load_scenario(const std::filesystem::path& file) { return scenario_from_tree(read_toml_file(file), file); }
 
 }  // namespace sailforce::host
 

@@ -16,36 +16,32 @@ struct Level {
 // top-level key, a header, or a key inside an inline table) or value position.
 // Recursion-free, so the scan itself cannot overflow the stack.
 class Scanner {
-public:
+ public:
   Scanner(std::string_view text, int max_depth) : t_(text), max_(max_depth) {}
 
   std::optional<DeepNesting> run() {
-    while (pos_ < t_.size() && !found_)
-      step();
+    while (pos_ < t_.size() && !found_) step();
     return found_;
   }
 
-private:
+ private:
   void step() {
     const char c = t_[pos_];
     if (c == '\n') {
       ++line_;
       ++pos_;
-      if (stack_.empty())
-        start_statement(); // arrays may span lines
+      if (stack_.empty()) start_statement();  // arrays may span lines
       return;
     }
-    if (c == '#') { // comment: up to the end of the line
-      while (pos_ < t_.size() && t_[pos_] != '\n')
-        ++pos_;
+    if (c == '#') {  // comment: up to the end of the line
+      while (pos_ < t_.size() && t_[pos_] != '\n') ++pos_;
       return;
     }
     if (c == ' ' || c == '\t' || c == '\r') {
       ++pos_;
       return;
     }
-    if (stmt_begin_ == kNone)
-      stmt_begin_ = pos_;
+    if (stmt_begin_ == kNone) stmt_begin_ = pos_;
     if (key_)
       key_char(c);
     else
@@ -62,19 +58,18 @@ private:
 
   // Depth of the table whose keys are being read.
   int key_base() const {
-    if (header_)
-      return 0;
+    if (header_) return 0;
     return stack_.empty() ? header_depth_ : stack_.back().depth;
   }
 
   void key_char(char c) {
     if (c == '"' || c == '\'') {
       key_started_ = true;
-      skip_string(); // a quoted key part: its dots are not separators
+      skip_string();  // a quoted key part: its dots are not separators
       return;
     }
     if (c == '[' && stack_.empty() && !key_started_ && !header_) {
-      header_ = true; // [table] or [[array of tables]]
+      header_ = true;  // [table] or [[array of tables]]
       array_header_ = pos_ + 1 < t_.size() && t_[pos_ + 1] == '[';
       pos_ += array_header_ ? 2 : 1;
       return;
@@ -85,7 +80,7 @@ private:
       header_depth_ = dots_ + 1 + (array_header_ ? 1 : 0);
       check(header_depth_);
       header_ = false;
-      key_ = false; // only `]`, blanks and a comment may follow
+      key_ = false;  // only `]`, blanks and a comment may follow
       ++pos_;
       return;
     }
@@ -93,12 +88,11 @@ private:
     if (c == '.') {
       ++dots_;
       // a.b.c = v puts v at key_base() + 3; in a header the table itself.
-      check(header_ ? dots_ + 1 + (array_header_ ? 1 : 0)
-                    : key_base() + dots_ + 1);
+      check(header_ ? dots_ + 1 + (array_header_ ? 1 : 0) : key_base() + dots_ + 1);
     } else if (c == '=' && !header_) {
       value_depth_ = key_base() + dots_ + 1;
       key_ = false;
-    } else if (c == '}' && !stack_.empty()) { // {} or a trailing comma
+    } else if (c == '}' && !stack_.empty()) {  // {} or a trailing comma
       stack_.pop_back();
       key_ = false;
       after_close();
@@ -110,8 +104,7 @@ private:
   void value_char(char c) {
     if (c == ',') {
       ++pos_;
-      if (stack_.empty())
-        return;
+      if (stack_.empty()) return;
       if (stack_.back().kind == '{') {
         key_ = true;
         key_started_ = false;
@@ -123,14 +116,12 @@ private:
     }
     if (c == ']' || c == '}') {
       ++pos_;
-      if (!stack_.empty())
-        stack_.pop_back();
+      if (!stack_.empty()) stack_.pop_back();
       after_close();
       return;
     }
     // Anything else starts or continues a value at value_depth_.
-    if (!check(value_depth_))
-      return;
+    if (!check(value_depth_)) return;
     if (c == '"' || c == '\'') {
       skip_string();
       return;
@@ -138,7 +129,7 @@ private:
     ++pos_;
     if (c == '[') {
       stack_.push_back({'[', value_depth_ + 1});
-      value_depth_ += 1; // checked when an element appears: [] is one level
+      value_depth_ += 1;  // checked when an element appears: [] is one level
     } else if (c == '{') {
       stack_.push_back({'{', value_depth_});
       key_ = true;
@@ -149,18 +140,15 @@ private:
 
   // After `]` or `}`: an array's next element lies at its element depth.
   void after_close() {
-    if (!stack_.empty() && stack_.back().kind == '[')
-      value_depth_ = stack_.back().depth;
+    if (!stack_.empty() && stack_.back().kind == '[') value_depth_ = stack_.back().depth;
   }
 
   // Records the first place deeper than the limit; false if found.
   bool check(int depth) {
-    if (depth <= max_)
-      return true;
+    if (depth <= max_) return true;
     const std::size_t begin = stmt_begin_ == kNone ? pos_ : stmt_begin_;
     const std::size_t end = pos_ + 1 < t_.size() ? pos_ + 1 : t_.size();
-    found_ =
-        DeepNesting{line_, depth, std::string(t_.substr(begin, end - begin))};
+    found_ = DeepNesting{line_, depth, std::string(t_.substr(begin, end - begin))};
     return false;
   }
 
@@ -169,32 +157,25 @@ private:
   void skip_string() {
     const char q = t_[pos_];
     const bool basic = q == '"';
-    const bool multi =
-        t_.substr(pos_, 3) == std::string_view(basic ? "\"\"\"" : "'''");
+    const bool multi = t_.substr(pos_, 3) == std::string_view(basic ? "\"\"\"" : "'''");
     pos_ += multi ? 3 : 1;
     while (pos_ < t_.size()) {
       const char c = t_[pos_];
       if (c == '\n') {
-        if (!multi)
-          return;
+        if (!multi) return;
         ++line_;
       } else if (c == '\\' && basic) {
-        ++pos_; // the escaped character (or, multi-line, a line-ending
-                // backslash)
+        ++pos_;  // the escaped character (or, multi-line, a line-ending
+                 // backslash)
         if (pos_ < t_.size() && t_[pos_] == '\n') {
-          if (!multi)
-            return;
+          if (!multi) return;
           ++line_;
         }
-      } else if (c == q &&
-                 (!multi || t_.substr(pos_, 3) ==
-                                std::string_view(basic ? "\"\"\"" : "'''"))) {
+      } else if (c == q && (!multi || t_.substr(pos_, 3) == std::string_view(basic ? "\"\"\"" : "'''"))) {
         pos_ += multi ? 3 : 1;
         // """a"""" ends with a quote inside: up to two more quotes belong to
         // the string.
-        for (int extra = 0;
-             multi && extra < 2 && pos_ < t_.size() && t_[pos_] == q; ++extra)
-          ++pos_;
+        for (int extra = 0; multi && extra < 2 && pos_ < t_.size() && t_[pos_] == q; ++extra) ++pos_;
         return;
       }
       ++pos_;
@@ -207,24 +188,21 @@ private:
   std::size_t pos_ = 0;
   int line_ = 1;
   std::optional<DeepNesting> found_;
-  std::vector<Level>
-      stack_;       // never deeper than max_ + 1: check() stops the scan first
-  bool key_ = true; // reading a key (or a header) rather than a value
-  bool key_started_ = false; // a key part has been seen in this key
-  bool header_ = false;      // inside [ ... ] or [[ ... ]]
+  std::vector<Level> stack_;  // never deeper than max_ + 1: check() stops the scan first
+  bool key_ = true;           // reading a key (or a header) rather than a value
+  bool key_started_ = false;  // a key part has been seen in this key
+  bool header_ = false;       // inside [ ... ] or [[ ... ]]
   bool array_header_ = false;
-  int dots_ = 0;         // separators in the current key or header
-  int header_depth_ = 0; // depth of the table the last header opened
-  int value_depth_ = 0;  // depth of the value being read
-  std::size_t stmt_begin_ =
-      kNone; // first character of the current top-level statement
+  int dots_ = 0;                    // separators in the current key or header
+  int header_depth_ = 0;            // depth of the table the last header opened
+  int value_depth_ = 0;             // depth of the value being read
+  std::size_t stmt_begin_ = kNone;  // first character of the current top-level statement
 };
 
-} // namespace
+}  // namespace
 
-std::optional<DeepNesting> find_deep_nesting(std::string_view text,
-                                             int max_depth) {
+std::optional<DeepNesting> find_deep_nesting(std::string_view text, int max_depth) {
   return Scanner(text, max_depth).run();
 }
 
-} // namespace sailforce::host::detail
+}  // namespace sailforce::host::detail

@@ -16,9 +16,9 @@ namespace sailforce::host::detail {
 
 /// Where a TOML text first nests deeper than the limit.
 struct DeepNesting {
-  int line = 0;        ///< 1-based line of the key, header or bracket
-  int depth = 0;       ///< depth reached there (> the limit)
-  std::string context; ///< the key or header text seen so far (unclipped)
+  int line = 0;         ///< 1-based line of the key, header or bracket
+  int depth = 0;        ///< depth reached there (> the limit)
+  std::string context;  ///< the key or header text seen so far (unclipped)
 };
 
 /// Scans `text` (strings and comments skipped, dots counted only in keys and
@@ -29,7 +29,6 @@ struct DeepNesting {
 /// only where a header passes through an array of tables (`[a.b]` under
 /// `[[a]]`), which at most doubles the depth and is caught exactly by the
 /// conversion's own check. Malformed text is not reported: toml++ does that.
-std::optional<DeepNesting> find_deep_nesting(std::string_view text,
-                                             int max_depth);
+std::optional<DeepNesting> find_deep_nesting(std::string_view text, int max_depth);
 
-} // namespace sailforce::host::detail
+}  // namespace sailforce::host::detail

@@ -16,12 +16,11 @@ namespace {
 
 std::string errno_text(int e) { return std::strerror(e); }
 
-[[noreturn]] void fail(const fs::path &p, std::string_view what,
-                       const std::string &why) {
+[[noreturn]] void fail(const fs::path& p, std::string_view what, const std::string& why) {
   throw FileError(p, what, why);
 }
 
-const char *kind_of(mode_t m) {
+const char* kind_of(mode_t m) {
   if (S_ISDIR(m)) return "a directory";
   if (S_ISFIFO(m)) return "a FIFO (named pipe)";
   if (S_ISCHR(m)) return "a character device";
@@ -32,14 +31,10 @@ const char *kind_of(mode_t m) {
 
 }  // namespace
 
-FileError::FileError(const fs::path &path, std::string_view what,
-                     const std::string &reason)
-    : std::runtime_error(std::string(what) + " " + path.string() + ": " +
-                         reason),
-      path_(path), reason_(reason) {}
+FileError::FileError(const fs::path& path, std::string_view what, const std::string& reason)
+    : std::runtime_error(std::string(what) + " " + path.string() + ": " + reason), path_(path), reason_(reason) {}
 
-InputFile::InputFile(const fs::path &path, std::string_view what)
-    : path_(path), what_(what) {
+InputFile::InputFile(const fs::path& path, std::string_view what) : path_(path), what_(what) {
   // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer
   // forever.
   fd_ = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
@@ -65,7 +60,7 @@ InputFile::~InputFile() {
   if (fd_ >= 0) ::close(fd_);
 }
 
-std::size_t InputFile::read_some(void *buf, std::size_t n) {
+std::size_t InputFile::read_some(void* buf, std::size_t n) {
   for (;;) {
     const ssize_t got = ::read(fd_, buf, n);
     if (got >= 0) return static_cast<std::size_t>(got);
@@ -97,24 +92,24 @@ std::string InputFile::read_all(std::size_t max_bytes) {
   return out;
 }
 
-std::string read_regular_file(const fs::path &path, std::size_t max_bytes, std::string_view what) {
+std::string read_regular_file(const fs::path& path, std::size_t max_bytes, std::string_view what) {
   InputFile f(path, what);
   return f.read_all(max_bytes);
 }
 
-void write_file_atomic(const fs::path &file, std::string_view bytes) {
+void write_file_atomic(const fs::path& file, std::string_view bytes) {
   const fs::path dir = file.has_parent_path() ? file.parent_path() : fs::path(".");
   std::string templ = (dir / ("." + file.filename().string() + ".XXXXXX")).string();
   // mkstemp creates the file with O_CREAT|O_EXCL: a link planted under any name
   // cannot be followed, and two writers never share a temporary.
   const int fd = ::mkostemp(templ.data(), O_CLOEXEC);
   if (fd < 0) fail(file, "output", "cannot create a temporary in " + dir.string() + ": " + errno_text(errno));
-  auto abandon = [&](const std::string &why) {
+  auto abandon = [&](const std::string& why) {
     ::close(fd);
     ::unlink(templ.c_str());
     fail(file, "output", why);
   };
-  const char *p = bytes.data();
+  const char* p = bytes.data();
   std::size_t left = bytes.size();
   while (left > 0) {
     const ssize_t n = ::write(fd, p, left);
@@ -138,12 +133,12 @@ void write_file_atomic(const fs::path &file, std::string_view bytes) {
   }
 }
 
-void remove_if_exists(const fs::path &file) {
+void remove_if_exists(const fs::path& file) {
   if (::unlink(file.c_str()) == 0 || errno == ENOENT) return;
   fail(file, "output", "cannot remove the previous file: " + errno_text(errno));
 }
 
-DirLock::DirLock(const fs::path &dir) {
+DirLock::DirLock(const fs::path& dir) {
   const fs::path lock = dir / ".lock";
   fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
   if (fd_ < 0) fail(lock, "lock file", "cannot open: " + errno_text(errno));

@@ -7,7 +7,7 @@ namespace sailforce::io {
 namespace {
 bool is_control(unsigned char c) { return c < 0x20 || c == 0x7f; }
 std::string byte_hex(unsigned char c) {
-  static const char *d = "0123456789abcdef";
+  static const char* d = "0123456789abcdef";
   return std::string("0x") + d[c >> 4] + d[c & 15];
 }
 }  // namespace

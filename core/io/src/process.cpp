@@ -10,25 +10,25 @@
 #include <cstdlib>
 #include <string_view>
 
-extern char **environ;
+extern char** environ;
 
 namespace sailforce::io {
 namespace fs = std::filesystem;
 
 namespace {
-bool executable_file(const fs::path &p) {
+bool executable_file(const fs::path& p) {
   struct stat st {};
   return ::stat(p.c_str(), &st) == 0 && S_ISREG(st.st_mode) && ::access(p.c_str(), X_OK) == 0;
 }
 }  // namespace
 
-std::optional<fs::path> find_program(const std::string &program) {
+std::optional<fs::path> find_program(const std::string& program) {
   if (program.empty()) return std::nullopt;
   if (program.find('/') != std::string::npos) {
     if (executable_file(program)) return fs::path(program);
     return std::nullopt;
   }
-  const char *path = std::getenv("PATH");
+  const char* path = std::getenv("PATH");
   std::string_view rest = path ? path : "/usr/local/bin:/usr/bin:/bin";
   while (true) {
     const auto colon = rest.find(':');
@@ -41,13 +41,13 @@ std::optional<fs::path> find_program(const std::string &program) {
   return std::nullopt;
 }
 
-int run_program(const std::vector<std::string> &argv, const fs::path &cwd, const fs::path &log_file) {
+int run_program(const std::vector<std::string>& argv, const fs::path& cwd, const fs::path& log_file) {
   if (argv.empty()) return 127;
   const auto exe = find_program(argv[0]);
   if (!exe) return 127;
-  std::vector<char *> args;
+  std::vector<char*> args;
   args.reserve(argv.size() + 1);
-  for (const auto &a : argv) args.push_back(const_cast<char *>(a.c_str()));
+  for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
 
   posix_spawn_file_actions_t fa;

@@ -20,8 +20,8 @@ std::string_view to_string(EclipseEventKind kind) {
   return "unknown";
 }
 
-Eigen::Vector3d hermite_position_m(double t0, const Eigen::Vector3d &r0, const Eigen::Vector3d &v0, double t1,
-                                   const Eigen::Vector3d &r1, const Eigen::Vector3d &v1, double t) {
+Eigen::Vector3d hermite_position_m(double t0, const Eigen::Vector3d& r0, const Eigen::Vector3d& v0, double t1,
+                                   const Eigen::Vector3d& r1, const Eigen::Vector3d& v1, double t) {
   const double h = t1 - t0;
   const double s = (t - t0) / h;
   const double s2 = s * s, s3 = s2 * s;
@@ -30,12 +30,12 @@ Eigen::Vector3d hermite_position_m(double t0, const Eigen::Vector3d &r0, const E
 
 EclipseLocator::EclipseLocator(std::function<Eigen::Vector3d(double)> sun_gcrf_m) : sun_(std::move(sun_gcrf_m)) {}
 
-EclipseLocator::Sample EclipseLocator::make(double t, const Eigen::Vector3d &r, const Eigen::Vector3d &v) const {
+EclipseLocator::Sample EclipseLocator::make(double t, const Eigen::Vector3d& r, const Eigen::Vector3d& v) const {
   const Eigen::Vector3d s = sun_(t);
   return {t, r, v, shadow_event_function(r, s), umbra_event_function(r, s)};
 }
 
-void EclipseLocator::add_sample(double t_s, const Eigen::Vector3d &r_gcrf_m, const Eigen::Vector3d &v_gcrf_mps) {
+void EclipseLocator::add_sample(double t_s, const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& v_gcrf_mps) {
   const Sample s = make(t_s, r_gcrf_m, v_gcrf_mps);
   if (!have_) {
     first_ = last_ = s;
@@ -50,7 +50,7 @@ void EclipseLocator::add_sample(double t_s, const Eigen::Vector3d &r_gcrf_m, con
 // Both functions are checked at sub-intervals of at most 5 s, so an eclipse
 // shorter than the sample spacing (a grazing pass) is still bracketed; each
 // bracket is bisected to 1e-6 s.
-void EclipseLocator::scan(const Sample &a, const Sample &b) {
+void EclipseLocator::scan(const Sample& a, const Sample& b) {
   const int pieces = std::max(1, static_cast<int>(std::ceil((b.t - a.t) / 5.0)));
   auto at = [&](double t) {
     return make(t, hermite_position_m(a.t, a.r, a.v, b.t, b.r, b.v, t), Eigen::Vector3d::Zero());
@@ -79,8 +79,8 @@ void EclipseLocator::scan(const Sample &a, const Sample &b) {
     };
     locate(&Sample::g_pen, EclipseEventKind::kPenumbraEntry, EclipseEventKind::kPenumbraExit);
     locate(&Sample::g_umb, EclipseEventKind::kUmbraEntry, EclipseEventKind::kUmbraExit);
-    std::sort(found.begin(), found.end(), [](const Found &x, const Found &y) { return x.t < y.t; });
-    for (const auto &f : found) events_.push_back({f.t, f.kind});
+    std::sort(found.begin(), found.end(), [](const Found& x, const Found& y) { return x.t < y.t; });
+    for (const auto& f : found) events_.push_back({f.t, f.kind});
     lo = hi;
   }
 }
@@ -90,7 +90,7 @@ EclipseTotals EclipseLocator::totals() const {
   if (!have_) return out;
   bool in_shadow = first_.g_pen <= 0, in_umbra = first_.g_umb <= 0;
   double shadow_since = first_.t, umbra_since = first_.t;
-  for (const auto &e : events_) {
+  for (const auto& e : events_) {
     switch (e.kind) {
       case EclipseEventKind::kPenumbraEntry:
         ++out.penumbra_entries;

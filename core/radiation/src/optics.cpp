@@ -11,8 +11,7 @@ double kappa(const OpticalSail& sail) {
   const double eps_sum = sail.front.emissivity + sail.back.emissivity;
   // Ideal set: εf = εb = 0 makes κ = 0/0; no emission, so κ := 0 (model.md §4.6).
   if (eps_sum <= 0.0) return 0.0;
-  return (sail.front.emissivity * sail.front.non_lambertian -
-          sail.back.emissivity * sail.back.non_lambertian) /
+  return (sail.front.emissivity * sail.front.non_lambertian - sail.back.emissivity * sail.back.non_lambertian) /
          eps_sum;
 }
 
@@ -21,19 +20,16 @@ const char* optical_preset_names() { return "acs3, acs3-literal, ideal"; }
 OpticalSail optical_preset(const std::string& name) {
   // model.md §11: {r̃, s, ε, B} per side.
   if (name == "acs3") return {{0.90, 0.74, 0.03, 0.79}, {0.43, 0.23, 0.60, 0.67}, "acs3"};
-  if (name == "acs3-literal")
-    return {{0.90, 0.74, 0.79, 0.03}, {0.43, 0.23, 0.67, 0.60}, "acs3-literal"};
+  if (name == "acs3-literal") return {{0.90, 0.74, 0.79, 0.03}, {0.43, 0.23, 0.67, 0.60}, "acs3-literal"};
   if (name == "ideal") return {{1.0, 1.0, 0.0, 2.0 / 3.0}, {1.0, 1.0, 0.0, 2.0 / 3.0}, "ideal"};
-  throw std::invalid_argument("unknown optics preset \"" + name + "\"; valid: " +
-                              optical_preset_names());
+  throw std::invalid_argument("unknown optics preset \"" + name + "\"; valid: " + optical_preset_names());
 }
 
 double srp_normal_coefficient(const OpticalSail& sail, double pitch_rad) {
   const auto& f = sail.front;
   const double c = std::cos(pitch_rad);
   return (1.0 + f.reflectivity * f.specular_fraction) * c * c +
-         (1.0 - f.specular_fraction) * f.reflectivity * f.non_lambertian * c +
-         (1.0 - f.reflectivity) * kappa(sail) * c;
+         (1.0 - f.specular_fraction) * f.reflectivity * f.non_lambertian * c + (1.0 - f.reflectivity) * kappa(sail) * c;
 }
 
 double srp_transversal_coefficient(const OpticalSail& sail, double pitch_rad) {
@@ -71,8 +67,7 @@ OpticalSail preset_or_fail(const ConfigView& cfg, std::string_view key, const st
 OpticalSail parse_optical_sail(const ConfigView& spacecraft) {
   if (!spacecraft.valid() || !spacecraft.has("optics")) return optical_preset("acs3");
   const ConfigNode* node = spacecraft.node()->find("optics");
-  if (node->kind() == ConfigNode::Kind::kString)
-    return preset_or_fail(spacecraft, "optics", node->as_string());
+  if (node->kind() == ConfigNode::Kind::kString) return preset_or_fail(spacecraft, "optics", node->as_string());
   const ConfigView optics = spacecraft.child("optics");  // fails unless a table
   optics.allow_only({"preset", "front", "back"});
   OpticalSail sail = preset_or_fail(optics, "preset", optics.text_or("preset", "acs3"));

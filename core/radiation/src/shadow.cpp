@@ -18,8 +18,7 @@ inline double asin_clamped(double x) { return std::asin(x > 1.0 ? 1.0 : x); }
 
 // c from atan2(|r × s|, −r·(s − r)): the acos form of M&G loses half the digits when the Sun and
 // the Earth's centre are nearly aligned, which is exactly deep in the shadow.
-inline Disks apparent_disks(const Eigen::Vector3d& r, const Eigen::Vector3d& s, double re,
-                            double rs) {
+inline Disks apparent_disks(const Eigen::Vector3d& r, const Eigen::Vector3d& s, double re, double rs) {
   const Eigen::Vector3d sail_to_sun = s - r;
   const double r_norm = r.norm();
   Disks d;
@@ -80,8 +79,8 @@ double shadow_event_function(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vecto
   return k.c - (k.a + k.b);
 }
 
-double umbra_event_function(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& r_sun_gcrf_m,
-                            double earth_radius_m, double sun_radius_m) {
+double umbra_event_function(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& r_sun_gcrf_m, double earth_radius_m,
+                            double sun_radius_m) {
   const Disks k = apparent_disks(r_gcrf_m, r_sun_gcrf_m, earth_radius_m, sun_radius_m);
   return k.c - (k.b - k.a);
 }
@@ -98,7 +97,7 @@ ShadowSample conical_shadow_sample(const Eigen::Vector3d& r_gcrf_m, const Eigen:
     const double cos_b = std::sqrt((1.0 - sin_b) * (1.0 + sin_b));
     const double cos_c = -r_gcrf_m.dot(sail_to_sun) / (r * d);
     constexpr double kMargin = 1e-12;  // in cosine, ≥ 1e-12 rad in angle: far beyond rounding
-    if (cos_c < (cos_a * cos_b - sin_a * sin_b) - kMargin) return {1.0, true};  // c > a + b
+    if (cos_c < (cos_a * cos_b - sin_a * sin_b) - kMargin) return {1.0, true};                    // c > a + b
     if (sin_b > sin_a && cos_c > (cos_a * cos_b + sin_a * sin_b) + kMargin) return {0.0, false};  // c < b − a
   }
   const Disks k = apparent_disks(r_gcrf_m, r_sun_gcrf_m, earth_radius_m, sun_radius_m);

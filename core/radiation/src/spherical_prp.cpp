@@ -16,8 +16,7 @@ struct Frame {
 
 [[noreturn]] void reject_position(double r_m, double earth_radius_m) {
   throw std::domain_error("spherical PRP: sail at |r| = " + std::to_string(r_m) +
-                          " m is not above the radiating sphere (R = " +
-                          std::to_string(earth_radius_m) + " m)");
+                          " m is not above the radiating sphere (R = " + std::to_string(earth_radius_m) + " m)");
 }
 
 // k and s are taken from factored / cross-product forms rather than √(1 − x²): near the surface
@@ -47,9 +46,8 @@ inline double pressure_scale(double flux_wpm2, double a_c_mps2) {
 
 }  // namespace
 
-SphericalPrp spherical_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n_hat,
-                           const SailResponse& response, double flux_wpm2, double a_c_mps2,
-                           double earth_radius_m) {
+SphericalPrp spherical_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n_hat, const SailResponse& response,
+                           double flux_wpm2, double a_c_mps2, double earth_radius_m) {
   const Frame fr = make_frame(r_gcrf_m, n_hat, earth_radius_m);
   SphericalPrp out;
   out.front_in = fr.n_dot_r >= 0.0;
@@ -64,8 +62,7 @@ SphericalPrp spherical_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3
   const ViewFactors& g = out.factors = view_factors(fr.geometry);
   const double p = pressure_scale(flux_wpm2, a_c_mps2);
 
-  const double normal = (2.0 / 3.0) * (in.specular_normal * g.g_fns_in -
-                                       ot.specular_normal * g.g_fns_out) +
+  const double normal = (2.0 / 3.0) * (in.specular_normal * g.g_fns_in - ot.specular_normal * g.g_fns_out) +
                         (in.diffuse_normal * g.g_fnd_in - ot.diffuse_normal * g.g_fnd_out);
   // r̃ = 1 gives emission = (1 − r̃)κ = 0 exactly (κ itself guarded in kappa()), §4.6.
   const double emission = in.emission * g.g_fnd_in + ot.emission * g.g_fnd_out;
@@ -74,23 +71,20 @@ SphericalPrp spherical_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3
 
   if (fr.geometry.s > kTransversalSinPcaFloor) {
     out.d_hat = fr.in_plane / fr.geometry.s;
-    const double transversal =
-        (2.0 / (3.0 * kPi)) * (in.transversal * g.g_ft_in + ot.transversal * g.g_ft_out);
+    const double transversal = (2.0 / (3.0 * kPi)) * (in.transversal * g.g_ft_in + ot.transversal * g.g_ft_out);
     out.transversal_mps2 = (p * transversal) * out.d_hat;
   }
   out.acceleration_mps2 = out.normal_mps2 + out.emission_mps2 + out.transversal_mps2;
   return out;
 }
 
-SphericalPrp spherical_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n_hat,
-                           const OpticalSail& sail, double flux_wpm2, double a_c_mps2,
-                           double earth_radius_m) {
+SphericalPrp spherical_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n_hat, const OpticalSail& sail,
+                           double flux_wpm2, double a_c_mps2, double earth_radius_m) {
   return spherical_prp(r_gcrf_m, n_hat, sail_response(sail), flux_wpm2, a_c_mps2, earth_radius_m);
 }
 
-Eigen::Vector3d ideal_spherical_prp_mps2(const Eigen::Vector3d& r_gcrf_m,
-                                         const Eigen::Vector3d& n_hat, double flux_wpm2,
-                                         double a_c_mps2, double earth_radius_m) {
+Eigen::Vector3d ideal_spherical_prp_mps2(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n_hat,
+                                         double flux_wpm2, double a_c_mps2, double earth_radius_m) {
   const double r = r_gcrf_m.norm();
   if (!(r > earth_radius_m)) reject_position(r, earth_radius_m);
   const double inv_r = 1.0 / r;

@@ -37,10 +37,10 @@ ViewFactors view_factors(const CapGeometry& g) {
   const double hmc = (h - c) * (h + c);
   const double bc = hmc > 0.0 ? std::sqrt(hmc) : 0.0;
   const double ck = c * k;
-  const double acos_a = std::atan2(bc, ck);       // acos(A),   A = c k/(H s)
-  const double acos_ma = kPi - acos_a;            // acos(−A)
-  const double asin_ks = std::atan2(k, bc);       // asin(k/s)
-  const double atan_b = std::atan2(bc, c);        // atan(B),   B = Bc/c
+  const double acos_a = std::atan2(bc, ck);  // acos(A),   A = c k/(H s)
+  const double acos_ma = kPi - acos_a;       // acos(−A)
+  const double asin_ks = std::atan2(k, bc);  // asin(k/s)
+  const double atan_b = std::atan2(bc, c);   // atan(B),   B = Bc/c
   const double c2 = c * c;
   const double bc2 = bc * bc;
   const double bc3 = bc2 * bc;
@@ -58,8 +58,8 @@ ViewFactors view_factors(const CapGeometry& g) {
   // In case b, s > k ≥ 0 and s > 0, so c/s is finite (it is 0 at α⊕ = 90°).
   const double cos_s = c / s;
   const double three_h2ksc = 3.0 * h2 * k * s * c;
-  f.g_ft_in = 0.5 * (2.0 * s * bc3 + 4.0 * s * c2 * bc + 2.0 * bc * c2 * c * cos_s -
-                     (1.0 + h2) * bc * c * cos_s + three_h2ksc * acos_ma);
+  f.g_ft_in = 0.5 * (2.0 * s * bc3 + 4.0 * s * c2 * bc + 2.0 * bc * c2 * c * cos_s - (1.0 + h2) * bc * c * cos_s +
+                     three_h2ksc * acos_ma);
   f.g_ft_out = 0.5 * (s * bc3 * (2.0 - cos_s * cos_s) + 3.0 * s * c2 * bc - three_h2ksc * acos_a);
 
   // Rounding can leave the factors a few ulp outside [0, 1] where they vanish or saturate.

@@ -42,35 +42,29 @@ Eigen::Vector3d optimal_normal_ideal(const Eigen::Vector3d& s_hat, const Eigen::
   return cs.cos * s_hat + cs.sin * tf.p_hat;
 }
 
-OpticalAttitude optimal_attitude_optical(const OpticalConeAngleOptimizer& optimizer,
-                                         const Eigen::Vector3d& s_hat,
+OpticalAttitude optimal_attitude_optical(const OpticalConeAngleOptimizer& optimizer, const Eigen::Vector3d& s_hat,
                                          const Eigen::Vector3d& q_hat) {
   const TargetFrame tf = target_frame(s_hat, q_hat);
   const double alpha_tilde = std::atan2(tf.sin_alpha_tilde, tf.cos_alpha_tilde);
-  const OpticalConeAngleOptimizer::Result r =
-      optimizer.optimal(alpha_tilde, tf.cos_alpha_tilde, tf.sin_alpha_tilde);
+  const OpticalConeAngleOptimizer::Result r = optimizer.optimal(alpha_tilde, tf.cos_alpha_tilde, tf.sin_alpha_tilde);
   return {r.cos_cone * s_hat + r.sin_cone * tf.p_hat, r};
 }
 
-Eigen::Vector3d optimal_normal_optical(const OpticalConeAngleOptimizer& optimizer,
-                                       const Eigen::Vector3d& s_hat,
+Eigen::Vector3d optimal_normal_optical(const OpticalConeAngleOptimizer& optimizer, const Eigen::Vector3d& s_hat,
                                        const Eigen::Vector3d& q_hat) {
   return optimal_attitude_optical(optimizer, s_hat, q_hat).n_hat;
 }
 
-Eigen::Vector3d normal_from_cone_clock(const Eigen::Vector3d& s_hat,
-                                       const Eigen::Vector3d& reference_hat, double cone_rad,
-                                       double clock_rad) {
+Eigen::Vector3d normal_from_cone_clock(const Eigen::Vector3d& s_hat, const Eigen::Vector3d& reference_hat,
+                                       double cone_rad, double clock_rad) {
   assert(cone_rad >= 0.0 && cone_rad <= 0.5 * kPi + 1e-12);
   const TargetFrame tf = target_frame(s_hat, reference_hat);
   const Eigen::Vector3d e2 = s_hat.cross(tf.p_hat);
   const double sc = std::sin(cone_rad);
-  return std::cos(cone_rad) * s_hat + sc * (std::cos(clock_rad) * tf.p_hat +
-                                            std::sin(clock_rad) * e2);
+  return std::cos(cone_rad) * s_hat + sc * (std::cos(clock_rad) * tf.p_hat + std::sin(clock_rad) * e2);
 }
 
-Eigen::Matrix3d rotation_from_normal(const Eigen::Vector3d& n_hat,
-                                     const Eigen::Vector3d& reference) {
+Eigen::Matrix3d rotation_from_normal(const Eigen::Vector3d& n_hat, const Eigen::Vector3d& reference) {
   const Eigen::Vector3d x = target_frame(n_hat, reference).p_hat;
   Eigen::Matrix3d rot;
   rot.col(0) = x;
@@ -79,9 +73,7 @@ Eigen::Matrix3d rotation_from_normal(const Eigen::Vector3d& n_hat,
   return rot;
 }
 
-Eigen::Vector3d orbit_raising_target(const Eigen::Vector3d& /*r*/, const Eigen::Vector3d& v) {
-  return v.normalized();
-}
+Eigen::Vector3d orbit_raising_target(const Eigen::Vector3d& /*r*/, const Eigen::Vector3d& v) { return v.normalized(); }
 
 namespace {
 struct NodeFrame {
@@ -97,12 +89,9 @@ NodeFrame node_frame(const Eigen::Vector3d& r, const Eigen::Vector3d& v) {
 }
 }  // namespace
 
-double cos_argument_of_latitude(const Eigen::Vector3d& r, const Eigen::Vector3d& v) {
-  return node_frame(r, v).cos_u;
-}
+double cos_argument_of_latitude(const Eigen::Vector3d& r, const Eigen::Vector3d& v) { return node_frame(r, v).cos_u; }
 
-Eigen::Vector3d inclination_change_target(const Eigen::Vector3d& r, const Eigen::Vector3d& v,
-                                          bool increase) {
+Eigen::Vector3d inclination_change_target(const Eigen::Vector3d& r, const Eigen::Vector3d& v, bool increase) {
   const NodeFrame nf = node_frame(r, v);
   const bool positive = (nf.cos_u >= 0.0) == increase;
   return positive ? nf.h_hat : Eigen::Vector3d(-nf.h_hat);

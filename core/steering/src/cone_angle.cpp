@@ -72,9 +72,7 @@ CosSin cos_sin_exact(double alpha) {
   return {std::cos(alpha), std::sin(alpha)};
 }
 
-OpticalConeAngleOptimizer::Result feathered_result() {
-  return {kHalfPi, 0.0, true, 0.0, 1.0};
-}
+OpticalConeAngleOptimizer::Result feathered_result() { return {kHalfPi, 0.0, true, 0.0, 1.0}; }
 
 OpticalConeAngleOptimizer::Result nan_result() {
   const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -110,8 +108,7 @@ double ideal_optimal_cone_angle_rad(double alpha_tilde_rad) {
   return std::atan2(cs.sin, cs.cos);
 }
 
-OpticalConeAngleOptimizer::OpticalConeAngleOptimizer(const radiation::OpticalSail& sail,
-                                                     int table_nodes)
+OpticalConeAngleOptimizer::OpticalConeAngleOptimizer(const radiation::OpticalSail& sail, int table_nodes)
     : sail_(sail) {
   if (table_nodes < 16) {
     throw std::invalid_argument("OpticalConeAngleOptimizer: table_nodes must be >= 16, got " +
@@ -120,8 +117,8 @@ OpticalConeAngleOptimizer::OpticalConeAngleOptimizer(const radiation::OpticalSai
   const auto& f = sail.front;
   const double rs = f.reflectivity * f.specular_fraction;
   a_ = 1.0 + rs;
-  b_ = (1.0 - f.specular_fraction) * f.reflectivity * f.non_lambertian +
-       (1.0 - f.reflectivity) * radiation::kappa(sail);
+  b_ =
+      (1.0 - f.specular_fraction) * f.reflectivity * f.non_lambertian + (1.0 - f.reflectivity) * radiation::kappa(sail);
   d_ = 1.0 - rs;
 
   // Feathering threshold: first α̃ of a coarse grid where the search feathers, then bisection.
@@ -161,14 +158,12 @@ OpticalConeAngleOptimizer::OpticalConeAngleOptimizer(const radiation::OpticalSai
     inv_step_ = 1.0 / step;
     for (int i = 0; i < table_nodes; ++i) {
       const double at = i == table_nodes - 1 ? feather_threshold_rad_ : step * i;
-      alpha_table_[static_cast<std::size_t>(i)] =
-          solve(std::cos(at), std::sin(at)).cone_angle_rad;
+      alpha_table_[static_cast<std::size_t>(i)] = solve(std::cos(at), std::sin(at)).cone_angle_rad;
     }
   }
 }
 
-OpticalConeAngleOptimizer::Result OpticalConeAngleOptimizer::finish(double alpha, double c,
-                                                                    double s, double ca,
+OpticalConeAngleOptimizer::Result OpticalConeAngleOptimizer::finish(double alpha, double c, double s, double ca,
                                                                     double sa) const {
   const double j = Coeffs{a_, b_, d_}.value(c, s, ca, sa);
   if (!(j > 0.0) || alpha >= kHalfPi) return feathered_result();
@@ -234,8 +229,7 @@ OpticalConeAngleOptimizer::Result OpticalConeAngleOptimizer::optimal(double alph
   return optimal(at, std::cos(at), std::sin(at));
 }
 
-OpticalConeAngleOptimizer::Result OpticalConeAngleOptimizer::optimal(double alpha_tilde_rad,
-                                                                     double ca,
+OpticalConeAngleOptimizer::Result OpticalConeAngleOptimizer::optimal(double alpha_tilde_rad, double ca,
                                                                      double sa) const {
   if (std::isnan(alpha_tilde_rad)) return nan_result();
   const double at = std::clamp(alpha_tilde_rad, 0.0, kPi);
@@ -248,8 +242,8 @@ OpticalConeAngleOptimizer::Result OpticalConeAngleOptimizer::optimal(double alph
   const double t = x - i;
   const double tp = t + 1.0, tm = t - 1.0, tm2 = t - 2.0;
   const double* y = alpha_table_.data() + (i - 1);
-  double alpha = (-t * tm * tm2 * y[0] + t * tp * tm * y[3]) * (1.0 / 6.0) +
-                 (tp * tm * tm2 * y[1] - tp * t * tm2 * y[2]) * 0.5;
+  double alpha =
+      (-t * tm * tm2 * y[0] + t * tp * tm * y[3]) * (1.0 / 6.0) + (tp * tm * tm2 * y[1] - tp * t * tm2 * y[2]) * 0.5;
   alpha = std::clamp(alpha, 0.0, kHalfPi);
 
   double c = std::cos(alpha);
@@ -283,8 +277,7 @@ OpticalConeAngleOptimizer::Result OpticalConeAngleOptimizer::optimal(double alph
   return finish(alpha, c, s, ca, sa);
 }
 
-OpticalConeAngleOptimizer::Result OpticalConeAngleOptimizer::optimal_by_search(
-    double alpha_tilde_rad) const {
+OpticalConeAngleOptimizer::Result OpticalConeAngleOptimizer::optimal_by_search(double alpha_tilde_rad) const {
   if (std::isnan(alpha_tilde_rad)) return nan_result();
   const double at = std::clamp(alpha_tilde_rad, 0.0, kPi);
   return solve(std::cos(at), at == kPi ? 0.0 : std::sin(at));
@@ -292,8 +285,7 @@ OpticalConeAngleOptimizer::Result OpticalConeAngleOptimizer::optimal_by_search(
 
 double OpticalConeAngleOptimizer::objective(double cone_angle_rad, double alpha_tilde_rad) const {
   const CosSin cs = cos_sin_exact(cone_angle_rad);
-  return Coeffs{a_, b_, d_}.value(cs.cos, cs.sin, std::cos(alpha_tilde_rad),
-                                  std::sin(alpha_tilde_rad));
+  return Coeffs{a_, b_, d_}.value(cs.cos, cs.sin, std::cos(alpha_tilde_rad), std::sin(alpha_tilde_rad));
 }
 
 }  // namespace sailforce::steering

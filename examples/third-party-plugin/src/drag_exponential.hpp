@@ -61,13 +61,13 @@ Eigen::Vector3d flat_plate_drag_mps2(double density_kgpm3, double cd, double are
 
 /// The settings of one `[[forces]]` table with model = "drag.exponential".
 struct Settings {
-  double cd = 2.2;                 ///< `cd`: drag coefficient (dimensionless)
-  double density_scale = 1.0;      ///< `density_scale`: multiplies ρ (solar activity, margins)
-  bool rotating_atmosphere = true; ///< `rotating_atmosphere`: v_rel = v − ω⊕×r, else v_rel = v
-  bool ellipsoidal = true;         ///< `altitude` = "ellipsoidal" (WGS-84) or "spherical" (above
-                                   ///< sailforce::kEarthRadius_m, like sailprop altitude_km)
-  double area_m2 = 0.0;            ///< [spacecraft] sail_area_m2
-  double mass_kg = 0.0;            ///< [spacecraft] mass_kg
+  double cd = 2.2;                  ///< `cd`: drag coefficient (dimensionless)
+  double density_scale = 1.0;       ///< `density_scale`: multiplies ρ (solar activity, margins)
+  bool rotating_atmosphere = true;  ///< `rotating_atmosphere`: v_rel = v − ω⊕×r, else v_rel = v
+  bool ellipsoidal = true;          ///< `altitude` = "ellipsoidal" (WGS-84) or "spherical" (above
+                                    ///< sailforce::kEarthRadius_m, like sailprop altitude_km)
+  double area_m2 = 0.0;             ///< [spacecraft] sail_area_m2
+  double mass_kg = 0.0;             ///< [spacecraft] mass_kg
 };
 
 /// Reads and checks the settings; throws sailforce::ConfigError (via cfg.fail) naming the key.

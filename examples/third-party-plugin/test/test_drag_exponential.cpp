@@ -3,8 +3,8 @@
 // sailforce API is used (ConfigNode/ConfigView to build settings in code, EvalContext).
 #include "drag_exponential.hpp"
 
-#include <Eigen/Geometry>  // cross()
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>  // cross()
 
 #include <cmath>
 #include <map>
@@ -139,11 +139,10 @@ TEST(DragExponential, MagnitudeMatchesHandComputation) {
   // |v_rel| = 7174.730506 m/s and |a| = 2.04875e-11 · 7174.730506² = 1.05463007616e-3 m/s².
   Tables rot;
   rot.forces.set("altitude", ConfigNode::string("spherical"));
-  EXPECT_NEAR(rot.make().acceleration_gcrf_mps2(leo_context(Eigen::Vector3d::UnitY())).norm(), 1.05463007616e-3,
-              1e-14);
+  EXPECT_NEAR(rot.make().acceleration_gcrf_mps2(leo_context(Eigen::Vector3d::UnitY())).norm(), 1.05463007616e-3, 1e-14);
   // Tilted 45° from the flow: projected area A/√2 → 7.45736078497e-4 m/s².
-  EXPECT_NEAR(rot.make().acceleration_gcrf_mps2(leo_context(Eigen::Vector3d(1.0, 1.0, 0.0))).norm(),
-              7.45736078497e-4, 1e-14);
+  EXPECT_NEAR(rot.make().acceleration_gcrf_mps2(leo_context(Eigen::Vector3d(1.0, 1.0, 0.0))).norm(), 7.45736078497e-4,
+              1e-14);
   // The back face sees the same flow: the normal's sign does not matter.
   EXPECT_NEAR(rot.make().acceleration_gcrf_mps2(leo_context(-Eigen::Vector3d::UnitY())).norm(), 1.05463007616e-3,
               1e-14);
@@ -152,7 +151,7 @@ TEST(DragExponential, MagnitudeMatchesHandComputation) {
 TEST(DragExponential, CdAndDensityScaleMultiplyTheAcceleration) {
   Tables base;
   Tables scaled;
-  scaled.forces.set("cd", ConfigNode::number(1.1));            // half of the default 2.2
+  scaled.forces.set("cd", ConfigNode::number(1.1));             // half of the default 2.2
   scaled.forces.set("density_scale", ConfigNode::number(3.0));  // three times the table
   const auto ctx = leo_context(Eigen::Vector3d(0.2, 1.0, 0.1));
   EXPECT_NEAR(scaled.make().acceleration_gcrf_mps2(ctx).norm() / base.make().acceleration_gcrf_mps2(ctx).norm(), 1.5,

@@ -7,9 +7,9 @@
 
 #include <sailforce/plugin_abi.h>
 
-#include <Eigen/Core>
-#include <spdlog/version.h>
 #include <fmt/core.h>
+#include <spdlog/version.h>
+#include <Eigen/Core>
 
 #include <string>
 
@@ -27,7 +27,7 @@
 #define SAILFORCE_BUILD_CXXABI_ "cxx11abi-none"
 #endif
 
-#define SAILFORCE_BUILD_ID                                                                       \
+#define SAILFORCE_BUILD_ID \
   SAILFORCE_BUILD_COMPILER_ "|" SAILFORCE_BUILD_CXXABI_ "|eigen-" SAILFORCE_PP_STR(             \
       EIGEN_WORLD_VERSION) "." SAILFORCE_PP_STR(EIGEN_MAJOR_VERSION) "." SAILFORCE_PP_STR(       \
       EIGEN_MINOR_VERSION) "|align-" SAILFORCE_PP_STR(EIGEN_MAX_ALIGN_BYTES) "|spdlog-"          \

@@ -130,7 +130,6 @@ class SAILFORCE_FORCE_API ConfigView {
 };
 
 /// Nearest spelling of `word` among `candidates` (Levenshtein); empty if none is close.
-SAILFORCE_FORCE_API std::string nearest_spelling(std::string_view word,
-                                                 const std::vector<std::string>& candidates);
+SAILFORCE_FORCE_API std::string nearest_spelling(std::string_view word, const std::vector<std::string>& candidates);
 
 }  // namespace sailforce

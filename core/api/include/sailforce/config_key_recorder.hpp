@@ -3,8 +3,8 @@
 /// ConfigKeyRecorder: which keys of a configuration table were looked up. Used by the host to
 /// accept a plugin's own [spacecraft] keys (docs/writing-a-plugin.md, "Spacecraft keys").
 
-#include <sailforce/config.hpp>
 #include <sailforce/force_api_export.h>
+#include <sailforce/config.hpp>
 
 #include <string>
 #include <string_view>

@@ -17,6 +17,6 @@ inline constexpr double kSolarFlux1Au_wpm2 = 1367.0;           ///< solar flux a
 inline constexpr double kAstronomicalUnit_m = 1.495978707e11;  ///< IAU 2012
 inline constexpr double kSunRadius_m = 6.957e8;                ///< IAU nominal solar radius
 inline constexpr double kSecondsPerDay = 86400.0;
-inline constexpr double kJulianDateJ2000 = 2451545.0;          ///< JD of J2000.0
+inline constexpr double kJulianDateJ2000 = 2451545.0;  ///< JD of J2000.0
 
 }  // namespace sailforce

@@ -35,16 +35,16 @@ constexpr bool needs_any(EvalNeeds set, EvalNeeds flags) {
 /// Everything a force model may depend on. Frames: GCRF (inertial, Earth-centred, treated as
 /// J2000) unless named otherwise. SI units throughout.
 struct EvalContext {
-  double t_tt_s = 0.0;    ///< epoch, TT seconds since J2000.0 (2000-01-01T12:00:00 TT)
-  double t_utc_s = 0.0;   ///< the same epoch as UTC seconds since 2000-01-01T12:00:00 UTC
-                          ///< (for monthly maps; leap seconds are fixed over one run)
-  Eigen::Vector3d r_gcrf_m = Eigen::Vector3d::Zero();     ///< spacecraft position
-  Eigen::Vector3d v_gcrf_mps = Eigen::Vector3d::Zero();   ///< spacecraft velocity
+  double t_tt_s = 0.0;                                 ///< epoch, TT seconds since J2000.0 (2000-01-01T12:00:00 TT)
+  double t_utc_s = 0.0;                                ///< the same epoch as UTC seconds since 2000-01-01T12:00:00 UTC
+                                                       ///< (for monthly maps; leap seconds are fixed over one run)
+  Eigen::Vector3d r_gcrf_m = Eigen::Vector3d::Zero();  ///< spacecraft position
+  Eigen::Vector3d v_gcrf_mps = Eigen::Vector3d::Zero();  ///< spacecraft velocity
   /// Attitude. Body +z is the sail normal n̂ (pointing from the front face to the back face,
   /// n̂·ŝ ≥ 0 when the steering law keeps the front towards the Sun).
   Eigen::Matrix3d rot_gcrf_from_body = Eigen::Matrix3d::Identity();
-  Eigen::Matrix3d rot_itrf_from_gcrf = Eigen::Matrix3d::Identity();   ///< Earth rotation
-  Eigen::Vector3d r_sun_gcrf_m = Eigen::Vector3d::Zero();   ///< Earth-to-Sun vector
+  Eigen::Matrix3d rot_itrf_from_gcrf = Eigen::Matrix3d::Identity();  ///< Earth rotation
+  Eigen::Vector3d r_sun_gcrf_m = Eigen::Vector3d::Zero();            ///< Earth-to-Sun vector
   /// Sunlight direction ŝ = (r − r_sun)/|r − r_sun| (Sun → sail, unit), computed once per call.
   Eigen::Vector3d s_hat_gcrf = Eigen::Vector3d::UnitX();
   /// ν: fraction of the solar disk visible, conical Earth shadow (Montenbruck & Gill):

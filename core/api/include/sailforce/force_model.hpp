@@ -2,9 +2,9 @@
 /// \file
 /// The force-model interface: one const evaluation, no hidden state.
 
+#include <sailforce/force_api_export.h>
 #include <sailforce/diagnostics.hpp>
 #include <sailforce/eval_context.hpp>
-#include <sailforce/force_api_export.h>
 
 #include <Eigen/Core>
 

@@ -24,7 +24,7 @@ class ConfigView;
 struct PluginContext;
 }  // namespace sailforce
 typedef sailforce::ForceModel* (*sailforce_force_create_fn)(const sailforce::ConfigView&,
-                                                             const sailforce::PluginContext&);
+                                                            const sailforce::PluginContext&);
 #else
 typedef void* (*sailforce_force_create_fn)(const void*, const void*);
 #endif

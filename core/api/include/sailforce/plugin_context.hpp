@@ -2,8 +2,8 @@
 /// \file
 /// What the host hands a plugin when it creates a model.
 
-#include <sailforce/config.hpp>
 #include <sailforce/force_api_export.h>
+#include <sailforce/config.hpp>
 
 #include <spdlog/logger.h>
 
@@ -33,8 +33,7 @@ struct SAILFORCE_FORCE_API PluginContext {
 
   /// Finds a data file: absolute paths as given; relative ones in scenario_dir, then each of
   /// data_dirs. Throws ConfigError naming `key`, the value and every directory searched.
-  std::filesystem::path resolve_data(std::string_view relative, const ConfigView& cfg,
-                                     std::string_view key) const;
+  std::filesystem::path resolve_data(std::string_view relative, const ConfigView& cfg, std::string_view key) const;
 };
 
 }  // namespace sailforce

@@ -22,8 +22,7 @@ enum class EarthRotationModel {
 /// Rotation r_itrf = rot · r_gcrf at the TT instant (orthonormal, det +1).
 /// Throws std::invalid_argument for a non-finite tt_s, std::out_of_range outside UTC years
 /// 1960–2100 (UT1 is taken from UTC).
-Eigen::Matrix3d rot_itrf_from_gcrf(double tt_s,
-                                   EarthRotationModel model = EarthRotationModel::kGmst);
+Eigen::Matrix3d rot_itrf_from_gcrf(double tt_s, EarthRotationModel model = EarthRotationModel::kGmst);
 
 /// Greenwich mean sidereal time [rad] ∈ [0, 2π), IAU 2006 (eraGmst06), UT1 ≈ UTC.
 /// Same exceptions as rot_itrf_from_gcrf().

@@ -45,8 +45,7 @@ double utc_iso_to_tt_seconds_j2000(std::string_view iso_utc);
 
 /// UTC calendar fields → TT seconds since J2000.0, with the same checks as the ISO parser
 /// (second in [0, 60), or [0, 61) on a leap-second day). Throws std::invalid_argument.
-double utc_calendar_to_tt_seconds_j2000(int year, int month, int day, int hour, int minute,
-                                        double second);
+double utc_calendar_to_tt_seconds_j2000(int year, int month, int day, int hour, int minute, double second);
 
 /// UTC (quasi-)Julian Date → TT seconds since J2000.0. Precision of a one-part JD: ≈ 40 μs.
 /// Throws std::out_of_range outside 1960–2100.

@@ -6,14 +6,13 @@
 ///
 /// Discretisation (model.md §7, option 2 "Gauss grid"): frame ẑ = r̂, x̂ = in-plane part of n̂
 /// (model.md takes n̂_out; the in-plane part of n̂ itself keeps the node layout continuous when the
-/// faces swap at α⊕ = 90°, and only flips the ψ origin by π otherwise); element P = R(sin β cos ψ, sin β sin ψ, cos β) with central
-/// angle β ∈ [0, γm], γm = acos(R/r), and azimuth ψ. The rings β_i are placed through the sail's
-/// nadir angle η ∈ [0, φ] (sin β = l sin η/R, l = r(cos η − √(H² − sin²η))), so dΩ = sin η dη dψ
-/// exactly. Why not Gauss in β directly: dΩ/dβ ∝ (r cos β − R) sin β/l³ has complex poles at
-/// cos β = (1/H + H)/2, i.e. β ≈ ±0.106i at 715 km, so Gauss in β converges slowly (1e-2 with 8
-/// nodes, 6e-6 with 16, against 2e-6 and 4e-16 in η for a uniform exitance at α⊕ = 0).
-/// The integrand is only piecewise smooth, so the grid is cut at its kinks and each piece gets its
-/// own Gauss–Legendre rule:
+/// faces swap at α⊕ = 90°, and only flips the ψ origin by π otherwise); element P = R(sin β cos ψ, sin β sin ψ, cos β)
+/// with central angle β ∈ [0, γm], γm = acos(R/r), and azimuth ψ. The rings β_i are placed through the sail's nadir
+/// angle η ∈ [0, φ] (sin β = l sin η/R, l = r(cos η − √(H² − sin²η))), so dΩ = sin η dη dψ exactly. Why not Gauss in β
+/// directly: dΩ/dβ ∝ (r cos β − R) sin β/l³ has complex poles at cos β = (1/H + H)/2, i.e. β ≈ ±0.106i at 715 km, so
+/// Gauss in β converges slowly (1e-2 with 8 nodes, 6e-6 with 16, against 2e-6 and 4e-16 in η for a uniform exitance at
+/// α⊕ = 0). The integrand is only piecewise smooth, so the grid is cut at its kinks and each piece gets its own
+/// Gauss–Legendre rule:
 ///  - in ψ, at ±ψ0 where the sail plane cuts the ring (cos θ = 0, the lit face changes),
 ///    cos ψ0 = ±(r − R cos β) cos α⊕/(R sin β sin α⊕) = ±cot η cot α⊕ (sign of n̂·r̂), and at the
 ///    albedo terminator
@@ -112,12 +111,12 @@ class GriddedQuadrature {
 
 /// The radiating Earth at one epoch.
 struct GriddedExitance {
-  const PairedMonthMap* olr = nullptr;     ///< OLR [W/m²], used directly as exitance; null: no IR
+  const PairedMonthMap* olr = nullptr;  ///< OLR [W/m²], used directly as exitance; null: no IR
   MonthBlend olr_blend;
   const PairedMonthMap* albedo = nullptr;  ///< albedo coefficient [1]; null: no albedo part
   MonthBlend albedo_blend;
-  double solar_flux_wpm2 = kSolarFlux1Au_wpm2;  ///< E_sun multiplying the albedo
-  Eigen::Vector3d sun_hat_gcrf = Eigen::Vector3d::UnitX();  ///< unit Earth → Sun direction
+  double solar_flux_wpm2 = kSolarFlux1Au_wpm2;                       ///< E_sun multiplying the albedo
+  Eigen::Vector3d sun_hat_gcrf = Eigen::Vector3d::UnitX();           ///< unit Earth → Sun direction
   Eigen::Matrix3d rot_itrf_from_gcrf = Eigen::Matrix3d::Identity();  ///< map frame
 };
 
@@ -145,8 +144,7 @@ struct GriddedPrp {
 /// - n_hat_gcrf: unit sail normal.
 /// Not multiplied by the shadow factor. Thread-safe, no allocation.
 GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n_hat_gcrf,
-                       const radiation::SailResponse& response, double a_c_mps2,
-                       const GriddedExitance& exitance, const GriddedQuadrature& quadrature,
-                       double earth_radius_m = kEarthRadius_m);
+                       const radiation::SailResponse& response, double a_c_mps2, const GriddedExitance& exitance,
+                       const GriddedQuadrature& quadrature, double earth_radius_m = kEarthRadius_m);
 
 }  // namespace sailforce::earth

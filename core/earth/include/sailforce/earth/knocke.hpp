@@ -33,25 +33,21 @@ namespace sailforce::earth {
 ///            e(lat, t) = e0 + (k0 + k1 cos ωΔt + k2 sin ωΔt) P1(sin lat) + e2 P2(sin lat),
 /// Δt = t − epoch, ω = 2π/period.
 struct KnockeCoefficients {
-  double a0 = 0.34, c0 = 0.0, c1 = 0.10, c2 = 0.0, a2 = 0.29;   ///< albedo
-  double e0 = 0.68, k0 = 0.0, k1 = -0.07, k2 = 0.0, e2 = -0.18; ///< emissivity
-  double epoch_jd_utc = 2444960.5;  ///< 1981-12-22 00:00 UTC
+  double a0 = 0.34, c0 = 0.0, c1 = 0.10, c2 = 0.0, a2 = 0.29;    ///< albedo
+  double e0 = 0.68, k0 = 0.0, k1 = -0.07, k2 = 0.0, e2 = -0.18;  ///< emissivity
+  double epoch_jd_utc = 2444960.5;                               ///< 1981-12-22 00:00 UTC
   double period_days = 365.25;
 };
 
 /// Legendre coefficients {x0, x1(t), x2} of Knocke's albedo at t_utc_s (UTC seconds since
 /// 2000-01-01T12:00:00 UTC). seasonal = false drops the cos/sin terms (annual mean: x1 = c0).
-std::array<double, 3> knocke_albedo_legendre(const KnockeCoefficients& k, double t_utc_s,
-                                             bool seasonal = true);
+std::array<double, 3> knocke_albedo_legendre(const KnockeCoefficients& k, double t_utc_s, bool seasonal = true);
 /// Same for the emissivity {e0, e1(t), e2}.
-std::array<double, 3> knocke_emissivity_legendre(const KnockeCoefficients& k, double t_utc_s,
-                                                 bool seasonal = true);
+std::array<double, 3> knocke_emissivity_legendre(const KnockeCoefficients& k, double t_utc_s, bool seasonal = true);
 /// Knocke albedo a(lat, t) (dimensionless) at geocentric latitude lat_rad.
-double knocke_albedo(const KnockeCoefficients& k, double lat_rad, double t_utc_s,
-                     bool seasonal = true);
+double knocke_albedo(const KnockeCoefficients& k, double lat_rad, double t_utc_s, bool seasonal = true);
 /// Knocke emissivity e(lat, t) (dimensionless); the exitance is M_IR = e·E_sun/4.
-double knocke_emissivity(const KnockeCoefficients& k, double lat_rad, double t_utc_s,
-                         bool seasonal = true);
+double knocke_emissivity(const KnockeCoefficients& k, double lat_rad, double t_utc_s, bool seasonal = true);
 
 /// How averages over the visible cap are weighted (file comment).
 enum class CapWeighting { kArea, kSolidAngle };
@@ -72,17 +68,15 @@ double cap_average_p1(double sin_lat_s, double H, CapWeighting weighting = CapWe
 /// <P2(sin lat)>_cap = P2(sin lat_s) · F_2(H)  (area: P2(sin lat_s) H(1 + H)/2).
 double cap_average_p2(double sin_lat_s, double H, CapWeighting weighting = CapWeighting::kArea);
 /// <P_n(sin lat)>_cap = P_n(sin lat_s) · F_n(H).
-double cap_average_pn(int n, double sin_lat_s, double H,
-                      CapWeighting weighting = CapWeighting::kArea);
+double cap_average_pn(int n, double sin_lat_s, double H, CapWeighting weighting = CapWeighting::kArea);
 /// <Σ x_n P_n(sin lat)>_cap = Σ x_n P_n(sin lat_s) F_n(H).
-double cap_average_legendre_series(const std::vector<double>& coefficients, double sin_lat_s,
-                                   double H, CapWeighting weighting = CapWeighting::kArea);
+double cap_average_legendre_series(const std::vector<double>& coefficients, double sin_lat_s, double H,
+                                   CapWeighting weighting = CapWeighting::kArea);
 
 /// <M_IR>_cap [W/m²] of Knocke's emissivity (model.md §6):
 /// (E_sun/4)[e0 + e1(t) sin lat_s F_1(H) + e2 P2(sin lat_s) F_2(H)].
-double knocke_cap_infrared_wpm2(const KnockeCoefficients& k, double sin_lat_s, double H,
-                                double t_utc_s, double e_sun_wpm2, bool seasonal = true,
-                                CapWeighting weighting = CapWeighting::kArea);
+double knocke_cap_infrared_wpm2(const KnockeCoefficients& k, double sin_lat_s, double H, double t_utc_s,
+                                double e_sun_wpm2, bool seasonal = true, CapWeighting weighting = CapWeighting::kArea);
 
 /// C(Ψ, H) = <max(0, cos ζ)>_cap, the cap average of the clipped solar-zenith cosine
 /// (model.md §6), Ψ ∈ [0, π] [rad], H ∈ (0, 1).
@@ -92,8 +86,7 @@ double knocke_cap_infrared_wpm2(const KnockeCoefficients& k, double sin_lat_s, d
 ///    integral in closed form, (1/2π)∫max(0, A + B cos ψ)dψ = [A acos(−A/B) + √(B² − A²)]/π,
 ///    and 32-point Gauss–Legendre in the central angle, with x = sin Ψ − (sin Ψ − H)t² so the
 ///    (sin Ψ − x)^{3/2} terminator behaviour becomes polynomial (≈ 1e-13 relative).
-double cap_sun_cosine_average(double psi_rad, double H,
-                              CapWeighting weighting = CapWeighting::kArea);
+double cap_sun_cosine_average(double psi_rad, double H, CapWeighting weighting = CapWeighting::kArea);
 
 /// Exact cap average <a(lat)·max(0, cos ζ)>_cap for a zonal albedo a = Σ x_n P_n(sin lat), by
 /// 2-D quadrature (the option of model.md §6; the product <a>·C(Ψ, H) is off by up to ≈ 20 %
@@ -104,10 +97,8 @@ double cap_sun_cosine_average(double psi_rad, double H,
 /// \param r_hat           unit sail position
 /// \param sun_hat         unit Earth → Sun direction
 /// \param pole_hat        unit Earth rotation axis (latitude reference), same frame
-double cap_albedo_cosine_average_exact(const std::vector<double>& albedo_legendre,
-                                       const Eigen::Vector3d& r_hat,
-                                       const Eigen::Vector3d& sun_hat,
-                                       const Eigen::Vector3d& pole_hat, double H,
+double cap_albedo_cosine_average_exact(const std::vector<double>& albedo_legendre, const Eigen::Vector3d& r_hat,
+                                       const Eigen::Vector3d& sun_hat, const Eigen::Vector3d& pole_hat, double H,
                                        CapWeighting weighting = CapWeighting::kArea);
 
 /// Flux model variants.
@@ -168,8 +159,7 @@ struct FluxSplit {
 /// \param r_gcrf_m     sail position [m], |r| > R (else std::invalid_argument)
 /// \param r_sun_gcrf_m Earth → Sun vector [m]
 /// \param t_utc_s      UTC seconds since 2000-01-01T12:00:00 UTC (seasonal terms, months)
-FluxSplit planetary_flux(const FluxModel& model, const Eigen::Vector3d& r_gcrf_m,
-                         const Eigen::Vector3d& r_sun_gcrf_m, double t_utc_s,
-                         const Eigen::Matrix3d* rot_itrf_from_gcrf = nullptr);
+FluxSplit planetary_flux(const FluxModel& model, const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& r_sun_gcrf_m,
+                         double t_utc_s, const Eigen::Matrix3d* rot_itrf_from_gcrf = nullptr);
 
 }  // namespace sailforce::earth

@@ -35,15 +35,15 @@ struct CeresConversionOptions {
 
 /// Per-month diagnostics of the conversion.
 struct CeresMonthReport {
-  double olr_mean_wpm2 = 0;        ///< area-weighted global mean OLR
-  double sw_mean_wpm2 = 0;         ///< area-weighted global mean reflected SW
-  double insolation_mean_wpm2 = 0; ///< area-weighted global mean Q
-  double albedo_area_mean = 0;     ///< area-weighted global mean of the shipped albedo
+  double olr_mean_wpm2 = 0;               ///< area-weighted global mean OLR
+  double sw_mean_wpm2 = 0;                ///< area-weighted global mean reflected SW
+  double insolation_mean_wpm2 = 0;        ///< area-weighted global mean Q
+  double albedo_area_mean = 0;            ///< area-weighted global mean of the shipped albedo
   double albedo_insolation_weighted = 0;  ///< Σ a Q cos lat / Σ Q cos lat (shipped albedo)
-  double planetary_albedo = 0;     ///< Σ SW cos lat / Σ Q cos lat (source data)
-  int polar_night_rows = 0;        ///< rows filled
-  int clamped_high = 0;            ///< cells with SW/Q > 1 set to 1
-  int year_count = 0;              ///< years averaged into Q for this month
+  double planetary_albedo = 0;            ///< Σ SW cos lat / Σ Q cos lat (source data)
+  int polar_night_rows = 0;               ///< rows filled
+  int clamped_high = 0;                   ///< cells with SW/Q > 1 set to 1
+  int year_count = 0;                     ///< years averaged into Q for this month
 };
 
 /// Result of the conversion: 12-month OLR (W/m²) and albedo maps in the shipped layout.
@@ -58,13 +58,11 @@ struct CeresMaps {
 /// (over the days of that month in the years the climatology covers) of the daily-mean TOA
 /// insolation averaged over the cell's latitude band, clamped to [0, 1]; polar-night rows per
 /// options.
-CeresMaps convert_ceres_climatology(const std::string& input_dir,
-                                    const CeresConversionOptions& options = {});
+CeresMaps convert_ceres_climatology(const std::string& input_dir, const CeresConversionOptions& options = {});
 
 /// Insolation-weighted global mean Σ a Q cos lat / Σ Q cos lat of one month of an albedo map
 /// (Q: monthly_mean_insolation_wpm2 for calendar month month_index + 1 over years
 /// first_year … last_year, S0 irrelevant).
-double insolation_weighted_mean(const EarthMap& albedo, int month_index, int first_year = 2000,
-                                int last_year = 2017);
+double insolation_weighted_mean(const EarthMap& albedo, int month_index, int first_year = 2000, int last_year = 2017);
 
 }  // namespace sailforce::earth

@@ -13,9 +13,9 @@
 namespace sailforce::earth {
 
 struct SphericalPrpSettings {
-  radiation::OpticalSail sail;   ///< from [spacecraft]
-  double a_c_mps2 = 4.5e-5;      ///< from [spacecraft]
-  FluxModel flux;                ///< from the [[forces]] table
+  radiation::OpticalSail sail;  ///< from [spacecraft]
+  double a_c_mps2 = 4.5e-5;     ///< from [spacecraft]
+  FluxModel flux;               ///< from the [[forces]] table
 };
 
 /// Reads [spacecraft] optics and a_c, and the flux keys; rejects any other key of the table.

@@ -28,8 +28,7 @@ std::vector<double> zonal_means(const EarthMap& map, int month);
 /// \param weights   non-negative weights (cos lat for area weighting)
 /// \return x_0 … x_degree. Throws std::invalid_argument for mismatched sizes or fewer than
 ///         degree + 1 positively weighted samples.
-std::vector<double> fit_legendre(const std::vector<double>& lat_rad,
-                                 const std::vector<double>& values,
+std::vector<double> fit_legendre(const std::vector<double>& lat_rad, const std::vector<double>& values,
                                  const std::vector<double>& weights, int degree);
 
 /// Per-month Legendre coefficients of a map's zonal means (degree N, cos-lat weights).
@@ -37,8 +36,7 @@ class ZonalFitSeries {
  public:
   /// \param coefficients one vector of degree + 1 coefficients per month (1 or 12 months).
   /// \param rms_residual per-month cos-lat weighted RMS residual of the fit (may be empty).
-  ZonalFitSeries(std::string quantity, std::string units, int degree,
-                 std::vector<std::vector<double>> coefficients,
+  ZonalFitSeries(std::string quantity, std::string units, int degree, std::vector<std::vector<double>> coefficients,
                  std::vector<double> rms_residual = {});
 
   const std::string& quantity() const { return quantity_; }  ///< "olr", "albedo", ...
@@ -54,8 +52,7 @@ class ZonalFitSeries {
   std::vector<double> coefficients_at(double fractional_month,
                                       TimeInterpolation mode = TimeInterpolation::kLinear) const;
   /// Same at a UTC epoch (UTC seconds since 2000-01-01T12:00:00 UTC).
-  std::vector<double> coefficients_at_utc(double t_utc_s,
-                                          TimeInterpolation mode = TimeInterpolation::kLinear) const;
+  std::vector<double> coefficients_at_utc(double t_utc_s, TimeInterpolation mode = TimeInterpolation::kLinear) const;
   /// Fitted zonal value of one month at sin(lat).
   double evaluate(int month, double sin_lat) const;
 

@@ -45,6 +45,6 @@ struct AttitudeTable {
 /// do not increase strictly, a cone angle outside [0, 90] deg, a zero normal,
 /// or fewer than two rows. `epoch_tt_s` converts `epoch_utc` rows (TT seconds
 /// since J2000 of the scenario epoch).
-AttitudeTable read_attitude_table(const std::filesystem::path &file, double epoch_tt_s);
+AttitudeTable read_attitude_table(const std::filesystem::path& file, double epoch_tt_s);
 
 }  // namespace sailforce::host

@@ -14,9 +14,10 @@ namespace sailforce::host {
 
 /// Environment options ([environment] in a scenario).
 struct EnvironmentSettings {
-  std::string sun_ephemeris = "erfa";      ///< "erfa" (eraEpv00) | "almanac" (Astronomical Almanac series, ~0.01°) | "montenbruck-gill"
-  std::string earth_rotation = "gmst";     ///< "gmst" | "iau2006" (UT1 ≈ UTC, no polar motion)
-  std::string shadow = "conical";          ///< "conical" (Earth's conical shadow) | "none"
+  std::string sun_ephemeris =
+      "erfa";  ///< "erfa" (eraEpv00) | "almanac" (Astronomical Almanac series, ~0.01°) | "montenbruck-gill"
+  std::string earth_rotation = "gmst";  ///< "gmst" | "iau2006" (UT1 ≈ UTC, no polar motion)
+  std::string shadow = "conical";       ///< "conical" (Earth's conical shadow) | "none"
 };
 
 /// Sun position tabulated once per propagation (hourly nodes over the arc, cubic Lagrange

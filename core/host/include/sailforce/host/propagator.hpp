@@ -42,8 +42,8 @@ class BelowImpactRadius : public std::runtime_error {
 /// The equations of motion: Σ model accelerations at (t, r, v), with the attitude from the law.
 class Dynamics {
  public:
-  Dynamics(const std::vector<ForceTerm>& forces, const AttitudeLaw& law, const EnvironmentSettings& env,
-           double t0_tt_s, double tt_minus_utc_s, double duration_s);
+  Dynamics(const std::vector<ForceTerm>& forces, const AttitudeLaw& law, const EnvironmentSettings& env, double t0_tt_s,
+           double tt_minus_utc_s, double duration_s);
 
   /// Full evaluation context at time t [s from the start] and state x (every member, for
   /// diagnostics and `sailprop eval`). Uses the frozen shadow/branch modes when set.
@@ -98,15 +98,15 @@ class Dynamics {
 struct PropagationSettings {
   std::string integrator = "dp54";  ///< "dp54" (Dormand–Prince 5(4), ode45) | "rkf78" (Fehlberg 7(8))
   double rel_tol = 1e-12;
-  double abs_tol = 1e-9;            ///< SI: m for position, m/s for velocity (1e-12 km = 1e-9 m)
+  double abs_tol = 1e-9;  ///< SI: m for position, m/s for velocity (1e-12 km = 1e-9 m)
   double duration_s = 86400.0;
-  double output_step_s = 60.0;      ///< 0: output at every integrator step
+  double output_step_s = 60.0;  ///< 0: output at every integrator step
   double initial_step_s = 10.0;
-  bool shadow_events = false;       ///< locate shadow entry/exit as events (mode frozen per segment)
-  bool switch_events = false;       ///< locate steering-law switches as events
+  bool shadow_events = false;  ///< locate shadow entry/exit as events (mode frozen per segment)
+  bool switch_events = false;  ///< locate steering-law switches as events
   long long max_steps = 20'000'000;
   double min_step_s = 1e-7;
-  double min_altitude_m = 0.0;      ///< below this the run ends with status "impact"
+  double min_altitude_m = 0.0;  ///< below this the run ends with status "impact"
 };
 
 struct PropagationResult {

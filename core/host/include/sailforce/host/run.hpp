@@ -7,8 +7,8 @@
 #include <sailforce/host/registry.hpp>
 #include <sailforce/host/scenario.hpp>
 
-#include <nlohmann/json.hpp>
 #include <spdlog/logger.h>
+#include <nlohmann/json.hpp>
 
 #include <atomic>
 #include <filesystem>

@@ -16,8 +16,8 @@ namespace sailforce::host {
 /// Keplerian elements as written (SI, radians) and the resulting state.
 struct InitialOrbit {
   bool from_elements = true;
-  double semi_major_axis_m = 0, eccentricity = 0, inclination_rad = 0, raan_rad = 0,
-         arg_perigee_rad = 0, true_anomaly_rad = 0;
+  double semi_major_axis_m = 0, eccentricity = 0, inclination_rad = 0, raan_rad = 0, arg_perigee_rad = 0,
+         true_anomaly_rad = 0;
   bool raan_from_ltan = false;
   double ltan_h = 0;
   State state{};  ///< GCRF r [m], v [m/s]
@@ -25,20 +25,20 @@ struct InitialOrbit {
 
 struct Scenario {
   std::filesystem::path file;
-  std::string name;           ///< `name` key, or the file stem: one path component (output folder)
-  std::string object_name;    ///< [spacecraft] `name`, or `name`: one line, not empty (OEM OBJECT_NAME)
-  std::string object_id;      ///< [spacecraft] `object_id` (default UNKNOWN): one line (OEM OBJECT_ID)
-  ConfigNode root;            ///< owns the whole tree; every view below points into it
-  std::string epoch_utc;      ///< as written
-  double t0_tt_s = 0.0;       ///< TT seconds since J2000
+  std::string name;         ///< `name` key, or the file stem: one path component (output folder)
+  std::string object_name;  ///< [spacecraft] `name`, or `name`: one line, not empty (OEM OBJECT_NAME)
+  std::string object_id;    ///< [spacecraft] `object_id` (default UNKNOWN): one line (OEM OBJECT_ID)
+  ConfigNode root;          ///< owns the whole tree; every view below points into it
+  std::string epoch_utc;    ///< as written
+  double t0_tt_s = 0.0;     ///< TT seconds since J2000
   double tt_minus_utc_s = 0.0;
   InitialOrbit orbit;
   EnvironmentSettings environment;
   PropagationSettings propagation;
   struct Output {
     bool csv = true, oem = true;
-    bool diagnostics = false;  ///< add model diagnostics at each output step? (not yet in CSV)
-    bool dependent = false;    ///< write dependent.csv (host/dependent.hpp)
+    bool diagnostics = false;       ///< add model diagnostics at each output step? (not yet in CSV)
+    bool dependent = false;         ///< write dependent.csv (host/dependent.hpp)
     double dependent_step_s = 0.0;  ///< a multiple of propagation.output_step_s (0: that step)
     bool plots = false;             ///< draw the run plots (host/run_plots.hpp) at the end of the run
   } output;

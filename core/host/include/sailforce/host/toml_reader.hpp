@@ -19,12 +19,11 @@ inline constexpr int kMaxTomlNesting = 64;
 /// malformed TOML (toml++ also rejects duplicated keys) and "FILE: cannot read:
 /// <reason>" for a file that is missing, not a regular file (FIFO, device,
 /// directory: refused without blocking) or larger than io::kMaxTextFileBytes.
-ConfigNode read_toml_file(const std::filesystem::path &file);
+ConfigNode read_toml_file(const std::filesystem::path& file);
 /// Parses TOML text; `display_name` is used in positions and messages. Nesting
 /// deeper than kMaxTomlNesting is a ConfigError "FILE:LINE: <key path,
 /// clipped>: nested deeper than 64 levels ...", found before toml++ parses (so
 /// no depth can overflow the stack).
-ConfigNode read_toml_text(std::string_view text,
-                          const std::string &display_name);
+ConfigNode read_toml_text(std::string_view text, const std::string& display_name);
 
-} // namespace sailforce::host
+}  // namespace sailforce::host

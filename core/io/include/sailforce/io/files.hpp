@@ -22,15 +22,14 @@ class FileError : public std::runtime_error {
   /// what() is "<what> <path>: <reason>"; path() and reason() give the parts,
   /// so that a caller can put them into its own message format (e.g.
   /// "FILE:LINE: key: reason").
-  FileError(const std::filesystem::path &path, std::string_view what,
-            const std::string &reason);
+  FileError(const std::filesystem::path& path, std::string_view what, const std::string& reason);
   /// The file concerned (empty when built from a message only).
-  const std::filesystem::path &path() const { return path_; }
+  const std::filesystem::path& path() const { return path_; }
   /// Why it failed, without the file name ("no such file", "not a regular
   /// file (it is a FIFO (named pipe))", ...); what() when built from a message.
   std::string reason() const { return reason_.empty() ? what() : reason_; }
 
-private:
+ private:
   std::filesystem::path path_;
   std::string reason_;
 };
@@ -47,18 +46,18 @@ class InputFile {
   /// Opens `path` (symlinks to regular files are followed). Throws FileError
   /// naming `what` (e.g. "scenario") and the path if it does not exist, is not
   /// a regular file, or cannot be opened.
-  InputFile(const std::filesystem::path &path, std::string_view what);
+  InputFile(const std::filesystem::path& path, std::string_view what);
   ~InputFile();
-  InputFile(const InputFile &) = delete;
-  InputFile &operator=(const InputFile &) = delete;
+  InputFile(const InputFile&) = delete;
+  InputFile& operator=(const InputFile&) = delete;
 
   int fd() const { return fd_; }
   std::uint64_t size_bytes() const { return size_; }
-  const std::filesystem::path &path() const { return path_; }
+  const std::filesystem::path& path() const { return path_; }
 
   /// Reads up to n bytes at the current position; returns the count (0 at end).
   /// Throws on error.
-  std::size_t read_some(void *buf, std::size_t n);
+  std::size_t read_some(void* buf, std::size_t n);
   /// Reads the whole file, refusing files larger than max_bytes (checked before
   /// and while reading, so a file that grows is refused too).
   std::string read_all(std::size_t max_bytes);
@@ -71,18 +70,18 @@ class InputFile {
 };
 
 /// Reads a whole regular file of at most max_bytes (see InputFile).
-std::string read_regular_file(const std::filesystem::path &path, std::size_t max_bytes, std::string_view what);
+std::string read_regular_file(const std::filesystem::path& path, std::size_t max_bytes, std::string_view what);
 
 /// Writes `bytes` to `file` atomically: a temporary created exclusively
 /// (mkstemp: O_EXCL, never following a link) in the same folder, written,
 /// flushed to disk, then renamed over `file`. On any failure (full disk, ...)
 /// the temporary is removed, `file` is left as it was, and a FileError names
 /// the file and the reason.
-void write_file_atomic(const std::filesystem::path &file, std::string_view bytes);
+void write_file_atomic(const std::filesystem::path& file, std::string_view bytes);
 
 /// Removes `file` if it exists (a file or a symlink; never follows a link,
 /// never a folder). Throws FileError if it exists and cannot be removed.
-void remove_if_exists(const std::filesystem::path &file);
+void remove_if_exists(const std::filesystem::path& file);
 
 /// An exclusive advisory lock (flock) on `dir/.lock`, held for the object's
 /// lifetime, so two processes cannot write into one output folder at once. The
@@ -91,10 +90,10 @@ class DirLock {
  public:
   /// Throws FileError if another process holds the lock (naming the folder) or
   /// the lock file cannot be created.
-  explicit DirLock(const std::filesystem::path &dir);
+  explicit DirLock(const std::filesystem::path& dir);
   ~DirLock();
-  DirLock(const DirLock &) = delete;
-  DirLock &operator=(const DirLock &) = delete;
+  DirLock(const DirLock&) = delete;
+  DirLock& operator=(const DirLock&) = delete;
 
  private:
   int fd_ = -1;

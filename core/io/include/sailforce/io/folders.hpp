@@ -12,6 +12,6 @@ namespace sailforce::io {
 /// followed), and that files can be created in it (an exclusive temporary is
 /// created and removed again). Throws FileError naming the folder and the
 /// reason.
-void ensure_writable_dir(const std::filesystem::path &dir);
+void ensure_writable_dir(const std::filesystem::path& dir);
 
-} // namespace sailforce::io
+}  // namespace sailforce::io

@@ -41,9 +41,9 @@ class EclipseLocator {
   /// sun_gcrf_m(t_s): Earth → Sun vector [m] at t_s seconds from the start.
   explicit EclipseLocator(std::function<Eigen::Vector3d(double)> sun_gcrf_m);
 
-  void add_sample(double t_s, const Eigen::Vector3d &r_gcrf_m, const Eigen::Vector3d &v_gcrf_mps);
+  void add_sample(double t_s, const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& v_gcrf_mps);
 
-  const std::vector<EclipseEvent> &events() const { return events_; }
+  const std::vector<EclipseEvent>& events() const { return events_; }
   EclipseTotals totals() const;
 
  private:
@@ -52,8 +52,8 @@ class EclipseLocator {
     Eigen::Vector3d r, v;
     double g_pen, g_umb;
   };
-  Sample make(double t, const Eigen::Vector3d &r, const Eigen::Vector3d &v) const;
-  void scan(const Sample &a, const Sample &b);
+  Sample make(double t, const Eigen::Vector3d& r, const Eigen::Vector3d& v) const;
+  void scan(const Sample& a, const Sample& b);
 
   std::function<Eigen::Vector3d(double)> sun_;
   std::vector<EclipseEvent> events_;
@@ -62,7 +62,7 @@ class EclipseLocator {
 };
 
 /// Cubic Hermite position at t ∈ [t0, t1] from (r, v) at both ends.
-Eigen::Vector3d hermite_position_m(double t0, const Eigen::Vector3d &r0, const Eigen::Vector3d &v0, double t1,
-                                   const Eigen::Vector3d &r1, const Eigen::Vector3d &v1, double t);
+Eigen::Vector3d hermite_position_m(double t0, const Eigen::Vector3d& r0, const Eigen::Vector3d& v0, double t1,
+                                   const Eigen::Vector3d& r1, const Eigen::Vector3d& v1, double t);
 
 }  // namespace sailforce::radiation

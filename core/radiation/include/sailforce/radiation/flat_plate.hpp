@@ -57,8 +57,7 @@ inline Eigen::Vector3d flat_plate_response(const SailResponse& response, const E
   const double u = l_hat.dot(n_hat);
   const FaceResponse& f = u > 0.0 ? response.front : response.back;
   const double au = std::abs(u);
-  const double normal =
-      (f.specular_normal - f.transversal) * u * au + f.diffuse_normal * u + f.emission * au;
+  const double normal = (f.specular_normal - f.transversal) * u * au + f.diffuse_normal * u + f.emission * au;
   return normal * n_hat + (f.transversal * au) * l_hat;
 }
 
@@ -78,20 +77,16 @@ inline Eigen::Vector3d flat_plate_response(const OpticalSail& sail, const Eigen:
 /// - distance_scale: (1 AU/d)² when Sun-distance scaling is on, 1 for the paper (model.md §3).
 /// Returns the acceleration in the frame of n_hat and s_hat.
 inline Eigen::Vector3d srp_acceleration_mps2(const SailResponse& response, double a_c_mps2,
-                                             const Eigen::Vector3d& n_hat,
-                                             const Eigen::Vector3d& s_hat, double sun_fraction = 1.0,
-                                             double distance_scale = 1.0) {
-  return (0.5 * a_c_mps2 * sun_fraction * distance_scale) *
-         flat_plate_response(response, n_hat, s_hat);
+                                             const Eigen::Vector3d& n_hat, const Eigen::Vector3d& s_hat,
+                                             double sun_fraction = 1.0, double distance_scale = 1.0) {
+  return (0.5 * a_c_mps2 * sun_fraction * distance_scale) * flat_plate_response(response, n_hat, s_hat);
 }
 
 /// srp_acceleration_mps2() from the optics (recomputes κ).
-inline Eigen::Vector3d srp_acceleration_mps2(const OpticalSail& sail, double a_c_mps2,
-                                             const Eigen::Vector3d& n_hat,
+inline Eigen::Vector3d srp_acceleration_mps2(const OpticalSail& sail, double a_c_mps2, const Eigen::Vector3d& n_hat,
                                              const Eigen::Vector3d& s_hat, double sun_fraction = 1.0,
                                              double distance_scale = 1.0) {
-  return srp_acceleration_mps2(sail_response(sail), a_c_mps2, n_hat, s_hat, sun_fraction,
-                               distance_scale);
+  return srp_acceleration_mps2(sail_response(sail), a_c_mps2, n_hat, s_hat, sun_fraction, distance_scale);
 }
 
 }  // namespace sailforce::radiation

@@ -11,9 +11,9 @@ namespace sailforce::radiation {
 
 /// Optical coefficients of one sail face (McInnes): all in [0, 1].
 struct OpticalSide {
-  double reflectivity = 1.0;       ///< r̃
-  double specular_fraction = 1.0;  ///< s
-  double emissivity = 0.0;         ///< ε
+  double reflectivity = 1.0;          ///< r̃
+  double specular_fraction = 1.0;     ///< s
+  double emissivity = 0.0;            ///< ε
   double non_lambertian = 2.0 / 3.0;  ///< B (2/3 for a Lambertian surface)
 };
 

@@ -31,28 +31,23 @@ enum class ShadowState { kSunlit, kPenumbra, kUmbra };
 ///   η > w_p → kSunlit, η < w_u → kUmbra, else kPenumbra (antumbra beyond the umbra apex counts as
 ///   penumbra). Points exactly on the penumbra cone (η = w_p) are kPenumbra.
 ShadowState conical_shadow_state(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& r_sun_gcrf_m,
-                                 double earth_radius_m = kEarthRadius_m,
-                                 double sun_radius_m = kSunRadius_m);
+                                 double earth_radius_m = kEarthRadius_m, double sun_radius_m = kSunRadius_m);
 
 /// The paper's hard shadow factor ν ∈ {0, 1} (model.md §8): 0 in umbra and in penumbra.
-inline double hard_shadow_factor(ShadowState state) {
-  return state == ShadowState::kSunlit ? 1.0 : 0.0;
-}
+inline double hard_shadow_factor(ShadowState state) { return state == ShadowState::kSunlit ? 1.0 : 0.0; }
 
 /// Montenbruck & Gill fractional shadow factor ν ∈ [0, 1] (model.md §8): the visible fraction of
 /// the solar disk, from the apparent radii a = asin(R_S/|r_sun − r|), b = asin(R/|r|) and their
 /// separation c = angle(−r, r_sun − r), with the planar disk-overlap area in the partial case.
 /// 1 for a + b ≤ c, 0 for c ≤ b − a, 1 − b²/a² (annular) for c ≤ a − b.
 double fractional_shadow_factor(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& r_sun_gcrf_m,
-                                double earth_radius_m = kEarthRadius_m,
-                                double sun_radius_m = kSunRadius_m);
+                                double earth_radius_m = kEarthRadius_m, double sun_radius_m = kSunRadius_m);
 
 /// Shadow event function g = c − (a + b) [rad] (symbols of fractional_shadow_factor()): smooth in r,
 /// > 0 when fully sunlit, = 0 exactly on the outer (penumbra) cone a + b = c, < 0 in penumbra and
 /// umbra. Its zeros are the shadow entry/exit events of the paper's hard switch (ν = 0 ⇔ g ≤ 0).
 double shadow_event_function(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& r_sun_gcrf_m,
-                             double earth_radius_m = kEarthRadius_m,
-                             double sun_radius_m = kSunRadius_m);
+                             double earth_radius_m = kEarthRadius_m, double sun_radius_m = kSunRadius_m);
 
 /// Umbra event function g_u = c − (b − a) [rad]: > 0 outside the umbra, = 0 on the inner (umbra)
 /// cone c = b − a, < 0 in umbra. With shadow_event_function() it splits an eclipse into penumbra

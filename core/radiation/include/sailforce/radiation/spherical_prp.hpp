@@ -19,17 +19,17 @@ namespace sailforce::radiation {
 /// (GCRF for the plugins), accelerations in m/s².
 struct SphericalPrp {
   Eigen::Vector3d acceleration_mps2 = Eigen::Vector3d::Zero();  ///< total = sum of the three parts
-  Eigen::Vector3d normal_mps2 = Eigen::Vector3d::Zero();       ///< specular + diffuse, along n̂_out
-  Eigen::Vector3d emission_mps2 = Eigen::Vector3d::Zero();     ///< thermal re-emission, along n̂
-  Eigen::Vector3d transversal_mps2 = Eigen::Vector3d::Zero();  ///< along d̂ (0 at α⊕ = 0)
-  ViewFactors factors;            ///< G factors of the in and out faces (model.md §4.3)
-  Eigen::Vector3d n_out_hat = Eigen::Vector3d::UnitZ();  ///< ±n̂, the one with n̂_out·r̂ ≥ 0
-  Eigen::Vector3d d_hat = Eigen::Vector3d::Zero();       ///< in-plane part of r̂; zero when undefined
-  double h_ratio = 0.0;           ///< H = R/r
-  double cos_view_angle = 1.0;    ///< cos φ = √(1 − H²)
-  double cos_pca = 1.0;           ///< cos α⊕ = |n̂·r̂|
-  double sin_pca = 0.0;           ///< sin α⊕ = |r̂ × n̂|
-  bool front_in = true;           ///< true when the front faces the Earth (n̂·r̂ ≥ 0)
+  Eigen::Vector3d normal_mps2 = Eigen::Vector3d::Zero();        ///< specular + diffuse, along n̂_out
+  Eigen::Vector3d emission_mps2 = Eigen::Vector3d::Zero();      ///< thermal re-emission, along n̂
+  Eigen::Vector3d transversal_mps2 = Eigen::Vector3d::Zero();   ///< along d̂ (0 at α⊕ = 0)
+  ViewFactors factors;                                          ///< G factors of the in and out faces (model.md §4.3)
+  Eigen::Vector3d n_out_hat = Eigen::Vector3d::UnitZ();         ///< ±n̂, the one with n̂_out·r̂ ≥ 0
+  Eigen::Vector3d d_hat = Eigen::Vector3d::Zero();              ///< in-plane part of r̂; zero when undefined
+  double h_ratio = 0.0;                                         ///< H = R/r
+  double cos_view_angle = 1.0;                                  ///< cos φ = √(1 − H²)
+  double cos_pca = 1.0;                                         ///< cos α⊕ = |n̂·r̂|
+  double sin_pca = 0.0;                                         ///< sin α⊕ = |r̂ × n̂|
+  bool front_in = true;  ///< true when the front faces the Earth (n̂·r̂ ≥ 0)
 
   /// Planetary cone angle α⊕ ∈ [0, π/2] [rad] (computed on demand: the hot path needs only cos/sin).
   double pca_rad() const { return std::atan2(sin_pca, cos_pca); }
@@ -57,21 +57,18 @@ inline constexpr double kTransversalSinPcaFloor = 1e-12;
 /// - a_c_mps2: characteristic acceleration [m/s²] (Eq. 6), carries the sail loading σ.
 /// - earth_radius_m: radius R of the radiating sphere [m].
 /// Not multiplied by the shadow factor (model.md §4.2). Thread-safe, no allocation.
-SphericalPrp spherical_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n_hat,
-                           const SailResponse& response, double flux_wpm2, double a_c_mps2,
-                           double earth_radius_m = kEarthRadius_m);
+SphericalPrp spherical_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n_hat, const SailResponse& response,
+                           double flux_wpm2, double a_c_mps2, double earth_radius_m = kEarthRadius_m);
 
 /// spherical_prp() from the optics (computes κ and the face coefficients on each call).
-SphericalPrp spherical_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n_hat,
-                           const OpticalSail& sail, double flux_wpm2, double a_c_mps2,
-                           double earth_radius_m = kEarthRadius_m);
+SphericalPrp spherical_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n_hat, const OpticalSail& sail,
+                           double flux_wpm2, double a_c_mps2, double earth_radius_m = kEarthRadius_m);
 
 /// Ideal-sail spherical PRP (model.md §5, paper Ref. [1]) [m/s²]:
 ///   a = (4/3) S/(cσ) [G_FNS,in(H, α⊕) − G_FNS,out(H, α⊕)] n̂_out,   S/(cσ) = (a_c/2)(S/S_sun).
 /// Same inputs and preconditions as spherical_prp(); own short path, only the two G_FNS factors
 /// are computed (specular_view_factors()). Equals spherical_prp() with the "ideal" preset.
-Eigen::Vector3d ideal_spherical_prp_mps2(const Eigen::Vector3d& r_gcrf_m,
-                                         const Eigen::Vector3d& n_hat, double flux_wpm2,
-                                         double a_c_mps2, double earth_radius_m = kEarthRadius_m);
+Eigen::Vector3d ideal_spherical_prp_mps2(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n_hat,
+                                         double flux_wpm2, double a_c_mps2, double earth_radius_m = kEarthRadius_m);
 
 }  // namespace sailforce::radiation

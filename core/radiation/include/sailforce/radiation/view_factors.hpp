@@ -64,9 +64,7 @@ inline CapGeometry cap_geometry(double h_ratio, double cos_pca) {
 ViewFactors view_factors(const CapGeometry& geometry);
 
 /// view_factors() from H = R/r (dimensionless, (0, 1)) and cos α⊕ = |n̂·r̂| (clamped to [0, 1]).
-inline ViewFactors view_factors(double h_ratio, double cos_pca) {
-  return view_factors(cap_geometry(h_ratio, cos_pca));
-}
+inline ViewFactors view_factors(double h_ratio, double cos_pca) { return view_factors(cap_geometry(h_ratio, cos_pca)); }
 
 /// G_FNS,in and G_FNS,out only (Eqs. 22–24 in the §4.5 form), cheaper than view_factors():
 /// case a needs no transcendental call, case b two atan2. Same ranges as view_factors().

@@ -38,14 +38,12 @@ struct OpticalAttitude {
   Eigen::Vector3d n_hat;
   OpticalConeAngleOptimizer::Result cone;
 };
-OpticalAttitude optimal_attitude_optical(const OpticalConeAngleOptimizer& optimizer,
-                                         const Eigen::Vector3d& s_hat,
+OpticalAttitude optimal_attitude_optical(const OpticalConeAngleOptimizer& optimizer, const Eigen::Vector3d& s_hat,
                                          const Eigen::Vector3d& q_hat);
 
 /// Normal of the optical-sail locally optimal law (model.md §9, Eqs. 4–5):
 /// n̂ = cos α* ŝ + sin α* p̂, α* = optimizer.optimal(α̃). s_hat unit, q_hat non-zero.
-Eigen::Vector3d optimal_normal_optical(const OpticalConeAngleOptimizer& optimizer,
-                                       const Eigen::Vector3d& s_hat,
+Eigen::Vector3d optimal_normal_optical(const OpticalConeAngleOptimizer& optimizer, const Eigen::Vector3d& s_hat,
                                        const Eigen::Vector3d& q_hat);
 
 /// Normal of a fixed cone/clock law:
@@ -58,17 +56,15 @@ Eigen::Vector3d optimal_normal_optical(const OpticalConeAngleOptimizer& optimize
 /// \param reference_hat  reference direction (need not be unit, non-zero)
 /// \param cone_rad       cone angle ∈ [0, π/2] (outside it n̂·ŝ < 0 breaks the n̂ convention)
 /// \param clock_rad      clock angle [rad], any value
-Eigen::Vector3d normal_from_cone_clock(const Eigen::Vector3d& s_hat,
-                                       const Eigen::Vector3d& reference_hat, double cone_rad,
-                                       double clock_rad);
+Eigen::Vector3d normal_from_cone_clock(const Eigen::Vector3d& s_hat, const Eigen::Vector3d& reference_hat,
+                                       double cone_rad, double clock_rad);
 
 /// Body-to-inertial rotation rot_gcrf_from_body = [x̂ ŷ n̂] of a sail with normal n_hat (body
 /// +z): x̂ = the projection of `reference` onto the plane ⊥ n̂, normalised
 /// (perpendicular_unit(n̂) if reference ∥ n̂), ŷ = n̂ × x̂. Right-handed and orthonormal.
 /// \param n_hat      unit sail normal
 /// \param reference  direction fixing the body x axis (need not be unit)
-Eigen::Matrix3d rotation_from_normal(const Eigen::Vector3d& n_hat,
-                                     const Eigen::Vector3d& reference);
+Eigen::Matrix3d rotation_from_normal(const Eigen::Vector3d& n_hat, const Eigen::Vector3d& reference);
 
 /// Target of the locally optimal orbit-raising law (maximise dE/dt = v·a): q̂ = v̂, the inertial
 /// velocity direction (model.md §9). r [m], v [m/s] inertial; v ≠ 0.
@@ -83,7 +79,6 @@ double cos_argument_of_latitude(const Eigen::Vector3d& r, const Eigen::Vector3d&
 /// Target of the locally optimal inclination law (di/dt = r cos u a·ĥ/h, model.md §9):
 /// q̂ = +sign(cos u) ĥ to increase i, −sign(cos u) ĥ to decrease it, with sign(0) := +1.
 /// Discontinuous at cos u = 0.
-Eigen::Vector3d inclination_change_target(const Eigen::Vector3d& r, const Eigen::Vector3d& v,
-                                          bool increase);
+Eigen::Vector3d inclination_change_target(const Eigen::Vector3d& r, const Eigen::Vector3d& v, bool increase);
 
 }  // namespace sailforce::steering
