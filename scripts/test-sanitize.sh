@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The whole default test suite (ctest -LE long) under AddressSanitizer + UndefinedBehaviorSanitizer
-# (docs/hardening.md). Builds build-asan/ (RelWithDebInfo, -DSAILFORCE_SANITIZE=ON: the host, the
+# (docs/hardening.md). Builds build-asan/ (RelWithDebInfo with -O1 -g1, -DSAILFORCE_SANITIZE=ON: the host, the
 # apps, the tests and every plugin module, so that Boost.DLL-loaded code is instrumented too).
 # Any sanitizer report stops the process that made it (halt_on_error / -fno-sanitize-recover), so
 # the test fails. Run by .ci/run when present; by hand: scripts/test-sanitize.sh [ctest args].
