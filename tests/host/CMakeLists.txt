@@ -5,6 +5,7 @@ sailforce_add_gtest(test_host_j2 SOURCES test_j2.cpp LIBS sailforce::sailforce g
 sailforce_add_gtest(test_host_attitude_table SOURCES test_attitude_table.cpp LIBS sailforce::sailforce)
 sailforce_add_gtest(test_host_mean_elements SOURCES test_mean_elements.cpp LIBS sailforce::sailforce)
 sailforce_add_gtest(test_host_scenario_errors SOURCES test_scenario_errors.cpp LIBS sailforce::sailforce)
+sailforce_add_gtest(test_host_ltan_frame SOURCES test_ltan_frame.cpp LIBS sailforce::sailforce)
 foreach(t test_host_two_body test_host_j2 test_host_mean_elements test_host_scenario_errors)
   if(NOT TARGET ${t})
     continue()

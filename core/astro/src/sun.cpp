@@ -15,6 +15,19 @@
 #include <string>
 
 namespace sailforce::astro {
+
+// rbpᵀ · v: eraPmat06 gives v_date = rbp · v_gcrf.
+Eigen::Vector3d mean_of_date_to_gcrf(const Eigen::Vector3d& v_date, double tt_s) {
+  const Epoch tt = epoch_from_tt_seconds(tt_s);
+  double rbp[3][3];
+  eraPmat06(tt.jd1, tt.jd2, rbp);
+  Eigen::Vector3d v_gcrf = Eigen::Vector3d::Zero();
+  for (int i = 0; i < 3; ++i) {
+    for (int j = 0; j < 3; ++j) v_gcrf(i) += rbp[j][i] * v_date(j);
+  }
+  return v_gcrf;
+}
+
 namespace {
 
 constexpr double kArcsecToRad = kDegToRad / 3600.0;
@@ -53,18 +66,6 @@ Eigen::Vector3d sun_montenbruck_gill(double tt_s) {
   constexpr double kEps = 23.43929111 * kDegToRad;
   return Eigen::Vector3d(r * std::cos(lambda), r * std::sin(lambda) * std::cos(kEps),
                          r * std::sin(lambda) * std::sin(kEps));
-}
-
-// Rotates a mean-equator-of-date vector to GCRF: rbpᵀ · v (eraPmat06 gives v_date = rbp · v_gcrf).
-Eigen::Vector3d mean_of_date_to_gcrf(const Eigen::Vector3d& v_date, double tt_s) {
-  const Epoch tt = epoch_from_tt_seconds(tt_s);
-  double rbp[3][3];
-  eraPmat06(tt.jd1, tt.jd2, rbp);
-  Eigen::Vector3d v_gcrf = Eigen::Vector3d::Zero();
-  for (int i = 0; i < 3; ++i) {
-    for (int j = 0; j < 3; ++j) v_gcrf(i) += rbp[j][i] * v_date(j);
-  }
-  return v_gcrf;
 }
 
 Eigen::Vector3d sun_almanac(double tt_s) {

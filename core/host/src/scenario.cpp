@@ -76,7 +76,7 @@ void parse_orbit(Scenario& sc, const ConfigView& orbit) {
     return;
   }
   orbit.allow_only({"semi_major_axis_km", "altitude_km", "eccentricity", "inclination_deg", "raan_deg", "ltan_h",
-                    "arg_perigee_deg", "true_anomaly_deg"});
+                    "ltan_frame", "arg_perigee_deg", "true_anomaly_deg"});
   if (orbit.has("semi_major_axis_km") == orbit.has("altitude_km"))
     orbit.fail("semi_major_axis_km",
                "give exactly one of semi_major_axis_km or altitude_km (circular-orbit altitude "
@@ -101,7 +101,11 @@ void parse_orbit(Scenario& sc, const ConfigView& orbit) {
     orbit.require(o.ltan_h >= 0.0 && o.ltan_h < 24.0, "ltan_h", "must be in [0, 24)");
     o.raan_from_ltan = true;
     o.raan_rad = astro::ltan_to_raan_rad(o.ltan_h, sc.t0_tt_s);
+    o.ltan_frame =
+        orbit.choice("ltan_frame", {"gcrf", "of-date"}, "gcrf") == "of-date" ? LtanFrame::kOfDate : LtanFrame::kGcrf;
   } else {
+    if (orbit.has("ltan_frame"))
+      orbit.fail("ltan_frame", "applies to an orbit given by ltan_h only (raan_deg is a GCRF node)");
     o.raan_rad = orbit.number("raan_deg") * kDegToRad;
   }
   o.arg_perigee_rad = orbit.number_or("arg_perigee_deg", 0.0) * kDegToRad;
@@ -114,6 +118,12 @@ void parse_orbit(Scenario& sc, const ConfigView& orbit) {
     cs = astro::elements_to_cartesian(el, kEarthMu_m3ps2);
   } catch (const std::exception& e) {
     orbit.fail(a_key, std::string("the elements give no valid state: ") + e.what());
+  }
+  if (o.ltan_frame == LtanFrame::kOfDate) {
+    // The elements are of the mean equator and equinox of date: the node sits at the LTAN from the
+    // mean Sun and the inclination is to the equator of date; the propagation frame is GCRF.
+    cs.r_m = astro::mean_of_date_to_gcrf(cs.r_m, sc.t0_tt_s);
+    cs.v_mps = astro::mean_of_date_to_gcrf(cs.v_mps, sc.t0_tt_s);
   }
   o.state = {cs.r_m.x(), cs.r_m.y(), cs.r_m.z(), cs.v_mps.x(), cs.v_mps.y(), cs.v_mps.z()};
   const double r0 = cs.r_m.norm();

@@ -47,6 +47,10 @@ double mean_sun_longitude_rad(double tt_s);
 /// L − α is the equation of time (|·| ≤ 4.3° ≈ 17 min).
 double apparent_sun_right_ascension_rad(double tt_s);
 
+/// A vector of the mean equator and equinox of date rotated to GCRF (IAU 2006 frame bias and
+/// precession, ERFA eraPmat06).
+Eigen::Vector3d mean_of_date_to_gcrf(const Eigen::Vector3d& v_date, double tt_s);
+
 /// Which Sun fixes the local time of the ascending node.
 enum class LtanSun {
   kMean,      ///< mean Sun, α = L (model.md §10 default)

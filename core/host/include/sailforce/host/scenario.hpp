@@ -13,6 +13,12 @@
 
 namespace sailforce::host {
 
+/// The frame of the elements given with an LTAN ([orbit] `ltan_frame`).
+enum class LtanFrame {
+  kGcrf,    ///< "gcrf": Ω = the mean Sun's right ascension of date + 15°/h (LTAN − 12 h), used as the GCRF node
+  kOfDate,  ///< "of-date": i, Ω (and ω, f) in the mean equator and equinox of date, state rotated to GCRF
+};
+
 /// Keplerian elements as written (SI, radians) and the resulting state.
 struct InitialOrbit {
   bool from_elements = true;
@@ -20,6 +26,7 @@ struct InitialOrbit {
          true_anomaly_rad = 0;
   bool raan_from_ltan = false;
   double ltan_h = 0;
+  LtanFrame ltan_frame = LtanFrame::kGcrf;
   State state{};  ///< GCRF r [m], v [m/s]
 };
 
