@@ -1,7 +1,9 @@
 // sailforce.evaluate: every model of a scenario at N states in one call, as
 // `sailprop eval` does at one (apps/sailprop/commands.cpp): the same
 // Dynamics::context, so the same Sun, Earth rotation, shadow and attitude; one
-// C++ loop with the GIL released, no per-state Python work.
+// C++ loop with the GIL released, no per-state Python work. The context holds
+// what the models declare they need (ForceModel::needs), plus the shadow and the
+// attitude that evaluate() returns, as in a propagation's right-hand side.
 
 #include "evaluate.hpp"
 
@@ -9,10 +11,10 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <memory>
-#include <sailforce/host/environment.hpp>
-#include <sailforce/radiation/shadow.hpp>
+#include <sailforce/host/propagator.hpp>
 
 namespace sailforce::python {
 namespace py = pybind11;
@@ -20,66 +22,6 @@ namespace py = pybind11;
 namespace {
 
 using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
-
-/// Dynamics::context (core/host/src/propagator.cpp) for a batch: the same tables, the same
-/// formulas in the same order, so the same bits (the tests hold it against `sailprop eval`), but
-/// the Sun and the Earth rotation are reused while t repeats. The Earth rotation (GMST through
-/// ERFA's UTC and leap seconds) is most of the host's ~1 µs per context, and a grid of
-/// geometries usually shares one epoch. With a given n̂ the attitude law is not evaluated.
-class BatchContext {
- public:
-  BatchContext(const host::Scenario& sc, const host::AttitudeLaw* law, double duration_s)
-      : env_(sc.environment),
-        t0_tt_s_(sc.t0_tt_s),
-        tt_minus_utc_s_(sc.tt_minus_utc_s),
-        law_(law),
-        // As Dynamics: padded by a day each side, laid out from its start.
-        sun_(env_.sun_ephemeris, t0_tt_s_ - 86400.0, t0_tt_s_ + duration_s + 86400.0),
-        earth_(env_.earth_rotation, t0_tt_s_, tt_minus_utc_s_, t0_tt_s_ + duration_s) {}
-
-  EvalContext at(double t_s, const host::State& x) {
-    EvalContext ctx;
-    ctx.t_tt_s = t0_tt_s_ + t_s;
-    ctx.t_utc_s = ctx.t_tt_s - tt_minus_utc_s_;
-    ctx.r_gcrf_m = {x[0], x[1], x[2]};
-    ctx.v_gcrf_mps = {x[3], x[4], x[5]};
-    if (!(ctx.t_tt_s == last_tt_s_)) {
-      last_tt_s_ = ctx.t_tt_s;
-      r_sun_ = sun_.position_gcrf_m(ctx.t_tt_s);
-      rot_itrf_ = earth_.rot_itrf_from_gcrf(ctx.t_tt_s);
-    }
-    ctx.r_sun_gcrf_m = r_sun_;
-    ctx.s_hat_gcrf = (ctx.r_gcrf_m - ctx.r_sun_gcrf_m).normalized();  // as Dynamics::context
-    ctx.rot_itrf_from_gcrf = rot_itrf_;
-    if (env_.shadow == "none") {
-      ctx.sun_fraction = 1.0;
-      ctx.sunlit = true;
-    } else {
-      const radiation::ShadowSample sh = radiation::conical_shadow_sample(ctx.r_gcrf_m, ctx.r_sun_gcrf_m);
-      ctx.sun_fraction = sh.sun_fraction;
-      ctx.sunlit = sh.sunlit;
-    }
-    if (law_) {
-      host::AttitudeInput in;
-      in.t_tt_s = ctx.t_tt_s;
-      in.r_gcrf_m = ctx.r_gcrf_m;
-      in.v_gcrf_mps = ctx.v_gcrf_mps;
-      in.s_hat_gcrf = ctx.s_hat_gcrf;
-      ctx.rot_gcrf_from_body = law_->rot_gcrf_from_body(in);
-    }
-    return ctx;
-  }
-
- private:
-  host::EnvironmentSettings env_;
-  double t0_tt_s_, tt_minus_utc_s_;
-  const host::AttitudeLaw* law_;
-  host::SunTable sun_;
-  host::EarthRotation earth_;
-  double last_tt_s_ = std::numeric_limits<double>::quiet_NaN();
-  Eigen::Vector3d r_sun_;
-  Eigen::Matrix3d rot_itrf_;
-};
 
 /// A right-handed body frame whose +z is n̂. Models see the attitude only
 /// through n̂ (the sail is axisymmetric for every model shipped); the rotation
@@ -140,9 +82,15 @@ class ColumnSink final : public DiagnosticSink {
   std::vector<Column> cols_;
 };
 
+/// A new (n,) or (n, 3) array; filled by the caller (while the GIL is released: the results go
+/// straight into numpy's memory, with no copy afterwards).
+py::array_t<double> new_array(std::size_t n, int width) {
+  return width == 1 ? py::array_t<double>(static_cast<py::ssize_t>(n))
+                    : py::array_t<double>({static_cast<py::ssize_t>(n), py::ssize_t{3}});
+}
+
 py::array_t<double> array_of(const std::vector<double>& v, std::size_t n, int width) {
-  py::array_t<double> a = width == 1 ? py::array_t<double>(static_cast<py::ssize_t>(n))
-                                     : py::array_t<double>({static_cast<py::ssize_t>(n), py::ssize_t{3}});
+  py::array_t<double> a = new_array(n, width);
   std::copy(v.begin(), v.end(), a.mutable_data());
   return a;
 }
@@ -187,16 +135,32 @@ py::dict evaluate(PyScenario& s, const Array& t_s, const Array& r_m, const std::
   const auto models = composed_for(s, dirs);
   const host::Scenario& sc = *s.sc;
   const std::size_t m = models->forces.size();
-  std::vector<std::vector<double>> acc(m, std::vector<double>(3 * n));
-  std::vector<double> normal(3 * n), sun_fraction(n), sunlit(n);
+  std::vector<py::array_t<double>> acc_arrays;
+  std::vector<double*> acc;
+  for (std::size_t k = 0; k < m; ++k) {
+    acc_arrays.push_back(new_array(n, 3));
+    acc.push_back(acc_arrays.back().mutable_data());
+  }
+  py::array_t<double> normal_array = new_array(n, 3), sun_fraction_array = new_array(n, 1),
+                      sunlit_array = new_array(n, 1);
+  double* normal = normal_array.mutable_data();
+  double* sun_fraction = sun_fraction_array.mutable_data();
+  double* sunlit = sunlit_array.mutable_data();
   std::vector<std::unique_ptr<ColumnSink>> sinks;  // sinks are not copyable (DiagnosticSink)
   for (std::size_t k = 0; k < m; ++k) sinks.push_back(std::make_unique<ColumnSink>(n));
   {
     py::gil_scoped_release nogil;
-    BatchContext batch(sc, nh ? nullptr : models->law.get(), std::max(t_max, 3600.0));
+    // As a run's Dynamics: the Sun table from a day before the epoch to a day past the latest state.
+    const host::Dynamics dyn(models->forces, *models->law, sc.environment, sc.t0_tt_s, sc.tt_minus_utc_s,
+                             std::max(t_max, 3600.0));
+    // The shadow and the normal are returned: always filled. A given n̂ replaces the law.
+    auto bits = static_cast<std::uint32_t>(dyn.needs() | EvalNeeds::kSunlit | EvalNeeds::kSunFraction);
+    const auto attitude_bit = static_cast<std::uint32_t>(EvalNeeds::kAttitude);
+    bits = nh ? bits & ~attitude_bit : bits | attitude_bit;
+    const auto needs = static_cast<EvalNeeds>(bits);
     for (std::size_t i = 0; i < n; ++i) {
       const host::State x{r[3 * i], r[3 * i + 1], r[3 * i + 2], v[3 * i], v[3 * i + 1], v[3 * i + 2]};
-      EvalContext ctx = batch.at(t[i], x);
+      EvalContext ctx = dyn.context(t[i], x, needs);
       if (nh) ctx.rot_gcrf_from_body = frame_from_normal({nh[3 * i], nh[3 * i + 1], nh[3 * i + 2]});
       const Eigen::Vector3d nn = ctx.n_hat_gcrf();
       normal[3 * i] = nn.x(), normal[3 * i + 1] = nn.y(), normal[3 * i + 2] = nn.z();
@@ -235,15 +199,15 @@ py::dict evaluate(PyScenario& s, const Array& t_s, const Array& r_m, const std::
     py::dict d;
     d["model"] = models->forces[k].model;
     d["plugin"] = models->forces[k].plugin;
-    d["acceleration_gcrf_mps2"] = array_of(acc[k], n, 3);
+    d["acceleration_gcrf_mps2"] = acc_arrays[k];
     d["diagnostics"] = diag;
     per_model.append(d);
   }
   py::dict out;
   out["models"] = per_model;
-  out["sail_normal_gcrf"] = array_of(normal, n, 3);
-  out["sun_fraction"] = array_of(sun_fraction, n, 1);
-  out["sunlit"] = array_of(sunlit, n, 1);
+  out["sail_normal_gcrf"] = normal_array;
+  out["sun_fraction"] = sun_fraction_array;
+  out["sunlit"] = sunlit_array;
   out["attitude_law"] = nh ? std::string("given") : models->law->name();
   return out;
 }
