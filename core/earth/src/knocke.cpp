@@ -24,6 +24,23 @@ double omega_dt(const KnockeCoefficients& k, double t_utc_s) {
   return kTwoPi * (jd - k.epoch_jd_utc) / k.period_days;
 }
 
+// cos ωΔt and sin ωΔt, or (0, 0) without the seasonal terms: one phase for albedo and emissivity.
+struct SeasonalPhase {
+  double c = 0.0, s = 0.0;
+};
+SeasonalPhase seasonal_phase(const KnockeCoefficients& k, double t_utc_s, bool seasonal) {
+  if (!seasonal) return {};
+  const double w = omega_dt(k, t_utc_s);
+  return {std::cos(w), std::sin(w)};
+}
+
+std::array<double, 3> albedo_legendre_at(const KnockeCoefficients& k, SeasonalPhase p) {
+  return {k.a0, k.c0 + k.c1 * p.c + k.c2 * p.s, k.a2};
+}
+std::array<double, 3> emissivity_legendre_at(const KnockeCoefficients& k, SeasonalPhase p) {
+  return {k.e0, k.k0 + k.k1 * p.c + k.k2 * p.s, k.e2};
+}
+
 // Solid-angle radial weight: dΩ ∝ (x − H)/(1 + H² − 2Hx)^{3/2} dx dψ (x = cos γ, r = 1); its
 // integral over [H, 1] is J0 = (1 − k)/H² = 1/(1 + k).
 double solid_weight(double x, double H) {
@@ -66,21 +83,11 @@ double cap_radial_average(double H, double sP, double cP, CapWeighting wgt, cons
 }  // namespace
 
 std::array<double, 3> knocke_albedo_legendre(const KnockeCoefficients& k, double t_utc_s, bool seasonal) {
-  double a1 = k.c0;
-  if (seasonal) {
-    const double w = omega_dt(k, t_utc_s);
-    a1 += k.c1 * std::cos(w) + k.c2 * std::sin(w);
-  }
-  return {k.a0, a1, k.a2};
+  return albedo_legendre_at(k, seasonal_phase(k, t_utc_s, seasonal));
 }
 
 std::array<double, 3> knocke_emissivity_legendre(const KnockeCoefficients& k, double t_utc_s, bool seasonal) {
-  double e1 = k.k0;
-  if (seasonal) {
-    const double w = omega_dt(k, t_utc_s);
-    e1 += k.k1 * std::cos(w) + k.k2 * std::sin(w);
-  }
-  return {k.e0, e1, k.e2};
+  return emissivity_legendre_at(k, seasonal_phase(k, t_utc_s, seasonal));
 }
 
 double knocke_albedo(const KnockeCoefficients& k, double lat_rad, double t_utc_s, bool seasonal) {
@@ -145,12 +152,18 @@ double knocke_cap_infrared_wpm2(const KnockeCoefficients& k, double sin_lat_s, d
 }
 
 double cap_sun_cosine_average(double psi_rad, double H, CapWeighting weighting) {
-  check_h(H, "cap_sun_cosine_average");
   const double psi = std::clamp(psi_rad, 0.0, kPi);
-  const double cP = std::cos(psi), sP = std::sin(psi);
-  const double gm = std::acos(H);
-  if (psi <= 0.5 * kPi - gm) return cP * cap_legendre_factor(1, H, weighting);
-  if (psi >= 0.5 * kPi + gm) return 0.0;
+  return cap_sun_cosine_average_cs(std::cos(psi), std::sin(psi), H, weighting);
+}
+
+double cap_sun_cosine_average_cs(double cP, double sP, double H, CapWeighting weighting) {
+  check_h(H, "cap_sun_cosine_average");
+  // Ψ ≤ π/2 − γm ⟺ cos Ψ ≥ sin γm = √(1 − H²) (γm = acos H; cos falls on [0, π]): no inverse
+  // trig to classify. The average is continuous at both edges, so the branch a rounding puts a
+  // point on does not matter.
+  const double k = std::sqrt((1.0 - H) * (1.0 + H));
+  if (cP >= k) return cP * cap_legendre_factor(1, H, weighting);
+  if (cP <= -k) return 0.0;
   if (weighting == CapWeighting::kSolidAngle) {
     const auto ring = [&](double x, bool partial) {
       const double A = cP * x;
@@ -169,7 +182,7 @@ double cap_sun_cosine_average(double psi_rad, double H, CapWeighting weighting) 
            acP * std::atan2(x * acP, root);
   };
   const double phi_s = 0.5 * kPi + (cP > 0 ? kPi * cP * sP * sP : 0.0) - acP * 0.5 * kPi;
-  const double lit_core = psi < 0.5 * kPi ? kPi * cP * cP * cP : 0.0;
+  const double lit_core = cP > 0.0 ? kPi * cP * cP * cP : 0.0;  // Ψ < π/2
   return (lit_core + phi_s - phi(H)) / (kTwoPi * (1.0 - H));
 }
 
@@ -284,30 +297,48 @@ FluxSplit planetary_flux(const FluxModel& m, const Eigen::Vector3d& r_gcrf_m, co
   double e_sun = m.solar_flux_1au_wpm2;
   if (m.scale_sun_distance) e_sun *= (kAstronomicalUnit_m / d_sun) * (kAstronomicalUnit_m / d_sun);
 
-  std::vector<double> albedo_coeffs;
+  // cos Ψ and sin Ψ of the Sun's angle from the zenith, normalised as a pair (no atan2 and sincos).
+  const double c_psi = r_hat.dot(sun_hat), s_psi = r_hat.cross(sun_hat).norm();
+  const double cs_norm = std::sqrt(c_psi * c_psi + s_psi * s_psi);  // ≈ 1: no overflow to guard
+  const auto sun_cosine_average = [&] {
+    return cap_sun_cosine_average_cs(c_psi / cs_norm, s_psi / cs_norm, H, m.weighting);
+  };
+
   if (m.kind == FluxModelKind::kKnocke) {
-    if (m.infrared_enabled)
-      out.infrared_wpm2 =
-          knocke_cap_infrared_wpm2(m.knocke, sin_lat_s, H, t_utc_s, e_sun, m.knocke_seasonal, m.weighting);
-    if (m.albedo_enabled) {
-      const auto a = knocke_albedo_legendre(m.knocke, t_utc_s, m.knocke_seasonal);
-      albedo_coeffs.assign(a.begin(), a.end());
+    // Knocke's series has degree 2: the cap factors F_1, F_2 and one seasonal phase serve both
+    // the albedo and the emissivity (no coefficient vector on the heap).
+    const SeasonalPhase phase = seasonal_phase(m.knocke, t_utc_s, m.knocke_seasonal);
+    const double p1 = cap_average_p1(sin_lat_s, H, m.weighting), p2 = cap_average_p2(sin_lat_s, H, m.weighting);
+    if (m.infrared_enabled) {
+      const auto e = emissivity_legendre_at(m.knocke, phase);
+      out.infrared_wpm2 = 0.25 * e_sun * (e[0] + e[1] * p1 + e[2] * p2);
     }
-  } else {  // map-zonal
-    if ((m.infrared_enabled && !m.zonal_olr) || (m.albedo_enabled && !m.zonal_albedo))
-      throw std::invalid_argument("planetary_flux: \"map-zonal\" without the needed zonal fit");
-    const double f = fractional_month_from_utc_seconds(t_utc_s);
-    if (m.infrared_enabled)
-      out.infrared_wpm2 = cap_average_legendre_series(m.zonal_olr->coefficients_at(f, m.zonal_time_interpolation),
-                                                      sin_lat_s, H, m.weighting);
-    if (m.albedo_enabled) albedo_coeffs = m.zonal_albedo->coefficients_at(f, m.zonal_time_interpolation);
+    if (m.albedo_enabled) {
+      const auto a = albedo_legendre_at(m.knocke, phase);
+      if (m.albedo_integration == AlbedoCapIntegration::kExactQuadrature) {
+        out.albedo_wpm2 =
+            e_sun * cap_albedo_cosine_average_exact({a.begin(), a.end()}, r_hat, sun_hat, pole, H, m.weighting);
+      } else {
+        const double c = sun_cosine_average();
+        out.albedo_wpm2 = c == 0.0 ? 0.0 : e_sun * (a[0] + a[1] * p1 + a[2] * p2) * c;
+      }
+    }
+    return out;
   }
+
+  // map-zonal
+  if ((m.infrared_enabled && !m.zonal_olr) || (m.albedo_enabled && !m.zonal_albedo))
+    throw std::invalid_argument("planetary_flux: \"map-zonal\" without the needed zonal fit");
+  const double f = fractional_month_from_utc_seconds(t_utc_s);
+  if (m.infrared_enabled)
+    out.infrared_wpm2 = cap_average_legendre_series(m.zonal_olr->coefficients_at(f, m.zonal_time_interpolation),
+                                                    sin_lat_s, H, m.weighting);
   if (m.albedo_enabled) {
+    const std::vector<double> albedo_coeffs = m.zonal_albedo->coefficients_at(f, m.zonal_time_interpolation);
     if (m.albedo_integration == AlbedoCapIntegration::kExactQuadrature) {
       out.albedo_wpm2 = e_sun * cap_albedo_cosine_average_exact(albedo_coeffs, r_hat, sun_hat, pole, H, m.weighting);
     } else {
-      const double psi = std::atan2(r_hat.cross(sun_hat).norm(), r_hat.dot(sun_hat));
-      const double c = cap_sun_cosine_average(psi, H, m.weighting);
+      const double c = sun_cosine_average();
       out.albedo_wpm2 =
           c == 0.0 ? 0.0 : e_sun * cap_average_legendre_series(albedo_coeffs, sin_lat_s, H, m.weighting) * c;
     }

@@ -87,6 +87,10 @@ double knocke_cap_infrared_wpm2(const KnockeCoefficients& k, double sin_lat_s, d
 ///    and 32-point Gauss–Legendre in the central angle, with x = sin Ψ − (sin Ψ − H)t² so the
 ///    (sin Ψ − x)^{3/2} terminator behaviour becomes polynomial (≈ 1e-13 relative).
 double cap_sun_cosine_average(double psi_rad, double H, CapWeighting weighting = CapWeighting::kArea);
+/// The same from cos Ψ and sin Ψ (a unit pair, sin Ψ ≥ 0): what planetary_flux() has at hand,
+/// without the inverse and forward trigonometry of Ψ.
+double cap_sun_cosine_average_cs(double cos_psi, double sin_psi, double H,
+                                 CapWeighting weighting = CapWeighting::kArea);
 
 /// Exact cap average <a(lat)·max(0, cos ζ)>_cap for a zonal albedo a = Σ x_n P_n(sin lat), by
 /// 2-D quadrature (the option of model.md §6; the product <a>·C(Ψ, H) is off by up to ≈ 20 %
