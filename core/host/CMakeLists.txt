@@ -1,4 +1,5 @@
 # sailforce::sailforce: the host side (registry, loader, scenario, attitude laws, propagator).
+# The integrators: src/steppers/, one file per method (Boost.Odeint).
 # Linked by apps and tests, never by plugins. Boost.DLL and toml++ are PRIVATE here.
 add_library(sailforce STATIC
   src/registry.cpp
@@ -9,6 +10,9 @@ add_library(sailforce STATIC
   src/attitude_table.cpp
   src/environment.cpp
   src/propagator.cpp
+  src/steppers/stepper_registry.cpp
+  src/steppers/dp54.cpp
+  src/steppers/rkf78.cpp
   src/run.cpp
   src/spacecraft_keys.cpp
   src/sweep_spec.cpp

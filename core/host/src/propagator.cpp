@@ -2,9 +2,8 @@
 
 #include <sailforce/astro/time.hpp>
 #include <sailforce/constants.hpp>
+#include <sailforce/host/stepper.hpp>
 #include <sailforce/radiation/shadow.hpp>
-
-#include <boost/numeric/odeint.hpp>
 
 #include <chrono>
 #include <cmath>
@@ -13,7 +12,6 @@
 #include <sstream>
 
 namespace sailforce::host {
-namespace odeint = boost::numeric::odeint;
 
 Dynamics::Dynamics(const std::vector<ForceTerm>& forces, const AttitudeLaw& law, const EnvironmentSettings& env,
                    double t0_tt_s, double tt_minus_utc_s, double duration_s)
@@ -148,131 +146,6 @@ double Dynamics::switching_function(double t_s, const State& x) const {
 
 namespace {
 
-/// Common face of the two integrators: step, interpolate within the last step, restart.
-class Stepper {
- public:
-  virtual ~Stepper() = default;
-  virtual void initialize(const State& x, double t, double dt) = 0;
-  /// One accepted step; returns false if the step size fell below min_step (0 while the
-  /// propagator shortens steps towards an impact on purpose).
-  virtual bool do_step(const std::function<void(const State&, State&, double)>& sys, double min_step) = 0;
-  virtual void calc_state(double t, State& x) const = 0;
-  /// The state at t in [previous_time, current_time] as accurate as a step of the method, for the
-  /// end state and event restarts (default: the interpolant, when that is as accurate).
-  virtual void exact_state(const std::function<void(const State&, State&, double)>&, double t, State& x) {
-    calc_state(t, x);
-  }
-  virtual const State& current_state() const = 0;
-  virtual double current_time() const = 0;
-  virtual double previous_time() const = 0;
-  virtual double current_dt() const = 0;
-};
-
-using Algebra = odeint::runge_kutta_dopri5<State>::algebra_type;
-using Operations = odeint::runge_kutta_dopri5<State>::operations_type;
-// a_x = 1, a_dxdt = 0: tolerance abs + rel·|x| per component, as MATLAB's ode45.
-using Checker = odeint::default_error_checker<double, Algebra, Operations>;
-
-class Dp54 final : public Stepper {
- public:
-  using Controlled = odeint::controlled_runge_kutta<odeint::runge_kutta_dopri5<State>, Checker>;
-  Dp54(double abs_tol, double rel_tol) : dense_(Controlled(Checker(abs_tol, rel_tol, 1.0, 0.0))) {}
-  void initialize(const State& x, double t, double dt) override { dense_.initialize(x, t, dt); }
-  bool do_step(const std::function<void(const State&, State&, double)>& sys, double min_step) override {
-    try {
-      dense_.do_step(std::ref(sys));
-    } catch (const odeint::step_adjustment_error&) {
-      return false;
-    }
-    return dense_.current_time() - dense_.previous_time() >= min_step;
-  }
-  void calc_state(double t, State& x) const override { dense_.calc_state(t, x); }
-  const State& current_state() const override { return dense_.current_state(); }
-  double current_time() const override { return dense_.current_time(); }
-  double previous_time() const override { return dense_.previous_time(); }
-  double current_dt() const override { return dense_.current_time_step(); }
-
- private:
-  mutable odeint::dense_output_runge_kutta<Controlled> dense_;
-};
-
-/// Fehlberg 7(8) (odeint's controlled stepper; the 8th-order solution is propagated) with
-/// quintic Hermite interpolation on position (r, v, a at both ends of the step) for output and
-/// event location: O(h⁶) in position, well below the step's own error at these tolerances.
-class Rkf78 final : public Stepper {
- public:
-  using Controlled = odeint::controlled_runge_kutta<odeint::runge_kutta_fehlberg78<State>, Checker>;
-  Rkf78(double abs_tol, double rel_tol) : ctrl_(Checker(abs_tol, rel_tol, 1.0, 0.0)) {}
-  void initialize(const State& x, double t, double dt) override {
-    x1_ = x;
-    t1_ = t;
-    dt_ = dt;
-    have_deriv_ = false;
-  }
-  bool do_step(const std::function<void(const State&, State&, double)>& sys, double min_step) override {
-    if (!have_deriv_) {
-      sys(x1_, f1_, t1_);
-      have_deriv_ = true;
-    }
-    x0_ = x1_;
-    f0_ = f1_;
-    t0_ = t1_;
-    State x = x1_;
-    double t = t1_;
-    for (int tries = 0; tries < 500; ++tries) {
-      if (std::abs(dt_) < min_step) return false;
-      if (ctrl_.try_step(std::ref(sys), x, f0_, t, dt_) == odeint::success) {
-        x1_ = x;
-        t1_ = t;
-        sys(x1_, f1_, t1_);
-        return true;
-      }
-    }
-    return false;
-  }
-  void calc_state(double t, State& x) const override {
-    const double h = t1_ - t0_;
-    const double th = h == 0.0 ? 0.0 : (t - t0_) / h;
-    const double t2 = th * th, t3 = t2 * th, t4 = t3 * th, t5 = t4 * th;
-    // Quintic Hermite basis on [0, 1] (value, slope, curvature at each end) and derivatives.
-    const double h0 = 1 - 10 * t3 + 15 * t4 - 6 * t5, h1 = th - 6 * t3 + 8 * t4 - 3 * t5,
-                 h2 = 0.5 * t2 - 1.5 * t3 + 1.5 * t4 - 0.5 * t5, h3 = 0.5 * t3 - t4 + 0.5 * t5,
-                 h4 = -4 * t3 + 7 * t4 - 3 * t5, h5 = 10 * t3 - 15 * t4 + 6 * t5;
-    const double d0 = -30 * t2 + 60 * t3 - 30 * t4, d1 = 1 - 18 * t2 + 32 * t3 - 15 * t4,
-                 d2 = th - 4.5 * t2 + 6 * t3 - 2.5 * t4, d3 = 1.5 * t2 - 4 * t3 + 2.5 * t4,
-                 d4 = -12 * t2 + 28 * t3 - 15 * t4, d5 = 30 * t2 - 60 * t3 + 30 * t4;
-    for (int k = 0; k < 3; ++k) {
-      const double p0 = x0_[k], v0 = x0_[k + 3], a0 = f0_[k + 3];
-      const double p1 = x1_[k], v1 = x1_[k + 3], a1 = f1_[k + 3];
-      x[k] = h0 * p0 + h1 * h * v0 + h2 * h * h * a0 + h3 * h * h * a1 + h4 * h * v1 + h5 * p1;
-      x[k + 3] =
-          h == 0.0 ? v0 : (d0 * p0 + d1 * h * v0 + d2 * h * h * a0 + d3 * h * h * a1 + d4 * h * v1 + d5 * p1) / h;
-    }
-  }
-  // The velocity of the Hermite interpolant (its derivative) is only O(h⁵), ~1e-6..1e-5 m/s for
-  // 100 s LEO steps, far above the step tolerance: restarting from it (events) or reporting it as
-  // the final state would cost much more than the step's error. Re-step from the start instead.
-  void exact_state(const std::function<void(const State&, State&, double)>& sys, double t, State& x) override {
-    if (t == t1_) {
-      x = x1_;
-    } else if (t == t0_) {
-      x = x0_;
-    } else {
-      ctrl_.stepper().do_step(std::ref(sys), x0_, f0_, t0_, x, t - t0_);
-    }
-  }
-  const State& current_state() const override { return x1_; }
-  double current_time() const override { return t1_; }
-  double previous_time() const override { return t0_; }
-  double current_dt() const override { return dt_; }
-
- private:
-  Controlled ctrl_;
-  State x0_{}, x1_{}, f0_{}, f1_{};
-  double t0_ = 0, t1_ = 0, dt_ = 0;
-  bool have_deriv_ = false;
-};
-
 /// Root of g on [a, b] (g(a), g(b) of opposite sign) by the Illinois method; returns the end of
 /// the final bracket on the far side of the crossing, so the new mode holds at the returned t.
 template <class G>
@@ -305,11 +178,8 @@ PropagationResult propagate(Dynamics& dyn, const State& x0, const PropagationSet
     ++evals;
     dyn(x, dxdt, t);
   };
-  std::unique_ptr<Stepper> st;
-  if (s.integrator == "rkf78")
-    st = std::make_unique<Rkf78>(s.abs_tol, s.rel_tol);
-  else
-    st = std::make_unique<Dp54>(s.abs_tol, s.rel_tol);
+  // An unknown name throws UnknownStepper here, before the run: a setting, not a run status.
+  const std::unique_ptr<Stepper> st = make_stepper(s.integrator, {s.abs_tol, s.rel_tol});
 
   const double t_end = s.duration_s;
   const double r_min = kEarthRadius_m + s.min_altitude_m;

@@ -4,6 +4,7 @@
 #include <sailforce/astro/sun.hpp>
 #include <sailforce/astro/time.hpp>
 #include <sailforce/constants.hpp>
+#include <sailforce/host/stepper.hpp>
 #include <sailforce/host/toml_reader.hpp>
 #include <sailforce/io/names.hpp>
 
@@ -137,7 +138,7 @@ void parse_propagation(Scenario& sc, const ConfigView& p) {
                                 " would end after 2100-12-30, outside the UTC years 1960-2100 that the time scales "
                                 "and the Earth rotation cover");
   }
-  s.integrator = p.choice("integrator", {"dp54", "rkf78"}, "dp54");
+  s.integrator = stepper_name(p, "integrator", "dp54");
   s.rel_tol = p.number_or("rel_tol", 1e-12);
   p.require(s.rel_tol > 0.0 && s.rel_tol < 1.0, "rel_tol", "must be in (0, 1)");
   s.abs_tol = p.number_or("abs_tol", 1e-9);

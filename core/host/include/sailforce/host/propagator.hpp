@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// Right-hand side, integrators (Boost.Odeint) and event handling.
+/// Right-hand side, the propagation loop (integrators from stepper.hpp) and event handling.
 
 #include <sailforce/eval_context.hpp>
 #include <sailforce/host/attitude.hpp>
@@ -96,7 +96,7 @@ class Dynamics {
 
 /// Integrator settings ([propagation]).
 struct PropagationSettings {
-  std::string integrator = "dp54";  ///< "dp54" (Dormand–Prince 5(4), ode45) | "rkf78" (Fehlberg 7(8))
+  std::string integrator = "dp54";  ///< a name of stepper_methods() (stepper.hpp): dp54, rkf78
   double rel_tol = 1e-12;
   double abs_tol = 1e-9;  ///< SI: m for position, m/s for velocity (1e-12 km = 1e-9 m)
   double duration_s = 86400.0;
@@ -127,7 +127,8 @@ using OutputCallback = std::function<void(double t_s, const State& x)>;
 
 /// Integrates from t = 0 to duration. Calls `on_output` at t = 0, every output_step_s (by dense
 /// output / interpolation: steps are never clamped to the output grid) and at the end. Never
-/// throws for numerical trouble or model faults: the status says what ended the run.
+/// throws for numerical trouble or model faults: the status says what ended the run. An unknown
+/// `settings.integrator` throws UnknownStepper before the run starts.
 PropagationResult propagate(Dynamics& dynamics, const State& x0, const PropagationSettings& settings,
                             const OutputCallback& on_output, const std::atomic<bool>* stop = nullptr);
 
