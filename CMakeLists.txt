@@ -49,6 +49,7 @@ pkg_check_modules(ERFA REQUIRED IMPORTED_TARGET erfa)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Threads REQUIRED)
+find_package(GSL 2.5 REQUIRED)  # rk8pd (gsl_odeiv2); FindGSL ships with CMake
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/core/cmake")
 set(SAILFORCE_PLUGIN_SUBDIR "sailforce/plugins-${SAILFORCE_FORCE_PLUGIN_ABI}")

@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 PACKAGES=(build-essential cmake ninja-build pkg-config
   libeigen3-dev libboost-dev libboost-filesystem-dev libspdlog-dev libfmt-dev
   libgtest-dev libgmock-dev libbenchmark-dev libtomlplusplus-dev libcli11-dev nlohmann-json3-dev
-  liberfa-dev zlib1g-dev gnuplot-nox
+  liberfa-dev zlib1g-dev libgsl-dev gnuplot-nox
   # the Python module (docs/python.md), its tests and examples
   pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-pandas)
 # shellcheck source=scripts/lib/apt.sh

@@ -1,5 +1,5 @@
 # sailforce::sailforce: the host side (registry, loader, scenario, attitude laws, propagator).
-# The integrators: src/steppers/, one file per method (Boost.Odeint).
+# The integrators: src/steppers/, one file per method (GSL for rk8pd, Boost.Odeint for the others).
 # Linked by apps and tests, never by plugins. Boost.DLL and toml++ are PRIVATE here.
 add_library(sailforce STATIC
   src/registry.cpp
@@ -13,6 +13,7 @@ add_library(sailforce STATIC
   src/steppers/stepper_registry.cpp
   src/steppers/dp54.cpp
   src/steppers/rkf78.cpp
+  src/steppers/rk8pd.cpp
   src/run.cpp
   src/spacecraft_keys.cpp
   src/sweep_spec.cpp
@@ -26,7 +27,7 @@ target_include_directories(sailforce PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_S
 target_link_libraries(sailforce
   PUBLIC sailforce::io sailforce::force_api sailforce::astro sailforce::radiation sailforce::steering sailforce::earth
          Eigen3::Eigen spdlog::spdlog nlohmann_json::nlohmann_json fmt::fmt
-  PRIVATE tomlplusplus::tomlplusplus Boost::filesystem Threads::Threads ${CMAKE_DL_LIBS})
+  PRIVATE tomlplusplus::tomlplusplus Boost::filesystem GSL::gsl Threads::Threads ${CMAKE_DL_LIBS})
 target_compile_definitions(sailforce PRIVATE SAILFORCE_SOURCE_SHARE_DIR="${PROJECT_SOURCE_DIR}/share"
   SAILFORCE_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
 # summary.json "sailforce_version": the version of project().

@@ -9,5 +9,6 @@ namespace sailforce::host::steppers {
 
 std::unique_ptr<Stepper> make_dp54(const StepperTolerances& tol);
 std::unique_ptr<Stepper> make_rkf78(const StepperTolerances& tol);
+std::unique_ptr<Stepper> make_rk8pd(const StepperTolerances& tol);
 
 }  // namespace sailforce::host::steppers

@@ -26,6 +26,7 @@ std::string unknown_rule(std::string_view name) {
 const std::vector<StepperMethod>& stepper_methods() {
   static const std::vector<StepperMethod> table = {
       {"dp54", "Dormand-Prince 5(4), Boost.Odeint, its continuous extension (MATLAB's ode45)", steppers::make_dp54},
+      {"rk8pd", "Prince-Dormand 8(9), GSL, degree-8 Hermite output", steppers::make_rk8pd},
       {"rkf78", "Fehlberg 7(8), Boost.Odeint, quintic Hermite output", steppers::make_rkf78},
   };
   return table;

@@ -96,7 +96,7 @@ class Dynamics {
 
 /// Integrator settings ([propagation]).
 struct PropagationSettings {
-  std::string integrator = "dp54";  ///< a name of stepper_methods() (stepper.hpp): dp54, rkf78
+  std::string integrator = "dp54";  ///< a name of stepper_methods() (stepper.hpp): dp54, rk8pd, rkf78
   double rel_tol = 1e-12;
   double abs_tol = 1e-9;  ///< SI: m for position, m/s for velocity (1e-12 km = 1e-9 m)
   double duration_s = 86400.0;
