@@ -1,5 +1,5 @@
 // Two-body propagation through the real host: the `gravity` plugin loaded by the PluginRegistry
-// from the build tree, Dynamics and propagate() with both integrators. Reference values are the
+// from the build tree, Dynamics and propagate() with every integrator. Reference values are the
 // two-body invariants (energy, angular momentum), the Keplerian period and an analytic Kepler
 // solution written here (Newton on Kepler's equation), never the propagator's own output.
 #include <sailforce/host/attitude.hpp>
@@ -274,7 +274,7 @@ TEST_P(TwoBody, OutputGridIsExactAndStepsDoNotDependOnIt) {
   RecordProperty("steps", std::to_string(tr60.result.steps));
 }
 
-INSTANTIATE_TEST_SUITE_P(Integrators, TwoBody, ::testing::Values("dp54", "rkf78"),
+INSTANTIATE_TEST_SUITE_P(Integrators, TwoBody, ::testing::Values("dp54", "rkf78", "rk8pd"),
                          [](const ::testing::TestParamInfo<std::string>& p) { return p.param; });
 
 }  // namespace
