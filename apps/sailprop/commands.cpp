@@ -13,6 +13,7 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <utility>
 
 namespace sailprop {
 namespace fs = std::filesystem;
@@ -47,6 +48,33 @@ class JsonSink final : public DiagnosticSink {
 
 }  // namespace
 
+namespace {
+
+// The report of `sailprop run`, from the typed result (the same numbers summary.json holds).
+void print_run_report(const RunResult& r, const fs::path& out) {
+  std::printf("%s: %s\n", r.info.scenario.c_str(), std::string(to_string(r.status)).c_str());
+  if (!r.message.empty()) std::printf("  %s\n", r.message.c_str());
+  // The headline: h = a - R of the osculating elements (as the sweeps), and i (GCRF equator).
+  std::printf("  altitude change (a - R): %+.3f km, inclination change: %+.5f deg\n", r.altitude_change_km,
+              r.inclination_change_deg);
+  if (r.initial.mean && r.final.mean) {
+    std::printf("  mean elements (one-period averages, GCRF):\n");
+    std::printf("    %-8s %12s %10s %11s %11s %11s\n", "", "a [km]", "e", "i [deg]", "RAAN [deg]", "argp [deg]");
+    for (const auto& [which, m] : {std::pair{"initial", *r.initial.mean}, std::pair{"final", *r.final.mean}})
+      std::printf("    %-8s %12.3f %10.7f %11.5f %11.5f %11.5f\n", which, m.a_km, m.e, m.i_deg, m.raan_deg, m.argp_deg);
+    std::printf("  mean altitude change: %+.3f km\n", r.mean_altitude_change_km.value_or(0.0));
+  } else {
+    std::printf("  mean elements: none (%s)\n", r.mean_elements_reason.c_str());
+  }
+  std::printf("  eclipses: %d penumbra, %d umbra entries; %.1f s in shadow, %.1f s in umbra\n",
+              r.eclipses.penumbra_entries, r.eclipses.umbra_entries, r.eclipses.time_in_shadow_s,
+              r.eclipses.time_in_umbra_s);
+  std::printf("  steps %lld, evaluations %lld, run time %.2f s\n", r.steps, r.function_evaluations, r.run_time_s);
+  std::printf("  wrote %s\n", (out / "summary.json").string().c_str());
+}
+
+}  // namespace
+
 int cmd_run(const GlobalOptions& g, const fs::path& scenario_file, const fs::path& output_dir) {
   // The scenario is validated completely (load, models, law) before anything is touched. If that
   // fails, an earlier summary.json of this run's folder must not claim success: --output DIR is
@@ -74,34 +102,9 @@ int cmd_run(const GlobalOptions& g, const fs::path& scenario_file, const fs::pat
   g.logger->info("{}: {} model(s), law {}, {} days, {} at rel_tol {}", sc.name, models.forces.size(),
                  models.law->name(), sc.propagation.duration_s / 86400.0, sc.propagation.integrator,
                  sc.propagation.rel_tol);
-  const RunOutcome r = run_scenario(sc, models, out, opt);
-  const auto& j = r.summary;
-  std::printf("%s: %s\n", sc.name.c_str(), r.result.status.c_str());
-  if (!r.result.message.empty()) std::printf("  %s\n", r.result.message.c_str());
-  // The headline: h = a - R of the osculating elements (as the sweeps), and i (GCRF equator).
-  std::printf("  altitude change (a - R): %+.3f km, inclination change: %+.5f deg\n",
-              j["altitude_change_km"].get<double>(), j["inclination_change_deg"].get<double>());
-  const auto& mean = j["mean_elements"];
-  if (!mean["initial"].is_null() && !mean["final"].is_null()) {
-    std::printf("  mean elements (one-period averages, GCRF):\n");
-    std::printf("    %-8s %12s %10s %11s %11s %11s\n", "", "a [km]", "e", "i [deg]", "RAAN [deg]", "argp [deg]");
-    for (const char* which : {"initial", "final"}) {
-      const auto& m = mean[which];
-      std::printf("    %-8s %12.3f %10.7f %11.5f %11.5f %11.5f\n", which, m["a_km"].get<double>(), m["e"].get<double>(),
-                  m["i_deg"].get<double>(), m["raan_deg"].get<double>(), m["argp_deg"].get<double>());
-    }
-    std::printf("  mean altitude change: %+.3f km\n", j["mean_altitude_change_km"].get<double>());
-  } else {
-    std::printf("  mean elements: none (%s)\n", mean["reason"].get<std::string>().c_str());
-  }
-  const auto& ecl = j["eclipses"];
-  std::printf("  eclipses: %d penumbra, %d umbra entries; %.1f s in shadow, %.1f s in umbra\n",
-              ecl["penumbra_entries"].get<int>(), ecl["umbra_entries"].get<int>(),
-              ecl["time_in_shadow_s"].get<double>(), ecl["time_in_umbra_s"].get<double>());
-  std::printf("  steps %lld, evaluations %lld, run time %.2f s\n", r.result.steps, r.result.evaluations,
-              r.result.wall_time_s);
-  std::printf("  wrote %s\n", (out / "summary.json").string().c_str());
-  return r.result.status == "completed" ? 0 : 3;
+  const RunResult r = run_scenario(sc, models, out, opt);
+  print_run_report(r, out);
+  return r.completed() ? 0 : 3;
 }
 
 int cmd_eval(const GlobalOptions& g, const fs::path& scenario_file, bool json) {

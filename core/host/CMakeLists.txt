@@ -16,7 +16,13 @@ add_library(sailforce STATIC
   src/sweep_run.cpp
   src/sweep_report.cpp
   src/dependent.cpp
-  src/run_plots.cpp)
+  src/run_plots.cpp
+  src/outputs/writers.cpp
+  src/outputs/trajectory_csv.cpp
+  src/outputs/oem.cpp
+  src/outputs/events_csv.cpp
+  src/outputs/dependent_csv.cpp
+  src/outputs/summary_json.cpp)
 add_library(sailforce::sailforce ALIAS sailforce)
 target_include_directories(sailforce PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>")
 target_link_libraries(sailforce
@@ -26,6 +32,6 @@ target_link_libraries(sailforce
 target_compile_definitions(sailforce PRIVATE SAILFORCE_SOURCE_SHARE_DIR="${PROJECT_SOURCE_DIR}/share"
   SAILFORCE_LIBDIR="${CMAKE_INSTALL_LIBDIR}")
 # summary.json "sailforce_version": the version of project().
-set_source_files_properties(src/run.cpp PROPERTIES COMPILE_DEFINITIONS SAILFORCE_VERSION="${PROJECT_VERSION}")
+set_source_files_properties(src/outputs/summary_json.cpp PROPERTIES COMPILE_DEFINITIONS SAILFORCE_VERSION="${PROJECT_VERSION}")
 # The TOML reader's nesting pre-scan (before toml++ sees the text).
 target_sources(sailforce PRIVATE src/toml_nesting.cpp)

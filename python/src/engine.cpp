@@ -128,47 +128,82 @@ py::array_t<double> column(const std::vector<double>& v) {
 py::dict run(PyScenario& s, const fs::path& output_dir, bool write_files, const SearchDirs& dirs, bool progress) {
   const auto models = composed_for(s, dirs);
   const host::Scenario& sc = *s.sc;
-  std::vector<double> t_s;
-  std::vector<host::State> xs;
-  host::RunOutcome outcome;
+  host::RunResult r;
   run_interruptible([&](const std::atomic<bool>& stop) {
     host::RunOptions opt;
     opt.write_files = write_files;
     opt.progress = progress;
     opt.stop = &stop;
-    opt.on_output = [&](double t, const host::State& x) {
-      if (!t_s.empty() && t == t_s.back()) return;  // as trajectory.csv: the end once
-      t_s.push_back(t);
-      xs.push_back(x);
-    };
-    outcome = host::run_scenario(sc, *models, output_dir, opt);
+    r = host::run_scenario(sc, *models, output_dir, opt);
   });
 
-  // The columns of trajectory.csv, in its units, computed as run.cpp computes
+  // The columns of trajectory.csv, in its units, computed as its writer computes
   // them (no rounding).
-  const std::size_t n = t_s.size();
+  const std::size_t n = r.trajectory.size();
   static const char* kNames[] = {"x_km", "y_km",  "z_km",     "vx_km_s",  "vy_km_s", "vz_km_s",           "a_km",
                                  "e",    "i_deg", "raan_deg", "argp_deg", "ta_deg",  "radial_altitude_km"};
   std::vector<std::vector<double>> cols(std::size(kNames), std::vector<double>(n));
+  std::vector<double> t_s(n);
   py::list epochs;
   for (std::size_t k = 0; k < n; ++k) {
-    const host::State& x = xs[k];
-    const host::StateReport r = host::report_state(x);
-    const double v[] = {x[0] / 1e3, x[1] / 1e3, x[2] / 1e3, x[3] / 1e3, x[4] / 1e3, x[5] / 1e3,          r.a_km,
-                        r.e,        r.i_deg,    r.raan_deg, r.argp_deg, r.ta_deg,   r.radial_altitude_km};
+    const host::State& x = r.trajectory[k].x;
+    const host::StateReport rep = host::report_state(x);
+    const double v[] = {x[0] / 1e3,
+                        x[1] / 1e3,
+                        x[2] / 1e3,
+                        x[3] / 1e3,
+                        x[4] / 1e3,
+                        x[5] / 1e3,
+                        rep.a_km,
+                        rep.e,
+                        rep.i_deg,
+                        rep.raan_deg,
+                        rep.argp_deg,
+                        rep.ta_deg,
+                        rep.radial_altitude_km};
     for (std::size_t c = 0; c < std::size(kNames); ++c) cols[c][k] = v[c];
-    epochs.append(astro::tt_seconds_to_utc_iso(sc.t0_tt_s + t_s[k], 3));
+    t_s[k] = r.trajectory[k].t_s;
+    epochs.append(r.info.epoch_at(t_s[k]));
   }
   py::dict traj;
   traj["epoch_utc"] = epochs;
   traj["t_s"] = column(t_s);
   for (std::size_t c = 0; c < std::size(kNames); ++c) traj[kNames[c]] = column(cols[c]);
 
+  // dependent.csv's and events.csv's columns, by their names; empty dicts when there are none.
+  py::dict dependent;
+  if (!r.dependent.columns.empty()) {
+    py::list dep_epochs;
+    for (const double t : r.dependent.t_s) dep_epochs.append(r.info.epoch_at(t));
+    dependent["epoch_utc"] = dep_epochs;
+    dependent["t_s"] = column(r.dependent.t_s);
+    for (std::size_t c = 0; c < r.dependent.columns.size(); ++c) {
+      std::vector<double> v(r.dependent.rows.size());
+      for (std::size_t k = 0; k < v.size(); ++k) v[k] = r.dependent.rows[k][c];
+      dependent[py::str(r.dependent.columns[c])] = column(v);
+    }
+  }
+  py::dict events;
+  {
+    py::list ev_epochs, kinds;
+    std::vector<double> ev_t;
+    for (const radiation::EclipseEvent& e : r.eclipse_events) {
+      ev_epochs.append(r.info.epoch_at(e.t_s));
+      ev_t.push_back(e.t_s);
+      kinds.append(std::string(radiation::to_string(e.kind)));
+    }
+    events["epoch_utc"] = ev_epochs;
+    events["t_s"] = column(ev_t);
+    events["event"] = kinds;
+  }
+
   py::dict out;
-  out["status"] = outcome.result.status;
-  out["message"] = outcome.result.message;
-  out["summary"] = json_to_python(outcome.summary);
+  out["status"] = std::string(host::to_string(r.status));
+  out["message"] = r.message;
+  out["summary"] = json_to_python(host::summary_json(r));
   out["trajectory"] = traj;
+  out["dependent"] = dependent;
+  out["events"] = events;
   return out;
 }
 

@@ -43,3 +43,5 @@ if(TARGET test_host_dependent)
     SAILFORCE_ALONG_TRACK_PLUGIN="$<TARGET_FILE:test_along_track>")
   add_dependencies(test_host_dependent gravity srp_optical prp_spherical_optical test_along_track)
 endif()
+# The run's writers over a hand-built RunResult and the [output] formats key (no plugin loaded).
+sailforce_add_gtest(test_host_outputs SOURCES test_outputs.cpp LIBS sailforce::sailforce)

@@ -99,7 +99,7 @@ class Dependent : public ::testing::Test {
     std::ofstream(p) << s.str();
     return p;
   }
-  host::RunOutcome run(const host::Scenario& sc, const fs::path& out) {
+  host::RunResult run(const host::Scenario& sc, const fs::path& out) {
     models_ = host::compose(sc, reg_, nullptr, {fs::path(SAILFORCE_SOURCE_DIR) / "share"});
     return host::run_scenario(sc, models_, out, host::RunOptions{});
   }
@@ -174,8 +174,8 @@ TEST_F(Dependent, CircularOrbitAlongTrackIsAllTransverseInTheFile) {
   // Circular orbit: a_t = a, a_r = a sin γ stays tiny (e grows to ~1e-5 under the thrust).
   const host::Scenario sc = host::load_scenario(scenario(0.0, "[output]\ndependent = true\ndependent_step_s = 180\n"));
   EXPECT_TRUE(sc.output.dependent);
-  const host::RunOutcome r = run(sc, tmp_ / "out");
-  ASSERT_EQ(r.result.status, "completed");
+  const host::RunResult r = run(sc, tmp_ / "out");
+  ASSERT_EQ(r.status, host::RunStatus::kCompleted) << r.message;
   const Table t = read_csv(tmp_ / "out/dependent.csv");
   // 0.05 d = 4320 s: t = 0, 180, …, 4320 (a multiple: the end is on the grid).
   ASSERT_EQ(t.rows.size(), 4320u / 180u + 1u);
@@ -216,8 +216,8 @@ TEST_F(Dependent, DefaultJobColumnsPresentAndFinite) {
   host::Scenario sc = host::load_scenario(fs::path(SAILFORCE_SOURCE_DIR) / "share/scenarios/acs3-orbit-raising.toml");
   sc.propagation.duration_s = 3600.0;
   sc.output.dependent = true;
-  const host::RunOutcome r = run(sc, tmp_ / "out");
-  ASSERT_EQ(r.result.status, "completed");
+  const host::RunResult r = run(sc, tmp_ / "out");
+  ASSERT_EQ(r.status, host::RunStatus::kCompleted) << r.message;
   const Table t = read_csv(tmp_ / "out/dependent.csv");
   ASSERT_EQ(t.rows.size(), 61u);
   EXPECT_EQ(t.rows[0][0], "2023-01-15T00:00:00.000Z");

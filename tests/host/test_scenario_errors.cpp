@@ -853,11 +853,11 @@ TEST_F(ScenarioErrors, ExceptionDuringTheRunIsAStatusNotAnEscape) {
   sailforce::host::RunOptions opt;
   opt.write_files = false;
   const auto out = sailforce::host::run_scenario(sc, models, dir_ / "out", opt);
-  EXPECT_EQ(out.result.status, "error") << out.result.message;
-  EXPECT_CONTAINS(out.result.message, "1960");
-  EXPECT_GT(out.result.t_end_s, 86400.0);
-  EXPECT_LT(out.result.t_end_s, 13 * 86400.0);
-  EXPECT_EQ(out.summary.at("status"), "error");
+  EXPECT_EQ(out.status, sailforce::host::RunStatus::kError) << out.message;
+  EXPECT_CONTAINS(out.message, "1960");
+  EXPECT_GT(out.t_end_s, 86400.0);
+  EXPECT_LT(out.t_end_s, 13 * 86400.0);
+  EXPECT_EQ(sailforce::host::summary_json(out).at("status"), "error");
 }
 
 // ---- Issue 12: models listed twice, huge normals, values echoed whole in messages.

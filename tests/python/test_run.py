@@ -59,7 +59,8 @@ def test_run_equals_cli_to_the_last_digit(scenario_file, tmp_path):
         assert traj["epoch_utc"][i] == row["epoch_utc"]
         for col, spec in CSV_FORMATS.items():
             assert unsigned_zero(format(traj[col][i], spec)) == row[col], (i, col)
-    assert res.dependent == {} and res.events == {}
+    assert res.dependent == {}  # not asked for
+    assert list(res.events) == ["epoch_utc", "t_s", "event"]
 
 
 def test_run_with_output_dir_writes_the_cli_files(scenario_file, tmp_path):

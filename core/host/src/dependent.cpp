@@ -1,6 +1,5 @@
 #include <sailforce/host/dependent.hpp>
 
-#include <sailforce/astro/time.hpp>
 #include <sailforce/constants.hpp>
 #include <sailforce/diagnostics.hpp>
 #include <sailforce/steering/attitude.hpp>
@@ -99,19 +98,15 @@ std::vector<double> dependent_values(const Dynamics& dyn, double t_s, const Stat
   return out;
 }
 
-DependentRecorder::DependentRecorder(const Dynamics& dyn, double step_s, double t0_tt_s)
-    : dyn_(dyn), step_s_(step_s), t0_tt_s_(t0_tt_s) {
+DependentRecorder::DependentRecorder(const Dynamics& dyn, double step_s, DependentSamples& out)
+    : dyn_(dyn), step_s_(step_s), out_(out) {
   const std::vector<std::string> cols = dependent_columns(dyn);
-  for (std::size_t i = 0; i < cols.size(); ++i) csv_ += (i ? "," : "") + cols[i];
-  csv_ += '\n';
+  out_.columns.assign(cols.begin() + 2, cols.end());  // epoch_utc and t_s are the row's time
 }
 
-void DependentRecorder::write(double t_s, const State& x) {
-  fmt::memory_buffer row;
-  fmt::format_to(fmt::appender(row), "{},{:.3f}", astro::tt_seconds_to_utc_iso(t0_tt_s_ + t_s, 3), t_s);
-  for (const double v : dependent_values(dyn_, t_s, x)) fmt::format_to(fmt::appender(row), ",{:.12e}", v);
-  row.push_back('\n');
-  csv_.append(row.data(), row.size());
+void DependentRecorder::record(double t_s, const State& x) {
+  out_.t_s.push_back(t_s);
+  out_.rows.push_back(dependent_values(dyn_, t_s, x));
   last_written_ = t_s;
 }
 
@@ -121,12 +116,11 @@ void DependentRecorder::sample(double t_s, const State& x) {
   last_seen_ = t_s;
   last_x_ = x;
   const double k = step_s_ > 0.0 ? std::round(t_s / step_s_) : 0.0;
-  if (last_written_ < 0.0 || step_s_ <= 0.0 || std::abs(t_s - k * step_s_) <= 1e-6) write(t_s, x);
+  if (last_written_ < 0.0 || step_s_ <= 0.0 || std::abs(t_s - k * step_s_) <= 1e-6) record(t_s, x);
 }
 
-const std::string& DependentRecorder::finish() {
-  if (have_last_ && last_seen_ != last_written_) write(last_seen_, last_x_);
-  return csv_;
+void DependentRecorder::finish() {
+  if (have_last_ && last_seen_ != last_written_) record(last_seen_, last_x_);
 }
 
 }  // namespace sailforce::host

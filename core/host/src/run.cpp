@@ -1,14 +1,13 @@
 #include <sailforce/host/dependent.hpp>
+#include <sailforce/host/outputs.hpp>
 #include <sailforce/host/run.hpp>
 #include <sailforce/host/run_plots.hpp>
 #include <sailforce/host/spacecraft_keys.hpp>
 #include <sailforce/io/files.hpp>
 #include <sailforce/io/folders.hpp>
-#include <sailforce/io/names.hpp>
 
 #include <sailforce/astro/elements.hpp>
 #include <sailforce/astro/mean_elements.hpp>
-#include <sailforce/astro/time.hpp>
 #include <sailforce/config_key_recorder.hpp>
 #include <sailforce/constants.hpp>
 #include <sailforce/radiation/eclipse_events.hpp>
@@ -23,9 +22,7 @@
 #include <cstdio>
 #include <ctime>
 #include <deque>
-#include <fstream>
 #include <optional>
-#include <sstream>
 
 namespace sailforce::host {
 namespace fs = std::filesystem;
@@ -61,18 +58,6 @@ ComposedModels compose(const Scenario& sc, const PluginRegistry& registry, const
   return out;
 }
 
-StateReport report_state(const State& x) {
-  astro::CartesianState cs{{x[0], x[1], x[2]}, {x[3], x[4], x[5]}};
-  const astro::KeplerElements el = astro::cartesian_to_elements(cs, kEarthMu_m3ps2);
-  return {el.semi_major_axis_m / 1e3,
-          el.eccentricity,
-          el.inclination_rad * kRadToDeg,
-          el.raan_rad * kRadToDeg,
-          el.arg_perigee_rad * kRadToDeg,
-          el.true_anomaly_rad * kRadToDeg,
-          (cs.r_m.norm() - kEarthRadius_m) / 1e3};
-}
-
 void write_file_atomic(const fs::path& file, const std::string& text) { io::write_file_atomic(file, text); }
 
 const std::vector<std::string>& run_output_files() {
@@ -98,17 +83,6 @@ void remove_stale_summary(const fs::path& out_dir) noexcept {
 }
 
 namespace {
-
-nlohmann::json elements_json(const State& x) {
-  const StateReport r = report_state(x);
-  return {{"semi_major_axis_km", r.a_km},
-          {"eccentricity", r.e},
-          {"inclination_deg", r.i_deg},
-          {"raan_deg", r.raan_deg},
-          {"arg_perigee_deg", r.argp_deg},
-          {"true_anomaly_deg", r.ta_deg},
-          {"radial_altitude_km", r.radial_altitude_km}};
-}
 
 // The samples the mean elements need, in bounded memory: every sample of the first two
 // Keplerian periods (of the first sample's osculating a) and a sliding window of the last two
@@ -169,36 +143,45 @@ class MeanElementSamples {
   std::deque<std::pair<double, astro::CartesianState>> tail_;
 };
 
-nlohmann::json mean_json(const astro::MeanElements& m) {
-  return {{"a_km", m.semi_major_axis_m / 1e3},
-          {"e", m.eccentricity},
-          {"i_deg", m.inclination_rad * kRadToDeg},
-          {"raan_deg", m.raan_rad * kRadToDeg},
-          {"argp_deg", m.arg_perigee_rad * kRadToDeg},
-          {"window_start_s", m.t_start_s},
-          {"window_end_s", m.t_end_s}};
+MeanElementsReport mean_report(const astro::MeanElements& m) {
+  return {m.semi_major_axis_m / 1e3,
+          m.eccentricity,
+          m.inclination_rad * kRadToDeg,
+          m.raan_rad * kRadToDeg,
+          m.arg_perigee_rad * kRadToDeg,
+          m.t_start_s,
+          m.t_end_s};
 }
 
-// OEM INTERPOLATION_DEGREE: Hermite on position and velocity at n consecutive samples has degree
-// 2n − 1; three samples (degree 5) is what the file recommends, fewer when it has fewer.
-int oem_hermite_degree(std::size_t samples) {
-  return static_cast<int>(std::clamp<std::size_t>(2 * std::max<std::size_t>(samples, 1) - 1, 1, 5));
+StateAt state_at(double t_s, const State& x, const std::optional<astro::MeanElements>& mean) {
+  StateAt s;
+  s.t_s = t_s;
+  s.x = x;
+  s.osculating = report_state(x);
+  if (mean) s.mean = mean_report(*mean);
+  return s;
 }
 
-// OBJECT_NAME/OBJECT_ID of the OEM. Loaded scenarios have a checked object_name
-// (scenario.cpp); one built in code falls back to its name, and a value that would break the
-// header (empty, several lines) is refused rather than written.
-std::string oem_object_name(const Scenario& sc) {
-  const std::string& name = sc.object_name.empty() ? sc.name : sc.object_name;
-  const std::string id = sc.object_id.empty() ? "UNKNOWN" : sc.object_id;
-  if (const auto problem = io::single_line_problem(id))
-    throw std::invalid_argument("OEM OBJECT_ID \"" + io::clip_for_message(id) + "\": " + *problem);
-  if (name.empty()) throw std::invalid_argument("OEM OBJECT_NAME: the spacecraft and the scenario have no name");
-  if (const auto problem = io::single_line_problem(name))
-    throw std::invalid_argument("OEM OBJECT_NAME \"" + io::clip_for_message(name) + "\": " + *problem);
-  if (const auto problem = io::single_line_problem(sc.name))
-    throw std::invalid_argument("OEM COMMENT: scenario name \"" + io::clip_for_message(sc.name) + "\": " + *problem);
-  return name;
+RunInfo make_run_info(const Scenario& sc, const ComposedModels& models) {
+  RunInfo info;
+  info.scenario = sc.name;
+  info.scenario_file = sc.file.filename().string();
+  // Scenarios built in code may leave the OEM names empty: the scenario name and UNKNOWN then.
+  info.object_name = sc.object_name.empty() ? sc.name : sc.object_name;
+  info.object_id = sc.object_id.empty() ? "UNKNOWN" : sc.object_id;
+  info.epoch_utc = sc.epoch_utc;
+  info.t0_tt_s = sc.t0_tt_s;
+  info.duration_requested_s = sc.propagation.duration_s;
+  info.integrator = {sc.propagation.integrator, sc.propagation.rel_tol, sc.propagation.abs_tol,
+                     sc.propagation.shadow_events, sc.propagation.switch_events};
+  info.attitude_law = models.law->name();
+  info.optics_preset = radiation::parse_optical_sail(sc.spacecraft()).preset;
+  for (const auto& f : models.forces)
+    info.plugins.push_back({f.model, f.plugin, f.plugin_version, fs::path(f.file).filename().string(), f.build_id});
+  info.sun_ephemeris = sc.environment.sun_ephemeris;
+  info.earth_rotation = sc.environment.earth_rotation;
+  info.shadow = sc.environment.shadow;
+  return info;
 }
 
 std::string now_utc_iso() {
@@ -236,184 +219,82 @@ class ProgressBar {
 
 }  // namespace
 
-void append_without_negative_zeros(std::string& out, std::string_view row) {
-  std::size_t i = 0;
-  while (i < row.size()) {
-    std::size_t end = row.find_first_of(", \n", i);
-    if (end == std::string_view::npos) end = row.size();
-    std::string_view word = row.substr(i, end - i);
-    if (word.size() > 1 && word[0] == '-') {
-      const std::string_view mantissa = word.substr(1, word.find_first_of("eE") - 1);
-      const bool zero =
-          mantissa.find_first_not_of("0.") == std::string_view::npos && mantissa.find('0') != std::string_view::npos;
-      if (zero) word.remove_prefix(1);
-    }
-    out.append(word);
-    if (end < row.size()) out.push_back(row[end]);
-    i = end + 1;
-  }
-}
-
-RunOutcome run_scenario(const Scenario& sc, ComposedModels& models, const fs::path& out_dir, const RunOptions& opt) {
-  // The output folder is checked (and emptied of earlier outputs) before the propagation, so a
-  // long run is never lost because its results cannot be written.
-  const std::string object = opt.write_files && sc.output.oem ? oem_object_name(sc) : std::string();
-  if (opt.write_files && sc.output.plots) require_gnuplot();  // before the run, not after it
-  const std::string object_id = sc.object_id.empty() ? "UNKNOWN" : sc.object_id;
+RunResult run_scenario(const Scenario& sc, ComposedModels& models, const fs::path& out_dir, const RunOptions& opt) {
+  RunResult res;
+  res.info = make_run_info(sc, models);
+  // The writers check what they will write, and the output folder is checked (and emptied of
+  // earlier outputs), before the propagation: a long run is never lost because its results
+  // cannot be written.
+  std::vector<std::unique_ptr<RunWriter>> writers;
+  if (opt.write_files) writers = make_writers(sc.output);
+  for (const auto& w : writers) w->begin(res.info);
+  if (opt.write_files && sc.output.plots) require_gnuplot();
   if (opt.write_files) prepare_run_folder(out_dir);
   Dynamics dyn(models.forces, *models.law, sc.environment, sc.t0_tt_s, sc.tt_minus_utc_s, sc.propagation.duration_s);
   std::optional<DependentRecorder> dependent;
-  if (opt.write_files && sc.output.dependent)
+  if (sc.output.dependent)
     dependent.emplace(dyn, sc.output.dependent_step_s > 0 ? sc.output.dependent_step_s : sc.propagation.output_step_s,
-                      sc.t0_tt_s);
-  std::string csv, oem_lines;
-  std::size_t oem_samples = 0;
+                      res.dependent);
+  std::size_t rows_sent = 0, events_sent = 0;
+  const auto send_dependent_rows = [&] {
+    for (; rows_sent < res.dependent.t_s.size(); ++rows_sent)
+      for (const auto& w : writers) w->dependent(res.dependent.t_s[rows_sent], res.dependent.rows[rows_sent]);
+  };
   // Every output sample feeds the eclipse search (geometry of the run's Sun ephemeris, whatever
   // the shadow model) and the mean elements.
   radiation::EclipseLocator eclipses([&dyn](double t) { return dyn.sun_gcrf_m(t); });
   MeanElementSamples samples;
   double last_sample_t = -1.0;
-  if (opt.write_files) {
-    csv.reserve(1 << 20);
-    csv +=
-        "epoch_utc,t_s,x_km,y_km,z_km,vx_km_s,vy_km_s,vz_km_s,a_km,e,i_deg,raan_deg,argp_deg,ta_deg,radial_altitude_"
-        "km\n";
-  }
   ProgressBar bar(opt.progress, sc.propagation.duration_s);
-  double last_t = -1.0;
-  fmt::memory_buffer row;
   const auto on_output = [&](double t, const State& x) {
     bar.update(t);
     if (opt.on_output) opt.on_output(t, x);
-    if (dependent) dependent->sample(t, x);
-    if (t != last_sample_t) {  // the end may come twice
-      last_sample_t = t;
-      eclipses.add_sample(t, {x[0], x[1], x[2]}, {x[3], x[4], x[5]});
-      samples.add(t, x);
+    if (dependent) {
+      dependent->sample(t, x);
+      send_dependent_rows();
     }
-    if (!opt.write_files || t == last_t) return;
-    last_t = t;
-    const std::string epoch = astro::tt_seconds_to_utc_iso(sc.t0_tt_s + t, 3);
-    const StateReport r = report_state(x);
-    if (sc.output.csv) {
-      // Format into one reused buffer (no temporary string, no per-character appends to the
-      // string through an iterator), then append the row: same format, same digits.
-      row.clear();
-      fmt::format_to(
-          fmt::appender(row),
-          "{},{:.3f},{:.9f},{:.9f},{:.9f},{:.12f},{:.12f},{:.12f},{:.9f},{:.10e},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f}\n",
-          epoch, t, x[0] / 1e3, x[1] / 1e3, x[2] / 1e3, x[3] / 1e3, x[4] / 1e3, x[5] / 1e3, r.a_km, r.e, r.i_deg,
-          r.raan_deg, r.argp_deg, r.ta_deg, r.radial_altitude_km);
-      append_without_negative_zeros(csv, std::string_view(row.data(), row.size()));
-    }
-    if (sc.output.oem) {
-      row.clear();
-      fmt::format_to(fmt::appender(row), "{} {:.9f} {:.9f} {:.9f} {:.12f} {:.12f} {:.12f}\n", epoch, x[0] / 1e3,
-                     x[1] / 1e3, x[2] / 1e3, x[3] / 1e3, x[4] / 1e3, x[5] / 1e3);
-      append_without_negative_zeros(oem_lines, std::string_view(row.data(), row.size()));
-      ++oem_samples;
-    }
+    if (t == last_sample_t) return;  // the end may come twice
+    last_sample_t = t;
+    eclipses.add_sample(t, {x[0], x[1], x[2]}, {x[3], x[4], x[5]});
+    for (; events_sent < eclipses.events().size(); ++events_sent)
+      for (const auto& w : writers) w->event(eclipses.events()[events_sent]);
+    samples.add(t, x);
+    const RunSample s{t, x};
+    for (const auto& w : writers) w->sample(s);
+    if (opt.keep_trajectory) res.trajectory.push_back(s);
   };
-  RunOutcome out;
-  out.result = propagate(dyn, sc.orbit.state, sc.propagation, on_output, opt.stop);
-  const PropagationResult& res = out.result;
+  const PropagationResult p = propagate(dyn, sc.orbit.state, sc.propagation, on_output, opt.stop);
+  if (dependent) {
+    dependent->finish();
+    send_dependent_rows();
+  }
 
-  nlohmann::json j;
-  j["scenario"] = sc.name;
-  j["scenario_file"] = sc.file.filename().string();
-  j["status"] = res.status;
-  if (!res.message.empty()) j["message"] = res.message;
-  j["epoch_utc"] = sc.epoch_utc;
-  j["final_epoch_utc"] = astro::tt_seconds_to_utc_iso(sc.t0_tt_s + res.t_end_s, 3);
-  j["duration_requested_days"] = sc.propagation.duration_s / 86400.0;
-  j["duration_done_days"] = res.t_end_s / 86400.0;
-  j["initial"] = elements_json(sc.orbit.state);
-  j["final"] = elements_json(res.x_end);
+  res.status = run_status_from(p.status);
+  res.message = p.message;
+  res.t_end_s = p.t_end_s;
+  const auto m0 = samples.initial(), m1 = samples.last();
+  res.initial = state_at(0.0, sc.orbit.state, m0);
+  res.final = state_at(p.t_end_s, p.x_end, m1);
   // The altitude of the headline (and of the sweeps) is h = a − R⊕ of the osculating a: its change
   // is the change of a. The radial altitude |r| − R⊕ swings with e over an orbit.
-  const double h0_km = j["initial"]["semi_major_axis_km"].get<double>() - kEarthRadius_m / 1e3;
-  const double h1_km = j["final"]["semi_major_axis_km"].get<double>() - kEarthRadius_m / 1e3;
-  j["altitude_change_km"] = h1_km - h0_km;
-  j["semi_major_axis_change_km"] =
-      j["final"]["semi_major_axis_km"].get<double>() - j["initial"]["semi_major_axis_km"].get<double>();
-  j["inclination_change_deg"] =
-      j["final"]["inclination_deg"].get<double>() - j["initial"]["inclination_deg"].get<double>();
-  {
-    const auto m0 = samples.initial(), m1 = samples.last();
-    nlohmann::json mean = {{"initial", m0 ? mean_json(*m0) : nlohmann::json(nullptr)},
-                           {"final", m1 ? mean_json(*m1) : nlohmann::json(nullptr)}};
-    if (!m0 || !m1) mean["reason"] = samples.reason(sc.propagation.output_step_s);
-    j["mean_elements"] = mean;
-    j["mean_altitude_change_km"] =
-        m0 && m1 ? nlohmann::json((m1->semi_major_axis_m - m0->semi_major_axis_m) / 1e3) : nlohmann::json(nullptr);
-  }
-  {
-    const radiation::EclipseTotals e = eclipses.totals();
-    j["eclipses"] = {{"penumbra_entries", e.penumbra_entries},
-                     {"umbra_entries", e.umbra_entries},
-                     {"time_in_shadow_s", e.time_in_shadow_s},
-                     {"time_in_umbra_s", e.time_in_umbra_s}};
-  }
-  j["final_state_gcrf"] = {{"position_km", {res.x_end[0] / 1e3, res.x_end[1] / 1e3, res.x_end[2] / 1e3}},
-                           {"velocity_km_s", {res.x_end[3] / 1e3, res.x_end[4] / 1e3, res.x_end[5] / 1e3}}};
-  j["integrator"] = {{"name", sc.propagation.integrator},
-                     {"rel_tol", sc.propagation.rel_tol},
-                     {"abs_tol_si", sc.propagation.abs_tol},
-                     {"shadow_events", sc.propagation.shadow_events},
-                     {"switch_events", sc.propagation.switch_events}};
-  j["steps"] = res.steps;
-  j["function_evaluations"] = res.evaluations;
-  j["events"] = res.events;
-  j["run_time_s"] = res.wall_time_s;
-  j["attitude_law"] = models.law->name();
-  j["optics_preset"] = radiation::parse_optical_sail(sc.spacecraft()).preset;
-  nlohmann::json plugins = nlohmann::json::array();
-  for (const auto& f : models.forces)
-    plugins.push_back({{"model", f.model},
-                       {"plugin", f.plugin},
-                       {"version", f.plugin_version},
-                       {"file", fs::path(f.file).filename().string()},
-                       {"build_id", f.build_id}});
-  j["plugins"] = plugins;
-  j["environment"] = {{"sun_ephemeris", sc.environment.sun_ephemeris},
-                      {"earth_rotation", sc.environment.earth_rotation},
-                      {"shadow", sc.environment.shadow}};
-  j["created_utc"] = now_utc_iso();
-  j["sailforce_version"] = SAILFORCE_VERSION;
-  out.summary = j;
+  const double h0_km = res.initial.osculating.a_km - kEarthRadius_m / 1e3;
+  const double h1_km = res.final.osculating.a_km - kEarthRadius_m / 1e3;
+  res.altitude_change_km = h1_km - h0_km;
+  res.semi_major_axis_change_km = res.final.osculating.a_km - res.initial.osculating.a_km;
+  res.inclination_change_deg = res.final.osculating.i_deg - res.initial.osculating.i_deg;
+  if (m0 && m1) res.mean_altitude_change_km = (m1->semi_major_axis_m - m0->semi_major_axis_m) / 1e3;
+  if (!m0 || !m1) res.mean_elements_reason = samples.reason(sc.propagation.output_step_s);
+  res.steps = p.steps;
+  res.function_evaluations = p.evaluations;
+  res.integrator_events = p.events;
+  res.run_time_s = p.wall_time_s;
+  res.eclipse_events = eclipses.events();
+  res.eclipses = eclipses.totals();
+  res.created_utc = now_utc_iso();
 
-  if (opt.write_files) {
-    std::string events = "epoch_utc,t_s,event\n";
-    for (const radiation::EclipseEvent& e : eclipses.events())
-      events += fmt::format("{},{:.3f},{}\n", astro::tt_seconds_to_utc_iso(sc.t0_tt_s + e.t_s, 3), e.t_s,
-                            radiation::to_string(e.kind));
-    write_file_atomic(out_dir / "events.csv", events);
-    if (sc.output.csv) write_file_atomic(out_dir / "trajectory.csv", csv);
-    if (sc.output.oem) {
-      std::string oem;
-      oem += "CCSDS_OEM_VERS = 2.0\n";
-      oem += "CREATION_DATE = " + now_utc_iso() + "\n";
-      oem += "ORIGINATOR = sailforce\n\n";
-      oem += "META_START\n";
-      oem += "OBJECT_NAME = " + object + "\n";
-      oem += "OBJECT_ID = " + object_id + "\n";
-      oem += "CENTER_NAME = EARTH\n";
-      oem += "REF_FRAME = GCRF\n";
-      oem += "TIME_SYSTEM = UTC\n";
-      oem += "START_TIME = " + astro::tt_seconds_to_utc_iso(sc.t0_tt_s, 3) + "\n";
-      oem += "STOP_TIME = " + astro::tt_seconds_to_utc_iso(sc.t0_tt_s + res.t_end_s, 3) + "\n";
-      oem += "INTERPOLATION = HERMITE\n";
-      oem += "INTERPOLATION_DEGREE = " + std::to_string(oem_hermite_degree(oem_samples)) + "\n";
-      oem += "META_STOP\n\n";
-      oem += "COMMENT position km, velocity km/s; propagated by sailprop (scenario " + sc.name + ")\n";
-      oem += oem_lines;
-      write_file_atomic(out_dir / "trajectory.oem", oem);
-    }
-    if (dependent) write_file_atomic(out_dir / "dependent.csv", dependent->finish());
-    write_file_atomic(out_dir / "summary.json", j.dump(2) + "\n");
-    if (sc.output.plots) write_run_plots(out_dir);
-  }
-  return out;
+  for (const auto& w : writers) write_file_atomic(out_dir / w->file_name(), w->end(res));
+  if (opt.write_files && sc.output.plots) write_run_plots(out_dir);
+  return res;
 }
 
 }  // namespace sailforce::host

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -226,6 +227,66 @@ void parse_dependent_step(Scenario& sc, const ConfigView& out) {
               fmt::format("must be a whole multiple of [propagation] output_step_s = {} s", out_step));
 }
 
+// An error about one element of an array (its own line where the reader knows it), in the
+// style of ConfigView::fail: `file:line: table: "key"[i] = value: rule`.
+[[noreturn]] void fail_element(const ConfigView& table, std::string_view key, std::size_t i, const ConfigNode& item,
+                               std::string_view rule) {
+  const ConfigNode* array = table.node()->find(key);
+  SourcePosition pos = item.position();
+  if (pos.file.empty() || pos.line <= 0) pos = array->position().file.empty() ? table.position() : array->position();
+  std::string msg =
+      pos.file.empty() ? std::string() : pos.file + (pos.line > 0 ? ":" + std::to_string(pos.line) : "") + ": ";
+  if (!table.path().empty()) msg += table.path() + ": ";
+  msg += fmt::format("\"{}\"[{}] = {}: {}", key, i, io::clip_for_message(item.to_display()), rule);
+  throw ConfigError(msg);
+}
+
+// [output] formats: the files written beside summary.json (always written, so not listed).
+// Without the key: the older switches csv and oem (default true), events.csv, and dependent.csv
+// when dependent = true: what every run wrote before the key existed.
+void parse_output_formats(Scenario::Output& o, const ConfigView& out) {
+  if (!out.has("formats")) {
+    o.csv = out.boolean_or("csv", true);
+    o.oem = out.boolean_or("oem", true);
+    o.dependent = out.boolean_or("dependent", false);
+    return;
+  }
+  for (const char* k : {"csv", "oem"})
+    if (out.has(k))
+      out.fail(k, fmt::format("cannot be given with formats: list \"{}\" in formats (or leave it out) instead", k));
+  const ConfigNode& n = *out.node()->find("formats");
+  if (n.kind() != ConfigNode::Kind::kArray) out.fail("formats", "must be an array of strings, e.g. [\"csv\", \"oem\"]");
+  static const std::vector<std::string> kAllowed = {"csv", "oem", "events", "dependent"};
+  const std::string allowed = "must be one of: csv, oem, events, dependent";
+  std::vector<std::string> listed;
+  for (std::size_t i = 0; i < n.items().size(); ++i) {
+    const ConfigNode& item = n.items()[i];
+    if (item.kind() != ConfigNode::Kind::kString) fail_element(out, "formats", i, item, "must be a string: " + allowed);
+    const std::string& v = item.as_string();
+    if (v == "summary")
+      fail_element(out, "formats", i, item, "summary.json is always written: leave \"summary\" out (" + allowed + ")");
+    if (std::find(kAllowed.begin(), kAllowed.end(), v) == kAllowed.end()) {
+      const std::string near = nearest_spelling(v, kAllowed);
+      fail_element(out, "formats", i, item, allowed + (near.empty() ? "" : " (did you mean \"" + near + "\"?)"));
+    }
+    if (const auto it = std::find(listed.begin(), listed.end(), v); it != listed.end())
+      fail_element(out, "formats", i, item,
+                   fmt::format("listed twice (also formats[{}]); each format may appear once", it - listed.begin()));
+    listed.push_back(v);
+  }
+  const auto has = [&](const char* f) { return std::find(listed.begin(), listed.end(), f) != listed.end(); };
+  o.csv = has("csv");
+  o.oem = has("oem");
+  o.events = has("events");
+  o.write_dependent = has("dependent");
+  // Listing "dependent" asks for the variables; dependent = true without it computes them for
+  // the result (Python's RunResult.dependent) and writes no file.
+  o.dependent = out.boolean_or("dependent", o.write_dependent);
+  if (o.write_dependent && !o.dependent)
+    out.fail("dependent",
+             "is false, but formats lists \"dependent\" (dependent.csv holds the dependent variables): drop one");
+}
+
 }  // namespace
 
 Scenario scenario_from_tree(ConfigNode root, const std::filesystem::path& file) {
@@ -251,13 +312,13 @@ Scenario scenario_from_tree(ConfigNode root, const std::filesystem::path& file) 
   parse_propagation(sc, top.child("propagation"));
   parse_environment(sc, top.child("environment"));
   if (const ConfigView out = top.child("output"); out.valid()) {
-    out.allow_only({"csv", "oem", "dependent", "dependent_step_s", "plots"});
-    sc.output.csv = out.boolean_or("csv", true);
-    sc.output.oem = out.boolean_or("oem", true);
+    out.allow_only({"csv", "oem", "dependent", "dependent_step_s", "plots", "formats"});
+    parse_output_formats(sc.output, out);
     sc.output.plots = out.boolean_or("plots", false);
-    sc.output.dependent = out.boolean_or("dependent", false);
     parse_dependent_step(sc, out);
-    if (sc.output.plots && !sc.output.csv) out.fail("plots", "needs csv = true (the plots read trajectory.csv)");
+    if (sc.output.plots && !sc.output.csv)
+      out.fail("plots", out.has("formats") ? "needs \"csv\" in formats (the plots read trajectory.csv)"
+                                           : "needs csv = true (the plots read trajectory.csv)");
   }
   return sc;
 }

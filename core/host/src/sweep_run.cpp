@@ -42,24 +42,26 @@ void CaseRunner::compose_for(const std::vector<SweepCase>& cases) {
 }
 
 std::optional<CaseResult> CaseRunner::run(const SweepCase& c, const std::atomic<bool>* stop) {
-  const Scenario sc = scenario_from_tree(detail::case_tree(spec_, c), spec_.base_scenario);
+  Scenario sc = scenario_from_tree(detail::case_tree(spec_, c), spec_.base_scenario);
+  sc.output.dependent = false;  // a case reads only the end state
   ComposedModels& models = models_for(c);
   RunOptions ro;
   ro.write_files = false;
+  ro.keep_trajectory = false;
   ro.stop = stop;
-  const RunOutcome r = run_scenario(sc, models, {}, ro);
-  if (r.result.status == "interrupted") return std::nullopt;  // in flight when stopped: not recorded
+  const RunResult r = run_scenario(sc, models, {}, ro);
+  if (r.status == RunStatus::kInterrupted) return std::nullopt;  // in flight when stopped: not recorded
   CaseResult cr;
   cr.c = c;
-  cr.status = r.result.status;
-  cr.initial_altitude_km = r.summary["initial"]["semi_major_axis_km"].get<double>() - kEarthRadius_m / 1e3;
-  cr.final_altitude_km = r.summary["final"]["semi_major_axis_km"].get<double>() - kEarthRadius_m / 1e3;
-  cr.initial_inclination_deg = r.summary["initial"]["inclination_deg"];
-  cr.final_inclination_deg = r.summary["final"]["inclination_deg"];
-  cr.steps = r.result.steps;
-  cr.evaluations = r.result.evaluations;
-  cr.run_time_s = r.result.wall_time_s;
-  if (cr.status != "completed") cr.message = r.result.message;
+  cr.status = std::string(to_string(r.status));
+  cr.initial_altitude_km = r.initial.osculating.a_km - kEarthRadius_m / 1e3;
+  cr.final_altitude_km = r.final.osculating.a_km - kEarthRadius_m / 1e3;
+  cr.initial_inclination_deg = r.initial.osculating.i_deg;
+  cr.final_inclination_deg = r.final.osculating.i_deg;
+  cr.steps = r.steps;
+  cr.evaluations = r.function_evaluations;
+  cr.run_time_s = r.run_time_s;
+  if (!r.completed()) cr.message = r.message;
   return cr;
 }
 

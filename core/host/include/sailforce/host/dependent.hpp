@@ -1,10 +1,11 @@
 #pragma once
 /// \file
-/// Dependent variables of a run (`[output] dependent = true` → dependent.csv): each force
+/// Dependent variables of a run (`[output] dependent = true`: RunResult::dependent, dependent.csv): each force
 /// model's acceleration in GCRF and RTN, the sail normal, its cone and clock angles to the Sun,
 /// the shadow factor and, for the PRP models (prp.*), the flux split and the normal–nadir angle.
 
 #include <sailforce/host/propagator.hpp>
+#include <sailforce/host/run_result.hpp>
 
 #include <Eigen/Core>
 
@@ -31,20 +32,21 @@ std::vector<std::string> dependent_columns(const Dynamics& dyn);
 /// Dynamics::context(t, x) and each model's acceleration and diagnostics.
 std::vector<double> dependent_values(const Dynamics& dyn, double t_s, const State& x);
 
-/// Collects dependent.csv from the run's output samples: a row at t = 0, at every sample whose t
-/// is a multiple of step_s (within 1 µs) and at the last sample (finish()); a repeated time once.
+/// Collects the dependent variables from the run's output samples into `out` (whose columns it
+/// sets: dependent_columns() after epoch_utc,t_s): a row at t = 0, at every sample whose t is a
+/// multiple of step_s (within 1 µs) and at the last sample (finish()); a repeated time once.
 class DependentRecorder {
  public:
-  DependentRecorder(const Dynamics& dyn, double step_s, double t0_tt_s);
+  DependentRecorder(const Dynamics& dyn, double step_s, DependentSamples& out);
   void sample(double t_s, const State& x);
-  /// Adds the last sample if it was not written; returns the CSV text.
-  const std::string& finish();
+  /// Adds the last sample if it was not recorded.
+  void finish();
 
  private:
-  void write(double t_s, const State& x);
+  void record(double t_s, const State& x);
   const Dynamics& dyn_;
-  double step_s_, t0_tt_s_;
-  std::string csv_;
+  double step_s_;
+  DependentSamples& out_;
   double last_written_ = -1.0, last_seen_ = -1.0;
   State last_x_{};
   bool have_last_ = false;

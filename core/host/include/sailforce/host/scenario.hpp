@@ -35,10 +35,13 @@ struct Scenario {
   InitialOrbit orbit;
   EnvironmentSettings environment;
   PropagationSettings propagation;
+  /// [output]: which files a run writes (`formats`, or the older `csv`/`oem` switches) and what
+  /// it computes besides the trajectory. summary.json is always written.
   struct Output {
-    bool csv = true, oem = true;
-    bool diagnostics = false;       ///< add model diagnostics at each output step? (not yet in CSV)
-    bool dependent = false;         ///< write dependent.csv (host/dependent.hpp)
+    bool csv = true, oem = true, events = true;  ///< trajectory.csv, trajectory.oem, events.csv
+    bool diagnostics = false;                    ///< add model diagnostics at each output step? (not yet in CSV)
+    bool dependent = false;         ///< compute the dependent variables (RunResult::dependent, host/dependent.hpp)
+    bool write_dependent = true;    ///< ... and write them to dependent.csv (`formats` lists "dependent", or is absent)
     double dependent_step_s = 0.0;  ///< a multiple of propagation.output_step_s (0: that step)
     bool plots = false;             ///< draw the run plots (host/run_plots.hpp) at the end of the run
   } output;

@@ -1,0 +1,52 @@
+#pragma once
+/// \file
+/// The files of a run, each made by a writer over the typed RunResult (host/run_result.hpp).
+/// run_scenario feeds the writers as the run goes (begin, then samples, dependent rows and
+/// eclipse events, each kind in time order, then end) and writes what end() returns through an
+/// exclusive temporary and a rename. Writers do no I/O themselves, so a RunResult built by hand
+/// (replay()) gives the same bytes as the run that made it.
+
+#include <sailforce/host/run_result.hpp>
+#include <sailforce/host/scenario.hpp>
+
+#include <memory>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace sailforce::host {
+
+class RunWriter {
+ public:
+  virtual ~RunWriter() = default;
+  /// The file this writer makes in the output folder, e.g. "trajectory.csv".
+  virtual std::string_view file_name() const = 0;
+  /// Before the propagation: a writer that cannot write what `info` holds (an OEM header field
+  /// over several lines, ...) throws here, before the output folder is touched.
+  virtual void begin(const RunInfo& info) { (void)info; }
+  virtual void sample(const RunSample& s) { (void)s; }
+  virtual void dependent(double t_s, const std::vector<double>& row) { (void)t_s, (void)row; }
+  virtual void event(const radiation::EclipseEvent& e) { (void)e; }
+  /// After the propagation: the whole text of the file.
+  virtual std::string end(const RunResult& r) = 0;
+};
+
+std::unique_ptr<RunWriter> make_trajectory_csv_writer();  ///< trajectory.csv
+std::unique_ptr<RunWriter> make_oem_writer();             ///< trajectory.oem (CCSDS OEM 2.0)
+std::unique_ptr<RunWriter> make_events_writer();          ///< events.csv
+std::unique_ptr<RunWriter> make_dependent_writer();       ///< dependent.csv
+std::unique_ptr<RunWriter> make_summary_writer();         ///< summary.json
+
+/// The writers of the files `output` selects ([output] formats), in the order they are written:
+/// events, trajectory CSV, OEM, dependent, and summary.json always, last.
+std::vector<std::unique_ptr<RunWriter>> make_writers(const Scenario::Output& output);
+
+/// Feeds a finished result to `w` (begin, every sample, dependent row and event, end) and returns
+/// the file text.
+std::string replay(const RunResult& r, RunWriter& w);
+
+/// Appends `row` to `out` without the sign of a number printed as zero ("-0.000000" becomes
+/// "0.000000", "-0.0e+00" becomes "0.0e+00"); numbers are separated by ',', ' ' or '\n'.
+void append_without_negative_zeros(std::string& out, std::string_view row);
+
+}  // namespace sailforce::host

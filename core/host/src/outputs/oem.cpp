@@ -1,0 +1,80 @@
+// trajectory.oem: a CCSDS OEM 2.0 (502.0-B-2) ephemeris, GCRF, UTC, km and km/s.
+#include <sailforce/host/outputs.hpp>
+#include <sailforce/io/names.hpp>
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace sailforce::host {
+namespace {
+
+// INTERPOLATION_DEGREE: Hermite on position and velocity at n consecutive samples has degree
+// 2n − 1; three samples (degree 5) is what the file recommends, fewer when it has fewer.
+int oem_hermite_degree(std::size_t samples) {
+  return static_cast<int>(std::clamp<std::size_t>(2 * std::max<std::size_t>(samples, 1) - 1, 1, 5));
+}
+
+// Loaded scenarios have a checked object name (scenario.cpp); one built in code may not, and a
+// value that would break the header (empty, several lines) is refused rather than written.
+void check_header(const RunInfo& info) {
+  if (const auto problem = io::single_line_problem(info.object_id))
+    throw std::invalid_argument("OEM OBJECT_ID \"" + io::clip_for_message(info.object_id) + "\": " + *problem);
+  if (info.object_name.empty())
+    throw std::invalid_argument("OEM OBJECT_NAME: the spacecraft and the scenario have no name");
+  if (const auto problem = io::single_line_problem(info.object_name))
+    throw std::invalid_argument("OEM OBJECT_NAME \"" + io::clip_for_message(info.object_name) + "\": " + *problem);
+  if (const auto problem = io::single_line_problem(info.scenario))
+    throw std::invalid_argument("OEM COMMENT: scenario name \"" + io::clip_for_message(info.scenario) +
+                                "\": " + *problem);
+}
+
+class OemWriter final : public RunWriter {
+ public:
+  std::string_view file_name() const override { return "trajectory.oem"; }
+  void begin(const RunInfo& info) override {
+    check_header(info);
+    info_ = info;
+  }
+  void sample(const RunSample& s) override {
+    const State& x = s.x;
+    row_.clear();
+    fmt::format_to(fmt::appender(row_), "{} {:.9f} {:.9f} {:.9f} {:.12f} {:.12f} {:.12f}\n", info_.epoch_at(s.t_s),
+                   x[0] / 1e3, x[1] / 1e3, x[2] / 1e3, x[3] / 1e3, x[4] / 1e3, x[5] / 1e3);
+    append_without_negative_zeros(lines_, std::string_view(row_.data(), row_.size()));
+    ++samples_;
+  }
+  std::string end(const RunResult& r) override {
+    std::string oem;
+    oem += "CCSDS_OEM_VERS = 2.0\n";
+    oem += "CREATION_DATE = " + r.created_utc + "\n";
+    oem += "ORIGINATOR = sailforce\n\n";
+    oem += "META_START\n";
+    oem += "OBJECT_NAME = " + info_.object_name + "\n";
+    oem += "OBJECT_ID = " + info_.object_id + "\n";
+    oem += "CENTER_NAME = EARTH\n";
+    oem += "REF_FRAME = GCRF\n";
+    oem += "TIME_SYSTEM = UTC\n";
+    oem += "START_TIME = " + info_.epoch_at(0.0) + "\n";
+    oem += "STOP_TIME = " + info_.epoch_at(r.t_end_s) + "\n";
+    oem += "INTERPOLATION = HERMITE\n";
+    oem += "INTERPOLATION_DEGREE = " + std::to_string(oem_hermite_degree(samples_)) + "\n";
+    oem += "META_STOP\n\n";
+    oem += "COMMENT position km, velocity km/s; propagated by sailprop (scenario " + info_.scenario + ")\n";
+    oem += lines_;
+    return oem;
+  }
+
+ private:
+  RunInfo info_;
+  std::string lines_;
+  std::size_t samples_ = 0;
+  fmt::memory_buffer row_;
+};
+
+}  // namespace
+
+std::unique_ptr<RunWriter> make_oem_writer() { return std::make_unique<OemWriter>(); }
+
+}  // namespace sailforce::host

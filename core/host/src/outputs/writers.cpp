@@ -1,0 +1,89 @@
+// The choice of writers ([output] formats), replay of a finished result, and what the writers share.
+#include <sailforce/host/outputs.hpp>
+
+#include <sailforce/astro/elements.hpp>
+#include <sailforce/astro/time.hpp>
+#include <sailforce/constants.hpp>
+
+#include <algorithm>
+
+namespace sailforce::host {
+
+std::string_view to_string(RunStatus status) {
+  switch (status) {
+    case RunStatus::kCompleted:
+      return "completed";
+    case RunStatus::kImpact:
+      return "impact";
+    case RunStatus::kMaxSteps:
+      return "max_steps";
+    case RunStatus::kStepUnderflow:
+      return "step_underflow";
+    case RunStatus::kInterrupted:
+      return "interrupted";
+    case RunStatus::kModelError:
+      return "model_error";
+    case RunStatus::kError:
+      return "error";
+  }
+  return "error";
+}
+
+RunStatus run_status_from(std::string_view name) {
+  for (const RunStatus s : {RunStatus::kCompleted, RunStatus::kImpact, RunStatus::kMaxSteps, RunStatus::kStepUnderflow,
+                            RunStatus::kInterrupted, RunStatus::kModelError})
+    if (to_string(s) == name) return s;
+  return RunStatus::kError;
+}
+
+StateReport report_state(const State& x) {
+  astro::CartesianState cs{{x[0], x[1], x[2]}, {x[3], x[4], x[5]}};
+  const astro::KeplerElements el = astro::cartesian_to_elements(cs, kEarthMu_m3ps2);
+  return {el.semi_major_axis_m / 1e3,
+          el.eccentricity,
+          el.inclination_rad * kRadToDeg,
+          el.raan_rad * kRadToDeg,
+          el.arg_perigee_rad * kRadToDeg,
+          el.true_anomaly_rad * kRadToDeg,
+          (cs.r_m.norm() - kEarthRadius_m) / 1e3};
+}
+
+std::string RunInfo::epoch_at(double t_s) const { return astro::tt_seconds_to_utc_iso(t0_tt_s + t_s, 3); }
+
+std::vector<std::unique_ptr<RunWriter>> make_writers(const Scenario::Output& output) {
+  std::vector<std::unique_ptr<RunWriter>> w;
+  if (output.events) w.push_back(make_events_writer());
+  if (output.csv) w.push_back(make_trajectory_csv_writer());
+  if (output.oem) w.push_back(make_oem_writer());
+  if (output.dependent && output.write_dependent) w.push_back(make_dependent_writer());
+  w.push_back(make_summary_writer());  // last: a summary on disk means every other file is
+  return w;
+}
+
+std::string replay(const RunResult& r, RunWriter& w) {
+  w.begin(r.info);
+  for (const RunSample& s : r.trajectory) w.sample(s);
+  for (std::size_t k = 0; k < r.dependent.t_s.size(); ++k) w.dependent(r.dependent.t_s[k], r.dependent.rows[k]);
+  for (const radiation::EclipseEvent& e : r.eclipse_events) w.event(e);
+  return w.end(r);
+}
+
+void append_without_negative_zeros(std::string& out, std::string_view row) {
+  std::size_t i = 0;
+  while (i < row.size()) {
+    std::size_t end = row.find_first_of(", \n", i);
+    if (end == std::string_view::npos) end = row.size();
+    std::string_view word = row.substr(i, end - i);
+    if (word.size() > 1 && word[0] == '-') {
+      const std::string_view mantissa = word.substr(1, word.find_first_of("eE") - 1);
+      const bool zero =
+          mantissa.find_first_not_of("0.") == std::string_view::npos && mantissa.find('0') != std::string_view::npos;
+      if (zero) word.remove_prefix(1);
+    }
+    out.append(word);
+    if (end < row.size()) out.push_back(row[end]);
+    i = end + 1;
+  }
+}
+
+}  // namespace sailforce::host
