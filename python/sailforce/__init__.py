@@ -54,8 +54,9 @@ def _as_scenario(scenario):
 def run(scenario, output_dir=None, *, plugin_dirs=None, progress=False):
     """Propagates a scenario (a Scenario, a dict or a path) and returns a RunResult.
 
-    Files (trajectory.csv, trajectory.oem, summary.json, exactly as ``sailprop run -o DIR``) are
-    written only when ``output_dir`` is given. The GIL is released while propagating; Ctrl-C stops
+    Files (those of the scenario's [output] formats and summary.json, exactly as ``sailprop run
+    -o DIR``) are written only when ``output_dir`` is given; ``.dependent`` and ``.events`` are
+    filled either way. The GIL is released while propagating; Ctrl-C stops
     the run and raises KeyboardInterrupt (with output_dir, summary.json then says "interrupted").
     A run that ends early (impact, step underflow, a model fault) is a result, not an exception:
     look at ``.status`` and ``.message``."""
@@ -64,13 +65,18 @@ def run(scenario, output_dir=None, *, plugin_dirs=None, progress=False):
     raw = _core.run(sc, out, _search.plugin_dirs(plugin_dirs), _search.data_dirs(), progress)
     traj = raw["trajectory"]
     traj["epoch_utc"] = np.asarray(traj["epoch_utc"], dtype=str)
+    dependent, events = raw["dependent"], raw["events"]
+    if dependent:
+        dependent["epoch_utc"] = np.asarray(dependent["epoch_utc"], dtype=str)
+    for k in ("epoch_utc", "event"):
+        events[k] = np.asarray(events[k], dtype=str)
     return RunResult(
         status=raw["status"],
         message=raw["message"],
         summary=raw["summary"],
         trajectory=traj,
-        dependent=raw.get("dependent", {}),
-        events=raw.get("events", {}),
+        dependent=dependent,
+        events=events,
         output_dir=out,
     )
 

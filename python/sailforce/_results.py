@@ -10,9 +10,9 @@ import numpy as np
 class RunResult:
     """One propagation. ``summary`` is the dict summary.json holds; ``trajectory`` maps the
     trajectory.csv column names to arrays (same units, full precision: the CSV rounds them).
-    ``dependent`` (dependent variables) and ``events`` (e.g. eclipse entries and exits) are dicts
-    of arrays too, empty until the engine produces them; code written against them keeps working
-    when it does."""
+    ``dependent`` (dependent.csv's columns; empty unless the scenario asks for dependent variables)
+    and ``events`` (events.csv's ``epoch_utc``, ``t_s``, ``event``: the eclipse entries and exits)
+    are dicts of arrays too, filled with or without an output_dir."""
 
     status: str
     message: str
