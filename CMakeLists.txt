@@ -2,11 +2,12 @@ cmake_minimum_required(VERSION 3.25)
 project(sailforce VERSION 0.1.0 LANGUAGES CXX
   DESCRIPTION "Plugin-based force-model framework for solar sails in Earth orbit")
 
-# The plugin ABI major: the one place it is set. Bump it when the descriptor in plugin_abi.h or the
-# factory signature changes; changes of EvalContext, PluginContext, ConfigView, DiagnosticSink or
-# ForceModel's virtuals bump SAILFORCE_FORCE_API_REVISION in plugin_abi.h instead (it enters the
-# build id, which refuses mismatched plugins; docs/writing-a-plugin.md §8).
-set(SAILFORCE_FORCE_PLUGIN_ABI 1)
+# The plugin ABI major: the one place it is set. Bump it when the descriptor in plugin_abi.h or a
+# factory signature changes (2: the descriptor lists attitude laws beside force models); changes of
+# EvalContext, PluginContext, LawContext, ConfigView, DiagnosticSink or the virtuals of ForceModel
+# or AttitudeLaw bump SAILFORCE_FORCE_API_REVISION in plugin_abi.h instead (it enters the build id,
+# which refuses mismatched plugins; docs/writing-a-plugin.md §8).
+set(SAILFORCE_FORCE_PLUGIN_ABI 2)
 
 option(SAILFORCE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SAILFORCE_BUILD_BENCHMARKS "Build the Google Benchmark targets (bench/)" OFF)

@@ -61,7 +61,7 @@ set_target_properties(sailforce_python PROPERTIES
   BUILD_RPATH "$ORIGIN/${_to_lib_build}"
   INSTALL_RPATH "$ORIGIN/${_to_lib_inst}")
 # Importing the module from the build tree should find the built plugins.
-add_dependencies(sailforce_python gravity srp_optical prp_spherical_optical prp_spherical_ideal prp_gridded)
+add_dependencies(sailforce_python gravity srp_optical prp_spherical_optical prp_spherical_ideal prp_gridded attitude_laws)
 
 # The pure-Python part, copied into the build tree (re-copied when a source changes).
 set(_py_sources __init__.py _errors.py _search.py _results.py)

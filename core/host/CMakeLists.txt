@@ -1,12 +1,12 @@
-# sailforce::sailforce: the host side (registry, loader, scenario, attitude laws, propagator).
+# sailforce::sailforce: the host side (registry, loader, scenario, propagator; laws come from plugins).
 # Linked by apps and tests, never by plugins. Boost.DLL and toml++ are PRIVATE here.
 add_library(sailforce STATIC
   src/registry.cpp
+  src/search_path.cpp
   src/elf_check.cpp
   src/toml_reader.cpp
   src/scenario.cpp
   src/attitude.cpp
-  src/attitude_table.cpp
   src/environment.cpp
   src/propagator.cpp
   src/run.cpp

@@ -53,7 +53,7 @@ constexpr const char* kBuildId = SAILFORCE_BUILD_ID;
 }  // namespace
 
 namespace bad_plugin {
-const sailforce_force_plugin_info kInfo = {kAbi, kSize, kBuildId, "bad_plugin", "0.0.1", kModels, 1};
+const sailforce_force_plugin_info kInfo = {kAbi, kSize, kBuildId, "bad_plugin", "0.0.1", kModels, 1, nullptr, 0};
 }
 
 #ifdef OLD_ALIAS

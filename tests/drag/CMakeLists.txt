@@ -7,6 +7,6 @@ sailforce_add_gtest(test_drag_config SOURCES test_drag_config.cpp LIBS sailforce
 foreach(t test_drag_acceleration test_drag_decay test_drag_config)
   if(TARGET ${t})
     target_compile_definitions(${t} PRIVATE SAILFORCE_TEST_PLUGIN_DIR="$<TARGET_FILE_DIR:drag>")
-    add_dependencies(${t} drag gravity)
+    add_dependencies(${t} drag gravity attitude_laws)
   endif()
 endforeach()

@@ -27,4 +27,10 @@ foreach(target fuzz_scenario fuzz_map)
   set_target_properties(${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}")
 endforeach()
 target_link_libraries(fuzz_scenario PRIVATE sailforce::sailforce)
+# The attitude laws come from the shipped plugin, built instrumented like the rest. clang links the
+# sanitizer runtime into the executable only: the plugin's __asan_* references resolve there when
+# it is loaded, so this build lifts the plugin's --no-undefined.
+target_link_options(attitude_laws PRIVATE "LINKER:-z,undefs")
+add_dependencies(fuzz_scenario attitude_laws)
+target_compile_definitions(fuzz_scenario PRIVATE SAILFORCE_ATTITUDE_LAWS_PLUGIN="$<TARGET_FILE:attitude_laws>")
 target_link_libraries(fuzz_map PRIVATE sailforce::earth)

@@ -1,9 +1,10 @@
 // libFuzzer target: TOML text → scenario load, as `sailprop run` does before it loads plugins
-// (read_toml_text + scenario_from_tree), then the parts of compose() that need no plugin: the
-// attitude law and the sail optics. The documented failure is sailforce::ConfigError; anything
-// else escaping (another exception, a crash, a sanitizer report) is a finding.
+// (read_toml_text + scenario_from_tree), then the parts of compose() that need no force model: the
+// attitude law (through the shipped attitude_laws plugin, loaded once) and the sail optics. The documented failure is
+// sailforce::ConfigError; anything else escaping (another exception, a crash, a sanitizer report) is a finding.
 #include <sailforce/config.hpp>
 #include <sailforce/host/attitude.hpp>
+#include <sailforce/host/registry.hpp>
 #include <sailforce/host/scenario.hpp>
 #include <sailforce/host/toml_reader.hpp>
 #include <sailforce/radiation/optics.hpp>
@@ -22,8 +23,10 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (double v : sc.orbit.state)
       if (!std::isfinite(v)) __builtin_trap();
     if (!(sc.propagation.duration_s > 0.0)) __builtin_trap();
-    const auto law = sailforce::host::builtin_attitude_laws().create(sc.attitude(), sc.spacecraft(),
-                                                                     {sc.t0_tt_s, sc.propagation.duration_s});
+    static sailforce::host::PluginRegistry laws;
+    static const bool loaded = laws.load_file(SAILFORCE_ATTITUDE_LAWS_PLUGIN).ok();
+    if (!loaded) __builtin_trap();
+    const auto law = sailforce::host::create_attitude_law(sc, laws, nullptr, {});
     (void)sailforce::radiation::parse_optical_sail(sc.spacecraft());
     if (sc.spacecraft().has("characteristic_acceleration_mm_s2") || sc.spacecraft().has("mass_kg"))
       (void)sailforce::radiation::parse_characteristic_acceleration_mps2(sc.spacecraft());

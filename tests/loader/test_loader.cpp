@@ -8,7 +8,9 @@
 
 #include <dlfcn.h>
 
+#include <cmath>
 #include <filesystem>
+#include <vector>
 
 namespace fs = std::filesystem;
 using sailforce::ConfigError;
@@ -83,8 +85,26 @@ TEST(Loader, OldAliasOnlyIsRefusedAtEntryPoint) {
   ASSERT_NE(e, nullptr);
   EXPECT_EQ(e->stage, LoadStage::kEntryPoint);
   EXPECT_NE(e->found.find("sailforce_force_plugin_v0"), std::string::npos) << e->message;
-  EXPECT_NE(e->message.find("another plugin ABI"), std::string::npos) << e->message;
+  EXPECT_NE(e->message.find("built for plugin ABI 0; this sailprop loads ABI " +
+                            std::to_string(SAILFORCE_FORCE_PLUGIN_ABI) + ": rebuild it"),
+            std::string::npos)
+      << e->message;
   expect_names_file(*e);
+}
+
+TEST(Loader, Abi1PluginIsRefusedWithWhatToDo) {
+  // A real ABI-1 descriptor under its own alias: refused before the host reads the struct.
+  const LoadEntry* e = entry_for(bad_registry(), "test_abi1");
+  ASSERT_NE(e, nullptr);
+  EXPECT_EQ(e->stage, LoadStage::kEntryPoint);
+  EXPECT_EQ(e->expected, SAILFORCE_FORCE_PLUGIN_ALIAS_NAME);
+  EXPECT_EQ(e->found, "sailforce_force_plugin_v1");
+  ASSERT_EQ(SAILFORCE_FORCE_PLUGIN_ABI, 2);
+  EXPECT_NE(e->message.find("built for plugin ABI 1; this sailprop loads ABI 2: rebuild it against the current SDK"),
+            std::string::npos)
+      << e->message;
+  expect_names_file(*e);
+  EXPECT_FALSE(bad_registry().has_model("test.abi1"));
 }
 
 TEST(Loader, MissingEntryPointIsRefused) {
@@ -156,7 +176,8 @@ TEST(Loader, BadFilesDoNotStopTheGoodOnes) {
   EXPECT_FALSE(reg.has_model("test.null"));  // every file offering it was refused
   int refused = 0;
   for (const auto& e : reg.report()) refused += e.ok() ? 0 : 1;
-  EXPECT_EQ(refused, 9);  // abi, size, build id, name, old alias, duplicate, no entry, unresolved, junk
+  // abi, size, build id, name, old alias, ABI 1, duplicate, law clash, no entry, unresolved, junk
+  EXPECT_EQ(refused, 11);
 }
 
 TEST(Loader, ThrowingFactoryBecomesConfigErrorNamingPluginAndModel) {
@@ -206,4 +227,69 @@ TEST(Loader, ModelKeepsItsLibraryMappedAfterTheRegistryIsGone) {
   model.reset();
   // bad_registry() (a static) holds the same file when other tests ran in this process.
   if (!g_bad_registry_created) EXPECT_FALSE(is_mapped());
+}
+
+// --- Attitude laws: the descriptor's second table ------------------------------------------------
+
+TEST(Loader, PluginWithOnlyLawsLoadsAndCreatesThemByName) {
+  const LoadEntry* e = entry_for(bad_registry(), "test_laws");
+  ASSERT_NE(e, nullptr);
+  EXPECT_EQ(e->stage, LoadStage::kLoaded) << e->message;
+  EXPECT_TRUE(e->models.empty());
+  EXPECT_EQ(e->laws, (std::vector<std::string>{"test.cone", "test.sun"}));
+  EXPECT_NE(e->message.find("test.cone (attitude law)"), std::string::npos) << e->message;
+  const auto& reg = bad_registry();
+  ASSERT_TRUE(reg.has_law("test.cone"));
+  EXPECT_EQ(reg.law_provider("test.cone")->file, e->file);
+  EXPECT_FALSE(reg.has_model("test.cone"));  // laws and models are looked up apart
+  ConfigNode cfg = ConfigNode::table();
+  cfg.set("law", ConfigNode::string("test.cone"));
+  cfg.set("cone_deg", ConfigNode::number(30.0));
+  const auto law = reg.create_law("test.cone", ConfigView(&cfg, "attitude"), sailforce::LawContext{});
+  sailforce::AttitudeInput in;
+  in.r_gcrf_m = {7.0e6, 0.0, 0.0};
+  in.v_gcrf_mps = {0.0, 7.5e3, 0.0};
+  in.s_hat_gcrf = {1.0, 0.0, 0.0};
+  // ĥ = ẑ ⊥ ŝ = x̂: n̂ = cos 30° x̂ + sin 30° ẑ.
+  const Eigen::Vector3d n = law->rot_gcrf_from_body(in).col(2);
+  EXPECT_LT((n - Eigen::Vector3d(std::sqrt(3.0) / 2.0, 0.0, 0.5)).norm(), 1e-15) << n.transpose();
+  EXPECT_EQ(law->name(), "test.cone");
+}
+
+TEST(Loader, TwoPluginsClaimingOneLawNameInOneDirectory) {
+  const LoadEntry* first = entry_for(bad_registry(), "test_laws");
+  const LoadEntry* second = entry_for(bad_registry(), "test_zz_law_clash");
+  ASSERT_NE(first, nullptr);
+  ASSERT_NE(second, nullptr);
+  EXPECT_EQ(second->stage, LoadStage::kDuplicate);
+  EXPECT_NE(second->message.find("attitude law \"test.cone\" is already provided by " + first->file.string()),
+            std::string::npos)
+      << second->message;
+  EXPECT_NE(second->message.find("same search directory"), std::string::npos) << second->message;
+  EXPECT_EQ(bad_registry().law_provider("test.cone")->file, first->file);
+}
+
+TEST(Loader, LawEarlierInTheSearchPathWins) {
+  PluginRegistry reg;
+  const std::string dir = SAILFORCE_BAD_PLUGIN_DIR;
+  reg.load_file(dir + "/libsailforce_force_test_zz_law_clash.so", 0);
+  const LoadEntry& later = reg.load_file(dir + "/libsailforce_force_test_laws.so", 1);
+  EXPECT_EQ(later.stage, LoadStage::kDuplicate);
+  EXPECT_NE(later.message.find("earlier in the search path; this file is ignored"), std::string::npos) << later.message;
+  EXPECT_FALSE(reg.has_law("test.sun"));  // a refused file provides nothing
+}
+
+TEST(Loader, UnknownLawListsAvailableAndNearestSpelling) {
+  ConfigNode cfg = ConfigNode::table();
+  cfg.set("law", ConfigNode::string("test.cne"));
+  try {
+    (void)bad_registry().create_law("test.cne", ConfigView(&cfg, "attitude"), sailforce::LawContext{});
+    FAIL() << "no exception";
+  } catch (const ConfigError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("attitude: \"law\" = \"test.cne\": unknown attitude law; available: "), std::string::npos)
+        << msg;
+    EXPECT_NE(msg.find("did you mean \"test.cone\""), std::string::npos) << msg;
+    EXPECT_NE(msg.find("test.sun"), std::string::npos) << msg;
+  }
 }

@@ -4,6 +4,6 @@ sailforce_add_gtest(test_third_body_secular SOURCES test_third_body_secular.cpp 
 foreach(t test_third_body test_third_body_secular)
   if(TARGET ${t})
     target_compile_definitions(${t} PRIVATE SAILFORCE_TEST_PLUGIN_DIR="$<TARGET_FILE_DIR:gravity>")
-    add_dependencies(${t} gravity third_body)
+    add_dependencies(${t} gravity attitude_laws third_body)
   endif()
 endforeach()

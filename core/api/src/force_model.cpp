@@ -1,5 +1,6 @@
 // Key functions of the types that cross the plugin boundary live here, in libsailforce_force_api,
 // so their vtables and type_info exist once (exceptions from plugins are caught by type).
+#include <sailforce/attitude_law.hpp>
 #include <sailforce/config.hpp>
 #include <sailforce/diagnostics.hpp>
 #include <sailforce/force_model.hpp>
@@ -9,6 +10,9 @@ namespace sailforce {
 ForceModel::~ForceModel() = default;
 EvalNeeds ForceModel::needs() const { return EvalNeeds::kAll; }
 void ForceModel::diagnostics(const EvalContext&, DiagnosticSink&) const {}
+AttitudeLaw::~AttitudeLaw() = default;
+bool AttitudeLaw::has_switch() const { return false; }
+double AttitudeLaw::switching_function(const AttitudeInput&) const { return 1.0; }
 DiagnosticSink::~DiagnosticSink() = default;
 ConfigError::~ConfigError() = default;
 

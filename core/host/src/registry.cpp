@@ -4,20 +4,14 @@
 #include <sailforce/build_id.hpp>
 #include <sailforce/host/elf_check.hpp>
 
-#include <boost/dll/runtime_symbol_info.hpp>
 #include <boost/dll/shared_library.hpp>
 
 #include <dlfcn.h>
 
 #include <algorithm>
 #include <cctype>
-#include <cstdlib>
-#include <fstream>
 #include <set>
-
-#ifndef SAILFORCE_SOURCE_SHARE_DIR
-#define SAILFORCE_SOURCE_SHARE_DIR ""
-#endif
+#include <string_view>
 
 namespace sailforce::host {
 namespace fs = std::filesystem;
@@ -46,32 +40,10 @@ const char* to_string(LoadStage stage) {
   return "?";
 }
 
-std::string host_build_id() { return SAILFORCE_BUILD_ID; }
-
 namespace {
 
-fs::path program_dir() {
-  std::error_code ec;
-  fs::path p = boost::dll::program_location(ec);
-  return ec ? fs::path{} : p.parent_path();
-}
-
-std::vector<fs::path> split_path_list(const char* value) {
-  std::vector<fs::path> out;
-  if (!value) return out;
-  std::string s(value);
-  std::size_t start = 0;
-  while (start <= s.size()) {
-    const std::size_t end = s.find(':', start);
-    const std::string item = s.substr(start, end == std::string::npos ? std::string::npos : end - start);
-    if (!item.empty()) out.emplace_back(item);
-    if (end == std::string::npos) break;
-    start = end + 1;
-  }
-  return out;
-}
-
-bool valid_model_name(const std::string& name) {
+// Model and law names alike: what a scenario can spell unquoted in messages and file names.
+bool valid_entry_name(const std::string& name) {
   if (name.empty() || name.size() > 64) return false;
   if (!std::islower(static_cast<unsigned char>(name.front()))) return false;
   for (char c : name)
@@ -90,42 +62,38 @@ std::string hint_for_build_id(const std::string& expected, const std::string& fo
   return "";
 }
 
+// What to do about a file exporting another ABI's descriptor alias (sailforce_force_plugin_v<N>):
+// the alias names the ABI it was built for, so say which and what to do.
+std::string hint_for_other_abi(const std::vector<std::string>& aliases) {
+  static const std::string prefix = "sailforce_force_plugin_v";
+  if (aliases.size() != 1 || aliases[0].size() <= prefix.size() || aliases[0].size() > prefix.size() + 9) return "";
+  const std::string digits = aliases[0].substr(prefix.size());
+  if (digits.find_first_not_of("0123456789") != std::string::npos) return "";
+  const unsigned long abi = std::stoul(digits);
+  const std::string host = std::to_string(SAILFORCE_FORCE_PLUGIN_ABI);
+  if (abi < SAILFORCE_FORCE_PLUGIN_ABI)
+    return ": built for plugin ABI " + digits + "; this sailprop loads ABI " + host +
+           ": rebuild it against the current SDK";
+  return ": built for plugin ABI " + digits + "; this sailprop loads ABI " + host + ": use a sailprop of ABI " +
+         digits + ", or rebuild the plugin against this one's SDK";
+}
+
+constexpr std::uint32_t kMaxEntries = 4096;  // per table; a damaged count must not make us read on
+
 }  // namespace
 
-SearchPath default_search_path(const std::vector<fs::path>& extra_files, const std::vector<fs::path>& extra_dirs) {
-  SearchPath sp;
-  sp.files = extra_files;
-  sp.dirs = extra_dirs;
-  for (auto& d : split_path_list(std::getenv("SAILFORCE_PLUGIN_PATH"))) sp.dirs.push_back(d);
-  const fs::path here = program_dir();
-  if (!here.empty())
-    // The build tree mirrors the install tree, so one relative path serves both (bin/ → <libdir>/).
-    sp.dirs.push_back(here / ".." / SAILFORCE_LIBDIR / "sailforce" /
-                      ("plugins-" + std::to_string(SAILFORCE_FORCE_PLUGIN_ABI)));
-  return sp;
-}
-
-std::vector<fs::path> default_data_dirs() {
-  std::vector<fs::path> dirs = split_path_list(std::getenv("SAILFORCE_DATA_PATH"));
-  const fs::path here = program_dir();
-  std::error_code ec;
-  if (!here.empty()) {
-    const fs::path installed = here / ".." / "share" / "sailforce";
-    if (fs::is_directory(installed, ec)) dirs.push_back(fs::weakly_canonical(installed, ec));
-  }
-  const fs::path source_share = SAILFORCE_SOURCE_SHARE_DIR;
-  if (!source_share.empty() && fs::is_directory(source_share, ec)) dirs.push_back(source_share);
-  return dirs;
-}
+const char* to_string(EntryKind kind) { return kind == EntryKind::kForceModel ? "force model" : "attitude law"; }
 
 struct PluginRegistry::Impl {
-  struct Model {
-    sailforce_force_create_fn create;
+  template <class Create>
+  struct Factory {
+    Create create;
     std::shared_ptr<const boost::dll::shared_library> library;
     std::size_t entry_index;  // into report_
     int tier;
   };
-  std::map<std::string, Model> models;
+  std::map<std::string, Factory<sailforce_force_create_fn>> models;
+  std::map<std::string, Factory<sailforce_attitude_create_fn>> laws;
   std::set<fs::path> seen;
   std::vector<int> tiers;  // tier of each report entry
 };
@@ -154,6 +122,27 @@ void PluginRegistry::load(const SearchPath& path) {
     for (const auto& f : files) load_file(f, tier);
   }
 }
+
+namespace {
+
+// The names of one descriptor table into `names`; "" or why the table is refused.
+template <class Entry>
+std::string read_names(const Entry* table, std::uint32_t count, const char* what, std::vector<std::string>& names) {
+  if (table == nullptr) return "";
+  if (count > kMaxEntries)
+    return "the " + std::string(what) + " table claims " + std::to_string(count) + " entries (at most " +
+           std::to_string(kMaxEntries) + ")";
+  for (std::uint32_t i = 0; i < count; ++i) {
+    const std::string name = table[i].name ? table[i].name : "";
+    names.push_back(name);
+    if (!valid_entry_name(name) || table[i].create == nullptr)
+      return "invalid " + std::string(what) + " name \"" + name +
+             "\" (lowercase, digits, '.', '_', '-'; with a factory)";
+  }
+  return "";
+}
+
+}  // namespace
 
 const LoadEntry& PluginRegistry::load_file(const fs::path& file_in, int tier) {
   LoadEntry entry;
@@ -197,13 +186,17 @@ const LoadEntry& PluginRegistry::load_file(const fs::path& file_in, int tier) {
   }
   if (!lib->has(SAILFORCE_FORCE_PLUGIN_ALIAS_NAME)) {
     // Our own bounded reader, not boost::dll::library_info (which trusts section sizes).
+    const std::vector<std::string> aliases = exported_symbols(file, "sailforce_force_plugin_v");
     std::string found;
-    for (const auto& a : exported_symbols(file, "sailforce_force_plugin_v")) found += (found.empty() ? "" : ", ") + a;
+    for (const auto& a : aliases) found += (found.empty() ? "" : ", ") + a;
     if (found.empty()) found = "none";
     entry.expected = SAILFORCE_FORCE_PLUGIN_ALIAS_NAME;
     entry.found = found;
     std::string msg = "no entry point: expected symbol " + entry.expected + ", found " + found;
-    if (found != "none") msg += " (built for another plugin ABI)";
+    if (found != "none") {
+      const std::string hint = hint_for_other_abi(aliases);
+      msg += hint.empty() ? " (built for another plugin ABI)" : hint;
+    }
     return finish(LoadStage::kEntryPoint, msg);
   }
   const auto& info = lib->get_alias<const sailforce_force_plugin_info>(SAILFORCE_FORCE_PLUGIN_ALIAS_NAME);
@@ -231,32 +224,37 @@ const LoadEntry& PluginRegistry::load_file(const fs::path& file_in, int tier) {
   entry.plugin_name = info.plugin_name ? info.plugin_name : "";
   entry.plugin_version = info.plugin_version ? info.plugin_version : "";
   entry.build_id = info.build_id;
-  if (info.model_count == 0 || info.models == nullptr)
-    return finish(LoadStage::kModelName, "plugin provides no models");
-  for (std::uint32_t i = 0; i < info.model_count; ++i) {
-    const auto& m = info.models[i];
-    const std::string name = m.name ? m.name : "";
-    entry.models.push_back(name);
-    if (!valid_model_name(name) || m.create == nullptr)
-      return finish(LoadStage::kModelName,
-                    "invalid model name \"" + name + "\" (lowercase, digits, '.', '_', '-'; with a factory)");
-  }
-  for (const auto& name : entry.models) {
-    auto it = impl_->models.find(name);
-    if (it != impl_->models.end()) {
+  if (std::string why = read_names(info.models, info.model_count, "model", entry.models); !why.empty())
+    return finish(LoadStage::kModelName, why);
+  if (std::string why = read_names(info.laws, info.law_count, "attitude law", entry.laws); !why.empty())
+    return finish(LoadStage::kModelName, why);
+  if (entry.models.empty() && entry.laws.empty())
+    return finish(LoadStage::kModelName, "plugin provides no force models and no attitude laws");
+  // A name earlier in the search path wins; the same name twice in one directory is an error.
+  auto clash = [&](const auto& table, const std::vector<std::string>& names, const char* what) -> std::string {
+    for (const auto& name : names) {
+      auto it = table.find(name);
+      if (it == table.end()) continue;
       const LoadEntry& other = report_[it->second.entry_index];
-      const bool same_tier = it->second.tier == tier;
       entry.found = other.file.string();
-      return finish(LoadStage::kDuplicate, "model \"" + name + "\" is already provided by " + other.file.string() +
-                                               (same_tier ? " (same search directory: an error; remove one of them)"
-                                                          : " (earlier in the search path; this file is ignored)"));
+      return std::string(what) + " \"" + name + "\" is already provided by " + other.file.string() +
+             (it->second.tier == tier ? " (same search directory: an error; remove one of them)"
+                                      : " (earlier in the search path; this file is ignored)");
     }
-  }
+    return "";
+  };
+  if (std::string why = clash(impl_->models, entry.models, "model"); !why.empty())
+    return finish(LoadStage::kDuplicate, why);
+  if (std::string why = clash(impl_->laws, entry.laws, "attitude law"); !why.empty())
+    return finish(LoadStage::kDuplicate, why);
   const std::size_t index = report_.size();
-  for (std::uint32_t i = 0; i < info.model_count; ++i)
-    impl_->models[entry.models[i]] = Impl::Model{info.models[i].create, lib, index, tier};
+  for (std::size_t i = 0; i < entry.models.size(); ++i)
+    impl_->models[entry.models[i]] = {info.models[i].create, lib, index, tier};
+  for (std::size_t i = 0; i < entry.laws.size(); ++i)
+    impl_->laws[entry.laws[i]] = {info.laws[i].create, lib, index, tier};
   std::string list;
   for (const auto& n : entry.models) list += (list.empty() ? "" : ", ") + n;
+  for (const auto& n : entry.laws) list += (list.empty() ? "" : ", ") + n + " (attitude law)";
   return finish(LoadStage::kLoaded, "plugin " + entry.plugin_name + " " + entry.plugin_version + ": " + list);
 }
 
@@ -273,39 +271,71 @@ const LoadEntry* PluginRegistry::provider(const std::string& name) const {
   return it == impl_->models.end() ? nullptr : &report_[it->second.entry_index];
 }
 
-ModelPtr PluginRegistry::create(const std::string& name, const ConfigView& cfg, const PluginContext& ctx) const {
-  auto it = impl_->models.find(name);
-  if (it == impl_->models.end()) {
-    const auto names = model_names();
+std::vector<std::string> PluginRegistry::law_names() const {
+  std::vector<std::string> out;
+  for (const auto& [k, v] : impl_->laws) out.push_back(k);
+  return out;
+}
+
+bool PluginRegistry::has_law(const std::string& name) const { return impl_->laws.count(name) > 0; }
+
+const LoadEntry* PluginRegistry::law_provider(const std::string& name) const {
+  auto it = impl_->laws.find(name);
+  return it == impl_->laws.end() ? nullptr : &report_[it->second.entry_index];
+}
+
+namespace {
+
+// The parts of creating a model and a law that are the same: the unknown-name message at `key`
+// and the factory call, whose failures become ConfigErrors naming the plugin and the entry.
+template <class Ptr, class Table, class Context>
+Ptr create_entry(const Table& table, const std::vector<LoadEntry>& report, const char* what, const char* key,
+                 const std::string& name, const ConfigView& cfg, const Context& ctx) {
+  auto it = table.find(name);
+  if (it == table.end()) {
+    std::vector<std::string> names;
+    for (const auto& [n, f] : table) names.push_back(n);
     std::string list;
     for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
-    std::string rule = "unknown model; available: " + (list.empty() ? std::string("(none loaded)") : list);
+    std::string rule =
+        "unknown " + std::string(what) + "; available: " + (list.empty() ? std::string("(none loaded)") : list);
     const std::string near = nearest_spelling(name, names);
     if (!near.empty()) rule += " (did you mean \"" + near + "\"?)";
-    for (const auto& e : report_)
-      if (!e.ok() && std::find(e.models.begin(), e.models.end(), name) != e.models.end())
+    const bool law = std::string_view(key) == "law";
+    for (const auto& e : report) {
+      const auto& claimed = law ? e.laws : e.models;
+      if (!e.ok() && std::find(claimed.begin(), claimed.end(), name) != claimed.end())
         rule += "; " + e.file.string() + " would provide it but was refused (" + to_string(e.stage) + ")";
-    cfg.fail("model", rule);
+    }
+    cfg.fail(key, rule);
   }
-  const auto& m = it->second;
-  const LoadEntry& provider_entry = report_[m.entry_index];
-  ForceModel* raw = nullptr;
+  const auto& f = it->second;
+  const LoadEntry& provider = report[f.entry_index];
+  const std::string who =
+      std::string(what) + " \"" + name + "\" (plugin " + provider.plugin_name + ", " + provider.file.string() + ")";
+  typename Ptr::pointer raw = nullptr;
   try {
-    raw = m.create(cfg, ctx);
+    raw = f.create(cfg, ctx);
   } catch (const ConfigError&) {
     throw;
   } catch (const std::exception& e) {
     // fail_table(): "FILE:LINE: forces[i] (model): ..." (the table's own position, if any).
-    cfg.fail_table("model \"" + name + "\" (plugin " + provider_entry.plugin_name + ", " +
-                   provider_entry.file.string() + ") failed to initialise: " + e.what());
+    cfg.fail_table(who + " failed to initialise: " + e.what());
   } catch (...) {
-    cfg.fail_table("model \"" + name + "\" (plugin " + provider_entry.plugin_name + ", " +
-                   provider_entry.file.string() + ") failed to initialise with an unknown (non-std) exception");
+    cfg.fail_table(who + " failed to initialise with an unknown (non-std) exception");
   }
-  if (!raw)
-    cfg.fail_table("model \"" + name + "\" (plugin " + provider_entry.plugin_name + ", " +
-                   provider_entry.file.string() + ") factory returned null");
-  return ModelPtr(raw, LibraryHoldingDeleter{m.library});
+  if (!raw) cfg.fail_table(who + " factory returned null");
+  return Ptr(raw, LibraryHoldingDeleter{f.library});
+}
+
+}  // namespace
+
+ModelPtr PluginRegistry::create(const std::string& name, const ConfigView& cfg, const PluginContext& ctx) const {
+  return create_entry<ModelPtr>(impl_->models, report_, "model", "model", name, cfg, ctx);
+}
+
+LawPtr PluginRegistry::create_law(const std::string& name, const ConfigView& cfg, const LawContext& ctx) const {
+  return create_entry<LawPtr>(impl_->laws, report_, "attitude law", "law", name, cfg, ctx);
 }
 
 }  // namespace sailforce::host

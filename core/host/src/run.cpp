@@ -54,8 +54,7 @@ ComposedModels compose(const Scenario& sc, const PluginRegistry& registry, const
     }
     out.forces.push_back(std::move(term));
   }
-  out.law = builtin_attitude_laws().create(sc.attitude(), sc.spacecraft(),
-                                           AttitudeRunInfo{sc.t0_tt_s, sc.propagation.duration_s});
+  out.law = create_attitude_law(sc, registry, log, data_dirs);
   // Unknown keys: the host's own plus those a composed model read, even if no radiation model reads them.
   check_spacecraft_keys(sc.spacecraft(), spacecraft_reads.keys());
   return out;

@@ -3,30 +3,39 @@
  *
  * Standard layout; abi_version and info_size come first and never move. The host reads no field
  * before the check guarding it: alias present, abi_version, info_size, build_id (string equality),
- * model names, and only then create. Bump SAILFORCE_FORCE_PLUGIN_ABI (top-level CMakeLists.txt,
- * the one place) when this struct or the factory signature changes; bump
- * SAILFORCE_FORCE_API_REVISION (below) when EvalContext, PluginContext, ConfigView, ConfigNode,
- * DiagnosticSink or ForceModel's virtual functions change. */
+ * entry names, and only then create. Bump SAILFORCE_FORCE_PLUGIN_ABI (top-level CMakeLists.txt,
+ * the one place) when this struct or a factory signature changes; bump
+ * SAILFORCE_FORCE_API_REVISION (below) when EvalContext, PluginContext, LawContext, ConfigView,
+ * ConfigNode, DiagnosticSink, AttitudeInput or the virtual functions of ForceModel or AttitudeLaw
+ * change.
+ *
+ * ABI 2 added the attitude-law table (laws, law_count): a plugin provides force models, attitude
+ * laws or both. ABI 1 had the model table only. */
 
 #include <stdint.h>
 
 /* The revision of the C++ types behind the descriptor (EvalContext, ForceModel, PluginContext,
- * ConfigView, DiagnosticSink) within one ABI major. It enters SAILFORCE_BUILD_ID, so a plugin
- * built against another revision is refused at load time ("build id mismatch") while the plugin
- * directory (plugins-<abi>) stays. Bump it when one of those types changes layout or virtuals.
- * 2: ForceModel::needs(), EvalNeeds, EvalContext::s_hat_gcrf. */
+ * ConfigView, DiagnosticSink, AttitudeLaw, AttitudeInput, LawContext) within one ABI major. It
+ * enters SAILFORCE_BUILD_ID, so a plugin built against another revision is refused at load time
+ * ("build id mismatch") while the plugin directory (plugins-<abi>) stays. Bump it when one of those
+ * types changes layout or virtuals. 2: ForceModel::needs(), EvalNeeds, EvalContext::s_hat_gcrf. */
 #define SAILFORCE_FORCE_API_REVISION 2
 
 #ifdef __cplusplus
 namespace sailforce {
 class ForceModel;
+class AttitudeLaw;
 class ConfigView;
 struct PluginContext;
+struct LawContext;
 }  // namespace sailforce
 typedef sailforce::ForceModel* (*sailforce_force_create_fn)(const sailforce::ConfigView&,
                                                             const sailforce::PluginContext&);
+typedef sailforce::AttitudeLaw* (*sailforce_attitude_create_fn)(const sailforce::ConfigView&,
+                                                                const sailforce::LawContext&);
 #else
 typedef void* (*sailforce_force_create_fn)(const void*, const void*);
+typedef void* (*sailforce_attitude_create_fn)(const void*, const void*);
 #endif
 
 /* One model a plugin provides: its scenario name (lowercase, dotted) and its factory. */
@@ -35,7 +44,13 @@ struct sailforce_force_model_entry {
   sailforce_force_create_fn create;
 };
 
-/* The descriptor each plugin exports. */
+/* One attitude law a plugin provides: its `[attitude] law` name and its factory. */
+struct sailforce_attitude_law_entry {
+  const char* name;
+  sailforce_attitude_create_fn create;
+};
+
+/* The descriptor each plugin exports. Either table may be empty (count 0), not both. */
 struct sailforce_force_plugin_info {
   uint32_t abi_version; /* SAILFORCE_FORCE_PLUGIN_ABI the plugin was built against */
   uint32_t info_size;   /* sizeof(struct sailforce_force_plugin_info) in the plugin */
@@ -44,6 +59,8 @@ struct sailforce_force_plugin_info {
   const char* plugin_version;
   const struct sailforce_force_model_entry* models;
   uint32_t model_count;
+  const struct sailforce_attitude_law_entry* laws;
+  uint32_t law_count;
 };
 
 #define SAILFORCE_PP_CAT_(a, b) a##b

@@ -23,7 +23,7 @@ namespace sailforce::host {
 /// The scenario's models and law, created through the registry.
 struct ComposedModels {
   std::vector<ForceTerm> forces;
-  std::unique_ptr<AttitudeLaw> law;
+  LawPtr law;
 };
 
 /// Creates every [[forces]] model and the attitude law. Throws ConfigError naming the key.

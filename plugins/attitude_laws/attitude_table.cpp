@@ -1,4 +1,4 @@
-#include <sailforce/host/attitude_table.hpp>
+#include "attitude_table.hpp"
 
 #include <sailforce/astro/time.hpp>
 #include <sailforce/constants.hpp>
@@ -10,7 +10,7 @@
 #include <cmath>
 #include <string_view>
 
-namespace sailforce::host {
+namespace sailforce::attitude_laws {
 namespace fs = std::filesystem;
 
 namespace {
@@ -147,4 +147,4 @@ AttitudeTable read_attitude_table(const fs::path& file, double epoch_tt_s) {
   return tab;
 }
 
-}  // namespace sailforce::host
+}  // namespace sailforce::attitude_laws

@@ -1,8 +1,11 @@
 // The `table` attitude law: file validation (every error names FILE:LINE),
 // interpolation against hand values, and agreement with the fixed laws for
-// constant tables.
+// constant tables. The reader is called directly; the laws are created through
+// the shipped attitude_laws plugin, as a scenario creates them.
 #include <sailforce/host/attitude.hpp>
-#include <sailforce/host/attitude_table.hpp>
+#include <sailforce/host/registry.hpp>
+
+#include "attitude_table.hpp"
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -18,8 +21,8 @@ namespace fs = std::filesystem;
 using sailforce::ConfigError;
 using sailforce::ConfigNode;
 using sailforce::ConfigView;
-using sailforce::host::AttitudeTable;
-using sailforce::host::read_attitude_table;
+using sailforce::attitude_laws::AttitudeTable;
+using sailforce::attitude_laws::read_attitude_table;
 
 constexpr double kDeg = 3.14159265358979323846 / 180.0;
 
@@ -128,9 +131,14 @@ sailforce::host::AttitudeInput input() {
   return in;
 }
 
-std::unique_ptr<sailforce::host::AttitudeLaw> law(ConfigNode& cfg, double duration_s) {
-  return sailforce::host::builtin_attitude_laws().create(ConfigView(&cfg, "attitude"), ConfigView(),
-                                                         {1000.0, duration_s});
+sailforce::host::LawPtr law(ConfigNode& cfg, double duration_s) {
+  static sailforce::host::PluginRegistry reg;
+  if (!reg.has_law("table")) reg.load_file(SAILFORCE_ATTITUDE_LAWS_PLUGIN);
+  sailforce::LawContext ctx;
+  ctx.t0_tt_s = 1000.0;
+  ctx.duration_s = duration_s;
+  const ConfigView view(&cfg, "attitude");
+  return reg.create_law(view.text("law"), view, ctx);
 }
 
 }  // namespace

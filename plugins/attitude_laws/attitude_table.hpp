@@ -1,18 +1,17 @@
 #pragma once
 /// \file
-/// The `table` attitude law's data: a sail attitude profile from a CSV file
-/// (e.g. the output of an external trajectory optimiser), read once, validated,
-/// and interpolated in time.
+/// The `table` attitude law's data: a sail attitude profile from a CSV file (e.g. the output of an
+/// external trajectory optimiser), read once through the io layer's bounded regular-file reader,
+/// validated, and interpolated in time.
 ///
-/// File format (header row required, `#` starts a comment line, blank lines
-/// skipped):
-///   t_s,cone_deg,clock_deg          seconds from the scenario epoch;
-///   cone/clock angles epoch_utc,cone_deg,clock_deg    ISO 8601 UTC instants
-///   instead of t_s t_s,nx,ny,nz                    the sail normal in GCRF
-///   (any length > 0; normalised)
-/// Cone and clock follow the `fixed-pitch` law: the cone from the sunlight
-/// direction ŝ, the clock about ŝ from the projection of the orbit normal ĥ
-/// onto the plane ⊥ ŝ.
+/// File format (header row required, `#` starts a comment line, blank lines skipped):
+///
+///     t_s,cone_deg,clock_deg        seconds from the scenario epoch; cone and clock angles
+///     epoch_utc,cone_deg,clock_deg  ISO 8601 UTC instants instead of t_s
+///     t_s,nx,ny,nz                  the sail normal in GCRF (any length > 0; normalised)
+///
+/// Cone and clock follow the `fixed-pitch` law: the cone from the sunlight direction ŝ, the clock
+/// about ŝ from the projection of the orbit normal ĥ onto the plane ⊥ ŝ.
 
 #include <sailforce/config.hpp>
 
@@ -22,7 +21,7 @@
 #include <string>
 #include <vector>
 
-namespace sailforce::host {
+namespace sailforce::attitude_laws {
 
 struct AttitudeTable {
   enum class Kind { kConeClock, kNormalGcrf };
@@ -47,4 +46,4 @@ struct AttitudeTable {
 /// since J2000 of the scenario epoch).
 AttitudeTable read_attitude_table(const std::filesystem::path& file, double epoch_tt_s);
 
-}  // namespace sailforce::host
+}  // namespace sailforce::attitude_laws

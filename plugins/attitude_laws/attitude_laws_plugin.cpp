@@ -1,0 +1,188 @@
+// The shipped attitude (steering) laws as a plugin: fixed-inertial, sun-pointing, fixed-pitch, the
+// locally optimal orbit-raising and inclination-change laws, and table. The math is in
+// core/steering (sailforce/steering/attitude.hpp), the table file's reader in attitude_table.hpp;
+// the classes here read their `[attitude]` keys and call them.
+#include <sailforce/plugin.hpp>
+
+#include <sailforce/constants.hpp>
+#include <sailforce/radiation/optics.hpp>
+#include <sailforce/steering/attitude.hpp>
+#include <sailforce/steering/cone_angle.hpp>
+
+#include "attitude_table.hpp"
+
+#include <Eigen/Geometry>
+
+#include <cfloat>
+#include <cmath>
+#include <filesystem>
+#include <string>
+
+namespace sailforce::attitude_laws {
+namespace {
+
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+
+Matrix3d frame_for(const Vector3d& n_hat, const AttitudeInput& in) {
+  return steering::rotation_from_normal(n_hat, in.r_gcrf_m);
+}
+
+/// The unit vector along `key` (three components of any scale). Scaled by the largest |component|
+/// first: [1e200, 0, 0] would overflow |n|² to inf (and normalise to a zero normal, silently no
+/// SRP) and [1e-200, 0, 0] would underflow it to 0. Zero, non-finite and subnormal-only vectors
+/// have no reliable direction and are refused.
+Vector3d unit_vector(const ConfigView& cfg, std::string_view key) {
+  const Vector3d v = cfg.vector3(key);  // three finite numbers
+  const double scale = v.cwiseAbs().maxCoeff();
+  if (!std::isfinite(scale)) cfg.fail(key, "must be a finite vector");
+  if (scale == 0.0) cfg.fail(key, "must be a non-zero vector (GCRF components)");
+  if (scale < DBL_MIN)
+    cfg.fail(key, "must have a component of magnitude >= 2.2e-308 (subnormal components give no reliable direction)");
+  const Vector3d u = (v / scale).normalized();  // |v / scale| in [1, sqrt(3)]
+  if (!u.allFinite() || std::abs(u.norm() - 1.0) > 1e-12) cfg.fail(key, "has no direction that can be normalised");
+  return u;
+}
+
+/// n̂ fixed in GCRF.
+class FixedInertial final : public AttitudeLaw {
+ public:
+  FixedInertial(const ConfigView& cfg, const LawContext&) {
+    cfg.allow_only({"law", "normal"});
+    n_hat_ = unit_vector(cfg, "normal");
+  }
+  Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const override { return frame_for(n_hat_, in); }
+  std::string name() const override { return "fixed-inertial"; }
+
+ private:
+  Vector3d n_hat_;
+};
+
+/// n̂ = ŝ: the sail faces the Sun (pitch 0).
+class SunPointing final : public AttitudeLaw {
+ public:
+  SunPointing(const ConfigView& cfg, const LawContext&) { cfg.allow_only({"law"}); }
+  Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const override { return frame_for(in.s_hat_gcrf, in); }
+  std::string name() const override { return "sun-pointing"; }
+};
+
+/// Cone angle from the Sun line and clock angle about it, measured from the projection of the
+/// orbit normal ĥ onto the plane ⊥ ŝ (steering::normal_from_cone_clock).
+class FixedPitch final : public AttitudeLaw {
+ public:
+  FixedPitch(const ConfigView& cfg, const LawContext&) {
+    cfg.allow_only({"law", "cone_deg", "clock_deg"});
+    const double cone = cfg.number("cone_deg");
+    cfg.require(cone >= 0.0 && cone <= 90.0, "cone_deg", "must be in [0, 90] (the front faces the Sun)");
+    cone_rad_ = cone * kDegToRad;
+    clock_rad_ = cfg.number_or("clock_deg", 0.0) * kDegToRad;
+  }
+  Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const override {
+    const Vector3d h = in.r_gcrf_m.cross(in.v_gcrf_mps).normalized();
+    return frame_for(steering::normal_from_cone_clock(in.s_hat_gcrf, h, cone_rad_, clock_rad_), in);
+  }
+  std::string name() const override { return "fixed-pitch"; }
+
+ private:
+  double cone_rad_ = 0.0, clock_rad_ = 0.0;
+};
+
+/// Shared part of the locally optimal laws: maximise the SRP component along a target q̂
+/// (model.md §9). The optical sail uses the spacecraft's optics; `optimizer = "ideal"` uses the
+/// closed form of the ideal sail.
+class LocallyOptimal : public AttitudeLaw {
+ public:
+  LocallyOptimal(const ConfigView& cfg, const ConfigView& spacecraft, std::initializer_list<std::string_view> extra)
+      : optimizer_(radiation::parse_optical_sail(spacecraft)) {
+    std::vector<std::string> keys = {"law", "optimizer"};
+    for (auto k : extra) keys.emplace_back(k);
+    cfg.allow_only(keys);
+    ideal_ = cfg.choice("optimizer", {"optical", "ideal"}, "optical") == "ideal";
+  }
+
+ protected:
+  Matrix3d steer(const Vector3d& q_hat, const AttitudeInput& in) const {
+    const Vector3d n = ideal_ ? steering::optimal_normal_ideal(in.s_hat_gcrf, q_hat)
+                              : steering::optimal_normal_optical(optimizer_, in.s_hat_gcrf, q_hat);
+    return frame_for(n, in);
+  }
+
+ private:
+  steering::OpticalConeAngleOptimizer optimizer_;
+  bool ideal_ = false;
+};
+
+/// Maximise dE/dt: q̂ = v̂.
+class OrbitRaising final : public LocallyOptimal {
+ public:
+  OrbitRaising(const ConfigView& cfg, const LawContext& ctx) : LocallyOptimal(cfg, ctx.spacecraft, {}) {}
+  Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const override {
+    return steer(steering::orbit_raising_target(in.r_gcrf_m, in.v_gcrf_mps), in);
+  }
+  std::string name() const override { return "orbit-raising"; }
+};
+
+/// Maximise |di/dt|: q̂ = ±sign(cos u) ĥ; switches at cos u = 0 (an event when switch_events).
+class InclinationChange final : public LocallyOptimal {
+ public:
+  InclinationChange(const ConfigView& cfg, const LawContext& ctx) : LocallyOptimal(cfg, ctx.spacecraft, {"direction"}) {
+    increase_ = cfg.choice("direction", {"increase", "decrease"}, "increase") == "increase";
+  }
+  Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const override {
+    const Vector3d h = in.r_gcrf_m.cross(in.v_gcrf_mps).normalized();
+    const int branch = in.branch != 0 ? in.branch : (switching_function(in) > 0.0 ? 1 : -1);
+    const Vector3d q = (increase_ ? 1.0 : -1.0) * branch * h;
+    return steer(q, in);
+  }
+  bool has_switch() const override { return true; }
+  double switching_function(const AttitudeInput& in) const override {
+    return steering::cos_argument_of_latitude(in.r_gcrf_m, in.v_gcrf_mps);
+  }
+  std::string name() const override { return "inclination-change"; }
+
+ private:
+  bool increase_ = true;
+};
+
+/// The attitude from a table file (attitude_table.hpp): cone/clock in the fixed-pitch convention or
+/// a GCRF normal, interpolated in time. The table must cover the whole run.
+class Table final : public AttitudeLaw {
+ public:
+  Table(const ConfigView& cfg, const LawContext& run) : t0_tt_s_(run.t0_tt_s) {
+    cfg.allow_only({"law", "file", "interpolation"});
+    std::filesystem::path file = cfg.text("file");
+    const std::filesystem::path scenario = cfg.position().file;
+    if (file.is_relative() && !scenario.empty()) file = scenario.parent_path() / file;
+    table_ = read_attitude_table(file, run.t0_tt_s);
+    table_.interpolation = cfg.choice("interpolation", {"linear", "previous"}, "linear") == "previous"
+                               ? AttitudeTable::Interpolation::kPrevious
+                               : AttitudeTable::Interpolation::kLinear;
+    const double first = table_.t_s.front(), last = table_.t_s.back();
+    cfg.require(first <= 0.0 && last >= run.duration_s, "file",
+                "the table covers t = [" + std::to_string(first) + ", " + std::to_string(last) +
+                    "] s from the epoch, but the run needs [0, " + std::to_string(run.duration_s) + "] s");
+  }
+  Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const override {
+    const Vector3d v = table_.at(in.t_tt_s - t0_tt_s_);
+    if (table_.kind == AttitudeTable::Kind::kNormalGcrf) return frame_for(v, in);
+    const Vector3d h = in.r_gcrf_m.cross(in.v_gcrf_mps).normalized();
+    return frame_for(steering::normal_from_cone_clock(in.s_hat_gcrf, h, v.x(), v.y()), in);
+  }
+  std::string name() const override { return "table"; }
+
+ private:
+  double t0_tt_s_;
+  AttitudeTable table_;
+};
+
+}  // namespace
+}  // namespace sailforce::attitude_laws
+
+// The scenario names are those of share/scenarios/README.md `[attitude] law`.
+SAILFORCE_FORCE_PLUGIN("attitude_laws", "1.0.0",
+                       sailforce::law_entry<sailforce::attitude_laws::FixedInertial>("fixed-inertial"),
+                       sailforce::law_entry<sailforce::attitude_laws::SunPointing>("sun-pointing"),
+                       sailforce::law_entry<sailforce::attitude_laws::FixedPitch>("fixed-pitch"),
+                       sailforce::law_entry<sailforce::attitude_laws::OrbitRaising>("orbit-raising"),
+                       sailforce::law_entry<sailforce::attitude_laws::InclinationChange>("inclination-change"),
+                       sailforce::law_entry<sailforce::attitude_laws::Table>("table"))
