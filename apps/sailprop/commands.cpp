@@ -34,6 +34,14 @@ void load_plugins(const GlobalOptions& g, PluginRegistry& reg) {
   }
 }
 
+// Every entry of a load-report line with its kind, models first (the descriptor's order in each).
+nlohmann::json entries_json(const LoadEntry& e) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& m : e.models) out.push_back({{"name", m}, {"kind", to_string(EntryKind::kForceModel)}});
+  for (const auto& l : e.laws) out.push_back({{"name", l}, {"kind", to_string(EntryKind::kAttitudeLaw)}});
+  return out;
+}
+
 class JsonSink final : public DiagnosticSink {
  public:
   explicit JsonSink(nlohmann::json& j) : j_(j) {}
@@ -176,6 +184,8 @@ int cmd_plugins(const GlobalOptions& g, bool json) {
                               {"version", e.plugin_version},
                               {"abi_version", SAILFORCE_FORCE_PLUGIN_ABI},
                               {"models", e.models},
+                              {"laws", e.laws},
+                              {"entries", entries_json(e)},
                               {"expected", e.expected},
                               {"found", e.found},
                               {"message", e.message}});
@@ -187,10 +197,18 @@ int cmd_plugins(const GlobalOptions& g, bool json) {
   for (const auto& d : sp.dirs) std::printf("  %s\n", d.string().c_str());
   for (const auto& e : reg.report()) {
     if (e.ok()) {
-      std::string list;
-      for (const auto& m : e.models) list += (list.empty() ? "" : ", ") + m;
-      std::printf("loaded   %-22s %-8s ABI %d  models: %s\n          %s\n", e.plugin_name.c_str(),
-                  e.plugin_version.c_str(), SAILFORCE_FORCE_PLUGIN_ABI, list.c_str(), e.file.string().c_str());
+      // One line per kind of entry the file provides, each list under its kind.
+      std::string kinds;
+      auto add = [&](const std::vector<std::string>& names, EntryKind kind) {
+        if (names.empty()) return;
+        std::string list;
+        for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+        kinds += std::string(kinds.empty() ? "" : "\n" + std::string(48, ' ')) + to_string(kind) + "s: " + list;
+      };
+      add(e.models, EntryKind::kForceModel);
+      add(e.laws, EntryKind::kAttitudeLaw);
+      std::printf("loaded   %-22s %-8s ABI %d  %s\n          %s\n", e.plugin_name.c_str(), e.plugin_version.c_str(),
+                  SAILFORCE_FORCE_PLUGIN_ABI, kinds.c_str(), e.file.string().c_str());
     } else {
       std::printf("refused  %s\n", e.message.c_str());
     }

@@ -83,7 +83,9 @@ class PluginFile:
     plugin: str
     version: str
     abi_version: int
-    models: list
+    models: list  # force-model names
+    laws: list  # attitude-law names
+    entries: list  # {"name", "kind": "force model" | "attitude law"} for each of both
     expected: str
     found: str
     message: str
@@ -112,6 +114,11 @@ class PluginReport:
     def models(self):
         """model name -> file that provides it"""
         return {m: f.file for f in self.loaded for m in f.models}
+
+    @property
+    def laws(self):
+        """attitude-law name -> file that provides it"""
+        return {law: f.file for f in self.loaded for law in f.laws}
 
 
 def _column(values):

@@ -226,6 +226,11 @@ py::dict plugins(const SearchDirs& dirs) {
     f["version"] = e.plugin_version;
     f["abi_version"] = SAILFORCE_FORCE_PLUGIN_ABI;
     f["models"] = e.models;
+    f["laws"] = e.laws;
+    py::list entries;  // every entry with its kind, models first (as the CLI's "entries")
+    for (const auto& m : e.models) entries.append(py::dict(py::arg("name") = m, py::arg("kind") = "force model"));
+    for (const auto& l : e.laws) entries.append(py::dict(py::arg("name") = l, py::arg("kind") = "attitude law"));
+    f["entries"] = entries;
     f["expected"] = e.expected;
     f["found"] = e.found;
     f["message"] = e.message;

@@ -5,7 +5,20 @@ import numpy as np
 import sailforce
 from conftest import sailprop_json
 
-FIELDS = ("file", "status", "stage", "plugin", "version", "abi_version", "models", "expected", "found", "message")
+FIELDS = (
+    "file",
+    "status",
+    "stage",
+    "plugin",
+    "version",
+    "abi_version",
+    "models",
+    "laws",
+    "entries",
+    "expected",
+    "found",
+    "message",
+)
 
 
 def test_the_load_report_equals_the_clis():
@@ -19,6 +32,13 @@ def test_the_load_report_equals_the_clis():
         report.models
     )
     assert report.refused == []
+    # The shipped steering laws come from a plugin too, each entry with its kind.
+    assert {"fixed-inertial", "sun-pointing", "fixed-pitch", "orbit-raising", "inclination-change", "table"} <= set(
+        report.laws
+    )
+    laws_file = next(f for f in report.loaded if f.laws)
+    assert {e["kind"] for e in laws_file.entries} == {"attitude law"}
+    assert all(e["kind"] == "force model" for f in report.loaded for e in f.entries if e["name"] in f.models)
 
 
 def test_a_junk_plugin_is_reported_not_fatal(tmp_path, scenario_file):
