@@ -2,9 +2,13 @@
 # CI stage (run by .ci/run when present): the third-party plugin SDK end to end.
 #  1. builds sailforce (reuses the configured build dir, else runs scripts/setup.sh);
 #  2. installs it into a fresh temporary prefix and checks the installed layout;
-#  3. configures, builds and tests examples/third-party-plugin against that prefix only;
-#  4. runs the installed sailprop on the example's scenario with and without drag.exponential and
-#     checks summary.json: the model was loaded from the example's build, and drag lowered the orbit.
+#  3. configures, builds and tests examples/third-party-plugin (a force model) and
+#     examples/third-party-law (an attitude law) against that prefix only;
+#  4. runs the installed sailprop on the force example's scenario with and without drag.exponential
+#     and checks summary.json: the model was loaded from the example's build, and drag lowered the
+#     orbit; then on the law example's scenario with user.cone-clock and with the shipped
+#     fixed-pitch law at the same angles: the law was loaded from the example's build, and the two
+#     runs end in the same state.
 #   BUILD_DIR=build-x scripts/test-sdk.sh   another sailforce build directory (default build/)
 #   KEEP=1 scripts/test-sdk.sh              keep the temporary directory even on success
 #   SKIP_BUILD=1 scripts/test-sdk.sh        install the build dir as it is (already built by hand)
@@ -14,6 +18,7 @@ cd "$(dirname "$0")/.."
 ROOT="$PWD"
 BUILD_DIR="${BUILD_DIR:-build}"
 EXAMPLE="$ROOT/examples/third-party-plugin"
+LAW_EXAMPLE="$ROOT/examples/third-party-law"
 start=$SECONDS
 
 say() { echo "test-sdk: $*"; }
@@ -65,7 +70,8 @@ for f in bin/sailprop lib/libsailforce_force_api.so "lib/libsailforce_force_api.
   lib/cmake/sailforce/sailforceConfigVersion.cmake lib/cmake/sailforce/sailforceTargets.cmake \
   lib/cmake/sailforce/SailforceForcePlugin.cmake include/sailforce/plugin.hpp \
   include/sailforce/force_api_export.h include/sailforce/build_id.hpp \
-  "lib/sailforce/plugins-$ABI/libsailforce_force_gravity.so" share/sailforce/scenarios/two-body-leo.toml; do
+  "lib/sailforce/plugins-$ABI/libsailforce_force_gravity.so" "lib/sailforce/plugins-$ABI/libsailforce_force_attitude_laws.so" \
+  include/sailforce/attitude_law.hpp share/sailforce/scenarios/two-body-leo.toml; do
   [[ -e "$PREFIX/$f" ]] || fail "installed tree lacks $f"
 done
 for f in share/doc/sailforce/LICENSE share/doc/sailforce/README.md share/doc/sailforce/writing-a-plugin.md \
@@ -86,32 +92,40 @@ api_lib="$(ldd "$PREFIX/bin/sailprop" | awk '/libsailforce_force_api/ {print $3}
 [[ "$(realpath "$api_lib")" == "$(realpath "$PREFIX/lib")"/* ]] ||
   fail "installed sailprop resolves libsailforce_force_api to '$api_lib', not into $PREFIX/lib"
 
-# --- 3. the example, against the installed prefix only ------------------------------------------------
+# --- 3. the examples, against the installed prefix only ------------------------------------------------
+# build_example SOURCE BUILD LABEL: configure, build and test one example against $PREFIX alone.
+build_example() {
+  local src="$1" build="$2" label="$3"
+  say "configuring $label against the installed prefix"
+  cmake -S "$src" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$PREFIX" \
+    -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF -DCMAKE_EXPORT_COMPILE_COMMANDS=ON >"$build.configure.log" 2>&1 || {
+    cat "$build.configure.log" >&2
+    fail "configuring $label failed"
+  }
+  local found_dir
+  found_dir="$(sed -n 's/^sailforce_DIR:PATH=//p' "$build/CMakeCache.txt")"
+  [[ "$(realpath "$found_dir")" == "$(realpath "$PREFIX/lib/cmake/sailforce")" ]] ||
+    fail "$label found sailforce in '$found_dir', not in the fresh prefix"
+  say "building $label"
+  cmake --build "$build" -j"$(nproc)" >"$build.build.log" 2>&1 || {
+    cat "$build.build.log" >&2
+    fail "building $label failed"
+  }
+  # Only installed headers: no include path may point into the sailforce sources or build tree.
+  if grep -q -e "$ROOT/core" -e "$ROOT/$BUILD_DIR" "$build/compile_commands.json"; then
+    fail "$label compiles with include paths into the sailforce tree (compile_commands.json)"
+  fi
+  say "running the tests of $label"
+  ctest --test-dir "$build" --output-on-failure -j"$(nproc)" >"$build.ctest.log" 2>&1 || {
+    cat "$build.ctest.log" >&2
+    fail "the tests of $label failed"
+  }
+  tail -n 3 "$build.ctest.log" | sed 's/^/  /'
+}
 EX_BUILD="$WORK/example-build"
-say "configuring examples/third-party-plugin against the installed prefix"
-cmake -S "$EXAMPLE" -B "$EX_BUILD" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$PREFIX" \
-  -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF -DCMAKE_EXPORT_COMPILE_COMMANDS=ON >"$WORK/example-configure.log" 2>&1 || {
-  cat "$WORK/example-configure.log" >&2
-  fail "configuring the example failed"
-}
-found_dir="$(sed -n 's/^sailforce_DIR:PATH=//p' "$EX_BUILD/CMakeCache.txt")"
-[[ "$(realpath "$found_dir")" == "$(realpath "$PREFIX/lib/cmake/sailforce")" ]] ||
-  fail "the example found sailforce in '$found_dir', not in the fresh prefix"
-say "building the example"
-cmake --build "$EX_BUILD" -j"$(nproc)" >"$WORK/example-build.log" 2>&1 || {
-  cat "$WORK/example-build.log" >&2
-  fail "building the example failed"
-}
-# Only installed headers: no include path may point into the sailforce sources or build tree.
-if grep -q -e "$ROOT/core" -e "$ROOT/$BUILD_DIR" "$EX_BUILD/compile_commands.json"; then
-  fail "the example compiles with include paths into the sailforce tree (compile_commands.json)"
-fi
-say "running the example's tests"
-ctest --test-dir "$EX_BUILD" --output-on-failure -j"$(nproc)" >"$WORK/example-ctest.log" 2>&1 || {
-  cat "$WORK/example-ctest.log" >&2
-  fail "the example's tests failed"
-}
-tail -n 3 "$WORK/example-ctest.log" | sed 's/^/  /'
+LAW_BUILD="$WORK/law-example-build"
+build_example "$EXAMPLE" "$EX_BUILD" "examples/third-party-plugin"
+build_example "$LAW_EXAMPLE" "$LAW_BUILD" "examples/third-party-law"
 
 PLUGIN_DIR="$EX_BUILD/lib/sailforce/plugins-$ABI"
 PLUGIN="$PLUGIN_DIR/libsailforce_force_drag_exponential.so"
@@ -122,31 +136,36 @@ nm -D --defined-only "$PLUGIN" | grep -q " sailforce_force_plugin_v$ABI\$" ||
 if nm -D --defined-only -C "$PLUGIN" | grep -q "drag_exponential::"; then
   fail "$PLUGIN exports symbols of namespace drag_exponential (visibility not hidden)"
 fi
+LAW_PLUGIN_DIR="$LAW_BUILD/lib/sailforce/plugins-$ABI"
+LAW_PLUGIN="$LAW_PLUGIN_DIR/libsailforce_force_cone_clock.so"
+[[ -f "$LAW_PLUGIN" ]] || fail "no $LAW_PLUGIN"
+nm -D --defined-only "$LAW_PLUGIN" | grep -q " sailforce_force_plugin_v$ABI\$" ||
+  fail "$LAW_PLUGIN does not export sailforce_force_plugin_v$ABI"
 
-# --- 4. the installed sailprop with the example's plugin -------------------------------------------------
+# --- 4. the installed sailprop with the examples' plugins ------------------------------------------------
 SAILPROP="$PREFIX/bin/sailprop"
 cd "$WORK"  # sailprop writes results/ relative to the working directory by default
-SAILFORCE_PLUGIN_PATH="$PLUGIN_DIR" "$SAILPROP" plugins --json >"$WORK/plugins.json" ||
+SAILFORCE_PLUGIN_PATH="$PLUGIN_DIR:$LAW_PLUGIN_DIR" "$SAILPROP" plugins --json >"$WORK/plugins.json" ||
   fail "sailprop plugins failed"
-say "sailprop run leo-drag.toml (gravity + drag.exponential)"
-SAILFORCE_PLUGIN_PATH="$PLUGIN_DIR" "$SAILPROP" run "$EXAMPLE/scenario/leo-drag.toml" -o "$WORK/run-drag" \
-  >"$WORK/run-drag.log" 2>&1 || {
-  cat "$WORK/run-drag.log" >&2
-  fail "sailprop run leo-drag.toml failed"
+# run_case PLUGIN_PATH SCENARIO OUT WHAT: the installed sailprop on one scenario, its log shown.
+run_case() {
+  local path="$1" scenario="$2" out="$3" what="$4"
+  say "sailprop run $(basename "$scenario") ($what)"
+  SAILFORCE_PLUGIN_PATH="$path" "$SAILPROP" run "$scenario" -o "$WORK/$out" >"$WORK/$out.log" 2>&1 || {
+    cat "$WORK/$out.log" >&2
+    fail "sailprop run $(basename "$scenario") failed"
+  }
+  sed 's/^/  /' "$WORK/$out.log"
 }
-sed 's/^/  /' "$WORK/run-drag.log"
-say "sailprop run leo-gravity-only.toml (the reference without drag)"
-SAILFORCE_PLUGIN_PATH="$PLUGIN_DIR" "$SAILPROP" run "$EXAMPLE/scenario/leo-gravity-only.toml" \
-  -o "$WORK/run-nodrag" >"$WORK/run-nodrag.log" 2>&1 || {
-  cat "$WORK/run-nodrag.log" >&2
-  fail "sailprop run leo-gravity-only.toml failed"
-}
-sed 's/^/  /' "$WORK/run-nodrag.log"
+run_case "$PLUGIN_DIR" "$EXAMPLE/scenario/leo-drag.toml" run-drag "gravity + drag.exponential"
+run_case "$PLUGIN_DIR" "$EXAMPLE/scenario/leo-gravity-only.toml" run-nodrag "the reference without drag"
+run_case "$LAW_PLUGIN_DIR" "$LAW_EXAMPLE/scenario/leo-cone-clock.toml" run-cone-clock "steered by user.cone-clock"
+run_case "$LAW_PLUGIN_DIR" "$LAW_EXAMPLE/scenario/leo-fixed-pitch.toml" run-fixed-pitch "the shipped fixed-pitch"
 
-python3 - "$WORK" "$PREFIX" "$PLUGIN" <<'EOF' || fail "summary.json checks failed (above)"
+python3 - "$WORK" "$PREFIX" "$PLUGIN" "$LAW_PLUGIN" <<'EOF' || fail "summary.json checks failed (above)"
 import json, os, sys
 
-work, prefix, plugin = sys.argv[1:4]
+work, prefix, plugin, law_plugin = sys.argv[1:5]
 errors = []
 
 def load(path):
@@ -196,10 +215,40 @@ if not h1 < h0:
 if not a1 < r1 - 0.1:
     errors.append(f"final semi-major axis with drag ({a1} km) is not below the one without ({r1} km)")
 
+# The steering-law example: listed with its kind, loaded from its build, and flying like the
+# shipped fixed-pitch law at the same angles (two implementations of one convention).
+law_entry = next((e for e in plugins["files"] if "user.cone-clock" in e.get("laws", [])), {})
+if os.path.realpath(law_entry.get("file", "")) != os.path.realpath(law_plugin):
+    errors.append(f"user.cone-clock loaded from '{law_entry.get('file', '')}', expected {law_plugin}")
+elif law_entry.get("entries") != [{"name": "user.cone-clock", "kind": "attitude law"}]:
+    errors.append(f"sailprop plugins --json lists the law's entries as {law_entry.get('entries')}")
+shipped = {e["plugin"]: e for e in plugins["files"] if e["status"] == "loaded"}.get("attitude_laws", {})
+if not os.path.realpath(shipped.get("file", "")).startswith(os.path.realpath(prefix) + os.sep):
+    errors.append("the shipped attitude laws were not loaded from the installed prefix")
+cone = load(os.path.join(work, "run-cone-clock", "summary.json"))
+pitch = load(os.path.join(work, "run-fixed-pitch", "summary.json"))
+for name, s in (("leo-cone-clock", cone), ("leo-fixed-pitch", pitch)):
+    if s.get("status") != "completed":
+        errors.append(f"{name}: status {s.get('status')!r} ({s.get('message', '')})")
+if cone.get("attitude_law") != "user.cone-clock":
+    errors.append(f"leo-cone-clock flew {cone.get('attitude_law')!r}, not user.cone-clock")
+rc = cone["final_state_gcrf"]["position_km"]
+rp = pitch["final_state_gcrf"]["position_km"]
+gap_km = sum((a - b) ** 2 for a, b in zip(rc, rp)) ** 0.5
+da = cone["final"]["semi_major_axis_km"] - cone["initial"]["semi_major_axis_km"]
+print(f"  user.cone-clock vs fixed-pitch: final positions {gap_km * 1e3:.3e} m apart; a changed {da * 1e3:+.3f} m")
+# Equal up to rounding (the two normals differ in the last bits); the sail must also have done
+# something: SRP at 35 deg changes a by metres in half a day.
+if not gap_km < 1e-6:
+    errors.append(f"user.cone-clock and fixed-pitch end {gap_km} km apart")
+if not abs(da) > 1e-3:
+    errors.append(f"leo-cone-clock: a changed by only {da} km (is SRP acting?)")
+
 for e in errors:
     print("test-sdk: FAIL:", e, file=sys.stderr)
 sys.exit(1 if errors else 0)
 EOF
 
-say "OK in $((SECONDS - start)) s (sailforce ABI $ABI, installed prefix layout checked, example built and" \
-  "tested against it, drag.exponential loaded and lowering the orbit)"
+say "OK in $((SECONDS - start)) s (sailforce ABI $ABI, installed prefix layout checked, both examples built" \
+  "and tested against it, drag.exponential loaded and lowering the orbit, user.cone-clock loaded and" \
+  "flying like fixed-pitch)"

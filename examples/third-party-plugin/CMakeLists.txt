@@ -2,7 +2,7 @@
 #
 #   cmake -S . -B build -G Ninja -DCMAKE_PREFIX_PATH=<sailforce prefix>
 #   cmake --build build && ctest --test-dir build
-#   SAILFORCE_PLUGIN_PATH=$PWD/build/lib/sailforce/plugins-1 <prefix>/bin/sailprop run scenario/leo-drag.toml
+#   SAILFORCE_PLUGIN_PATH=$PWD/build/lib/sailforce/plugins-2 <prefix>/bin/sailprop run scenario/leo-drag.toml
 #
 # See docs/writing-a-plugin.md in the sailforce sources.
 cmake_minimum_required(VERSION 3.25)
