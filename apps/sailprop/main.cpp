@@ -21,7 +21,8 @@ namespace {
 /// flushed, so a command whose output was lost must not exit 0.
 int check_stdout(int rc) {
   // The first failing flush sets errno (std::cout writes through stdout's buffer); keep that one.
-  errno = 0;
+  // Output longer than the buffer has already failed while it was printed: its errno is the cause.
+  if (!std::ferror(stdout)) errno = 0;
   std::cout.flush();
   int err = errno;
   const bool flush_failed = std::fflush(stdout) != 0;
