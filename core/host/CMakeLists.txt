@@ -1,13 +1,13 @@
-# sailforce::sailforce: the host side (registry, loader, scenario, attitude laws, propagator).
+# sailforce::sailforce: the host side (registry, loader, scenario, propagator; laws come from plugins).
 # The integrators: src/steppers/, one file per method (GSL for rk8pd, Boost.Odeint for the others).
 # Linked by apps and tests, never by plugins. Boost.DLL and toml++ are PRIVATE here.
 add_library(sailforce STATIC
   src/registry.cpp
+  src/search_path.cpp
   src/elf_check.cpp
   src/toml_reader.cpp
   src/scenario.cpp
   src/attitude.cpp
-  src/attitude_table.cpp
   src/environment.cpp
   src/propagator.cpp
   src/steppers/stepper_registry.cpp

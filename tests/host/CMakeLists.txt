@@ -2,7 +2,6 @@
 # The tests load the real `gravity` plugin from the build tree: SAILFORCE_TEST_PLUGIN_DIR.
 sailforce_add_gtest(test_host_two_body SOURCES test_two_body.cpp LIBS sailforce::sailforce)
 sailforce_add_gtest(test_host_j2 SOURCES test_j2.cpp LIBS sailforce::sailforce gravity_math)
-sailforce_add_gtest(test_host_attitude_table SOURCES test_attitude_table.cpp LIBS sailforce::sailforce)
 sailforce_add_gtest(test_host_mean_elements SOURCES test_mean_elements.cpp LIBS sailforce::sailforce)
 sailforce_add_gtest(test_host_scenario_errors SOURCES test_scenario_errors.cpp LIBS sailforce::sailforce)
 sailforce_add_gtest(test_host_ltan_frame SOURCES test_ltan_frame.cpp LIBS sailforce::sailforce)
@@ -11,7 +10,7 @@ foreach(t test_host_two_body test_host_j2 test_host_mean_elements test_host_scen
     continue()
   endif()
   target_compile_definitions(${t} PRIVATE SAILFORCE_TEST_PLUGIN_DIR="$<TARGET_FILE_DIR:gravity>")
-  add_dependencies(${t} gravity)
+  add_dependencies(${t} gravity attitude_laws)
 endforeach()
 # The bad-input cases also create srp.optical and the spherical PRP models by name.
 if(TARGET test_host_scenario_errors)
@@ -21,7 +20,7 @@ endif()
 sailforce_add_gtest(test_host_model_robustness SOURCES test_model_robustness.cpp LIBS sailforce::sailforce)
 if(TARGET test_host_model_robustness)
   target_compile_definitions(test_host_model_robustness PRIVATE SAILFORCE_TEST_PLUGIN_DIR="$<TARGET_FILE_DIR:gravity>")
-  add_dependencies(test_host_model_robustness gravity srp_optical prp_spherical_optical prp_spherical_ideal)
+  add_dependencies(test_host_model_robustness gravity attitude_laws srp_optical prp_spherical_optical prp_spherical_ideal)
   if(TARGET prp_gridded)
     add_dependencies(test_host_model_robustness prp_gridded)
   endif()
@@ -32,7 +31,7 @@ sailforce_add_gtest(test_host_toml_input SOURCES test_toml_input.cpp LIBS sailfo
 sailforce_add_gtest(test_host_eval_needs SOURCES test_eval_needs.cpp LIBS sailforce::sailforce)
 if(TARGET test_host_eval_needs)
   target_compile_definitions(test_host_eval_needs PRIVATE SAILFORCE_TEST_PLUGIN_DIR="$<TARGET_FILE_DIR:gravity>")
-  add_dependencies(test_host_eval_needs gravity srp_optical prp_spherical_optical prp_spherical_ideal drag third_body)
+  add_dependencies(test_host_eval_needs gravity attitude_laws srp_optical prp_spherical_optical prp_spherical_ideal drag third_body)
   if(TARGET prp_gridded)
     add_dependencies(test_host_eval_needs prp_gridded)
   endif()
@@ -42,7 +41,7 @@ sailforce_add_gtest(test_host_dependent SOURCES test_dependent.cpp LIBS sailforc
 if(TARGET test_host_dependent)
   target_compile_definitions(test_host_dependent PRIVATE SAILFORCE_TEST_PLUGIN_DIR="$<TARGET_FILE_DIR:gravity>"
     SAILFORCE_ALONG_TRACK_PLUGIN="$<TARGET_FILE:test_along_track>")
-  add_dependencies(test_host_dependent gravity srp_optical prp_spherical_optical test_along_track)
+  add_dependencies(test_host_dependent gravity attitude_laws srp_optical prp_spherical_optical test_along_track)
 endif()
 # The run's writers over a hand-built RunResult and the [output] formats key (no plugin loaded).
 sailforce_add_gtest(test_host_outputs SOURCES test_outputs.cpp LIBS sailforce::sailforce)
