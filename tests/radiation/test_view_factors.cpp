@@ -390,4 +390,38 @@ TEST(ViewFactors, AccurateSinePcaKeepsTheTransversalFactorNearNadir) {
   EXPECT_NEAR(f.g_ft_in / (1.5 * kPi * h * h * g.k * 1e-9), 1.0, 1e-12);
 }
 
+TEST(ViewFactors, FirstQuadrantAtan2MatchesLibm) {
+  // The atan2 behind case b against std::atan2 (correctly rounded in practice): a dense scan of
+  // angles at several scales, pairs straddling the reduction boundaries tan(π/8) and 1, and the
+  // axes. Bound: 3e-16 absolute over [0, π/2], 3 ulp relative below π/8 (tiny angles).
+  using sailforce::radiation::atan2_first_quadrant;
+  double worst_abs = 0.0, worst_rel = 0.0;
+  auto check = [&](double y, double x) {
+    const double ref = std::atan2(y, x);
+    const double got = atan2_first_quadrant(y, x);
+    worst_abs = std::max(worst_abs, std::abs(got - ref));
+    if (ref > 0.0 && ref < 0.39) worst_rel = std::max(worst_rel, std::abs(got - ref) / ref);
+  };
+  for (double scale : {1e-300, 1e-8, 1.0, 7.3e5, 1e300}) {
+    for (int i = 0; i <= 200000; ++i) {
+      const double th = 0.5 * kPi * (i + 0.41 * std::sin(1.0 * i)) / 200000.0;
+      check(scale * std::sin(th), scale * std::cos(th));
+    }
+  }
+  for (double t : {0.41421356237309503, 1.0, 2.4142135623730949}) {
+    for (int u = -64; u <= 64; ++u) check(t + u * 1e-16 * t, 1.0);
+  }
+  for (double e : {1e-300, 1e-20, 1e-9, 1e-3}) {
+    check(e, 1.0);
+    check(1.0, e);
+  }
+  check(0.0, 1.0);
+  check(1.0, 0.0);
+  EXPECT_EQ(atan2_first_quadrant(0.0, 0.0), 0.0);
+  EXPECT_EQ(atan2_first_quadrant(0.0, 2.0), 0.0);
+  EXPECT_LE(worst_abs, 3e-16);
+  EXPECT_LE(worst_rel, 3.0 * 1.1102230246251565e-16);
+  std::printf("atan2_first_quadrant vs std::atan2: max abs %.3g, max rel below pi/8 %.3g\n", worst_abs, worst_rel);
+}
+
 }  // namespace

@@ -52,12 +52,19 @@ inline CapGeometry cap_geometry(double h_ratio, double cos_pca) {
   return g;
 }
 
+/// atan2(y, x) for x ≥ 0, y ≥ 0 (0 for x = y = 0), the angles of case b below, without libm:
+/// one division to |r| ≤ tan(π/8) about 0, π/4 or π/2 and an odd polynomial (Chebyshev fit,
+/// error 2.3e-18). Within 1 ulp (2.2e-16) of std::atan2 (tested against it); about a quarter of its
+/// instructions.
+double atan2_first_quadrant(double y, double x);
+
 /// All six view factors (model.md §4.5 form of Eqs. 22–30).
 /// - Case a, c ≥ H (α⊕ + φ ≤ π/2): only the in face sees the Earth, out factors are 0 (Eqs. 22,
 ///   25, 28).
 /// - Case b, c < H: both faces see part of the cap (Eqs. 23, 24, 26, 27, 29, 30), with B c =
 ///   √(H² − c²) and the angles written as well-conditioned atan2 forms:
-///   acos(A) = atan2(Bc, c k), asin(k/s) = atan2(k, Bc), atan(B) = atan2(Bc, c)
+///   acos(A) = atan2(Bc, c k), asin(k/s) = atan2(k, Bc), atan(B) = atan2(Bc, c), each evaluated
+///   by atan2_first_quadrant()
 ///   (exact rewrites: 1 − A² = (Bc/(H s))² and s² − k² = Bc²), so no digits are lost next to the
 ///   case boundary c = H, and nothing divides by zero at α⊕ = 90°.
 /// Valid for H ∈ [0, 1], α⊕ ∈ [0, π/2]. Thread-safe, no allocation.
@@ -67,7 +74,7 @@ ViewFactors view_factors(const CapGeometry& geometry);
 inline ViewFactors view_factors(double h_ratio, double cos_pca) { return view_factors(cap_geometry(h_ratio, cos_pca)); }
 
 /// G_FNS,in and G_FNS,out only (Eqs. 22–24 in the §4.5 form), cheaper than view_factors():
-/// case a needs no transcendental call, case b two atan2. Same ranges as view_factors().
+/// case a needs no transcendental call, case b two atan2_first_quadrant(). Same ranges as view_factors().
 SpecularViewFactors specular_view_factors(const CapGeometry& geometry);
 
 /// specular_view_factors() from H = R/r and cos α⊕.
