@@ -32,8 +32,10 @@ TargetFrame target_frame(const Eigen::Vector3d& s_hat, const Eigen::Vector3d& q_
   if (!(s > kParallelTolerance * qn)) {
     return {perpendicular_unit(s_hat), c >= 0.0 ? 1.0 : -1.0, 0.0};
   }
-  const double inv = 1.0 / std::sqrt(c * c + s * s);
-  return {p / s, c * inv, s * inv};
+  // |q|² = c² + s² up to the O(ε²|q|²) the second projection removes, so |q| already at hand
+  // normalises the pair; one reciprocal instead of three divisions for p̂.
+  const double inv = 1.0 / qn;
+  return {p * (1.0 / s), c * inv, s * inv};
 }
 
 Eigen::Vector3d optimal_normal_ideal(const Eigen::Vector3d& s_hat, const Eigen::Vector3d& q_hat) {
