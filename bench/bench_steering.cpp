@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <cmath>
 #include <random>
 #include <vector>
 
@@ -59,6 +60,20 @@ void BM_OpticalOptimalConeAngle(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_OpticalOptimalConeAngle);
+
+// The trig-free path optimal_normal_optical() uses: from (cos α̃, sin α̃) to (cos α*, sin α*).
+void BM_OpticalOptimalConeCosSin(benchmark::State& state) {
+  const auto& g = geometry();
+  const auto& opt = acs3_optimizer();
+  std::vector<CosSin> pairs;
+  for (double at : g.alpha_tilde) pairs.push_back({std::cos(at), std::sin(at)});
+  std::size_t i = 0;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(opt.optimal_cos_sin(pairs[i].cos, pairs[i].sin));
+    i = (i + 1) & (kSamples - 1);
+  }
+}
+BENCHMARK(BM_OpticalOptimalConeCosSin);
 
 void BM_OpticalOptimalNormal(benchmark::State& state) {
   const auto& g = geometry();

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <vector>
 
@@ -206,6 +207,62 @@ TEST(OpticalConeAngle, TableAgreesWithConstructionSearchAndCoarseTable) {
     EXPECT_NEAR(coarse.optimal(at).cone_angle_rad, bf.alpha, 1e-6) << i;
   }
 }
+
+// optimal_cos_sin() (no trig: table in tan(α̃/2) of cos α*, sin α*, renormalised, one Newton
+// rotation) against the table-free robust search and the brute-force scan of the test support,
+// over the whole α̃ range including the feathering threshold and, for "ideal", the fallback
+// beyond 0.8π. Bound: 2e-15 in cos α* and sin α* where J is curved (4e-16 measured); where it is
+// flat (the ideal sail near α̃ = π) J to 1e-12.
+void check_cos_sin_path(const std::string& preset) {
+  const auto sail = optical_preset(preset);
+  const OpticalConeAngleOptimizer opt(sail);
+  const FrontOptics o = front_optics(sail);
+  std::vector<double> targets;
+  for (int i = 0; i <= 3000; ++i) targets.push_back(kPi * (i + 0.37 * std::sin(1.0 * i)) / 3000.0);
+  const double thr = opt.feather_threshold_rad();
+  for (double e : {1e-3, 1e-5, 1e-7, 1e-9}) {
+    targets.push_back(thr - e);
+    targets.push_back(std::min(kPi, thr + e));
+  }
+  double worst = 0.0;
+  int flat = 0;
+  for (double at : targets) {
+    at = std::min(kPi, std::max(0.0, at));
+    const double ca = std::cos(at), sa = at == kPi ? 0.0 : std::sin(at);
+    const auto r = opt.optimal_cos_sin(ca, sa);
+    const auto ref = opt.optimal_by_search(at);
+    const BruteForce bf = brute_force_optimum(o, at);
+    SCOPED_TRACE(preset + " alpha_tilde deg " + std::to_string(at / kDeg));
+    EXPECT_GE(r.objective, bf.j - 1e-12);
+    if (r.feathered || ref.feathered) {
+      if (r.feathered != ref.feathered) {
+        EXPECT_NEAR(r.objective, ref.objective, 1e-12);
+        ++flat;
+      } else {
+        EXPECT_EQ(r.cos_cone, 0.0);
+        EXPECT_EQ(r.sin_cone, 1.0);
+      }
+      continue;
+    }
+    EXPECT_NEAR(r.cos_cone * r.cos_cone + r.sin_cone * r.sin_cone, 1.0, 1e-15);
+    EXPECT_NEAR(r.objective, objective(o, std::atan2(r.sin_cone, r.cos_cone), at), 1e-13);
+    const double err = std::max(std::abs(r.cos_cone - ref.cos_cone), std::abs(r.sin_cone - ref.sin_cone));
+    if (std::abs(ref.cone_angle_rad - bf.alpha) > 1e-6 || err > 1e-9) {
+      // Flat maximum (J″ → 0): the search itself is only good to J.
+      EXPECT_NEAR(r.objective, ref.objective, 1e-12);
+      ++flat;
+      continue;
+    }
+    worst = std::max(worst, err);
+  }
+  EXPECT_LT(flat, 20) << preset;
+  EXPECT_LE(worst, 2e-15) << preset;
+  std::printf("%s: optimal_cos_sin vs search: max %.3g, flat cases %d\n", preset.c_str(), worst, flat);
+}
+
+TEST(OpticalConeAngle, CosSinPathMatchesSearchAcs3) { check_cos_sin_path("acs3"); }
+TEST(OpticalConeAngle, CosSinPathMatchesSearchAcs3Literal) { check_cos_sin_path("acs3-literal"); }
+TEST(OpticalConeAngle, CosSinPathMatchesSearchIdeal) { check_cos_sin_path("ideal"); }
 
 TEST(OpticalConeAngle, RejectsTinyTable) {
   EXPECT_THROW(OpticalConeAngleOptimizer(optical_preset("acs3"), 8), std::invalid_argument);

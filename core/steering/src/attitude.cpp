@@ -46,15 +46,21 @@ Eigen::Vector3d optimal_normal_ideal(const Eigen::Vector3d& s_hat, const Eigen::
 
 OpticalAttitude optimal_attitude_optical(const OpticalConeAngleOptimizer& optimizer, const Eigen::Vector3d& s_hat,
                                          const Eigen::Vector3d& q_hat) {
+  // The normal from the trig-free path, so that it is identical to optimal_normal_optical(); the
+  // angle only for the report.
   const TargetFrame tf = target_frame(s_hat, q_hat);
-  const double alpha_tilde = std::atan2(tf.sin_alpha_tilde, tf.cos_alpha_tilde);
-  const OpticalConeAngleOptimizer::Result r = optimizer.optimal(alpha_tilde, tf.cos_alpha_tilde, tf.sin_alpha_tilde);
-  return {r.cos_cone * s_hat + r.sin_cone * tf.p_hat, r};
+  const OpticalConeAngleOptimizer::ConeCosSin r = optimizer.optimal_cos_sin(tf.cos_alpha_tilde, tf.sin_alpha_tilde);
+  OpticalConeAngleOptimizer::Result cone{std::atan2(r.sin_cone, r.cos_cone), r.objective, r.feathered, r.cos_cone,
+                                         r.sin_cone};
+  return {r.cos_cone * s_hat + r.sin_cone * tf.p_hat, cone};
 }
 
 Eigen::Vector3d optimal_normal_optical(const OpticalConeAngleOptimizer& optimizer, const Eigen::Vector3d& s_hat,
                                        const Eigen::Vector3d& q_hat) {
-  return optimal_attitude_optical(optimizer, s_hat, q_hat).n_hat;
+  // No angle needed: the cos/sin path skips the atan2 of α̃ and the sincos of α*.
+  const TargetFrame tf = target_frame(s_hat, q_hat);
+  const OpticalConeAngleOptimizer::ConeCosSin r = optimizer.optimal_cos_sin(tf.cos_alpha_tilde, tf.sin_alpha_tilde);
+  return r.cos_cone * s_hat + r.sin_cone * tf.p_hat;
 }
 
 Eigen::Vector3d normal_from_cone_clock(const Eigen::Vector3d& s_hat, const Eigen::Vector3d& reference_hat,

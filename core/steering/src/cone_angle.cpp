@@ -160,6 +160,26 @@ OpticalConeAngleOptimizer::OpticalConeAngleOptimizer(const radiation::OpticalSai
       const double at = i == table_nodes - 1 ? feather_threshold_rad_ : step * i;
       alpha_table_[static_cast<std::size_t>(i)] = solve(std::cos(at), std::sin(at)).cone_angle_rad;
     }
+    // Past 0.8π, t = tan(α̃/2) grows too fast for a uniform grid (t → ∞ at α̃ = π); there
+    // optimal_cos_sin() falls back to optimal().
+    const double reach = std::min(feather_threshold_rad_, 0.8 * kPi);
+    feather_t_ = feather_threshold_rad_ >= kPi ? std::numeric_limits<double>::infinity()
+                                               : std::tan(0.5 * feather_threshold_rad_);
+    t_max_ = reach == feather_threshold_rad_ ? feather_t_ : std::tan(0.5 * reach);
+    cs_table_.resize(static_cast<std::size_t>(table_nodes));
+    const double t_step = t_max_ / (table_nodes - 1);
+    inv_t_step_ = 1.0 / t_step;
+    for (int i = 0; i < table_nodes; ++i) {
+      // The node's α̃ from t with the same rational forms the caller's pair maps to. The α̃
+      // table + Newton (agreeing with the search to ~1e-15) fills it at a fraction of the cost of
+      // a search per node; the threshold node itself, where optimal() feathers, is searched.
+      const double t = i == table_nodes - 1 ? t_max_ : t_step * i;
+      const double w = 1.0 / (1.0 + t * t);
+      const double ca = (1.0 - t * t) * w, sa = 2.0 * t * w;
+      Result r = optimal(2.0 * std::atan(t), ca, sa);
+      if (r.feathered) r = solve(ca, sa);
+      cs_table_[static_cast<std::size_t>(i)] = {r.cos_cone, r.sin_cone};
+    }
   }
 }
 
@@ -275,6 +295,69 @@ OpticalConeAngleOptimizer::Result OpticalConeAngleOptimizer::optimal(double alph
     s = 0.0;
   }
   return finish(alpha, c, s, ca, sa);
+}
+
+OpticalConeAngleOptimizer::ConeCosSin OpticalConeAngleOptimizer::optimal_cos_sin(double ca, double sa) const {
+  if (std::isnan(ca) || std::isnan(sa)) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    return {nan, nan, nan, false};
+  }
+  sa = std::max(sa, 0.0);
+  // t = tan(α̃/2) = sin α̃/(1 + cos α̃): exact to rounding away from α̃ = π, monotonic in α̃.
+  const double den = 1.0 + ca;
+  const bool beyond = !(den > 0.0) || sa >= feather_t_ * den;
+  if (beyond) return {0.0, 1.0, 0.0, true};
+  const double tt = sa / den;
+  if (tt > t_max_) {
+    const Result r = optimal(std::atan2(sa, ca), ca, sa);
+    return {r.cos_cone, r.sin_cone, r.objective, r.feathered};
+  }
+
+  // The same 4-point Lagrange cubic as optimal(), on cos α* and sin α*.
+  const int n = static_cast<int>(cs_table_.size());
+  const double x = tt * inv_t_step_;
+  const int i = std::clamp(static_cast<int>(x), 1, n - 3);
+  const double t = x - i;
+  const double tp = t + 1.0, tm = t - 1.0, tm2 = t - 2.0;
+  const double w0 = -t * tm * tm2 * (1.0 / 6.0), w3 = t * tp * tm * (1.0 / 6.0);
+  const double w1 = tp * tm * tm2 * 0.5, w2 = -tp * t * tm2 * 0.5;
+  const CosSin* y = cs_table_.data() + (i - 1);
+  double c = std::max(w0 * y[0].cos + w1 * y[1].cos + w2 * y[2].cos + w3 * y[3].cos, 0.0);
+  double s = std::max(w0 * y[0].sin + w1 * y[1].sin + w2 * y[2].sin + w3 * y[3].sin, 0.0);
+  // |c² + s² − 1| is of the interpolation error (≲ 1e-12): one Newton step of 1/√ from 1 leaves
+  // (3/8)(c² + s² − 1)² ≈ 1e-25.
+  const double scale = 1.5 - 0.5 * (c * c + s * s);
+  c *= scale;
+  s *= scale;
+
+  const Derivs dv = Coeffs{a_, b_, d_}.derivs(c, s, ca, sa);
+  if (dv.d2j < 0.0) {
+    const double delta = -dv.dj / dv.d2j;
+    // As in optimal(): rotate by the series for tiny steps, else by one sincos.
+    double cd, sd;
+    if (std::abs(delta) <= 1e-3) {
+      const double d2 = delta * delta;
+      cd = 1.0 - d2 * (0.5 - d2 * (1.0 / 24.0));
+      sd = delta * (1.0 - d2 * (1.0 / 6.0 - d2 * (1.0 / 120.0)));
+    } else if (std::abs(delta) <= 0.1) {
+      cd = std::cos(delta);
+      sd = std::sin(delta);
+    } else {
+      cd = 1.0;
+      sd = 0.0;
+    }
+    const double cn = c * cd - s * sd;
+    const double sn = s * cd + c * sd;
+    c = cn;
+    s = sn;
+  }
+  if (!(s > 0.0)) {
+    c = 1.0;
+    s = 0.0;
+  }
+  const double j = Coeffs{a_, b_, d_}.value(c, s, ca, sa);
+  if (!(j > 0.0) || !(c > 0.0)) return {0.0, 1.0, 0.0, true};
+  return {c, s, j, false};
 }
 
 OpticalConeAngleOptimizer::Result OpticalConeAngleOptimizer::optimal_by_search(double alpha_tilde_rad) const {

@@ -33,7 +33,9 @@ TargetFrame target_frame(const Eigen::Vector3d& s_hat, const Eigen::Vector3d& q_
 Eigen::Vector3d optimal_normal_ideal(const Eigen::Vector3d& s_hat, const Eigen::Vector3d& q_hat);
 
 /// The optical law's normal together with its cone-angle result (J in units of a_c/2 is the SRP
-/// force along q̂/|q̂| at ν = 1; feathered ⇒ n̂ = p̂, zero SRP).
+/// force along q̂/|q̂| at ν = 1; feathered ⇒ n̂ = p̂, zero SRP). n̂ and cos/sin α* come from
+/// OpticalConeAngleOptimizer::optimal_cos_sin() (n̂ identical to optimal_normal_optical()), the
+/// reported angle α* is atan2(sin α*, cos α*).
 struct OpticalAttitude {
   Eigen::Vector3d n_hat;
   OpticalConeAngleOptimizer::Result cone;
@@ -42,7 +44,8 @@ OpticalAttitude optimal_attitude_optical(const OpticalConeAngleOptimizer& optimi
                                          const Eigen::Vector3d& q_hat);
 
 /// Normal of the optical-sail locally optimal law (model.md §9, Eqs. 4–5):
-/// n̂ = cos α* ŝ + sin α* p̂, α* = optimizer.optimal(α̃). s_hat unit, q_hat non-zero.
+/// n̂ = cos α* ŝ + sin α* p̂, {cos α*, sin α*} = optimizer.optimal_cos_sin(cos α̃, sin α̃): no
+/// trigonometric call. s_hat unit, q_hat non-zero.
 Eigen::Vector3d optimal_normal_optical(const OpticalConeAngleOptimizer& optimizer, const Eigen::Vector3d& s_hat,
                                        const Eigen::Vector3d& q_hat);
 

@@ -67,8 +67,23 @@ class OpticalConeAngleOptimizer {
   Result optimal(double alpha_tilde_rad) const;
 
   /// Same, with cos α̃ and sin α̃ already known (consistent with alpha_tilde_rad): saves one
-  /// sincos in the attitude construction.
+  /// sincos.
   Result optimal(double alpha_tilde_rad, double cos_alpha_tilde, double sin_alpha_tilde) const;
+
+  /// The optimum as {cos α*, sin α*} and J from cos α̃, sin α̃ alone (a unit pair, sin α̃ ≥ 0),
+  /// without any trigonometric call: a second table, uniform in t = tan(α̃/2) = sin α̃/(1 + cos α̃)
+  /// (a rational function of the pair), holds cos α* and sin α*; the interpolated pair is
+  /// renormalised and refined by the same Newton step as optimal(), applied as a rotation.
+  /// Agrees with optimal_by_search() to 2e-15 in cos α* and sin α* (4e-16 measured, tested) and is what
+  /// optimal_normal_optical() uses. For α̃ beyond the table's reach (α̃ > 0.8π when the sail
+  /// feathers later, e.g. "ideal") it falls back to optimal() with one atan2.
+  struct ConeCosSin {
+    double cos_cone;   ///< cos α* (exactly 0 when feathered)
+    double sin_cone;   ///< sin α* (exactly 1 when feathered)
+    double objective;  ///< J(α*), 0 when feathered
+    bool feathered;
+  };
+  ConeCosSin optimal_cos_sin(double cos_alpha_tilde, double sin_alpha_tilde) const;
 
   /// The same optimum by the construction-time robust search, without the table: ~15× slower
   /// than optimal(); for diagnostics and reference.
@@ -96,6 +111,11 @@ class OpticalConeAngleOptimizer {
   double feather_threshold_rad_ = 0.0;
   double inv_step_ = 0.0;  // (nodes − 1)/α̃_f
   std::vector<double> alpha_table_;
+  // optimal_cos_sin(): {cos α*, sin α*} on a uniform grid in t = tan(α̃/2) over [0, t_max].
+  double feather_t_ = 0.0;  // tan(α̃_f/2) (∞ for α̃_f = π)
+  double t_max_ = 0.0;      // tan(min(α̃_f, 0.8π)/2)
+  double inv_t_step_ = 0.0;
+  std::vector<CosSin> cs_table_;
 };
 
 }  // namespace sailforce::steering
