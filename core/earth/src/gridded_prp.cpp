@@ -1,6 +1,8 @@
 #include <sailforce/earth/gridded_prp.hpp>
 
-#include "gauss.hpp"
+#include "gridded_cells.hpp"
+#include "gridded_fastmath.hpp"
+#include "gridded_map_lookup.hpp"
 
 #include <Eigen/Geometry>
 
@@ -13,162 +15,13 @@
 namespace sailforce::earth {
 namespace {
 
-constexpr double kHalfPi = 0.5 * kPi;
-constexpr double kSqrt3 = 1.7320508075688772;
-constexpr double kTan15 = 0.2679491924311228;  // tan(π/12)
-
-// The inner loop needs atan2 twice per element (latitude, longitude) and sin/cos of the azimuth
-// nodes of cut rings. libm calls cost 15–40 ns each and block vectorisation; these branch-light
-// polynomial forms are accurate to ≈ 2e-10 rad (atan2) and 1e-15 (sin, cos), far below what a 1°
-// map can resolve.
-
-// atan z for |z| ≤ tan(π/12): Taylor series to z^13 (truncation < 2e-10 rad = 1e-8°, a millionth
-// of the maps' 1° cell).
-inline double atan_small(double z) {
-  const double z2 = z * z;
-  double p = 1.0 / 13;
-  p = p * z2 - 1.0 / 11;
-  p = p * z2 + 1.0 / 9;
-  p = p * z2 - 1.0 / 7;
-  p = p * z2 + 1.0 / 5;
-  p = p * z2 - 1.0 / 3;
-  p = p * z2 + 1.0;
-  return z * p;
-}
-
-// atan2 by octant reduction to t ∈ [0, 1], then atan t = π/6 + atan((√3 t − 1)/(√3 + t)) for
-// t > tan(π/12).
-inline double fast_atan2(double y, double x) {
-  const double ax = std::abs(x), ay = std::abs(y);
-  const bool swap = ay > ax;
-  const double hi = swap ? ay : ax, lo = swap ? ax : ay;
-  const double t = hi > 0.0 ? lo / hi : 0.0;
-  const bool big = t > kTan15;
-  const double z = big ? (kSqrt3 * t - 1.0) / (kSqrt3 + t) : t;
-  double a = atan_small(z) + (big ? kPi / 6.0 : 0.0);
-  if (swap) a = kHalfPi - a;
-  if (x < 0.0) a = kPi - a;
-  return y < 0.0 ? -a : a;
-}
-
-inline double fast_acos(double x) {
-  x = std::clamp(x, -1.0, 1.0);
-  return fast_atan2(std::sqrt((1.0 - x) * (1.0 + x)), x);
-}
-
-// sin and cos of |x| ≤ ≈ 4: Taylor series of x/4 (|x/4| ≤ 1, truncation < 1e-15 at π/4), then
-// two angle doublings.
-inline void fast_sincos(double x, double& s, double& c) {
-  const double y = 0.25 * x, y2 = y * y;
-  double ps = -1.0 / 1307674368000.0;  // −1/15!
-  ps = ps * y2 + 1.0 / 6227020800.0;
-  ps = ps * y2 - 1.0 / 39916800.0;
-  ps = ps * y2 + 1.0 / 362880.0;
-  ps = ps * y2 - 1.0 / 5040.0;
-  ps = ps * y2 + 1.0 / 120.0;
-  ps = ps * y2 - 1.0 / 6.0;
-  ps = ps * y2 + 1.0;
-  double pc = 1.0 / 20922789888000.0;  // 1/16!
-  pc = pc * y2 - 1.0 / 87178291200.0;
-  pc = pc * y2 + 1.0 / 479001600.0;
-  pc = pc * y2 - 1.0 / 3628800.0;
-  pc = pc * y2 + 1.0 / 40320.0;
-  pc = pc * y2 - 1.0 / 720.0;
-  pc = pc * y2 + 1.0 / 24.0;
-  pc = pc * y2 - 0.5;
-  pc = pc * y2 + 1.0;
-  double sn = y * ps, cs = pc;
-  for (int k = 0; k < 2; ++k) {
-    const double s2 = 2.0 * sn * cs;
-    cs = (cs - sn) * (cs + sn);
-    sn = s2;
-  }
-  s = sn;
-  c = cs;
-}
-
-// Ascending insertion sort of a[0..n) (n ≤ 4 here; std::sort trips -Warray-bounds on such arrays).
-template <std::size_t N>
-inline void sort_small(std::array<double, N>& a, int first, int n) {
-  for (int i = first + 1; i < n; ++i)
-    for (int j = i; j > first && a[j - 1] > a[j]; --j) std::swap(a[j - 1], a[j]);
-}
-
-// Angle reduced to [−π, π].
-inline double wrap_pi(double a) { return a - kTwoPi * std::nearbyint(a / kTwoPi); }
-
-// Gauss–Legendre rule of order n on [0, 1]: the [−1, 1] rule mapped by t = (1 + x)/2.
-GriddedQuadrature::Rule gauss_rule_01(int n) {
-  GriddedQuadrature::Rule r;
-  r.t.assign(n, 0.5);
-  r.w.assign(n, 1.0);
-  if (n == 1) return r;
-  detail::gauss_legendre(n, r.t.data(), r.w.data());
-  for (int i = 0; i < n; ++i) {
-    r.t[i] = 0.5 * (1.0 + r.t[i]);
-    r.w[i] *= 0.5;
-  }
-  return r;
-}
-
-// Inlined map look-up, identical in its index rules to EarthMap::value (wrap in longitude,
-// clamp at the outer row centres), with the time blend of the stored month pair.
-struct MapLookup {
-  const float* d = nullptr;
-  double w1 = 0, lat0 = 0, lon0 = 0, inv_dlat = 0, inv_dlon = 0, inv_nlon = 0;
-  int nlat = 0, nlon = 0;
-  bool bilinear = true;
-
-  MapLookup() = default;
-  MapLookup(const PairedMonthMap& m, const MonthBlend& b)
-      : d(m.pair_data(b.month0)),
-        w1(b.weight1),
-        lat0(m.lat0_deg()),
-        lon0(m.lon0_deg()),
-        inv_dlat(m.inv_dlat_deg()),
-        inv_dlon(m.inv_dlon_deg()),
-        inv_nlon(1.0 / m.nlon()),
-        nlat(m.nlat()),
-        nlon(m.nlon()),
-        bilinear(m.spatial_interpolation() == SpatialInterpolation::kBilinear) {}
-
-  bool same_grid(const MapLookup& o) const {
-    return nlat == o.nlat && nlon == o.nlon && lat0 == o.lat0 && lon0 == o.lon0 && inv_dlat == o.inv_dlat &&
-           inv_dlon == o.inv_dlon;
-  }
-
-  double at(long k) const {
-    const double v0 = d[2 * k], v1 = d[2 * k + 1];
-    return v0 + w1 * (v1 - v0);
-  }
-
-  double operator()(double lat_deg, double lon_deg) const {
-    double fr = (lat_deg - lat0) * inv_dlat;
-    double fc = (lon_deg - lon0) * inv_dlon;
-    // lon_deg comes from atan2 ∈ [−180°, 180°], so one conditional wrap suffices; the floor
-    // form handles any other caller.
-    if (fc < 0.0) fc += nlon;
-    if (!(fc >= 0.0 && fc < nlon)) fc -= nlon * std::floor(fc * inv_nlon);  // [0, nlon]
-    if (!bilinear) {
-      fr = std::clamp(fr, -1.0, static_cast<double>(nlat));
-      const int r = std::clamp(static_cast<int>(std::floor(fr + 0.5)), 0, nlat - 1);
-      int c = static_cast<int>(std::floor(fc + 0.5));
-      if (c >= nlon) c -= nlon;
-      return at(static_cast<long>(r) * nlon + c);
-    }
-    fr = std::clamp(fr, 0.0, static_cast<double>(nlat - 1));
-    int r0 = static_cast<int>(fr);
-    if (r0 >= nlat - 1) r0 = nlat > 1 ? nlat - 2 : 0;
-    const int r1 = nlat > 1 ? r0 + 1 : 0;
-    const double wr = nlat > 1 ? fr - r0 : 0.0;
-    int c0 = static_cast<int>(fc);
-    if (c0 >= nlon) c0 = nlon - 1;
-    const int c1 = c0 + 1 == nlon ? 0 : c0 + 1;
-    const double wc = fc - c0;
-    const long a = static_cast<long>(r0) * nlon, b = static_cast<long>(r1) * nlon;
-    return (1.0 - wr) * ((1.0 - wc) * at(a + c0) + wc * at(a + c1)) + wr * ((1.0 - wc) * at(b + c0) + wc * at(b + c1));
-  }
-};
+using detail::fast_acos;
+using detail::fast_atan2;
+using detail::fast_sincos;
+using detail::kHalfPi;
+using detail::MapLookup;
+using detail::sort_small;
+using detail::wrap_pi;
 
 // Per-ring sums of the integrand with the ψ weights (the ring's dΩ/dψ factor applied later).
 struct RingSums {
@@ -209,13 +62,6 @@ struct RingGeometry {
 struct FacePair {
   radiation::FaceResponse front, back;
 };
-
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
-    !defined(SAILFORCE_NO_SIMD_CLONES)
-#define SAILFORCE_SIMD_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
-#else
-#define SAILFORCE_SIMD_CLONES
-#endif
 
 // Pass A.
 SAILFORCE_SIMD_CLONES void element_lat_lon_deg(const RingGeometry& g, int n, const double* __restrict cp,
@@ -337,61 +183,6 @@ SAILFORCE_SIMD_CLONES void accumulate_response(const FacePair& faces, double u0,
 
 }  // namespace
 
-// ---------------------------------------------------------------------------------------------
-
-PairedMonthMap::PairedMonthMap(const EarthMap& map, SpatialInterpolation space)
-    : nlat_(map.nlat()),
-      nlon_(map.nlon()),
-      nmonths_(map.nmonths()),
-      cells_(static_cast<long>(map.nlat()) * map.nlon()),
-      lat0_deg_(map.header().lat0_deg),
-      lon0_deg_(map.header().lon0_deg),
-      inv_dlat_(1.0 / map.header().dlat_deg),
-      inv_dlon_(1.0 / map.header().dlon_deg),
-      space_(space),
-      data_(static_cast<std::size_t>(2 * cells_ * nmonths_)) {
-  for (int m = 0; m < nmonths_; ++m) {
-    const double* v0 = map.month_data(m);
-    const double* v1 = map.month_data((m + 1) % nmonths_);
-    float* out = data_.data() + 2 * cells_ * m;
-    for (long k = 0; k < cells_; ++k) {
-      out[2 * k] = static_cast<float>(v0[k]);
-      out[2 * k + 1] = static_cast<float>(v1[k]);
-    }
-  }
-}
-
-double PairedMonthMap::value(double lat_deg, double lon_deg, const MonthBlend& blend) const {
-  if (blend.month0 < 0 || blend.month0 >= nmonths_ ||
-      (blend.weight1 > 0.0 && blend.month1 != (blend.month0 + 1) % nmonths_))
-    throw std::out_of_range("PairedMonthMap: month pair not stored");
-  return MapLookup(*this, blend)(lat_deg, lon_deg);
-}
-
-GriddedQuadrature::GriddedQuadrature(GriddedResolution resolution) : res_(resolution) {
-  if (res_.n_beta < 1 || res_.n_beta > kMaxBetaNodes || res_.n_psi < 3 || res_.n_psi > kMaxPsiNodes)
-    throw std::invalid_argument("gridded PRP: n_beta must be in [1, " + std::to_string(kMaxBetaNodes) +
-                                "], n_psi in [3, " + std::to_string(kMaxPsiNodes) + "]");
-  const int max_order = std::max({res_.n_beta, res_.n_psi, kMinNodesPerPiece});
-  // Every order up to 32, then steps of 12.5 %: few rules to precompute for fine grids, at most
-  // 12.5 % more nodes than asked on a piece.
-  std::vector<int> orders;
-  for (int n = 1; n <= std::min(32, max_order); ++n) orders.push_back(n);
-  while (orders.back() < max_order) orders.push_back(std::min(max_order, (orders.back() * 9 + 7) / 8));
-  ladder_index_.assign(max_order + 1, 0);
-  for (int n = 0, i = 0; n <= max_order; ++n) {
-    while (orders[i] < n) ++i;
-    ladder_index_[n] = i;
-  }
-  for (int n : orders) rules_.push_back(gauss_rule_01(n));
-  ring_cos_.resize(res_.n_psi);
-  ring_sin_.resize(res_.n_psi);
-  for (int j = 0; j < res_.n_psi; ++j) {
-    ring_cos_[j] = std::cos(kTwoPi * j / res_.n_psi);
-    ring_sin_[j] = std::sin(kTwoPi * j / res_.n_psi);
-  }
-}
-
 GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n_hat_gcrf,
                        const radiation::SailResponse& response, double a_c_mps2, const GriddedExitance& exitance,
                        const GriddedQuadrature& quadrature, double earth_radius_m) {
@@ -400,6 +191,8 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
   if (!(r > R))
     throw std::domain_error("gridded PRP: sail at |r| = " + std::to_string(r) +
                             " m is not above the radiating sphere (R = " + std::to_string(R) + " m)");
+  if (quadrature.scheme() == GriddedScheme::kCells)
+    return detail::gridded_prp_cells(r_gcrf_m, n_hat_gcrf, response, a_c_mps2, exitance, quadrature, R);
   GriddedPrp out;
   const double H = R / r;
   const double k = std::sqrt((r - R) * (r + R)) / r;  // cos φ, factored for H → 1

@@ -4,6 +4,9 @@
 /// summed over the visible cap with an exitance that varies over the Earth (OLR map + albedo map ×
 /// E_sun max(0, cos ζ)). This is the reference ("truth") model of the accuracy sweep.
 ///
+/// Two discretisations (GriddedScheme). The cell scheme (model.md §7, option 3) integrates on the
+/// map's own grid, cell by cell (gridded_cells.cpp has its comment). The ring scheme, below:
+///
 /// Discretisation (model.md §7, option 2 "Gauss grid"): frame ẑ = r̂, x̂ = in-plane part of n̂
 /// (model.md takes n̂_out; the in-plane part of n̂ itself keeps the node layout continuous when the
 /// faces swap at α⊕ = 90°, and only flips the ψ origin by π otherwise); element P = R(sin β cos ψ, sin β sin ψ, cos β)
@@ -62,6 +65,12 @@ class PairedMonthMap {
   double lon0_deg() const { return lon0_deg_; }
   double inv_dlat_deg() const { return inv_dlat_; }
   double inv_dlon_deg() const { return inv_dlon_; }
+  /// cos and sin of the column centres' longitudes (the cell quadrature's node table).
+  const std::vector<double>& column_cos() const { return col_cos_; }
+  const std::vector<double>& column_sin() const { return col_sin_; }
+  /// The cell scheme's node weights, as month pairs like pair_data(): each row filtered in
+  /// longitude by the 6th-order stencil of the node's hat (bilinear) or cell (nearest).
+  const float* lon_filtered_pair_data(int month0) const { return lon_f_.data() + 2 * cells_ * month0; }
 
  private:
   int nlat_, nlon_, nmonths_;
@@ -69,6 +78,26 @@ class PairedMonthMap {
   double lat0_deg_, lon0_deg_, inv_dlat_, inv_dlon_;
   SpatialInterpolation space_;
   std::vector<float> data_;  ///< [month0][row][column][2]: value of month0, of month0 + 1
+  std::vector<double> col_cos_, col_sin_;
+  std::vector<float> lon_f_;
+};
+
+/// How the visible cap is summed.
+enum class GriddedScheme {
+  kRings,  ///< Gauss rings in the sail's nadir angle × azimuth, n_beta × n_psi (gridded_prp.cpp)
+  /// On the map's own grid, cell by cell (gridded_cells.cpp): the interpolated map is smooth
+  /// inside each cell, so the kinks at the cell edges cost nothing; independent of n_beta, n_psi.
+  kCells,
+};
+
+/// Rule of the cell scheme. The defaults are the shipped scheme; the others exist for the
+/// refinement study that shows it converged (gridded_accuracy, tests/prp_gridded).
+struct GriddedCellRule {
+  int lat_order = 2;    ///< Gauss nodes in latitude per row band (or piece of one), 1..8
+  int lat_split = 1;    ///< equal sub-bands per row band, 1..16
+  int piece_order = 2;  ///< Gauss nodes per longitude piece of a cut cell, 1..8
+  /// true: uncut cells by the 4th-order node stencil; false: every cell by Gauss pieces.
+  bool stencil = true;
 };
 
 /// Node counts of the quadrature. n_beta Gauss nodes across the cap (in η) and n_psi
@@ -87,8 +116,11 @@ inline constexpr int kMaxPsiNodes = 8000;
 /// trapezoid cos/sin table. Construct once per model.
 class GriddedQuadrature {
  public:
-  explicit GriddedQuadrature(GriddedResolution resolution);
+  explicit GriddedQuadrature(GriddedResolution resolution, GriddedScheme scheme = GriddedScheme::kRings,
+                             GriddedCellRule cells = {});
   const GriddedResolution& resolution() const { return res_; }
+  GriddedScheme scheme() const { return scheme_; }
+  const GriddedCellRule& cell_rule() const { return cells_; }
 
   struct Rule {
     std::vector<double> t;  ///< nodes on [0, 1]
@@ -101,9 +133,15 @@ class GriddedQuadrature {
   }
   const std::vector<double>& ring_cos() const { return ring_cos_; }
   const std::vector<double>& ring_sin() const { return ring_sin_; }
+  /// Gauss rules of the cell scheme on [0, 1]: latitude, and longitude pieces.
+  const Rule& cell_lat_rule() const { return cell_lat_; }
+  const Rule& cell_piece_rule() const { return cell_piece_; }
 
  private:
   GriddedResolution res_;
+  GriddedScheme scheme_;
+  GriddedCellRule cells_;
+  Rule cell_lat_, cell_piece_;
   std::vector<Rule> rules_;
   std::vector<int> ladder_index_;  ///< n → index into rules_
   std::vector<double> ring_cos_, ring_sin_;

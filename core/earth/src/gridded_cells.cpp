@@ -1,0 +1,198 @@
+// The cell scheme of the gridded PRP (GriddedScheme::kCells).
+//
+// The interpolated map is bilinear in (latitude, longitude) inside each map cell and has a kink at
+// every cell edge; the rest of the integrand (dΩ/dA, the two-sided response, the lit fraction) is
+// smooth on the scale of the cap, except where the horizon, the sail plane (l̂·n̂ = 0, the lit face
+// changes) and the terminator (cos ζ = 0) cross. So the cap is integrated on the map's own grid:
+//  - in latitude, row band by row band (between row centres for bilinear maps, across a row for
+//    cell means; the polar half rows too), each split where a kink curve is tangent to a
+//    latitude line or two kink curves meet, with Gauss–Legendre nodes (default 2) on each piece:
+//    the map is linear in latitude there, the rest smooth;
+//  - along each such latitude line, the map is piecewise linear in longitude between column
+//    centres (or constant per cell) and every crossing of a kink curve is known in closed form
+//    (cos(λ − λa) = q), so ∫ B K dλ is a node sum with the 6th-order stencil of the node's hat
+//    (or cell) function against a quintic K, except for the four nodes around each kink, whose
+//    supports are integrated by Gauss pieces split at the kinks (gridded_cells_line.cpp).
+// Cost: one kernel evaluation per map node in the cap per Gauss latitude, plus ≈ 12 per kink
+// crossing; no algebraic tail from the map's kinks (gridded_accuracy prints the refinement
+// study).
+#include "gridded_cells.hpp"
+
+#include "gridded_cells_line.hpp"
+#include "gridded_fastmath.hpp"
+#include "gridded_map_lookup.hpp"
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace sailforce::earth::detail {
+namespace {
+
+CellCircle circle(const Eigen::Vector3d& axis, double c) {
+  CellCircle k;
+  k.ax = axis.x();
+  k.ay = axis.y();
+  k.az = axis.z();
+  k.c = c;
+  k.rho = std::hypot(k.ax, k.ay);
+  k.lam = std::atan2(k.ay, k.ax);
+  k.on = std::abs(c) < 1.0;
+  return k;
+}
+
+// Latitude folded back into [−π/2, π/2] over a pole.
+double fold_lat(double x) { return x > kHalfPi ? kPi - x : (x < -kHalfPi ? -kPi - x : x); }
+
+// Latitudes where a line's kink structure changes: each circle's extreme latitudes (tangent to a
+// latitude line) and the points where two circles meet.
+int special_latitudes(const std::array<const CellCircle*, 3>& cs, std::array<double, 16>& out) {
+  int n = 0;
+  for (const CellCircle* c : cs) {
+    if (!c->on) continue;
+    const double lat_a = std::asin(std::clamp(c->az, -1.0, 1.0)), theta = std::acos(c->c);
+    out[n++] = fold_lat(lat_a + theta);
+    out[n++] = fold_lat(lat_a - theta);
+  }
+  for (int i = 0; i < 3; ++i)
+    for (int j = i + 1; j < 3; ++j) {
+      const CellCircle &a = *cs[i], &b = *cs[j];
+      if (!a.on || !b.on) continue;
+      const Eigen::Vector3d va(a.ax, a.ay, a.az), vb(b.ax, b.ay, b.az);
+      const double gab = va.dot(vb), den = 1.0 - gab * gab;
+      if (!(den > 1e-12)) continue;
+      const double al = (a.c - gab * b.c) / den, be = (b.c - gab * a.c) / den;
+      const double g2 = (1.0 - (al * a.c + be * b.c)) / den;
+      if (!(g2 >= 0.0)) continue;
+      const Eigen::Vector3d w = va.cross(vb), p0 = al * va + be * vb;
+      for (double sgn : {-1.0, 1.0}) out[n++] = std::asin(std::clamp(p0.z() + sgn * std::sqrt(g2) * w.z(), -1.0, 1.0));
+    }
+  return n;
+}
+
+// Rows r0, r1 of one map for a line, with their longitude-filtered copies (the stencil's weights).
+LineSource line_source(const PairedMonthMap& pm, const MapLookup& m, int r0, int r1, double s_row) {
+  const long off = m.d - pm.pair_data(0), a = off + 2L * r0 * m.nlon, b = off + 2L * r1 * m.nlon;
+  const float* f = pm.lon_filtered_pair_data(0);
+  return {m.d + 2L * r0 * m.nlon, m.d + 2L * r1 * m.nlon, f + a, f + b, m.w1, s_row};
+}
+
+// One pass over the rows of one grid, for the sources on it (null: not in this pass).
+void cells_pass(const CellFrame& f, const CellCircle& horizon, const CellCircle& plane, const CellCircle& term,
+                double lat_lo, double lat_hi, const std::array<double, 16>& special, int n_special,
+                const PairedMonthMap* olr_map, const MapLookup* olr, const PairedMonthMap* alb_map,
+                const MapLookup* alb, const GriddedQuadrature& quad, CellSums& sums) {
+  const MapLookup& m = olr ? *olr : *alb;
+  const PairedMonthMap& pm = olr ? *olr_map : *alb_map;
+  const GriddedCellRule& rule = quad.cell_rule();
+  const GriddedQuadrature::Rule& lat_rule = quad.cell_lat_rule();
+  const GriddedQuadrature::Rule& piece = quad.cell_piece_rule();
+  CellGrid g{
+      m.lon0 * kDegToRad,     kDegToRad / m.inv_dlon, m.nlon,         m.bilinear,     rule.stencil,
+      pm.column_cos().data(), pm.column_sin().data(), piece.t.data(), piece.w.data(), static_cast<int>(piece.t.size())};
+  const double lat0 = m.lat0 * kDegToRad, dlat = kDegToRad / m.inv_dlat;
+  const int nlat = m.nlat;
+  LineSource si, sa;
+  // Row bands: bilinear, band k = [lat_k, lat_k+1] for k = −1 … nlat − 1 (the outer ones reach
+  // the poles, where the map is the outer row's); cell means, band k = the row's cell; each split
+  // at the special latitudes (a kink curve tangent to a latitude line makes the along-line
+  // integral non-smooth in latitude there).
+  const double off = g.tent ? 0.0 : -0.5;
+  const int k_lo = std::max(g.tent ? -1 : 0, static_cast<int>(std::floor((lat_lo - lat0) / dlat - off)) - 1);
+  const int k_hi = std::min(nlat - 1, static_cast<int>(std::floor((lat_hi - lat0) / dlat - off)) + 1);
+  for (int k = k_lo; k <= k_hi; ++k) {
+    double e0 = lat0 + (k + off) * dlat, e1 = e0 + dlat;
+    if (k == (g.tent ? -1 : 0)) e0 = -kHalfPi;
+    if (k == nlat - 1) e1 = kHalfPi;
+    e0 = std::max(e0, lat_lo);
+    e1 = std::min(e1, lat_hi);
+    if (!(e1 > e0)) continue;
+    const int r0 = std::clamp(k, 0, nlat - 1), r1 = g.tent ? std::clamp(k + 1, 0, nlat - 1) : r0;
+    const double row_lat = lat0 + r0 * dlat;
+    std::array<double, 18> cut{};
+    int nc = 0;
+    cut[nc++] = e0;
+    for (int i = 0; i < n_special; ++i)
+      if (special[i] > e0 && special[i] < e1) cut[nc++] = special[i];
+    cut[nc++] = e1;
+    sort_small(cut, 1, nc - 1);
+    for (int p = 0; p + 1 < nc; ++p)
+      for (int sub = 0; sub < rule.lat_split; ++sub) {
+        const double len = (cut[p + 1] - cut[p]) / rule.lat_split, a = cut[p] + sub * len;
+        for (std::size_t t = 0; t < lat_rule.t.size(); ++t) {
+          const double phi = a + len * lat_rule.t[t];
+          const double s_row = r1 == r0 ? 0.0 : (phi - row_lat) / dlat;
+          const double w_line = len * lat_rule.w[t] * std::cos(phi);
+          if (olr) si = line_source(*olr_map, *olr, r0, r1, s_row);
+          if (alb) sa = line_source(*alb_map, *alb, r0, r1, s_row);
+          integrate_cell_line(f, g, horizon, plane, term, phi, w_line, si, sa, sums);
+        }
+      }
+  }
+}
+
+}  // namespace
+
+GriddedPrp gridded_prp_cells(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n_hat_gcrf,
+                             const radiation::SailResponse& response, double a_c_mps2, const GriddedExitance& exitance,
+                             const GriddedQuadrature& quadrature, double earth_radius_m) {
+  const double R = earth_radius_m, r = r_gcrf_m.norm(), H = R / r;
+  GriddedPrp out;
+  out.h_ratio = H;
+  const Eigen::Vector3d rhat = r_gcrf_m / r;
+  const double n_dot_r = n_hat_gcrf.dot(rhat);
+  out.front_in = n_dot_r >= 0.0;
+  out.cos_pca = std::min(1.0, std::abs(n_dot_r));
+  out.sin_pca = std::min(1.0, (n_hat_gcrf - n_dot_r * rhat).norm());
+
+  const Eigen::Matrix3d& rot = exitance.rot_itrf_from_gcrf;
+  const Eigen::Vector3d rv = rot * r_gcrf_m, nv = rot * n_hat_gcrf, sv = rot * exitance.sun_hat_gcrf;
+  const Eigen::Vector3d rh = rv / r;
+  const double gamma_m = std::acos(H);
+  const bool ir_on = exitance.olr != nullptr;
+  // The albedo part only when some of the cap is lit (Sun angle < π/2 + γm).
+  const bool alb_on = exitance.albedo != nullptr && exitance.solar_flux_wpm2 > 0.0 && sv.dot(rh) > -std::sin(gamma_m);
+  if (!ir_on && !alb_on) return out;
+
+  CellFrame f{rv.x(),         rv.y(),        rv.z(),     nv.x(), nv.y(),
+              nv.z(),         sv.x(),        sv.y(),     sv.z(), R,
+              R * R,          r * r + R * R, rv.dot(nv), r,      exitance.solar_flux_wpm2,
+              response.front, response.back};
+  const CellCircle horizon = circle(rh, H);             // P̂·r̂ = H
+  const CellCircle plane = circle(nv, rv.dot(nv) / R);  // l̂·n̂ = 0 ⇔ P̂·n̂ = (r·n̂)/R
+  CellCircle term = circle(sv, 0.0);                    // cos ζ = 0
+  term.on = term.on && alb_on;
+  std::array<double, 16> special{};
+  const int n_special = special_latitudes({&horizon, &plane, &term}, special);
+  const double lat_r = std::asin(std::clamp(rh.z(), -1.0, 1.0));
+  const double lat_lo = std::max(-kHalfPi, lat_r - gamma_m), lat_hi = std::min(kHalfPi, lat_r + gamma_m);
+
+  const MapLookup olr = ir_on ? MapLookup(*exitance.olr, exitance.olr_blend) : MapLookup();
+  const MapLookup alb = alb_on ? MapLookup(*exitance.albedo, exitance.albedo_blend) : MapLookup();
+  CellSums sums;
+  const bool together = ir_on && alb_on && olr.same_grid(alb) && olr.bilinear == alb.bilinear;
+  if (together) {
+    cells_pass(f, horizon, plane, term, lat_lo, lat_hi, special, n_special, exitance.olr, &olr, exitance.albedo, &alb,
+               quadrature, sums);
+  } else {
+    if (ir_on)
+      cells_pass(f, horizon, plane, term, lat_lo, lat_hi, special, n_special, exitance.olr, &olr, nullptr, nullptr,
+                 quadrature, sums);
+    if (alb_on)
+      cells_pass(f, horizon, plane, term, lat_lo, lat_hi, special, n_special, nullptr, nullptr, exitance.albedo, &alb,
+                 quadrature, sums);
+  }
+  // Σ M F ΔΩ/(π c σ), 1/(cσ) = a_c/(2 S_sun); Σ f_l l̂ = r Σ f_l/l − R Σ f_l P/l.
+  const double scale = a_c_mps2 / (2.0 * kSolarFlux1Au_wpm2 * kPi);
+  const Eigen::Vector3d a_itrf =
+      scale * (sums.normal * nv + sums.l_coef * rv - R * Eigen::Vector3d(sums.px, sums.py, sums.pz));
+  out.acceleration_mps2 = rot.transpose() * a_itrf;
+  out.irradiance_albedo_wpm2 = sums.irr_alb / kPi;
+  out.irradiance_infrared_wpm2 = sums.irr_ir / kPi;
+  out.elements = static_cast<int>(sums.points);
+  return out;
+}
+
+}  // namespace sailforce::earth::detail

@@ -1,0 +1,341 @@
+// One latitude line of the cell scheme: ∫ B(λ) K(λ) dλ with B the map interpolant along the line
+// (piecewise linear between column centres, or constant per cell) and K the smooth kernel
+// M-weight × dΩ/dA × F(l̂), kinked only where the line crosses the horizon, the sail plane or the
+// terminator. Uncut nodes take a 6th-order node stencil (exact for B against a quintic K); the
+// nodes whose stencil a kink reaches are replaced by Gauss pieces split at the kinks.
+#include "gridded_cells_line.hpp"
+
+#include "gridded_fastmath.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+
+namespace sailforce::earth::detail {
+namespace {
+
+constexpr int kBatch = 64;
+constexpr int kMaxBreaks = 6;             // 2 horizon, 2 sail plane, 2 terminator
+constexpr int kMaxBand = 4 * kMaxBreaks;  // the nodes whose 5-node stencil a kink crosses
+
+struct PointBatch {
+  alignas(64) double cl[kBatch];    // cos λ
+  alignas(64) double sl[kBatch];    // sin λ
+  alignas(64) double wir[kBatch];   // OLR × weight [W/m² rad²]
+  alignas(64) double walb[kBatch];  // albedo × weight [rad²]
+  alignas(64) double x[kBatch];     // column coordinate of a Gauss point (cl, sl still to fill)
+  int n = 0;
+  bool from_x = false;
+};
+
+// cos λ, sin λ of Gauss points at column coordinates x (λ = λ0 + x Δλ).
+SAILFORCE_SIMD_CLONES void lon_sincos(int n, double lon0, double dlon, const double* __restrict x,
+                                      double* __restrict cl, double* __restrict sl) {
+#pragma omp simd
+  for (int i = 0; i < n; ++i) fast_sincos(wrap_pi(lon0 + x[i] * dlon), sl[i], cl[i]);
+}
+
+// Map values of the nodes j0 … j0 + count − 1 (wrapped) along a line, in contiguous runs.
+void node_values(const LineSource& src, long j0, int count, long nlon, double* __restrict out) {
+  long j = ((j0 % nlon) + nlon) % nlon;
+  int done = 0;
+  while (done < count) {
+    const int run = static_cast<int>(std::min<long>(count - done, nlon - j));
+    const float* __restrict a = src.row0 + 2 * j;
+    const float* __restrict b = src.row1 + 2 * j;
+    const double w = src.w_month, s = src.s_row;
+#pragma omp simd
+    for (int i = 0; i < run; ++i) {
+      const double va = a[2 * i] + w * (a[2 * i + 1] - a[2 * i]), vb = b[2 * i] + w * (b[2 * i + 1] - b[2 * i]);
+      out[done + i] = va + s * (vb - va);
+    }
+    done += run;
+    j = 0;
+  }
+}
+
+// The kernel summed over a batch of points on one line (P = (cφ cλ, cφ sλ, sφ)).
+SAILFORCE_SIMD_CLONES void kernel_sum(const CellFrame& f, double cphi, double sphi, int n, const double* __restrict cl,
+                                      const double* __restrict sl, const double* __restrict wir,
+                                      const double* __restrict walb, CellSums& s) {
+  const double zr = sphi * f.rz, zn = sphi * f.nz, zs = sphi * f.sz, inv_r = 1.0 / f.r;
+  const double qa = f.front.specular_normal - f.front.transversal, qb = f.back.specular_normal - f.back.transversal;
+  const double da = f.front.diffuse_normal, db = f.back.diffuse_normal;
+  const double ea = f.front.emission, eb = f.back.emission, ta = f.front.transversal, tb = f.back.transversal;
+  const double rx = f.rx, ry = f.ry, nx = f.nx, ny = f.ny, sx = f.sx, sy = f.sy, R = f.R, R2 = f.R2, rr2 = f.rr2;
+  const double rn = f.rn, r = f.r, e_sun = f.e_sun;
+  double s_n = 0, s_l = 0, s_x = 0, s_y = 0, s_ir = 0, s_alb = 0;
+#pragma omp simd reduction(+ : s_n, s_l, s_x, s_y, s_ir, s_alb)
+  for (int i = 0; i < n; ++i) {
+    const double px = cphi * cl[i], py = cphi * sl[i];
+    const double d = px * rx + py * ry + zr;  // P·r
+    const double il = 1.0 / std::sqrt(rr2 - 2.0 * R * d);
+    // dΩ/dA = cos ϑ/l² with cos ϑ = (P·r − R)/l; zero behind the horizon.
+    const double dom = std::max(d - R, 0.0) * R2 * il * il * il;
+    const double u = (rn - R * (px * nx + py * ny + zn)) * il;  // l̂·n̂
+    const double cz = std::max(px * sx + py * sy + zs, 0.0);
+    const double m_ir = wir[i] * dom, m_alb = e_sun * cz * walb[i] * dom;
+    const double wm = m_ir + m_alb;
+    // The lit face's coefficients, blended branch-free (keeps the loop one vector body).
+    const double front = u > 0.0 ? 1.0 : 0.0;
+    const double quad = qb + front * (qa - qb), diff = db + front * (da - db);
+    const double emis = eb + front * (ea - eb), trans = tb + front * (ta - tb);
+    const double au = std::abs(u);
+    const double fl = trans * au * wm * il;
+    s_n += wm * (quad * u * au + diff * u + emis * au);
+    s_l += fl;
+    s_x += fl * px;
+    s_y += fl * py;
+    const double lr = (r - R * d * inv_r) * il;  // l̂·r̂
+    s_ir += m_ir * lr;
+    s_alb += m_alb * lr;
+  }
+  s.normal += s_n;
+  s.l_coef += s_l;
+  s.px += s_x;
+  s.py += s_y;
+  s.pz += sphi * s_l;
+  s.irr_ir += s_ir;
+  s.irr_alb += s_alb;
+  s.points += n;
+}
+
+// Longitudes where the line meets a circle: cos(λ − λa) = q; returns how many (0 or 2).
+int crossings(const CellCircle& c, double cphi, double sphi, double& q, double out[2]) {
+  const double den = cphi * c.rho;
+  if (!(den > 1e-15)) {
+    q = c.c > sphi * c.az ? 2.0 : -2.0;  // the line lies on one side of the circle
+    return 0;
+  }
+  q = (c.c - sphi * c.az) / den;
+  if (!(std::abs(q) < 1.0)) return 0;
+  const double d = fast_acos(q);
+  out[0] = c.lam - d;
+  out[1] = c.lam + d;
+  return 2;
+}
+
+inline long floor_l(double x) { return static_cast<long>(std::floor(x)); }
+
+}  // namespace
+
+void integrate_cell_line(const CellFrame& f, const CellGrid& g, const CellCircle& horizon, const CellCircle& plane,
+                         const CellCircle& terminator, double phi_rad, double w_line, const LineSource& ir,
+                         const LineSource& alb, CellSums& out) {
+  double cphi, sphi;
+  fast_sincos(phi_rad, sphi, cphi);
+  cphi = std::max(0.0, cphi);
+  const double inv_d = 1.0 / g.dlon_rad;
+  const auto x_of = [&](double lam) { return (lam - g.lon0_rad) * inv_d; };  // column units
+  const long nlon = g.nlon;
+  const auto wrap = [nlon](long j) { return ((j % nlon) + nlon) % nlon; };
+
+  // Visible part of the line: P̂·r̂ > H, i.e. cos(λ − λr) > q.
+  double q, lam[2];
+  const bool partial = crossings(horizon, cphi, sphi, q, lam) == 2;
+  if (!partial && q >= 1.0) return;  // the whole line is behind the horizon
+  const double xa = partial ? x_of(lam[0]) : 0.0, xb = partial ? x_of(lam[1]) : static_cast<double>(nlon);
+  std::array<double, kMaxBreaks> brk{};
+  int nb = 0;
+  if (partial) {
+    brk[nb++] = xa;
+    brk[nb++] = xb;
+  }
+  const auto add_cuts = [&](const CellCircle& c) {
+    double qq, l2[2];
+    if (!c.on || crossings(c, cphi, sphi, qq, l2) != 2) return;
+    for (double lm : l2) {
+      double x = x_of(lm);
+      if (partial) {
+        x -= nlon * std::floor((x - xa) / nlon);  // into [xa, xa + nlon)
+        if (!(x > xa && x < xb)) continue;
+      }
+      brk[nb++] = x;
+    }
+  };
+  add_cuts(plane);
+  if (alb.row0) add_cuts(terminator);
+
+  // Nodes whose support (the two neighbouring cells) a kink crosses; compared modulo nlon on a
+  // full circle. In the all-Gauss mode every node is such a node.
+  std::array<long, kMaxBand> band{};
+  int n_band = 0;
+  const auto same = [&](long a, long b) { return partial ? a == b : wrap(a) == wrap(b); };
+  const auto in_band = [&](long j) {
+    if (!g.stencil) return true;
+    for (int k = 0; k < n_band; ++k)
+      if (same(band[k], j)) return true;
+    return false;
+  };
+  if (g.stencil)
+    for (int k = 0; k < nb; ++k)
+      for (long o = -1; o <= 2; ++o)
+        if (!in_band(floor_l(brk[k]) + o)) band[n_band++] = floor_l(brk[k]) + o;
+  const bool ir_on = ir.row0 != nullptr, alb_on = alb.row0 != nullptr;
+  const auto value = [&](long j, double& vi, double& va) {
+    const long jm = wrap(j);
+    vi = ir_on ? ir.at(jm) : 0.0;
+    va = alb_on ? alb.at(jm) : 0.0;
+  };
+
+  // Node weights: the 6th-order stencils (kTentStencil6, kBoxStencil6). A band node's stencil
+  // share comes off the weights and its support is integrated by Gauss pieces instead (tasks).
+  const std::array<double, 3>& s6 = g.tent ? kTentStencil6 : kBoxStencil6;
+  const double w_node = w_line * g.dlon_rad;
+  const long j_lo = partial ? static_cast<long>(std::ceil(xa)) : 0;
+  const long n_nodes = partial ? floor_l(xb) - j_lo + 1 : nlon;
+  struct Edit {
+    long k;
+    double wi, wa;
+  };
+  std::array<Edit, 5 * kMaxBand> edits;
+  int n_edits = 0;
+  const auto edit = [&](long j, double w, double vi, double va) {
+    const long k = partial ? j - j_lo : wrap(j);
+    if (k >= 0 && k < n_nodes) edits[n_edits++] = {k, w * vi, w * va};
+  };
+  struct Task {
+    long c;
+    double v0i, v0a, v1i, v1a;  // shares of the cell's left and right corner
+  };
+  std::array<Task, 2 * kMaxBand> tasks;
+  int n_tasks = 0;
+  const auto task = [&](long c, bool right, double vi, double va) {
+    int m = 0;
+    while (m < n_tasks && !same(tasks[m].c, c)) ++m;
+    if (m == n_tasks) tasks[n_tasks++] = {c, 0.0, 0.0, 0.0, 0.0};
+    (right ? tasks[m].v1i : tasks[m].v0i) = vi;
+    (right ? tasks[m].v1a : tasks[m].v0a) = va;
+  };
+  for (int e = 0; e < n_band && g.stencil; ++e) {
+    const long j = band[e];
+    double vi, va;
+    value(j, vi, va);
+    for (long o = -2; o <= 2; ++o) edit(j + o, -w_node * s6[o < 0 ? -o : o], vi, va);
+    if (g.tent) {
+      task(j - 1, true, vi, va);
+      task(j, false, vi, va);
+    }
+  }
+
+  PointBatch pb;
+  const auto flush = [&]() {
+    if (pb.n > 0 && pb.from_x) lon_sincos(pb.n, g.lon0_rad, g.dlon_rad, pb.x, pb.cl, pb.sl);
+    if (pb.n > 0) kernel_sum(f, cphi, sphi, pb.n, pb.cl, pb.sl, pb.wir, pb.walb, out);
+    pb.n = 0;
+  };
+  if (g.stencil) {
+    alignas(64) double bi[kBatch + 4], ba[kBatch + 4];
+    for (long k0 = 0; k0 < n_nodes; k0 += kBatch) {
+      const int n = static_cast<int>(std::min<long>(kBatch, n_nodes - k0));
+      if (ir.filtered0 || alb.filtered0) {  // weights filtered in longitude beforehand
+        if (ir_on)
+          node_values({ir.filtered0, ir.filtered1, nullptr, nullptr, ir.w_month, ir.s_row}, j_lo + k0, n, nlon, bi);
+        if (alb_on)
+          node_values({alb.filtered0, alb.filtered1, nullptr, nullptr, alb.w_month, alb.s_row}, j_lo + k0, n, nlon, ba);
+#pragma omp simd
+        for (int i = 0; i < n; ++i) {
+          pb.wir[i] = ir_on ? w_node * bi[i] : 0.0;
+          pb.walb[i] = alb_on ? w_node * ba[i] : 0.0;
+        }
+      } else {
+        if (ir_on) node_values(ir, j_lo + k0 - 2, n + 4, nlon, bi);
+        if (alb_on) node_values(alb, j_lo + k0 - 2, n + 4, nlon, ba);
+#pragma omp simd
+        for (int i = 0; i < n; ++i) {
+          pb.wir[i] = ir_on
+                          ? w_node * (s6[0] * bi[i + 2] + s6[1] * (bi[i + 1] + bi[i + 3]) + s6[2] * (bi[i] + bi[i + 4]))
+                          : 0.0;
+          pb.walb[i] =
+              alb_on ? w_node * (s6[0] * ba[i + 2] + s6[1] * (ba[i + 1] + ba[i + 3]) + s6[2] * (ba[i] + ba[i + 4]))
+                     : 0.0;
+        }
+      }
+      for (int e = 0; e < n_edits; ++e)
+        if (edits[e].k >= k0 && edits[e].k < k0 + n) {
+          pb.wir[edits[e].k - k0] += edits[e].wi;
+          pb.walb[edits[e].k - k0] += edits[e].wa;
+        }
+      // cos λ, sin λ straight from the column table unless the chunk wraps.
+      const long jm0 = wrap(j_lo + k0);
+      const double *cl = g.col_cos + jm0, *sl = g.col_sin + jm0;
+      if (jm0 + n > nlon) {
+        for (int i = 0; i < n; ++i) {
+          const long jm = jm0 + i < nlon ? jm0 + i : jm0 + i - nlon;
+          pb.cl[i] = g.col_cos[jm];
+          pb.sl[i] = g.col_sin[jm];
+        }
+        cl = pb.cl;
+        sl = pb.sl;
+      }
+      kernel_sum(f, cphi, sphi, n, cl, sl, pb.wir, pb.walb, out);
+    }
+  }
+  pb.from_x = true;
+
+  // Gauss pieces, split at the kinks and at the visible ends.
+  std::array<double, kMaxBreaks> inside{};
+  const auto pieces = [&](double x0, double x1, auto&& weight) {
+    if (partial) {
+      x0 = std::max(x0, xa);
+      x1 = std::min(x1, xb);
+    }
+    if (!(x1 > x0)) return;
+    int ni = 0;
+    for (int k = 0; k < nb; ++k) {
+      const double x = partial ? brk[k] : brk[k] - nlon * std::floor((brk[k] - x0) / nlon);
+      if (x > x0 && x < x1) inside[ni++] = x;
+    }
+    sort_small(inside, 0, ni);
+    double e0 = x0;
+    for (int p = 0; p <= ni; ++p) {
+      const double e1 = p < ni ? inside[p] : x1, len = e1 - e0;
+      for (int t = 0; t < g.piece_n; ++t) {
+        const double x = e0 + len * g.piece_t[t];
+        double wi, wa;
+        weight(x, wi, wa);
+        const double w = w_node * len * g.piece_w[t];
+        pb.x[pb.n] = x;
+        pb.wir[pb.n] = w * wi;
+        pb.walb[pb.n] = w * wa;
+        if (++pb.n == kBatch) flush();
+      }
+      e0 = e1;
+    }
+  };
+  const auto cell_piece = [&](long c, double v0i, double v0a, double v1i, double v1a) {
+    pieces(static_cast<double>(c), static_cast<double>(c + 1), [&](double x, double& wi, double& wa) {
+      const double t = x - c;
+      wi = (1.0 - t) * v0i + t * v1i;
+      wa = (1.0 - t) * v0a + t * v1a;
+    });
+  };
+  if (g.tent && g.stencil) {
+    for (int m = 0; m < n_tasks; ++m) cell_piece(tasks[m].c, tasks[m].v0i, tasks[m].v0a, tasks[m].v1i, tasks[m].v1a);
+  } else if (g.tent) {  // all Gauss: every cell of the visible part, both corners
+    const long c_first = partial ? floor_l(xa) : 0, c_last = partial ? floor_l(xb) : nlon - 1;
+    for (long c = c_first; c <= c_last; ++c) {
+      double v0i, v0a, v1i, v1a;
+      value(c, v0i, v0a);
+      value(c + 1, v1i, v1a);
+      cell_piece(c, v0i, v0a, v1i, v1a);
+    }
+  } else {
+    const auto do_box = [&](long j) {
+      double vi, va;
+      value(j, vi, va);
+      pieces(j - 0.5, j + 0.5, [&](double, double& wi, double& wa) {
+        wi = vi;
+        wa = va;
+      });
+    };
+    if (!g.stencil) {
+      const long j0 = partial ? floor_l(xa + 0.5) : 0, j1 = partial ? floor_l(xb + 0.5) : nlon - 1;
+      for (long j = j0; j <= j1; ++j) do_box(j);
+    } else {
+      for (int k = 0; k < n_band; ++k) do_box(band[k]);
+    }
+  }
+  flush();
+}
+}  // namespace sailforce::earth::detail

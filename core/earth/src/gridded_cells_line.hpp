@@ -1,0 +1,74 @@
+#pragma once
+// Internal: one latitude line of the cell scheme (gridded_cells.cpp has the scheme's comment).
+
+#include <sailforce/radiation/flat_plate.hpp>
+
+#include <array>
+
+namespace sailforce::earth::detail {
+
+// 6th-order node stencils along a line (centre, ±1, ±2): h Σ s_o K_{j+o} integrates the node's
+// hat (bilinear) or cell (cell means) against K exactly for K a quintic; from
+// K + h²K″/12 + h⁴K⁗/360 (hat) and K + h²K″/24 + h⁴K⁗/1920 (cell), K″ and K⁗ by central
+// differences. The (1, 10, 1)/12 stencil's h⁴ term is 1e-4 of a node under a 715 km sail.
+inline constexpr std::array<double, 3> kTentStencil6{4656.0 / 5760, 576.0 / 5760, -24.0 / 5760};
+inline constexpr std::array<double, 3> kBoxStencil6{5178.0 / 5760, 308.0 / 5760, -17.0 / 5760};
+
+// Per-evaluation constants, in the map frame (ITRF), lengths in metres.
+struct CellFrame {
+  double rx, ry, rz;         // sail position r
+  double nx, ny, nz;         // n̂
+  double sx, sy, sz;         // û_sun
+  double R, R2, rr2, rn, r;  // R, R², r² + R², r·n̂, |r|
+  double e_sun;              // E_sun [W/m²]
+  radiation::FaceResponse front, back;
+};
+
+// Sums over the cap: Σ W f_n, Σ W f_l/l (the coefficient of r), Σ W f_l P/l, and the two
+// irradiances Σ M dΩ (l̂·r̂); W = M dΩ.
+struct CellSums {
+  double normal = 0, l_coef = 0, px = 0, py = 0, pz = 0, irr_ir = 0, irr_alb = 0;
+  long points = 0;
+};
+
+// A circle P̂·a = c on the unit sphere (the horizon, the sail plane's trace, the terminator), with
+// the polar form of a for the crossings of a latitude line.
+struct CellCircle {
+  double ax = 0, ay = 0, az = 0, c = 0, rho = 0, lam = 0;
+  bool on = false;
+};
+
+// One map on one latitude line: rows row0, row1 (float month pairs), blended by w_month in
+// time and s_row in latitude; both null: the source is off. filtered0/1, if set, are the same
+// rows filtered in longitude (PairedMonthMap::lon_filtered_pair_data), the node weights.
+struct LineSource {
+  const float* row0 = nullptr;
+  const float* row1 = nullptr;
+  const float* filtered0 = nullptr;
+  const float* filtered1 = nullptr;
+  double w_month = 0, s_row = 0;
+  double at(long j) const {
+    const float* a = row0 + 2 * j;
+    const float* b = row1 + 2 * j;
+    const double va = a[0] + w_month * (a[1] - a[0]), vb = b[0] + w_month * (b[1] - b[0]);
+    return va + s_row * (vb - va);
+  }
+};
+
+// The grid of one pass and the rule.
+struct CellGrid {
+  double lon0_rad, dlon_rad;
+  int nlon;
+  bool tent;  // bilinear (the node's hat function) or cell mean (the cell's box)
+  bool stencil;
+  const double *col_cos, *col_sin;
+  const double *piece_t, *piece_w;
+  int piece_n;
+};
+
+// Adds ∫ M F dΩ along the latitude phi_rad (line weight w_line: Gauss weight × dφ × cos φ).
+void integrate_cell_line(const CellFrame& f, const CellGrid& g, const CellCircle& horizon, const CellCircle& plane,
+                         const CellCircle& terminator, double phi_rad, double w_line, const LineSource& ir,
+                         const LineSource& alb, CellSums& out);
+
+}  // namespace sailforce::earth::detail

@@ -1,0 +1,107 @@
+#pragma once
+// Internal: branch-light polynomial forms of atan2, acos and sincos for the gridded quadratures'
+// vector loops, and small helpers shared by them.
+
+#include <sailforce/constants.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <utility>
+
+// The vector passes are also compiled for x86-64-v3 (AVX2 + FMA) on x86-64 GCC builds; the
+// loader picks that clone on CPUs that have it (ifunc), other builds use the baseline ISA.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
+    !defined(SAILFORCE_NO_SIMD_CLONES)
+#define SAILFORCE_SIMD_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define SAILFORCE_SIMD_CLONES
+#endif
+
+namespace sailforce::earth::detail {
+
+constexpr double kHalfPi = 0.5 * kPi;
+constexpr double kSqrt3 = 1.7320508075688772;
+constexpr double kTan15 = 0.2679491924311228;  // tan(π/12)
+
+// The inner loop needs atan2 twice per element (latitude, longitude) and sin/cos of the azimuth
+// nodes of cut rings. libm calls cost 15–40 ns each and block vectorisation; these branch-light
+// polynomial forms are accurate to ≈ 2e-10 rad (atan2) and 1e-15 (sin, cos), far below what a 1°
+// map can resolve.
+
+// atan z for |z| ≤ tan(π/12): Taylor series to z^13 (truncation < 2e-10 rad = 1e-8°, a millionth
+// of the maps' 1° cell).
+inline double atan_small(double z) {
+  const double z2 = z * z;
+  double p = 1.0 / 13;
+  p = p * z2 - 1.0 / 11;
+  p = p * z2 + 1.0 / 9;
+  p = p * z2 - 1.0 / 7;
+  p = p * z2 + 1.0 / 5;
+  p = p * z2 - 1.0 / 3;
+  p = p * z2 + 1.0;
+  return z * p;
+}
+
+// atan2 by octant reduction to t ∈ [0, 1], then atan t = π/6 + atan((√3 t − 1)/(√3 + t)) for
+// t > tan(π/12).
+inline double fast_atan2(double y, double x) {
+  const double ax = std::abs(x), ay = std::abs(y);
+  const bool swap = ay > ax;
+  const double hi = swap ? ay : ax, lo = swap ? ax : ay;
+  const double t = hi > 0.0 ? lo / hi : 0.0;
+  const bool big = t > kTan15;
+  const double z = big ? (kSqrt3 * t - 1.0) / (kSqrt3 + t) : t;
+  double a = atan_small(z) + (big ? kPi / 6.0 : 0.0);
+  if (swap) a = kHalfPi - a;
+  if (x < 0.0) a = kPi - a;
+  return y < 0.0 ? -a : a;
+}
+
+inline double fast_acos(double x) {
+  x = std::clamp(x, -1.0, 1.0);
+  return fast_atan2(std::sqrt((1.0 - x) * (1.0 + x)), x);
+}
+
+// sin and cos of |x| ≤ ≈ 4: Taylor series of x/4 (|x/4| ≤ 1, truncation < 1e-15 at π/4), then
+// two angle doublings.
+inline void fast_sincos(double x, double& s, double& c) {
+  const double y = 0.25 * x, y2 = y * y;
+  double ps = -1.0 / 1307674368000.0;  // −1/15!
+  ps = ps * y2 + 1.0 / 6227020800.0;
+  ps = ps * y2 - 1.0 / 39916800.0;
+  ps = ps * y2 + 1.0 / 362880.0;
+  ps = ps * y2 - 1.0 / 5040.0;
+  ps = ps * y2 + 1.0 / 120.0;
+  ps = ps * y2 - 1.0 / 6.0;
+  ps = ps * y2 + 1.0;
+  double pc = 1.0 / 20922789888000.0;  // 1/16!
+  pc = pc * y2 - 1.0 / 87178291200.0;
+  pc = pc * y2 + 1.0 / 479001600.0;
+  pc = pc * y2 - 1.0 / 3628800.0;
+  pc = pc * y2 + 1.0 / 40320.0;
+  pc = pc * y2 - 1.0 / 720.0;
+  pc = pc * y2 + 1.0 / 24.0;
+  pc = pc * y2 - 0.5;
+  pc = pc * y2 + 1.0;
+  double sn = y * ps, cs = pc;
+  for (int k = 0; k < 2; ++k) {
+    const double s2 = 2.0 * sn * cs;
+    cs = (cs - sn) * (cs + sn);
+    sn = s2;
+  }
+  s = sn;
+  c = cs;
+}
+
+// Ascending insertion sort of a[0..n) (n ≤ 4 here; std::sort trips -Warray-bounds on such arrays).
+template <std::size_t N>
+inline void sort_small(std::array<double, N>& a, int first, int n) {
+  for (int i = first + 1; i < n; ++i)
+    for (int j = i; j > first && a[j - 1] > a[j]; --j) std::swap(a[j - 1], a[j]);
+}
+
+// Angle reduced to [−π, π].
+inline double wrap_pi(double a) { return a - kTwoPi * std::nearbyint(a / kTwoPi); }
+
+}  // namespace sailforce::earth::detail
