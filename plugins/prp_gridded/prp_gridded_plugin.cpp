@@ -1,8 +1,9 @@
 // `prp.gridded`: the gridded-map planetary radiation pressure (model.md §7), the reference model
-// of the accuracy sweep. The per-element sum over the visible cap (Gauss grid in central angle ×
-// azimuth, cut at the sail plane and the albedo terminator) lives in sailforce::earth
-// (gridded_prp.hpp); this file reads the settings, loads the maps once and fills the exitance
-// of each evaluation. The PRP is not multiplied by the sail's shadow factor (model.md §4.2).
+// of the accuracy sweep. The sum over the visible cap (cell by cell on the map's grid, or Gauss
+// rings in the nadir angle × azimuth cut at the sail plane and the albedo terminator) lives in
+// sailforce::earth (gridded_prp.hpp); this file reads the settings, loads the maps once and fills
+// the exitance of each evaluation. The PRP is not multiplied by the sail's shadow factor
+// (model.md §4.2).
 //
 // Keys of the [[forces]] table (all optional):
 //   olr_map                   file name, resolved through the data directories; OLR map [W/m²]
@@ -11,12 +12,17 @@
 //   albedo_map                same for the albedo-coefficient map [1], which multiplies
 //                             E_sun max(0, cos ζ). Default
 //                             "maps/ceres_syn1deg_ed4a_albedo_monthly_1deg.sfmap.gz".
-//   map_spatial_interpolation "bilinear" (default) | "nearest" cell.
+//   quadrature                "rings" (default: n_beta × n_psi Gauss rings; up to 9e-3 per
+//                             evaluation on the 1° maps at 16 × 32) | "cells" (on the map's own
+//                             grid, cell by cell: ≤ 5e-6 per evaluation, ≈ 12× the cost of
+//                             16 × 32 rings; docs/model.md §7).
+//   map_spatial_interpolation "bilinear" (default) | "cell" (each map cell a uniform emitter, a
+//                             different Earth) | "nearest" (the same Earth as "cell").
 //   map_time_interpolation    "linear" (default, between mid-month instants) | "nearest" month
 //                             (same key and choices as the spherical models' map-zonal flux).
-//   n_beta                    integer in [1, 2000], Gauss nodes across the cap's central angle
+//   n_beta                    "rings" only: integer in [1, 2000], Gauss nodes across the cap
 //                             (placed through the sail's nadir angle), default 16.
-//   n_psi                     integer in [3, 8000], azimuth nodes per full ring, default 32.
+//   n_psi                     "rings" only: integer in [3, 8000], azimuth nodes per ring, default 32.
 //   albedo                    bool, reflected short-wave part on/off, default true.
 //   infrared                  bool, emitted long-wave part on/off, default true.
 //   scale_sun_distance        bool, E_sun = S_sun (1 AU/d)² instead of S_sun = 1367 W/m² (the
@@ -41,18 +47,22 @@ struct Settings {
   earth::SpatialInterpolation space = earth::SpatialInterpolation::kBilinear;
   earth::TimeInterpolation time = earth::TimeInterpolation::kLinear;
   earth::GriddedResolution resolution{16, 32};
+  earth::GriddedScheme scheme = earth::GriddedScheme::kRings;
   bool albedo = true, infrared = true, scale_sun_distance = false;
 };
 
 Settings parse(const ConfigView& cfg, const PluginContext& ctx) {
-  cfg.allow_only({"model", "olr_map", "albedo_map", "map_spatial_interpolation", "map_time_interpolation", "n_beta",
-                  "n_psi", "albedo", "infrared", "scale_sun_distance"});
+  cfg.allow_only({"model", "olr_map", "albedo_map", "map_spatial_interpolation", "map_time_interpolation", "quadrature",
+                  "n_beta", "n_psi", "albedo", "infrared", "scale_sun_distance"});
   Settings s;
   s.sail = radiation::parse_optical_sail(ctx.spacecraft);
   s.a_c_mps2 = radiation::parse_characteristic_acceleration_mps2(ctx.spacecraft);
-  s.space = cfg.choice("map_spatial_interpolation", {"bilinear", "nearest"}, "bilinear") == "bilinear"
+  // "cell" and "nearest" are one Earth (the value of the cell containing the point).
+  s.space = cfg.choice("map_spatial_interpolation", {"bilinear", "cell", "nearest"}, "bilinear") == "bilinear"
                 ? earth::SpatialInterpolation::kBilinear
                 : earth::SpatialInterpolation::kNearest;
+  s.scheme = cfg.choice("quadrature", {"rings", "cells"}, "rings") == "cells" ? earth::GriddedScheme::kCells
+                                                                              : earth::GriddedScheme::kRings;
   s.time = cfg.choice("map_time_interpolation", {"linear", "nearest"}, "linear") == "linear"
                ? earth::TimeInterpolation::kLinear
                : earth::TimeInterpolation::kNearest;
@@ -89,13 +99,14 @@ std::unique_ptr<const earth::PairedMonthMap> load_map(const ConfigView& cfg, con
 class PrpGridded final : public ForceModel {
  public:
   PrpGridded(const ConfigView& cfg, const PluginContext& ctx)
-      : s_(parse(cfg, ctx)), response_(radiation::sail_response(s_.sail)), quadrature_(s_.resolution) {
+      : s_(parse(cfg, ctx)), response_(radiation::sail_response(s_.sail)), quadrature_(s_.resolution, s_.scheme) {
     if (s_.infrared)
       olr_ = load_map(cfg, ctx, "olr_map", earth::kShippedOlrMap, earth::MapQuantity::kOutgoingLongwave, s_.space);
     if (s_.albedo)
       albedo_ = load_map(cfg, ctx, "albedo_map", earth::kShippedAlbedoMap, earth::MapQuantity::kAlbedo, s_.space);
     if (ctx.logger)
-      ctx.logger->debug("prp.gridded: optics {}, n_beta {}, n_psi {}, albedo {}, infrared {}", s_.sail.preset,
+      ctx.logger->debug("prp.gridded: optics {}, quadrature {}, n_beta {}, n_psi {}, albedo {}, infrared {}",
+                        s_.sail.preset, s_.scheme == earth::GriddedScheme::kCells ? "cells" : "rings",
                         s_.resolution.n_beta, s_.resolution.n_psi, s_.albedo, s_.infrared);
   }
 
@@ -114,6 +125,7 @@ class PrpGridded final : public ForceModel {
     const double h2 = p.h_ratio * p.h_ratio;
     out.scalar("shadow_factor", ctx.sun_fraction);  // reported, not applied (model.md §4.2)
     out.scalar("elements", p.elements);
+    out.text("quadrature", s_.scheme == earth::GriddedScheme::kCells ? "cells" : "rings");
     out.scalar("n_beta", s_.resolution.n_beta);
     out.scalar("n_psi", s_.resolution.n_psi);
     out.scalar("pca_rad", std::atan2(p.sin_pca, p.cos_pca));
