@@ -1,5 +1,6 @@
 # tests for the gridded-map PRP: core math (core/earth gridded_prp) and the prp.gridded plugin
 sailforce_add_gtest(test_prp_gridded_math SOURCES test_gridded_prp.cpp LIBS sailforce::earth sailforce::radiation)
+sailforce_add_gtest(test_prp_gridded_cells SOURCES test_gridded_cells.cpp LIBS sailforce::earth sailforce::radiation)
 sailforce_add_gtest(test_prp_gridded_plugin SOURCES test_prp_gridded_plugin.cpp LIBS sailforce::sailforce)
 if(TARGET test_prp_gridded_plugin)
   target_compile_definitions(test_prp_gridded_plugin PRIVATE SAILFORCE_TEST_PLUGIN_DIR="$<TARGET_FILE_DIR:prp_gridded>")

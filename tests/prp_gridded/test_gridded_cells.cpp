@@ -1,0 +1,161 @@
+// The cell quadrature of the gridded PRP (GriddedScheme::kCells): Eq. 18 for a uniform Earth,
+// the accuracy program on the shipped CERES maps against a converged evaluation (with the
+// refinement study that shows it converged and the ring scheme as an independent check), and
+// the cell-mean Earth ("cell") against an independent element sum.
+
+#include <sailforce/constants.hpp>
+#include <sailforce/earth/gridded_prp.hpp>
+#include <sailforce/earth/maps.hpp>
+#include <sailforce/radiation/optics.hpp>
+#include <sailforce/radiation/spherical_prp.hpp>
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <array>
+#include <cmath>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "gridded_test_support.hpp"
+
+namespace {
+
+using namespace sailforce;
+using namespace gridded_test;
+using Eigen::Vector3d;
+
+const earth::GriddedQuadrature& cells() {
+  static const earth::GriddedQuadrature q({16, 32}, earth::GriddedScheme::kCells);
+  return q;
+}
+
+// (a) A uniform 1° OLR map: Eq. 18 with S = OLR at random positions and attitudes (both faces
+// in), across the edge-on boundary α⊕ + φ = π/2 and over the poles, at 715 km (the paper's
+// altitude) to 5e-5 (measured worst 2e-5; 3.5e-6 with 3-node Gauss rules: GriddedCellRule{3, 1, 3}; the remainder under
+// the sail, where the kernel's scale is the altitude, 6 cells); from 300 to 5000 km to 1e-4 (the error grows as the
+// altitude falls towards the cell size). The ring scheme meets 1e-6 here (test_gridded_prp.cpp); the cell scheme is the
+// one that is right on the real maps.
+TEST(GriddedCells, UniformEarthReproducesEq18) {
+  const earth::EarthMap olr = make_map("olr", 180, 360, 1, [](int, double, double) { return 237.5; });
+  const earth::PairedMonthMap polr(olr, earth::SpatialInterpolation::kBilinear);
+  earth::GriddedExitance ex;
+  ex.olr = &polr;
+  const radiation::SailResponse resp = radiation::sail_response(radiation::optical_preset("acs3"));
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> g;
+  std::uniform_real_distribution<double> alt(300e3, 5000e3);
+  double worst715 = 0.0, worst_any = 0.0;
+  const auto check = [&](const Vector3d& r, const Vector3d& n, double bound, double& worst) {
+    const Vector3d a = earth::gridded_prp(r, n, resp, kAc, ex, cells()).acceleration_mps2;
+    const Vector3d b = radiation::spherical_prp(r, n, resp, 237.5, kAc).acceleration_mps2;
+    // Relative to |b|, or to the nadir value where b nearly vanishes (edge-on, faces cancel).
+    const double nadir = radiation::spherical_prp(r, r.normalized(), resp, 237.5, kAc).acceleration_mps2.norm();
+    const double e = (a - b).norm() / std::max(b.norm(), 1e-3 * nadir);
+    worst = std::max(worst, e);
+    EXPECT_LT(e, bound) << "r " << r.transpose() << " n " << n.transpose();
+  };
+  double worst_polar = 0.0;
+  for (int i = 0; i < 40; ++i) {
+    const Vector3d rh = Vector3d(g(rng), g(rng), g(rng)).normalized();
+    const bool polar = std::abs(rh.z()) > std::cos(6.0 * kDegToRad);
+    check(kR715 * rh, Vector3d(g(rng), g(rng), g(rng)).normalized(), 5e-5, polar ? worst_polar : worst715);
+  }
+  for (double lat : {84.0, 88.0, 90.0}) check(kR715 * unit_at(lat, 10), unit_at(lat - 30, 40), 5e-5, worst_polar);
+  const double phi = std::asin(kEarthRadius_m / kR715);
+  const Vector3d rh = unit_at(20, 30), x = rh.unitOrthogonal();
+  for (double p : {0.0, 0.5, kPi / 2 - phi - 1e-6, kPi / 2 - phi + 1e-6, kPi / 2, kPi / 2 + phi - 1e-6, 3.0})
+    check(kR715 * rh, std::cos(p) * rh + std::sin(p) * x, 5e-5, worst715);
+  for (int i = 0; i < 30; ++i)
+    check((kEarthRadius_m + alt(rng)) * Vector3d(g(rng), g(rng), g(rng)).normalized(),
+          Vector3d(g(rng), g(rng), g(rng)).normalized(), 1e-4, worst_any);
+  RecordProperty("worst_715km", std::to_string(worst715));
+  RecordProperty("worst_715km_polar", std::to_string(worst_polar));
+  RecordProperty("worst_300_5000km", std::to_string(worst_any));
+}
+
+// (b) The accuracy program's hard geometries on the shipped January maps: the default against a
+// converged evaluation (every cell by 6-node Gauss pieces, 4 × 4 Gauss latitudes per row band),
+// which a coarser all-Gauss rule (3 × 2, 4 nodes) reproduces to 1e-7, and which the ring
+// scheme at 400 × 800 confirms to its own (slower) convergence.
+TEST(GriddedCells, AccuracyProgramWithin1e4OfConverged) {
+  const std::string share = std::string(SAILFORCE_SOURCE_DIR) + "/share/";
+  const earth::EarthMap olr = earth::EarthMap::load(share + earth::kShippedOlrMap);
+  const earth::EarthMap alb = earth::EarthMap::load(share + earth::kShippedAlbedoMap);
+  const earth::PairedMonthMap polr(olr, earth::SpatialInterpolation::kBilinear),
+      palb(alb, earth::SpatialInterpolation::kBilinear);
+  const earth::GriddedQuadrature conv({16, 32}, earth::GriddedScheme::kCells, {4, 4, 6, false});
+  const earth::GriddedQuadrature half({16, 32}, earth::GriddedScheme::kCells, {3, 2, 4, false});
+  const earth::GriddedQuadrature rings({400, 800});
+  const radiation::SailResponse resp = radiation::sail_response(radiation::optical_preset("acs3"));
+  earth::GriddedExitance ex;
+  ex.olr = &polr;
+  ex.albedo = &palb;
+  ex.olr_blend = ex.albedo_blend =
+      earth::month_blend(earth::fractional_month_from_utc_seconds(727012800.0), 12, earth::TimeInterpolation::kLinear);
+  double worst = 0.0, worst_half = 0.0, worst_rings = 0.0;
+  const double subs[3][2] = {{45.0, 100.0}, {0.0, 0.0}, {-70.0, -60.0}};
+  for (const auto& sp : subs) {
+    const Vector3d rh = unit_at(sp[0], sp[1]);
+    const Vector3d x = (std::abs(rh.z()) < 0.9 ? Vector3d::UnitZ() : Vector3d::UnitX()).cross(rh).normalized();
+    const Vector3d y = rh.cross(x);
+    for (double pca : {1.0, 25.9, 26.0, 70.0, 89.0, 90.0, 154.1, 179.0})
+      for (double psi : {20.0, 90.0, 125.0}) {
+        const Vector3d n = (std::cos(pca * kDegToRad) * rh + std::sin(pca * kDegToRad) * (0.6 * x + 0.8 * y));
+        ex.sun_hat_gcrf = std::cos(psi * kDegToRad) * rh + std::sin(psi * kDegToRad) * x;
+        const auto a = [&](const earth::GriddedQuadrature& q) {
+          return earth::gridded_prp(kR715 * rh, n.normalized(), resp, kAc, ex, q).acceleration_mps2;
+        };
+        const Vector3d ref = a(conv);
+        const double e = rel(a(cells()), ref);
+        worst = std::max(worst, e);
+        worst_half = std::max(worst_half, rel(a(half), ref));
+        worst_rings = std::max(worst_rings, rel(a(rings), ref));
+        EXPECT_LT(e, 1e-4) << "sub-sail " << sp[0] << "/" << sp[1] << ", pca " << pca << ", Sun angle " << psi;
+      }
+  }
+  EXPECT_LT(worst_half, 1e-6);   // the reference has converged
+  EXPECT_LT(worst_rings, 5e-5);  // an independent scheme agrees
+  RecordProperty("worst", std::to_string(worst));
+  RecordProperty("worst_half", std::to_string(worst_half));
+  RecordProperty("worst_rings", std::to_string(worst_rings));
+}
+
+// (c) The cell-mean Earth: each 1° cell a uniform emitter (a rough random field, OLR and albedo,
+// a rotated Earth), against a brute-force 0.05° midpoint sum whose elements never straddle a
+// cell edge, with the map values from EarthMap::value_at (nearest cell).
+TEST(GriddedCells, CellMeanEarthMatchesElementSum) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const earth::EarthMap olr = make_map("olr", 180, 360, 1, [&](int, double, double) { return 150 + 150 * u(rng); });
+  const earth::EarthMap alb = make_map("albedo", 180, 360, 1, [&](int, double, double) { return 0.7 * u(rng); });
+  const earth::PairedMonthMap polr(olr, earth::SpatialInterpolation::kNearest),
+      palb(alb, earth::SpatialInterpolation::kNearest);
+  const radiation::OpticalSail sail = radiation::optical_preset("acs3");
+  const radiation::SailResponse resp = radiation::sail_response(sail);
+  const Eigen::Matrix3d rot = rot_z(0.3);
+  for (const auto& [lat, pca, psi] : {std::array<double, 3>{35.0, 40.0, 60.0}, {-10.0, 80.0, 95.0}}) {
+    const Vector3d rh = unit_at(lat, 20), x = rh.unitOrthogonal();
+    const Vector3d n = std::cos(pca * kDegToRad) * rh + std::sin(pca * kDegToRad) * x;
+    const Vector3d sun = std::cos(psi * kDegToRad) * rh + std::sin(psi * kDegToRad) * rh.cross(x);
+    earth::GriddedExitance ex;
+    ex.olr = &polr;
+    ex.albedo = &palb;
+    ex.sun_hat_gcrf = sun;
+    ex.rot_itrf_from_gcrf = rot;
+    const Vector3d a = earth::gridded_prp(kR715 * rh, n, resp, kAc, ex, cells()).acceleration_mps2;
+    const Vector3d sun_itrf = rot * sun;
+    const Vector3d b = brute_force(sail, kR715 * rh, n, rot, 0.05, [&](const Vector3d& p) {
+      const double la = std::asin(std::clamp(p.z(), -1.0, 1.0)), lo = std::atan2(p.y(), p.x());
+      const auto nearest = earth::SpatialInterpolation::kNearest;
+      return olr.value_at(la, lo, 0.0, nearest) +
+             alb.value_at(la, lo, 0.0, nearest) * kSolarFlux1Au_wpm2 * std::max(0.0, p.dot(sun_itrf));
+    });
+    EXPECT_LT(rel(a, b), 1e-4) << "sub-sail lat " << lat << ", pca " << pca;
+    RecordProperty("err_lat_" + std::to_string(static_cast<int>(lat)), std::to_string(rel(a, b)));
+  }
+}
+
+}  // namespace
