@@ -165,6 +165,28 @@ BENCHMARK(BM_GriddedAlongOrbit)
     ->Args({24, 48})
     ->Args({32, 64});
 
+// The cell scheme (GriddedScheme::kCells, the default of prp.gridded) along the same orbit;
+// Arg: Gauss latitudes per row band.
+void BM_GriddedCellsAlongOrbit(benchmark::State& state) {
+  const Maps& m = maps();
+  const OrbitInputs& in = orbit_inputs();
+  earth::GriddedCellRule rule;
+  rule.lat_order = static_cast<int>(state.range(0));
+  const earth::GriddedQuadrature q({16, 32}, earth::GriddedScheme::kCells, rule);
+  earth::GriddedExitance ex = shipped_exitance(m);
+  ex.sun_hat_gcrf = in.sun_hat;
+  std::size_t i = 0;
+  long elements = 0;
+  for (auto _ : state) {
+    const std::size_t k = i++ & (kOrbitCases - 1);
+    const earth::GriddedPrp p = earth::gridded_prp(in.r_m[k], in.n_hat[k], kAcs3, 4.5e-5, ex, q);
+    elements += p.elements;
+    benchmark::DoNotOptimize(p.acceleration_mps2);
+  }
+  state.counters["elements"] = benchmark::Counter(static_cast<double>(elements) / state.iterations());
+}
+BENCHMARK(BM_GriddedCellsAlongOrbit)->ArgName("lat_order")->Arg(2);
+
 // Eq. 18 alone (the flux given).
 void BM_SphericalOptical(benchmark::State& state) {
   const Inputs& in = inputs();

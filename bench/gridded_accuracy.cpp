@@ -60,7 +60,8 @@ std::vector<Geometry> geometries() {
     Vector3d x, y;
     perp(rh, x, y);
     // α⊕ > 90° is the back face towards the Earth (n̂·r̂ < 0).
-    for (double pca : {0.0, 1.0, 20.0, 45.0, 70.0, 89.0, 90.0, 110.0, 150.0, 179.0}) {
+    // 25.9°/26.0° and 154.0°/154.1° straddle the edge-on boundary α⊕ + φ = π/2 (φ = 64.05°).
+    for (double pca : {0.0, 1.0, 20.0, 25.9, 26.0, 45.0, 70.0, 89.0, 90.0, 110.0, 150.0, 154.0, 154.1, 179.0}) {
       const double p = pca * kDegToRad;
       const Vector3d n = std::cos(p) * rh + std::sin(p) * (0.6 * x + 0.8 * y);
       for (double psi : {20.0, 80.0, 90.0, 100.0, 125.0}) {
@@ -111,26 +112,45 @@ int main(int argc, char** argv) {
     return earth::gridded_prp(g.r_m, g.n_hat, resp, a_c, ex, q);
   };
 
-  const earth::GriddedQuadrature qref({400, 800}), qchk({300, 600});
+  // The converged reference: the cell scheme with every cell by 6-node Gauss pieces and 4 × 4
+  // Gauss latitudes per row band; the refinement check halves that (3 × 2, 4-node pieces), and the
+  // ring scheme at 400 × 800 is an independent check of both.
+  const earth::GriddedQuadrature qref({16, 32}, earth::GriddedScheme::kCells, {4, 4, 6, false});
+  const earth::GriddedQuadrature qchk({16, 32}, earth::GriddedScheme::kCells, {3, 2, 4, false});
+  const earth::GriddedQuadrature qring({400, 800});
   std::vector<Vector3d> ref;
-  double ref_check = 0.0;
+  double ref_check = 0.0, ring_check = 0.0;
   for (const Geometry& g : geo) {
     ref.push_back(eval(g, qref).acceleration_mps2);
     ref_check = std::max(ref_check, (eval(g, qchk).acceleration_mps2 - ref.back()).norm() / ref.back().norm());
+    ring_check = std::max(ring_check, (eval(g, qring).acceleration_mps2 - ref.back()).norm() / ref.back().norm());
   }
-  std::printf("# %zu geometries at 715 km (alpha_pca 0..179 deg, Sun angle 20..125 deg, 3 sub-sail points),\n",
-              geo.size());
-  std::printf("# %s, bilinear, linear in time; reference n_beta=400 n_psi=800;\n",
-              std::getenv("GRIDDED_ACCURACY_SMOOTH") ? "smooth synthetic fields" : "CERES OLR + albedo");
-  std::printf("# reference check |a(300,600) - a_ref|/|a_ref| max = %.2e\n", ref_check);
-  std::printf("%7s %6s %9s %12s %12s %14s %12s %10s\n", "n_beta", "n_psi", "elements", "max_err|a|", "median|a|",
-              "max|a|,pca!~90", "max_err_vec", "us/eval");
-  // n_psi = 2 n_beta (the default's ratio) and 4 n_beta: at 715 km the outer rings are ~3 times
-  // longer than the cap is wide, so the azimuth needs more nodes than the radius.
-  const int res[][2] = {{6, 12},  {8, 16},  {8, 32},  {12, 24}, {12, 48},  {16, 24}, {16, 32}, {16, 64},
-                        {20, 40}, {24, 48}, {24, 96}, {32, 64}, {32, 128}, {48, 96}, {64, 128}};
-  for (const auto& rr : res) {
-    const earth::GriddedQuadrature q({rr[0], rr[1]});
+  std::printf(
+      "# %zu geometries at 715 km (alpha_pca 0..179 deg incl. both sides of alpha+phi = 90 deg,\n"
+      "# Sun angle 20..125 deg, 3 sub-sail points), %s, bilinear, linear in time;\n",
+      geo.size(), std::getenv("GRIDDED_ACCURACY_SMOOTH") ? "smooth synthetic fields" : "CERES OLR + albedo");
+  std::printf(
+      "# reference: cells, all Gauss (lat 4 x 4, pieces 6); max |a(lat 3 x 2, pieces 4) - a_ref|/|a_ref|"
+      " = %.2e;\n# max |a(rings 400 x 800) - a_ref|/|a_ref| = %.2e\n",
+      ref_check, ring_check);
+  std::printf("%-22s %9s %12s %12s %14s %12s %10s\n", "scheme", "elements", "max_err|a|", "median|a|", "max|a|,pca!~90",
+              "max_err_vec", "us/eval");
+  struct Row {
+    const char* name;
+    earth::GriddedQuadrature q;
+  };
+  std::vector<Row> rows;
+  const int res[][2] = {{8, 16}, {12, 24}, {16, 32}, {24, 48}, {32, 64}, {64, 128}};
+  static char names[6][32];
+  for (int i = 0; i < 6; ++i) {
+    std::snprintf(names[i], sizeof names[i], "rings %d x %d", res[i][0], res[i][1]);
+    rows.push_back({names[i], earth::GriddedQuadrature({res[i][0], res[i][1]})});
+  }
+  rows.push_back({"cells (default)", earth::GriddedQuadrature({16, 32}, earth::GriddedScheme::kCells)});
+  rows.push_back(
+      {"cells, lat 2, pieces 2", earth::GriddedQuadrature({16, 32}, earth::GriddedScheme::kCells, {2, 1, 2, true})});
+  for (const Row& row : rows) {
+    const earth::GriddedQuadrature& q = row.q;
     std::vector<double> err_mag;
     double err_vec = 0.0, err_not90 = 0.0;
     std::size_t worst = 0;
@@ -156,11 +176,11 @@ int main(int argc, char** argv) {
     } while (dt < 0.2);
     std::sort(err_mag.begin(), err_mag.end());
     if (std::getenv("GRIDDED_ACCURACY_VERBOSE"))
-      std::printf("  worst: pca %.0f deg, Sun angle %.0f deg, sub-sail %zu\n", geo[worst].pca_deg,
-                  geo[worst].sun_angle_deg, worst / 50);
-    std::printf("%7d %6d %9ld %12.2e %12.2e %14.2e %12.2e %10.2f%s\n", rr[0], rr[1],
-                elements / static_cast<long>(geo.size()), err_mag.back(), err_mag[err_mag.size() / 2], err_not90,
-                err_vec, 1e6 * dt / (reps * static_cast<double>(geo.size())), sink == 0.123 ? " " : "");
+      std::printf("  worst: pca %.1f deg, Sun angle %.0f deg, sub-sail %zu\n", geo[worst].pca_deg,
+                  geo[worst].sun_angle_deg, worst / 70);
+    std::printf("%-22s %9ld %12.2e %12.2e %14.2e %12.2e %10.2f%s\n", row.name, elements / static_cast<long>(geo.size()),
+                err_mag.back(), err_mag[err_mag.size() / 2], err_not90, err_vec,
+                1e6 * dt / (reps * static_cast<double>(geo.size())), sink == 0.123 ? " " : "");
   }
   return 0;
 }
