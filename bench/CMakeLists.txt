@@ -27,3 +27,6 @@ target_compile_definitions(bench_forces PRIVATE SAILFORCE_SOURCE_DIR="${CMAKE_SO
 add_executable(bench_rhs bench_rhs.cpp)
 target_link_libraries(bench_rhs PRIVATE sailforce::sailforce benchmark::benchmark)
 target_compile_definitions(bench_rhs PRIVATE SAILFORCE_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# The C++ counterpart of sailforce.evaluate per state (bench/python_evaluate.py --cxx-bench-model).
+add_executable(bench_evaluate bench_evaluate.cpp)
+target_link_libraries(bench_evaluate PRIVATE sailforce::sailforce benchmark::benchmark)

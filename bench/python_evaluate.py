@@ -2,6 +2,13 @@
 to set beside bench_radiation's BM_SphericalOpticalPrp / BM_SphericalIdealPrp medians.
 
     PYTHONPATH=build/python python3 bench/python_evaluate.py [--n 100000] [--reps 7]
+        [--cxx-bench build/bin]
+
+With --cxx-bench (the folder of bench_radiation and bench_evaluate), two C++ references run in
+the same command, before and after the Python measurements (the machine is shared and noisy):
+bench_evaluate, the same model through the plugin host per state as evaluate() does it (host
+context with the model's needs, n given, one virtual call), and bench_radiation, the model's math
+alone; the rows they match get their ratios ("x model", "x math").
 
 Each configuration is one model alone (prp.spherical.optical or .ideal) with a constant 400 W/m^2
 flux, as in the benchmark, and the sail normals given; then the same with the host's shadow on,
@@ -9,7 +16,9 @@ with the attitude law deciding n, with the diagnostics, and with Knocke's flux. 
 calling process (the work runs on one thread)."""
 
 import argparse
+import json
 import statistics
+import subprocess
 import time
 
 import numpy as np
@@ -57,13 +66,41 @@ def per_state_ns(sc, t, r, v, nh, reps, diagnostics=False):
     return statistics.median(times) / len(t) * 1e9
 
 
+MATH_BENCHMARK = {"prp.spherical.optical": "BM_SphericalOpticalPrp", "prp.spherical.ideal": "BM_SphericalIdealPrp"}
+SHORT = {"prp.spherical.optical": "optical", "prp.spherical.ideal": "ideal"}
+# bench_evaluate's case for a row: (model, flux) of the rows with the normal given and no shadow.
+MODEL_ROWS = {"constant flux, n given, no shadow": "constant", "  Knocke flux instead": "knocke"}
+
+
+def cxx_cpu_ns(binary, pattern, reps):
+    """CPU time per iteration [ns] of each C++ benchmark, one list of repetitions per name."""
+    out = subprocess.run(
+        [binary, f"--benchmark_filter={pattern}", f"--benchmark_repetitions={reps}", "--benchmark_format=json"],
+        check=True, capture_output=True, text=True).stdout
+    runs = {}
+    for b in json.loads(out)["benchmarks"]:
+        if b.get("run_type") != "aggregate":
+            scale = {"ns": 1.0, "us": 1e3, "ms": 1e6}[b["time_unit"]]
+            runs.setdefault(b["run_name"], []).append(b["cpu_time"] * scale)
+    return runs
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--n", type=int, default=100_000)
     ap.add_argument("--reps", type=int, default=7)
+    ap.add_argument("--cxx-bench", help="bench_radiation binary: print ratios to its medians")
     a = ap.parse_args()
     t, r, v, nh = states(a.n)
-    print(f"N = {a.n}, median of {a.reps} calls, CPU ns per state")
+    def references():
+        if not a.cxx_bench:
+            return {}
+        runs = cxx_cpu_ns(f"{a.cxx_bench}/bench_radiation", "^BM_Spherical(Optical|Ideal)Prp$", a.reps)
+        runs.update(cxx_cpu_ns(f"{a.cxx_bench}/bench_evaluate", "BM_EvaluateOneState", a.reps))
+        return runs
+
+    before = references()
+    results = []
     for model in ("prp.spherical.optical", "prp.spherical.ideal"):
         rows = [
             ("constant flux, n given, no shadow", scenario(model), nh, False),
@@ -73,9 +110,19 @@ def main():
             ("  orbit-raising law decides n", scenario(model), None, False),
         ]
         for label, sc, normals, diag in rows:
-            ns = per_state_ns(sc, t, r, v, normals, a.reps, diag)
-            print(f"{model:24s} {label:36s} {ns:8.1f}")
-
+            results.append((model, label, per_state_ns(sc, t, r, v, normals, a.reps, diag)))
+    after = references()
+    ref = {k: statistics.median(before[k] + after[k]) for k in before}
+    for k, ns in ref.items():
+        print(f"C++ {k}: median {ns:.1f} ns CPU ({2 * a.reps} repetitions, before and after)")
+    print(f"N = {a.n}, median of {a.reps} calls, CPU ns per state" + (", x model, x math" if ref else ""))
+    for model, label, ns in results:
+        cols = ""
+        if ref:
+            flux = MODEL_ROWS.get(label)
+            m = ref.get(f"BM_EvaluateOneState/{SHORT[model]}_{flux}") if flux else None
+            cols = (f"{ns / m:9.2f}x" if m else " " * 10) + f"{ns / ref[MATH_BENCHMARK[model]]:9.2f}x"
+        print(f"{model:24s} {label:36s} {ns:8.1f} {cols}")
 
 if __name__ == "__main__":
     main()

@@ -36,6 +36,13 @@ struct SearchDirs {
 struct PyScenario {
   std::shared_ptr<const host::Scenario> sc;
   std::map<std::string, std::shared_ptr<host::ComposedModels>> composed;
+  /// evaluate()'s host context per search path (over composed[key]): its Sun table costs about as
+  /// much as 10^4 evaluations to build, so it is kept while the states' epochs fit its span.
+  struct Context {
+    std::shared_ptr<host::Dynamics> dynamics;
+    double span_s = 0.0;
+  };
+  std::map<std::string, Context> contexts;
 };
 
 /// The module's logger (stderr; level "warn" unless set_log_level() says

@@ -10,6 +10,7 @@
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -148,11 +149,19 @@ py::dict evaluate(PyScenario& s, const Array& t_s, const Array& r_m, const std::
   double* sunlit = sunlit_array.mutable_data();
   std::vector<std::unique_ptr<ColumnSink>> sinks;  // sinks are not copyable (DiagnosticSink)
   for (std::size_t k = 0; k < m; ++k) sinks.push_back(std::make_unique<ColumnSink>(n));
+  // As a run's Dynamics: the Sun table from a day before the epoch to a day past the latest state
+  // (its nodes sit at the same epochs whatever its length: a state gets the same Sun in any batch).
+  PyScenario::Context& cached = s.contexts[dirs.key()];
+  if (!cached.dynamics || t_max > cached.span_s) {
+    cached.span_s = std::max({t_max, 2.0 * cached.span_s, sc.propagation.duration_s, 3600.0});
+    py::gil_scoped_release nogil;
+    cached.dynamics = std::make_shared<host::Dynamics>(models->forces, *models->law, sc.environment, sc.t0_tt_s,
+                                                       sc.tt_minus_utc_s, cached.span_s);
+  }
+  const std::shared_ptr<const host::Dynamics> held = cached.dynamics;
+  const host::Dynamics& dyn = *held;
   {
     py::gil_scoped_release nogil;
-    // As a run's Dynamics: the Sun table from a day before the epoch to a day past the latest state.
-    const host::Dynamics dyn(models->forces, *models->law, sc.environment, sc.t0_tt_s, sc.tt_minus_utc_s,
-                             std::max(t_max, 3600.0));
     // The shadow and the normal are returned: always filled. A given n̂ replaces the law.
     auto bits = static_cast<std::uint32_t>(dyn.needs() | EvalNeeds::kSunlit | EvalNeeds::kSunFraction);
     const auto attitude_bit = static_cast<std::uint32_t>(EvalNeeds::kAttitude);
