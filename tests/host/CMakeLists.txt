@@ -45,3 +45,8 @@ if(TARGET test_host_dependent)
 endif()
 # The run's writers over a hand-built RunResult and the [output] formats key (no plugin loaded).
 sailforce_add_gtest(test_host_outputs SOURCES test_outputs.cpp LIBS sailforce::sailforce)
+# The output rows' number text (an internal header of the host's writers) against printf.
+sailforce_add_gtest(test_host_number_text SOURCES test_number_text.cpp)
+if(TARGET test_host_number_text)
+  target_include_directories(test_host_number_text PRIVATE "${PROJECT_SOURCE_DIR}/core/host/src")
+endif()

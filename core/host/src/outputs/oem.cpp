@@ -1,6 +1,8 @@
 // trajectory.oem: a CCSDS OEM 2.0 (502.0-B-2) ephemeris, GCRF, UTC, km and km/s.
 #include <sailforce/host/outputs.hpp>
+
 #include <sailforce/io/names.hpp>
+#include "number_text.hpp"
 
 #include <fmt/format.h>
 
@@ -39,10 +41,14 @@ class OemWriter final : public RunWriter {
   }
   void sample(const RunSample& s) override {
     const State& x = s.x;
-    row_.clear();
-    fmt::format_to(fmt::appender(row_), "{} {:.9f} {:.9f} {:.9f} {:.12f} {:.12f} {:.12f}\n", info_.epoch_at(s.t_s),
-                   x[0] / 1e3, x[1] / 1e3, x[2] / 1e3, x[3] / 1e3, x[4] / 1e3, x[5] / 1e3);
-    append_without_negative_zeros(lines_, std::string_view(row_.data(), row_.size()));
+    row_.clear();  // "{} {:.9f} {:.9f} {:.9f} {:.12f} {:.12f} {:.12f}" (number_text.hpp)
+    row_ += info_.epoch_at(s.t_s);
+    for (int k = 0; k < 6; ++k) {
+      row_ += ' ';
+      detail::append_fixed(row_, x[k] / 1e3, k < 3 ? 9 : 12);
+    }
+    row_ += '\n';
+    append_without_negative_zeros(lines_, row_);
     ++samples_;
   }
   std::string end(const RunResult& r) override {
@@ -70,7 +76,7 @@ class OemWriter final : public RunWriter {
   RunInfo info_;
   std::string lines_;
   std::size_t samples_ = 0;
-  fmt::memory_buffer row_;
+  std::string row_;
 };
 
 }  // namespace

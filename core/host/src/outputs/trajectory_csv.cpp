@@ -1,7 +1,7 @@
 // trajectory.csv: the GCRF state and osculating elements of every output sample.
 #include <sailforce/host/outputs.hpp>
 
-#include <fmt/format.h>
+#include "number_text.hpp"
 
 namespace sailforce::host {
 namespace {
@@ -19,22 +19,29 @@ class TrajectoryCsvWriter final : public RunWriter {
   void sample(const RunSample& s) override {
     const State& x = s.x;
     const StateReport r = report_state(x);
-    // Format into one reused buffer (no temporary string, no per-character appends to the
-    // string through an iterator), then append the row.
+    // One reused row buffer, numbers appended in place (number_text.hpp): the digits of
+    // "{:.9f}" etc. without a format string parsed per row.
+    const auto field = [&](double v, int decimals) {
+      row_ += ',';
+      detail::append_fixed(row_, v, decimals);
+    };
     row_.clear();
-    fmt::format_to(
-        fmt::appender(row_),
-        "{},{:.3f},{:.9f},{:.9f},{:.9f},{:.12f},{:.12f},{:.12f},{:.9f},{:.10e},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f}\n",
-        info_.epoch_at(s.t_s), s.t_s, x[0] / 1e3, x[1] / 1e3, x[2] / 1e3, x[3] / 1e3, x[4] / 1e3, x[5] / 1e3, r.a_km,
-        r.e, r.i_deg, r.raan_deg, r.argp_deg, r.ta_deg, r.radial_altitude_km);
-    append_without_negative_zeros(csv_, std::string_view(row_.data(), row_.size()));
+    row_ += info_.epoch_at(s.t_s);
+    field(s.t_s, 3);
+    for (int k = 0; k < 6; ++k) field(x[k] / 1e3, k < 3 ? 9 : 12);
+    field(r.a_km, 9);
+    row_ += ',';
+    detail::append_scientific(row_, r.e, 10);
+    for (const double v : {r.i_deg, r.raan_deg, r.argp_deg, r.ta_deg, r.radial_altitude_km}) field(v, 9);
+    row_ += '\n';
+    append_without_negative_zeros(csv_, row_);
   }
   std::string end(const RunResult&) override { return std::move(csv_); }
 
  private:
   RunInfo info_;
   std::string csv_;
-  fmt::memory_buffer row_;
+  std::string row_;
 };
 
 }  // namespace
