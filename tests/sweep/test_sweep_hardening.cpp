@@ -104,8 +104,8 @@ TEST(SweepInjection, QuotesInTheFileNameAndSweepNameRunNothing) {
   const fs::path out2 = dir / "results" / "n'; system('touch PWNED'); print '";
   ASSERT_TRUE(fs::exists(out2 / "fig3.gp"));
   const std::string gp = read_text(out2 / "fig3.gp");
-  EXPECT_NE(gp.find("'n''; system(''touch PWNED''); print '': orbit-raising vs reference none'"), std::string::npos)
-      << gp;
+  // The name, quoted as a gnuplot literal (quotes doubled), titles the plots.
+  EXPECT_NE(gp.find("title 'n''; system(''touch PWNED''); print ''' noenhanced"), std::string::npos) << gp;
   EXPECT_TRUE(fs::exists(dir / "results" / "x'; touch PWNED; echo '" / "cases.csv"));
   fs::remove_all(dir);
 }

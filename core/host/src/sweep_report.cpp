@@ -115,10 +115,11 @@ std::string plot_script(const SweepSpec& spec, const std::map<std::string, std::
   gp += "set xlabel 'LTAN (h)'\nset ylabel 'relative error (%)'\n";
   std::string body;
   const std::vector<std::string> laws = paper_law_order(spec);
-  body += fmt::format("set multiplot layout {},1\n", laws.size());
+  // The sweep's title once over the panels; each panel names its law and the reference (short
+  // enough for a panel beside its legend).
+  body += fmt::format("set multiplot layout {},1 title {} noenhanced\n", laws.size(), gnuplot_string(plot_title(spec)));
   for (const auto& law : laws) {
-    body += "set title " + gnuplot_string(plot_title(spec) + ": " + law + " vs reference " + spec.reference) +
-            " noenhanced\n";
+    body += "set title " + gnuplot_string(law + " vs reference " + spec.reference) + " noenhanced\n";
     std::string plot;
     std::size_t others = 0;
     const auto it = with_data.find(law);
