@@ -205,7 +205,8 @@ TEST(SweepFig3Style, LegendNamesFixedOrderAndPaperColumnOnlyWhenAsked) {
       << read_text(dir / "log.txt");
   const std::string gp = read_text(out / "fig3.gp");
   for (const char* s : {"'PRP neglected: median'", "'ideal spherical: median'", "'optical spherical (Eq. 18): median'",
-                        "'optical spherical (Eq. 18): min-max over start dates'", "'Fig. 3 style check: orbit-raising",
+                        "'optical spherical (Eq. 18): min-max over start dates'",
+                        "multiplot layout 2,1 title 'Fig. 3 style check'", "set title 'orbit-raising vs reference ref'",
                         "set xrange [6:12]", "lc rgb '#0072B2' dt 1", "lc rgb '#D55E00' dt 2", "lc rgb '#009E73' dt 4"})
     EXPECT_NE(gp.find(s), std::string::npos) << s << "\n" << gp;
   EXPECT_EQ(gp.find("style: orbit-raising"), std::string::npos);  // the title is the description
