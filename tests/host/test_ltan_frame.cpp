@@ -75,12 +75,16 @@ double wrapped_difference_rad(double a, double b) { return std::remainder(a - b,
 TEST_F(LtanFrame, GcrfUsesTheNodeOfDateAsTheGcrfNode) {
   const auto sc = load_scenario(write("ltan_h = 10.5"));
   const auto sc_explicit = load_scenario(write("ltan_h = 10.5\nltan_frame = \"gcrf\""));
+  const auto sc_j2000 = load_scenario(write("ltan_h = 10.5\nltan_frame = \"j2000\""));
   const double identity[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
   const auto p = plane_of(sc.orbit.state, identity);
   const double expected = sailforce::astro::ltan_to_raan_rad(10.5, sc.t0_tt_s);
   EXPECT_NEAR(wrapped_difference_rad(p.raan_rad, expected), 0.0, 1e-12);
   EXPECT_NEAR(p.inclination_rad, 98.3 * kDegToRad, 1e-12);
-  for (int k = 0; k < 6; ++k) EXPECT_EQ(sc.orbit.state[k], sc_explicit.orbit.state[k]) << k;
+  for (int k = 0; k < 6; ++k) {
+    EXPECT_EQ(sc.orbit.state[k], sc_explicit.orbit.state[k]) << k;
+    EXPECT_EQ(sc.orbit.state[k], sc_j2000.orbit.state[k]) << k;
+  }
 }
 
 TEST_F(LtanFrame, OfDatePutsNodeAndPoleInTheMeanEquatorOfDate) {

@@ -103,8 +103,9 @@ void parse_orbit(Scenario& sc, const ConfigView& orbit) {
     orbit.require(o.ltan_h >= 0.0 && o.ltan_h < 24.0, "ltan_h", "must be in [0, 24)");
     o.raan_from_ltan = true;
     o.raan_rad = astro::ltan_to_raan_rad(o.ltan_h, sc.t0_tt_s);
-    o.ltan_frame =
-        orbit.choice("ltan_frame", {"gcrf", "of-date"}, "gcrf") == "of-date" ? LtanFrame::kOfDate : LtanFrame::kGcrf;
+    // "j2000": the same frame as "gcrf" here (GCRF is treated as J2000 throughout).
+    o.ltan_frame = orbit.choice("ltan_frame", {"gcrf", "j2000", "of-date"}, "gcrf") == "of-date" ? LtanFrame::kOfDate
+                                                                                                 : LtanFrame::kGcrf;
   } else {
     if (orbit.has("ltan_frame"))
       orbit.fail("ltan_frame", "applies to an orbit given by ltan_h only (raan_deg is a GCRF node)");
