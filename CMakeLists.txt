@@ -86,7 +86,19 @@ include(SailforceLayers)
 get_property(_plugin_targets GLOBAL PROPERTY SAILFORCE_FORCE_PLUGIN_TARGETS)
 set(_math_targets sailforce_io sailforce_force_api sailforce_plugin_api sailforce_astro sailforce_radiation
                   sailforce_earth sailforce_steering sailforce_geopotential)
-sailforce_check_layers(HOST sailforce TARGETS ${_math_targets} ${_plugin_targets})
+# Every host layer links sailforce_plugin_host: a plugin or math library reaching any of them
+# reaches that one.
+sailforce_check_layers(HOST sailforce_plugin_host TARGETS ${_math_targets} ${_plugin_targets})
+# The host's layers, in order: none reaches a later one.
+set(_host_layers plugin_host simulation scenario outputs run study)
+list(LENGTH _host_layers _n_layers)
+math(EXPR _last "${_n_layers} - 1")
+foreach(i RANGE 1 ${_last})
+  list(GET _host_layers ${i} _later)
+  list(SUBLIST _host_layers 0 ${i} _earlier)
+  list(TRANSFORM _earlier PREPEND sailforce_)
+  sailforce_check_layers(HOST sailforce_${_later} TARGETS ${_earlier})
+endforeach()
 
 # --- Installation and the CMake package for plugin authors (docs/writing-a-plugin.md) -----------
 # Installed layout: bin/sailprop, lib/libsailforce_force_api.so*, lib/sailforce/plugins-<abi>/,

@@ -3,6 +3,8 @@
 # and sweep engines), directly or through another of our targets. A violation fails the configure
 # and names the chain of targets that leads to the host.
 #   sailforce_check_layers(HOST <host target> TARGETS <targets that must not reach it>...)
+# The host itself is in layers (core/host/CMakeLists.txt); the same check keeps each layer from
+# reaching a later one.
 
 function(_sailforce_reaches_host target host chain out)
   set(${out} "" PARENT_SCOPE)
@@ -46,9 +48,9 @@ function(sailforce_check_layers)
   foreach(t IN LISTS L_TARGETS)
     _sailforce_reaches_host(${t} ${L_HOST} "${t}" chain)
     if(chain)
-      message(FATAL_ERROR "layering: ${t} must not link the host (${L_HOST}), but ${chain}. Plugins and the "
-                          "math libraries may link sailforce::plugin_api and the math libraries only "
-                          "(docs/architecture.md).")
+      message(FATAL_ERROR "layering: ${t} must not link ${L_HOST}, but ${chain}. Plugins and the math "
+                          "libraries may link sailforce::plugin_api and the math libraries only; each host "
+                          "layer links only the layers before it (docs/architecture.md).")
     endif()
   endforeach()
 endfunction()
