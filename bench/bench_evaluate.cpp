@@ -12,6 +12,7 @@
 #include <sailforce/host/registry.hpp>
 #include <sailforce/host/run.hpp>
 #include <sailforce/host/scenario.hpp>
+#include <sailforce/steering/attitude.hpp>
 
 #include <benchmark/benchmark.h>
 
@@ -61,12 +62,7 @@ struct Composed {
       const Eigen::Vector3d v = u.cross(n).normalized() * 7.5e3;
       t_s.push_back(86400.0 * static_cast<double>(i) / kStates);
       x.push_back({r.x(), r.y(), r.z(), v.x(), v.y(), v.z()});
-      const Eigen::Vector3d e = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-      Eigen::Matrix3d m;
-      m.col(0) = e.cross(n).normalized();
-      m.col(1) = n.cross(m.col(0));
-      m.col(2) = n;
-      frame.push_back(m);
+      frame.push_back(steering::rotation_from_normal(n, Eigen::Vector3d::UnitX()));  // as evaluate()
     }
   }
 

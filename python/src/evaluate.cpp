@@ -16,6 +16,7 @@
 #include <limits>
 #include <memory>
 #include <sailforce/host/propagator.hpp>
+#include <sailforce/steering/attitude.hpp>
 
 namespace sailforce::python {
 namespace py = pybind11;
@@ -23,19 +24,6 @@ namespace py = pybind11;
 namespace {
 
 using Array = py::array_t<double, py::array::c_style | py::array::forcecast>;
-
-/// A right-handed body frame whose +z is n̂. Models see the attitude only
-/// through n̂ (the sail is axisymmetric for every model shipped); the rotation
-/// about n̂ is fixed but arbitrary.
-Eigen::Matrix3d frame_from_normal(const Eigen::Vector3d& n) {
-  const Eigen::Vector3d e = std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
-  const Eigen::Vector3d x = e.cross(n).normalized();
-  Eigen::Matrix3d m;
-  m.col(0) = x;
-  m.col(1) = n.cross(x);
-  m.col(2) = n;
-  return m;
-}
 
 /// Collects one model's diagnostics over N states as columns. Keys come in the
 /// same order at every state, so the next expected key is checked first (no map
@@ -170,7 +158,11 @@ py::dict evaluate(PyScenario& s, const Array& t_s, const Array& r_m, const std::
     for (std::size_t i = 0; i < n; ++i) {
       const host::State x{r[3 * i], r[3 * i + 1], r[3 * i + 2], v[3 * i], v[3 * i + 1], v[3 * i + 2]};
       EvalContext ctx = dyn.context(t[i], x, needs);
-      if (nh) ctx.rot_gcrf_from_body = frame_from_normal({nh[3 * i], nh[3 * i + 1], nh[3 * i + 2]});
+      // Models see the attitude only through n̂ (every shipped sail is axisymmetric): the
+      // rotation about n̂ is fixed but arbitrary, x̂ from GCRF x.
+      if (nh)
+        ctx.rot_gcrf_from_body =
+            steering::rotation_from_normal({nh[3 * i], nh[3 * i + 1], nh[3 * i + 2]}, Eigen::Vector3d::UnitX());
       const Eigen::Vector3d nn = ctx.n_hat_gcrf();
       normal[3 * i] = nn.x(), normal[3 * i + 1] = nn.y(), normal[3 * i + 2] = nn.z();
       sun_fraction[i] = ctx.sun_fraction;

@@ -34,12 +34,7 @@ ComposedModels compose(const Scenario& sc, const PluginRegistry& registry, const
   const ConfigKeyRecorder spacecraft_reads(sc.spacecraft().node());
   for (const ConfigView& f : sc.forces()) {
     const std::string model = f.text("model");
-    PluginContext ctx;
-    ctx.logger = log ? log->clone(model) : nullptr;
-    ctx.data_dirs = data_dirs;
-    ctx.spacecraft = sc.spacecraft();
-    ctx.model_name = model;
-    ctx.scenario_dir = sc.file.parent_path();
+    const PluginContext ctx = plugin_context_for(sc, model, log, data_dirs);
     ForceTerm term;
     term.model = model;
     term.instance = registry.create(model, f, ctx);

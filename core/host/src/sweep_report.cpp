@@ -166,6 +166,22 @@ std::string draw_plots(const fs::path& dir, const std::string& script = "fig3.gp
 
 std::string fixed9(double v) { return fmt::format("{:.9f}", v); }
 
+/// What every sweep summary.json starts with: the sweep, its case counts and the wall time.
+json summary_head(const SweepSpec& spec, const CaseLog& log, const SweepCounts& counts, double wall_time_s,
+                  const json& failed_list) {
+  json summary;
+  summary["sweep"] = spec.name;
+  summary["cases_total"] = counts.total;
+  summary["cases_done"] = log.done;
+  summary["cases_completed"] = counts.completed;
+  summary["cases_failed"] = counts.failed;
+  summary["cases_missing"] = counts.missing;
+  summary["failed_cases"] = failed_list;
+  summary["log_lines_ignored"] = log.foreign_lines;
+  summary["wall_time_s"] = wall_time_s;
+  return summary;
+}
+
 /// The failed and missing cases under a table (at most ten listed).
 std::string failed_note(const SweepCounts& counts, const json& failed_list) {
   if (!counts.failed && !counts.missing) return {};
@@ -296,18 +312,9 @@ std::string write_differences(const SweepSpec& spec, const fs::path& dir, const 
     }
   io::write_file_atomic(dir / "differences.csv", csv);
 
-  json summary;
-  summary["sweep"] = spec.name;
+  json summary = summary_head(spec, log, counts, wall_time_s, failed_list);
   summary["report"] = "differences";
   summary["baseline_model"] = spec.reference;
-  summary["cases_total"] = counts.total;
-  summary["cases_done"] = log.done;
-  summary["cases_completed"] = counts.completed;
-  summary["cases_failed"] = counts.failed;
-  summary["cases_missing"] = counts.missing;
-  summary["failed_cases"] = failed_list;
-  summary["log_lines_ignored"] = log.foreign_lines;
-  summary["wall_time_s"] = wall_time_s;
   const std::string beside_label = beside < spec.models.size() ? spec.models[beside].label : "";
   std::string table = fmt::format(
       "change of each label against {} in the same case (mean [min, max] over LTANs and dates){}:\n", spec.reference,
@@ -478,17 +485,8 @@ std::string write_sweep_reports(const SweepSpec& spec, const fs::path& dir, cons
   io::write_file_atomic(dir / "errors.csv", err);
 
   // Bands per LTAN (min, max, median over dates) for the plots, and the summary.
-  json summary;
-  summary["sweep"] = spec.name;
+  json summary = summary_head(spec, log, counts, wall_time_s, failed_list);
   summary["reference_model"] = spec.reference;
-  summary["cases_total"] = counts.total;
-  summary["cases_done"] = log.done;
-  summary["cases_completed"] = counts.completed;
-  summary["cases_failed"] = counts.failed;
-  summary["cases_missing"] = counts.missing;
-  summary["failed_cases"] = failed_list;
-  summary["log_lines_ignored"] = log.foreign_lines;
-  summary["wall_time_s"] = wall_time_s;
   // The table in a fixed order: the paper's laws, then its models (optical, ideal, none), then
   // the others; the paper's maxima only for the paper's own grid ([report] paper_figures).
   std::string table =

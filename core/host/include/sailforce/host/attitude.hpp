@@ -12,6 +12,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace sailforce::host {
@@ -22,6 +23,12 @@ using sailforce::AttitudeLaw;
 using sailforce::LawContext;
 
 struct Scenario;
+
+/// The context a plugin entry named `name` is created with: the `[spacecraft]` table, a child of
+/// `log` named after the entry, `data_dirs` and the scenario's folder (force models and laws alike).
+PluginContext plugin_context_for(const Scenario& sc, const std::string& name,
+                                 const std::shared_ptr<spdlog::logger>& log,
+                                 const std::vector<std::filesystem::path>& data_dirs);
 
 /// Creates the scenario's `[attitude]` law through the registry: the law's context carries the
 /// `[spacecraft]` table, a child of `log` named after the law, `data_dirs` and the run's epoch
