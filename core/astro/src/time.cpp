@@ -280,13 +280,32 @@ std::string tt_seconds_to_utc_iso(double tt_s, int decimals) {
   if (eraD2dtf("UTC", decimals, utc.utc1, utc.utc2, &iy, &im, &id, ihmsf) < 0) {
     throw std::out_of_range("tt_seconds_to_utc_iso: ERFA eraD2dtf rejected tt_s = " + format_double(tt_s));
   }
-  char buf[64];
-  int n = std::snprintf(buf, sizeof buf, "%04d-%02d-%02dT%02d:%02d:%02d", iy, im, id, ihmsf[0], ihmsf[1], ihmsf[2]);
+  // "%04d-%02d-%02dT%02d:%02d:%02d.%0*dZ" digit by digit: every field is a non-negative integer
+  // of known width (the year is 1960–2100, checked above), and snprintf's format parsing cost
+  // half of each output row's epoch.
+  char buf[32];
+  char* p = buf;
+  const auto put = [&p](int value, int width) {
+    for (int k = width - 1; k >= 0; --k, value /= 10) p[k] = static_cast<char>('0' + value % 10);
+    p += width;
+  };
+  put(iy, 4);
+  *p++ = '-';
+  put(im, 2);
+  *p++ = '-';
+  put(id, 2);
+  *p++ = 'T';
+  put(ihmsf[0], 2);
+  *p++ = ':';
+  put(ihmsf[1], 2);
+  *p++ = ':';
+  put(ihmsf[2], 2);
   if (decimals > 0) {
-    n += std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), ".%0*d", decimals, ihmsf[3]);
+    *p++ = '.';
+    put(ihmsf[3], decimals);
   }
-  std::snprintf(buf + n, sizeof buf - static_cast<std::size_t>(n), "Z");
-  return buf;
+  *p++ = 'Z';
+  return std::string(buf, p);
 }
 
 double tt_seconds_to_julian_date_utc(double tt_s) {

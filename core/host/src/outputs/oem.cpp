@@ -41,14 +41,13 @@ class OemWriter final : public RunWriter {
   }
   void sample(const RunSample& s) override {
     const State& x = s.x;
-    row_.clear();  // "{} {:.9f} {:.9f} {:.9f} {:.12f} {:.12f} {:.12f}" (number_text.hpp)
-    row_ += info_.epoch_at(s.t_s);
+    // "{} {:.9f} {:.9f} {:.9f} {:.12f} {:.12f} {:.12f}" (number_text.hpp), zeros without a sign.
+    lines_ += info_.epoch_at(s.t_s);
     for (int k = 0; k < 6; ++k) {
-      row_ += ' ';
-      detail::append_fixed(row_, x[k] / 1e3, k < 3 ? 9 : 12);
+      lines_ += ' ';
+      detail::append_fixed_unsigned_zero(lines_, x[k] / 1e3, k < 3 ? 9 : 12);
     }
-    row_ += '\n';
-    append_without_negative_zeros(lines_, row_);
+    lines_ += '\n';
     ++samples_;
   }
   std::string end(const RunResult& r) override {
@@ -76,7 +75,6 @@ class OemWriter final : public RunWriter {
   RunInfo info_;
   std::string lines_;
   std::size_t samples_ = 0;
-  std::string row_;
 };
 
 }  // namespace

@@ -19,29 +19,27 @@ class TrajectoryCsvWriter final : public RunWriter {
   void sample(const RunSample& s) override {
     const State& x = s.x;
     const StateReport r = report_state(x);
-    // One reused row buffer, numbers appended in place (number_text.hpp): the digits of
-    // "{:.9f}" etc. without a format string parsed per row.
+    // Numbers appended in place (number_text.hpp): the digits of "{:.9f}" etc. without a format
+    // string parsed per row, and without the sign of a number printed as zero, as
+    // append_without_negative_zeros would leave the row (the epoch never starts with '-').
     const auto field = [&](double v, int decimals) {
-      row_ += ',';
-      detail::append_fixed(row_, v, decimals);
+      csv_ += ',';
+      detail::append_fixed_unsigned_zero(csv_, v, decimals);
     };
-    row_.clear();
-    row_ += info_.epoch_at(s.t_s);
+    csv_ += info_.epoch_at(s.t_s);
     field(s.t_s, 3);
     for (int k = 0; k < 6; ++k) field(x[k] / 1e3, k < 3 ? 9 : 12);
     field(r.a_km, 9);
-    row_ += ',';
-    detail::append_scientific(row_, r.e, 10);
+    csv_ += ',';
+    detail::append_scientific_unsigned_zero(csv_, r.e, 10);
     for (const double v : {r.i_deg, r.raan_deg, r.argp_deg, r.ta_deg, r.radial_altitude_km}) field(v, 9);
-    row_ += '\n';
-    append_without_negative_zeros(csv_, row_);
+    csv_ += '\n';
   }
   std::string end(const RunResult&) override { return std::move(csv_); }
 
  private:
   RunInfo info_;
   std::string csv_;
-  std::string row_;
 };
 
 }  // namespace

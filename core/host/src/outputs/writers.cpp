@@ -6,6 +6,7 @@
 #include <sailforce/constants.hpp>
 
 #include <algorithm>
+#include <limits>
 
 namespace sailforce::host {
 
@@ -48,7 +49,22 @@ StateReport report_state(const State& x) {
           (cs.r_m.norm() - kEarthRadius_m) / 1e3};
 }
 
-std::string RunInfo::epoch_at(double t_s) const { return astro::tt_seconds_to_utc_iso(t0_tt_s + t_s, 3); }
+std::string RunInfo::epoch_at(double t_s) const {
+  // Each output row asks for its epoch once per writer (CSV, then OEM), one after the other: the
+  // last conversion is kept (per thread: sweeps run cases side by side), so a row's epoch costs
+  // one ERFA conversion whatever the number of writers.
+  struct Last {
+    double tt_s = std::numeric_limits<double>::quiet_NaN();
+    std::string text;
+  };
+  thread_local Last last;
+  const double tt_s = t0_tt_s + t_s;
+  if (!(tt_s == last.tt_s)) {
+    last.text = astro::tt_seconds_to_utc_iso(tt_s, 3);
+    last.tt_s = tt_s;
+  }
+  return last.text;
+}
 
 std::vector<std::unique_ptr<RunWriter>> make_writers(const Scenario::Output& output) {
   std::vector<std::unique_ptr<RunWriter>> w;
