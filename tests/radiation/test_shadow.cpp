@@ -183,6 +183,7 @@ TEST(Shadow, EventFunctionIsContinuousAcrossEntry) {
 
 // conical_shadow_sample() is the exact pair (fractional_shadow_factor(), event > 0) bit for bit:
 // random sails from 200 km to GEO, with extra samples crowded around both cones.
+// The sample and both event functions at once (the eclipse search) equal the single functions.
 TEST(Shadow, SampleEqualsTheExactFunctions) {
   std::mt19937_64 rng(15);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
@@ -201,6 +202,9 @@ TEST(Shadow, SampleEqualsTheExactFunctions) {
     const rad::ShadowSample s = rad::conical_shadow_sample(r, kSun);
     ASSERT_EQ(s.sun_fraction, rad::fractional_shadow_factor(r, kSun)) << r.transpose();
     ASSERT_EQ(s.sunlit, rad::shadow_event_function(r, kSun) > 0.0) << r.transpose();
+    const rad::ShadowEventValues g = rad::shadow_event_values(r, kSun);
+    ASSERT_EQ(g.penumbra, rad::shadow_event_function(r, kSun)) << r.transpose();
+    ASSERT_EQ(g.umbra, rad::umbra_event_function(r, kSun)) << r.transpose();
     fast_lit += s.sunlit && s.sun_fraction == 1.0;
     fast_umbra += s.sun_fraction == 0.0;
   }

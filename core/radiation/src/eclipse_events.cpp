@@ -31,8 +31,8 @@ Eigen::Vector3d hermite_position_m(double t0, const Eigen::Vector3d& r0, const E
 EclipseLocator::EclipseLocator(std::function<Eigen::Vector3d(double)> sun_gcrf_m) : sun_(std::move(sun_gcrf_m)) {}
 
 EclipseLocator::Sample EclipseLocator::make(double t, const Eigen::Vector3d& r, const Eigen::Vector3d& v) const {
-  const Eigen::Vector3d s = sun_(t);
-  return {t, r, v, shadow_event_function(r, s), umbra_event_function(r, s)};
+  const ShadowEventValues g = shadow_event_values(r, sun_(t));
+  return {t, r, v, g.penumbra, g.umbra};
 }
 
 void EclipseLocator::add_sample(double t_s, const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& v_gcrf_mps) {

@@ -85,6 +85,12 @@ double umbra_event_function(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector
   return k.c - (k.b - k.a);
 }
 
+ShadowEventValues shadow_event_values(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& r_sun_gcrf_m,
+                                      double earth_radius_m, double sun_radius_m) {
+  const Disks k = apparent_disks(r_gcrf_m, r_sun_gcrf_m, earth_radius_m, sun_radius_m);
+  return {k.c - (k.a + k.b), k.c - (k.b - k.a)};
+}
+
 ShadowSample conical_shadow_sample(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& r_sun_gcrf_m,
                                    double earth_radius_m, double sun_radius_m) {
   const Eigen::Vector3d sail_to_sun = r_sun_gcrf_m - r_gcrf_m;

@@ -54,6 +54,15 @@ double shadow_event_function(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vecto
 /// entry (g: + → −), umbra entry (g_u: + → −), umbra exit and penumbra exit.
 double umbra_event_function(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& r_sun_gcrf_m,
                             double earth_radius_m = kEarthRadius_m, double sun_radius_m = kSunRadius_m);
+/// shadow_event_function() and umbra_event_function() at one state, bit for bit, from one set of
+/// apparent disks (the eclipse search evaluates both at every point it tries).
+struct ShadowEventValues {
+  double penumbra = 0.0;  ///< g = c − (a + b)
+  double umbra = 0.0;     ///< g_u = c − (b − a)
+};
+ShadowEventValues shadow_event_values(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& r_sun_gcrf_m,
+                                      double earth_radius_m = kEarthRadius_m, double sun_radius_m = kSunRadius_m);
+
 /// Both shadow quantities the host puts in every evaluation context, from one geometry.
 struct ShadowSample {
   double sun_fraction = 1.0;  ///< fractional_shadow_factor()
