@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -139,6 +140,38 @@ TEST(CapAverages, SunCosineIsContinuousAcrossBranchBoundaries) {
       EXPECT_NEAR(cap_sun_cosine_average(dark_edge - 1e-9, H, w), 0.0, 1e-8);
       EXPECT_EQ(cap_sun_cosine_average(dark_edge + 1e-9, H, w), 0.0);
     }
+  }
+}
+
+// The area-weighted partial branch evaluates model.md §6's φ(H) with two first-quadrant
+// arctangents of root = √(sΨ² − H²). Reference: the printed three-function form in long double at
+// the exact Ψ; the function gets (cos Ψ, sin Ψ) rounded and normalised as planetary_flux passes
+// them. Over the whole partial range of Ψ (root → 0 at both ends) the two-arctangent form is
+// within 2e-12 of the reference from 200 km up, where the printed form in double, whose asin and
+// acos arguments reach ±1 there, is off by up to 2.5e-8 (715 km).
+TEST(CapAverages, AreaPartialBranchMatchesTheExactForm) {
+  const auto exact = [](long double psi, long double H) {
+    const long double pi = 3.14159265358979323846264338327950288L;
+    const long double cP = cosl(psi), sP = sinl(psi), acP = fabsl(cP);
+    const long double root = sqrtl(std::max(0.0L, (sP - H) * (sP + H)));
+    const long double phi = H * root + asinl(std::min(1.0L, H / sP)) +
+                            cP * H * H * acosl(std::clamp(-H * cP / (sP * sqrtl(1.0L - H * H)), -1.0L, 1.0L)) -
+                            acP * atan2l(H * acP, root);
+    const long double phi_s = 0.5L * pi + (cP > 0 ? pi * cP * sP * sP : 0.0L) - acP * 0.5L * pi;
+    const long double lit_core = cP > 0.0L ? pi * cP * cP * cP : 0.0L;
+    return static_cast<double>((lit_core + phi_s - phi) / (2.0L * pi * (1.0L - H)));
+  };
+  for (const double H : {6378.1363 / (6378.1363 + 200.0), kH715, 0.5, 0.2}) {
+    const double k = std::sqrt((1.0 - H) * (1.0 + H));
+    double worst = 0.0;
+    for (int i = 0; i <= 20000; ++i) {
+      const double psi = std::acos(k) + (std::acos(-k) - std::acos(k)) * i / 20000.0;
+      const double c = std::cos(psi), s = std::sin(psi), n = std::sqrt(c * c + s * s);
+      if (!(c / n < k && c / n > -k)) continue;
+      worst =
+          std::max(worst, std::abs(cap_sun_cosine_average_cs(c / n, s / n, H, CapWeighting::kArea) - exact(psi, H)));
+    }
+    EXPECT_LT(worst, 2e-12) << "H " << H;
   }
 }
 

@@ -2,6 +2,8 @@
 
 #include "gauss.hpp"
 
+#include <sailforce/radiation/view_factors.hpp>
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -173,17 +175,24 @@ double cap_sun_cosine_average_cs(double cP, double sP, double H, CapWeighting we
     };
     return cap_radial_average(H, sP, cP, weighting, ring);
   }
-  // Partial branch (model.md §6): here sΨ > H, so every radicand is positive.
+  // Partial branch (model.md §6): here sΨ > H, so every radicand is positive. Its
+  // φ(x) = x·root + asin(x/sΨ) + cΨ x² acos(−x cΨ/(sΨ √(1 − x²))) − |cΨ| atan2(x|cΨ|, root),
+  // root = √(sΨ² − x²), at x = H with two first-quadrant arctangents (a quarter of libm's cost
+  // each, within 1 ulp of std::atan2) instead of three inverse functions: asin(H/sΨ) =
+  // atan2(H, root), and with sΨ² + cΨ² = 1 (the caller's pair) 1 − (H cΨ/(sΨ √(1 − H²)))² =
+  // root²/(sΨ²(1 − H²)), so the acos is atan2(root, −H cΨ) = π/2 + sgn(cΨ)·θ with θ =
+  // atan2(H|cΨ|, root), the angle of the last term. Better conditioned as well: at the branch's
+  // ends root → 0 and the asin and acos arguments reach ±1, where the three-function form lost up
+  // to 2.5e-8 (715 km); this one stays within 2e-12 of the exact value from 200 km up
+  // (tests/earth/test_cap_averages.cpp).
   const double acP = std::abs(cP);
-  const auto phi = [&](double x) {
-    const double root = std::sqrt(std::max(0.0, sP * sP - x * x));
-    return x * root + std::asin(std::min(1.0, x / sP)) +
-           cP * x * x * std::acos(std::clamp(-x * cP / (sP * std::sqrt(1.0 - x * x)), -1.0, 1.0)) -
-           acP * std::atan2(x * acP, root);
-  };
+  const double root = std::sqrt(std::max(0.0, (sP - H) * (sP + H)));
+  const double theta = radiation::atan2_first_quadrant(H * acP, root);
+  const double phi_h =
+      H * root + radiation::atan2_first_quadrant(H, root) + cP * H * H * (0.5 * kPi) - acP * (1.0 - H * H) * theta;
   const double phi_s = 0.5 * kPi + (cP > 0 ? kPi * cP * sP * sP : 0.0) - acP * 0.5 * kPi;
   const double lit_core = cP > 0.0 ? kPi * cP * cP * cP : 0.0;  // Ψ < π/2
-  return (lit_core + phi_s - phi(H)) / (kTwoPi * (1.0 - H));
+  return (lit_core + phi_s - phi_h) / (kTwoPi * (1.0 - H));
 }
 
 double cap_albedo_cosine_average_exact(const std::vector<double>& a, const Eigen::Vector3d& r_hat,
