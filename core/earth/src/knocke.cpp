@@ -16,9 +16,15 @@ namespace {
 
 using detail::gauss_rule;
 
-void check_h(double H, const char* who) {
-  if (!(H > 0.0 && H < 1.0))
-    throw std::invalid_argument(std::string(who) + ": H = R/r = " + std::to_string(H) + " must be in (0, 1)");
+[[noreturn, gnu::noinline, gnu::cold]] void fail_h(double H, const char* who) {
+  throw std::invalid_argument(std::string(who) + ": H = R/r = " + std::to_string(H) + " must be in (0, 1)");
+}
+
+// Inline, the message out of line: an evaluation checks H several times (≈ 60 instructions as
+// a call that builds its message's frame, two compares inline).
+inline void check_h(double H, const char* who) {
+  if (!(H > 0.0 && H < 1.0)) [[unlikely]]
+    fail_h(H, who);
 }
 
 double omega_dt(const KnockeCoefficients& k, double t_utc_s) {
