@@ -1,5 +1,6 @@
 #include <sailforce/earth/knocke.hpp>
 
+#include "cos_sin.hpp"
 #include "gauss.hpp"
 
 #include <sailforce/radiation/view_factors.hpp>
@@ -36,10 +37,11 @@ double omega_dt(const KnockeCoefficients& k, double t_utc_s) {
 struct SeasonalPhase {
   double c = 0.0, s = 0.0;
 };
+// cos_sin_rad: within 1 ulp of libm's pair at a third of sincos's cost (cos_sin.hpp).
 SeasonalPhase seasonal_phase(const KnockeCoefficients& k, double t_utc_s, bool seasonal) {
   if (!seasonal) return {};
-  const double w = omega_dt(k, t_utc_s);
-  return {std::cos(w), std::sin(w)};
+  const detail::CosSin cs = detail::cos_sin_rad(omega_dt(k, t_utc_s));
+  return {cs.cos, cs.sin};
 }
 
 std::array<double, 3> albedo_legendre_at(const KnockeCoefficients& k, SeasonalPhase p) {
