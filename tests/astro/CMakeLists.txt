@@ -4,3 +4,4 @@ sailforce_add_gtest(test_astro_elements SOURCES test_elements.cpp LIBS sailforce
 sailforce_add_gtest(test_astro_sun SOURCES test_sun.cpp LIBS sailforce::astro)
 sailforce_add_gtest(test_astro_earth_rotation SOURCES test_earth_rotation.cpp LIBS sailforce::astro)
 sailforce_add_gtest(test_astro_utc_offsets SOURCES test_utc_offsets.cpp LIBS sailforce::astro)
+sailforce_add_gtest(test_astro_utc_text SOURCES test_utc_text.cpp LIBS sailforce::astro)

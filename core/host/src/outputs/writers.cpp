@@ -2,7 +2,7 @@
 #include <sailforce/host/outputs.hpp>
 
 #include <sailforce/astro/elements.hpp>
-#include <sailforce/astro/time.hpp>
+#include <sailforce/astro/utc_text.hpp>
 #include <sailforce/constants.hpp>
 
 #include <algorithm>
@@ -51,16 +51,18 @@ StateReport report_state(const State& x) {
 
 std::string RunInfo::epoch_at(double t_s) const {
   // Each output row asks for its epoch once per writer (CSV, then OEM), one after the other: the
-  // last conversion is kept (per thread: sweeps run cases side by side), so a row's epoch costs
-  // one ERFA conversion whatever the number of writers.
+  // last text is kept, so a row's epoch is converted once whatever the number of writers, and
+  // through a TT − UTC table rather than ERFA's calendar routines (astro/utc_text.hpp: the same
+  // characters). Per thread: sweeps run cases side by side.
   struct Last {
     double tt_s = std::numeric_limits<double>::quiet_NaN();
     std::string text;
+    astro::UtcMillisecondText converter;
   };
   thread_local Last last;
   const double tt_s = t0_tt_s + t_s;
   if (!(tt_s == last.tt_s)) {
-    last.text = astro::tt_seconds_to_utc_iso(tt_s, 3);
+    last.text = last.converter.at(tt_s);
     last.tt_s = tt_s;
   }
   return last.text;
