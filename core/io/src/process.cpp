@@ -41,29 +41,47 @@ std::optional<fs::path> find_program(const std::string& program) {
   return std::nullopt;
 }
 
-int run_program(const std::vector<std::string>& argv, const fs::path& cwd, const fs::path& log_file) {
-  if (argv.empty()) return 127;
+namespace {
+// Opens /dev/null for the streams the spec leaves unset, so that the child
+// never inherits ours.
+void add_stream(posix_spawn_file_actions_t& fa, int fd, int target, int null_flags) {
+  if (fd < 0)
+    posix_spawn_file_actions_addopen(&fa, target, "/dev/null", null_flags, 0);
+  else
+    posix_spawn_file_actions_adddup2(&fa, fd, target);
+}
+}  // namespace
+
+std::optional<pid_t> spawn_program(const std::vector<std::string>& argv, const SpawnSpec& spec) {
+  if (argv.empty()) return std::nullopt;
   const auto exe = find_program(argv[0]);
-  if (!exe) return 127;
+  if (!exe) return std::nullopt;
   std::vector<char*> args;
   args.reserve(argv.size() + 1);
   for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
   args.push_back(nullptr);
+  std::vector<char*> env;
+  if (spec.env) {
+    env.reserve(spec.env->size() + 1);
+    for (const auto& e : *spec.env) env.push_back(const_cast<char*>(e.c_str()));
+    env.push_back(nullptr);
+  }
 
   posix_spawn_file_actions_t fa;
   posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 0, "/dev/null", O_RDONLY, 0);
-  // The log is opened by the child after the chdir, so a relative log path is
-  // relative to cwd.
-  const fs::path log = log_file.is_absolute() ? log_file : fs::absolute(log_file);
-  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_NOFOLLOW, 0644);
-  posix_spawn_file_actions_adddup2(&fa, 1, 2);
-  if (!cwd.empty()) posix_spawn_file_actions_addchdir_np(&fa, cwd.c_str());
+  add_stream(fa, spec.stdin_fd, 0, O_RDONLY);
+  add_stream(fa, spec.stdout_fd, 1, O_WRONLY);
+  add_stream(fa, spec.stderr_fd, 2, O_WRONLY);
+  if (!spec.cwd.empty()) posix_spawn_file_actions_addchdir_np(&fa, spec.cwd.c_str());
 
   pid_t pid = 0;
-  const int rc = ::posix_spawn(&pid, exe->c_str(), &fa, nullptr, args.data(), environ);
+  const int rc = ::posix_spawn(&pid, exe->c_str(), &fa, nullptr, args.data(), spec.env ? env.data() : environ);
   posix_spawn_file_actions_destroy(&fa);
-  if (rc != 0) return 127;
+  if (rc != 0) return std::nullopt;
+  return pid;
+}
+
+int wait_program(pid_t pid) {
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0) {
     if (errno != EINTR) return 127;
@@ -71,6 +89,15 @@ int run_program(const std::vector<std::string>& argv, const fs::path& cwd, const
   if (WIFEXITED(status)) return WEXITSTATUS(status);
   if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
   return 127;
+}
+
+int run_program(const std::vector<std::string>& argv, const fs::path& cwd, const fs::path& log_file) {
+  // O_CLOEXEC: the child gets the log only as its stdout and stderr.
+  const int log = ::open(log_file.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_NOFOLLOW | O_CLOEXEC, 0644);
+  if (log < 0) return 127;
+  const auto pid = spawn_program(argv, {.cwd = cwd, .stdout_fd = log, .stderr_fd = log});
+  ::close(log);
+  return pid ? wait_program(*pid) : 127;
 }
 
 }  // namespace sailforce::io
