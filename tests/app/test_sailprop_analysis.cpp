@@ -6,8 +6,9 @@
 #include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
+
 #include <unistd.h>
+#include <sailprop_test_support.hpp>
 
 #include <cmath>
 #include <cstdlib>
@@ -19,9 +20,6 @@
 #include <string>
 #include <vector>
 
-#ifndef SAILPROP_EXECUTABLE
-#error "SAILPROP_EXECUTABLE must name the built sailprop binary"
-#endif
 #ifndef SAILFORCE_PROJECT_VERSION
 #error "SAILFORCE_PROJECT_VERSION must be the version of project()"
 #endif
@@ -29,28 +27,15 @@
 namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
+using sailforce::test::fresh_test_folder;
+using sailforce::test::read_file;
+using sailforce::test::run_sailprop;
 
 constexpr double kPi = std::numbers::pi;
 constexpr double kMu_km3s2 = 398600.4415;  // the gravity plugin's default
 constexpr double kRe_km = 6378.1363;       // the Earth radius of the outputs and the shadow
 
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
-
-struct Result {
-  int exit_code = -1;
-  std::string out, err;
-  std::string all() const { return out + err; }
-};
-
-#define EXPECT_CONTAINS(haystack, needle) \
-  EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << "in: " << (haystack) << "\nwanted: " << (needle)
+using Result = sailforce::test::ProgramResult;
 
 struct Scenario {
   std::string epoch = "2023-01-15T00:00:00";
@@ -89,10 +74,7 @@ CsvTable read_csv(const fs::path& p) {
 class SailpropAnalysis : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    tmp_ = fs::temp_directory_path() / ("sailprop-analysis-" + std::to_string(::getpid()) + "-" + info->name());
-    fs::remove_all(tmp_);
-    fs::create_directories(tmp_);
+    tmp_ = fresh_test_folder("sailprop-analysis");
     out_ = tmp_ / "out";
   }
   void TearDown() override { fs::remove_all(tmp_); }
@@ -102,18 +84,9 @@ class SailpropAnalysis : public ::testing::Test {
     std::ofstream(p) << s.text();
     return p;
   }
-  Result sailprop(const std::string& args) {
-    const fs::path o = tmp_ / "stdout.txt", e = tmp_ / "stderr.txt";
-    const std::string cmd =
-        "cd " + q(tmp_) + " && " + q(SAILPROP_EXECUTABLE) + " " + args + " > " + q(o) + " 2> " + q(e) + " < /dev/null";
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = read_file(o);
-    r.err = read_file(e);
-    return r;
-  }
-  Result run(const Scenario& s) { return sailprop("run " + q(write(s)) + " --output " + q(out_)); }
+  // sailprop ARGS in tmp (its default results/ folder lands there).
+  Result sailprop(const std::vector<std::string>& args) { return run_sailprop(args, {.cwd = tmp_}); }
+  Result run(const Scenario& s) { return sailprop({"run", write(s), "--output", out_}); }
 
   fs::path tmp_, out_;
 };
@@ -327,7 +300,7 @@ TEST_F(SailpropAnalysis, OemHasInterpolationObjectIdAndNoNegativeZeros) {
 }
 
 TEST_F(SailpropAnalysis, VersionIsTheProjectVersion) {
-  const Result r = sailprop("--version");
+  const Result r = sailprop({"--version"});
   EXPECT_EQ(r.exit_code, 0) << r.all();
   EXPECT_EQ(r.out, std::string("sailprop ") + SAILFORCE_PROJECT_VERSION + "\n");
 }
@@ -337,27 +310,27 @@ TEST_F(SailpropAnalysis, GlobalOptionsAreAcceptedAfterTheSubcommand) {
   s.propagation = "[propagation]\nduration_days = 0.01\noutput_step_s = 60.0\n";
   const fs::path f = write(s);
   // info logs the run's start line; warn does not: the option after the subcommand takes effect.
-  const Result info = sailprop("run " + q(f) + " --output " + q(out_) + " --log-level info");
+  const Result info = sailprop({"run", f, "--output", out_, "--log-level", "info"});
   ASSERT_EQ(info.exit_code, 0) << info.all();
   EXPECT_CONTAINS(info.err, "[info]");
-  const Result warn = sailprop("run " + q(f) + " --log-level warn --output " + q(out_));
+  const Result warn = sailprop({"run", f, "--log-level", "warn", "--output", out_});
   ASSERT_EQ(warn.exit_code, 0) << warn.all();
   EXPECT_EQ(warn.err.find("[info]"), std::string::npos) << warn.err;
   // --plugin-dir after the subcommand: an empty directory is searched first, the run still works.
   fs::create_directories(tmp_ / "empty");
-  const Result dir = sailprop("run " + q(f) + " --plugin-dir " + q(tmp_ / "empty") + " --output " + q(out_));
+  const Result dir = sailprop({"run", f, "--plugin-dir", tmp_ / "empty", "--output", out_});
   EXPECT_EQ(dir.exit_code, 0) << dir.all();
-  const Result plugins = sailprop("plugins --json --plugin-dir " + q(tmp_ / "empty"));
+  const Result plugins = sailprop({"plugins", "--json", "--plugin-dir", tmp_ / "empty"});
   ASSERT_EQ(plugins.exit_code, 0) << plugins.all();
   const json pj = json::parse(plugins.out);
   ASSERT_FALSE(pj.at("search_dirs").empty());
   EXPECT_EQ(fs::path(pj.at("search_dirs").front().get<std::string>()), tmp_ / "empty");
   // A bad value or an unknown option after the subcommand is still refused.
-  const Result bad = sailprop("run " + q(f) + " --log-level loud");
+  const Result bad = sailprop({"run", f, "--log-level", "loud"});
   EXPECT_NE(bad.exit_code, 0) << bad.all();
-  EXPECT_EQ(bad.exit_code, sailprop("--log-level loud run " + q(f)).exit_code);  // as before the subcommand
+  EXPECT_EQ(bad.exit_code, sailprop({"--log-level", "loud", "run", f}).exit_code);  // as before the subcommand
   EXPECT_CONTAINS(bad.all(), "--log-level: loud not in");
-  const Result unknown = sailprop("run " + q(f) + " --frobnicate");
+  const Result unknown = sailprop({"run", f, "--frobnicate"});
   EXPECT_EQ(unknown.exit_code, 2) << unknown.all();
   EXPECT_CONTAINS(unknown.err, "--frobnicate");
 }

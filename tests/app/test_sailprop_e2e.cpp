@@ -5,7 +5,8 @@
 
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
+#include <sailprop_test_support.hpp>
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -19,13 +20,12 @@
 #include <string>
 #include <vector>
 
-#ifndef SAILPROP_EXECUTABLE
-#error "SAILPROP_EXECUTABLE must name the built sailprop binary"
-#endif
-
 namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
+using sailforce::test::fresh_test_folder;
+using sailforce::test::read_file;
+using sailforce::test::run_sailprop;
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
@@ -53,13 +53,6 @@ std::array<double, 3> kepler_position_km(double t_s) {
   return {xp * P[0] + yp * Q[0], xp * P[1] + yp * Q[1], xp * P[2] + yp * Q[2]};
 }
 
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> out;
   std::istringstream in(text);
@@ -75,37 +68,15 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
-struct Result {
-  int exit_code = -1;
-  std::string out, err;
-};
+using Result = sailforce::test::ProgramResult;
 
 class Sailprop : public ::testing::Test {
  protected:
-  void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    tmp_ = fs::temp_directory_path() / ("sailprop-e2e-" + std::to_string(::getpid()) + "-" + info->name());
-    fs::remove_all(tmp_);
-    fs::create_directories(tmp_);
-  }
+  void SetUp() override { tmp_ = fresh_test_folder("sailprop-e2e"); }
   void TearDown() override { fs::remove_all(tmp_); }
 
-  Result sailprop(const std::string& args) {
-    const fs::path out = tmp_ / "stdout.txt", err = tmp_ / "stderr.txt";
-    const std::string cmd = q(SAILPROP_EXECUTABLE) + " " + args + " > " + q(out) + " 2> " + q(err) + " < /dev/null";
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = read_file(out);
-    r.err = read_file(err);
-    return r;
-  }
-  static std::string q(const fs::path& p) {
-    std::string s = "'";
-    s += p.string();
-    s += "'";
-    return s;
-  }
+  // sailprop ARGS, standard input from /dev/null.
+  static Result sailprop(const std::vector<std::string>& args) { return run_sailprop(args); }
 
   fs::path tmp_;
 };
@@ -113,7 +84,7 @@ class Sailprop : public ::testing::Test {
 TEST_F(Sailprop, RunTwoBodyLeoWritesDocumentedOutputs) {
   ASSERT_TRUE(fs::exists(kScenario)) << kScenario;
   const fs::path out = tmp_ / "out";
-  const Result r = sailprop("run " + q(kScenario) + " --output " + q(out));
+  const Result r = sailprop({"run", kScenario, "--output", out});
   ASSERT_EQ(r.exit_code, 0) << r.out << r.err;
   ASSERT_TRUE(fs::exists(out / "trajectory.csv"));
   ASSERT_TRUE(fs::exists(out / "trajectory.oem"));
@@ -226,7 +197,7 @@ TEST_F(Sailprop, RunTwoBodyLeoWritesDocumentedOutputs) {
 }
 
 TEST_F(Sailprop, PluginsJsonListsGravityAsLoaded) {
-  const Result r = sailprop("plugins --json");
+  const Result r = sailprop({"plugins", "--json"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const json j = json::parse(r.out);
   bool found = false;
@@ -247,7 +218,7 @@ TEST_F(Sailprop, EvalPrintsPointMassAccelerationAtInitialPosition) {
   const double g = kMu_km3ps2 / (r_km * r_km) * 1e3;  // m/s²
   const auto r0 = kepler_position_km(0.0);
 
-  const Result text = sailprop("eval " + q(kScenario));
+  const Result text = sailprop({"eval", kScenario});
   ASSERT_EQ(text.exit_code, 0) << text.err;
   const std::size_t line = text.out.find("gravity");
   ASSERT_NE(line, std::string::npos) << text.out;
@@ -255,7 +226,7 @@ TEST_F(Sailprop, EvalPrintsPointMassAccelerationAtInitialPosition) {
   ASSERT_NE(bar, std::string::npos) << text.out;
   EXPECT_NEAR(std::stod(text.out.substr(bar + 6)), g, 1e-9 * g) << text.out;  // printed with 10 digits
 
-  const Result js = sailprop("eval " + q(kScenario) + " --json");
+  const Result js = sailprop({"eval", kScenario, "--json"});
   ASSERT_EQ(js.exit_code, 0) << js.err;
   const json j = json::parse(js.out);
   const auto pos = j.at("position_gcrf_km").get<std::vector<double>>();
@@ -289,7 +260,7 @@ TEST_F(Sailprop, BadScenarioFailsNamingTheKeyAndWritesNoSummary) {
     const fs::path out = tmp_ / "out-bad";
     fs::remove_all(out);
     fs::create_directories(out);
-    const Result r = sailprop("run " + q(scenario) + " --output " + q(out));
+    const Result r = sailprop({"run", scenario, "--output", out});
     EXPECT_NE(r.exit_code, 0) << c.to;
     EXPECT_NE(r.err.find(c.key), std::string::npos) << c.to << "\nstderr: " << r.err;
     EXPECT_NE(r.err.find(scenario.string()), std::string::npos) << "stderr: " << r.err;

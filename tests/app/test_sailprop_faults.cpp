@@ -8,7 +8,8 @@
 
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
+#include <sailprop_test_support.hpp>
+
 #include <unistd.h>
 
 #include <algorithm>
@@ -18,9 +19,6 @@
 #include <sstream>
 #include <string>
 
-#ifndef SAILPROP_EXECUTABLE
-#error "SAILPROP_EXECUTABLE must name the built sailprop binary"
-#endif
 #ifndef SAILFORCE_BAD_PLUGIN_DIR
 #error "SAILFORCE_BAD_PLUGIN_DIR must name the directory of tests/bad_plugins"
 #endif
@@ -28,15 +26,9 @@
 namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+using sailforce::test::fresh_test_folder;
+using sailforce::test::read_file;
+using sailforce::test::run_sailprop;
 
 // A short LEO run (0.05 d = 72 min, 60 s output) with `extra` appended (more [[forces]] or keys),
 // `propagation` replacing the [propagation] table and `orbit` the [orbit] table.
@@ -52,23 +44,12 @@ struct Scenario {
   }
 };
 
-struct Result {
-  int exit_code = -1;
-  bool signalled = false;
-  std::string out, err;
-  std::string all() const { return out + err; }
-};
-
-#define EXPECT_CONTAINS(haystack, needle) \
-  EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << "in: " << (haystack) << "\nwanted: " << (needle)
+using Result = sailforce::test::ProgramResult;
 
 class SailpropFaults : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    tmp_ = fs::temp_directory_path() / ("sailprop-faults-" + std::to_string(::getpid()) + "-" + info->name());
-    fs::remove_all(tmp_);
-    fs::create_directories(tmp_);
+    tmp_ = fresh_test_folder("sailprop-faults");
     out_ = tmp_ / "out";
   }
   void TearDown() override { fs::remove_all(tmp_); }
@@ -78,21 +59,12 @@ class SailpropFaults : public ::testing::Test {
     std::ofstream(p) << s.text();
     return p;
   }
-  // `sailprop --plugin-dir BAD run FILE --output OUT` (`prefix` runs before it in the shell).
-  Result run(const fs::path& scenario, bool bad_plugins = true) {
-    const fs::path o = tmp_ / "stdout.txt", e = tmp_ / "stderr.txt";
-    std::string cmd = q(SAILPROP_EXECUTABLE);
-    if (bad_plugins) cmd += " --plugin-dir " + q(SAILFORCE_BAD_PLUGIN_DIR);
-    cmd += " run " + q(scenario) + " --output " + q(out_) + " > " + q(o) + " 2> " + q(e) + " < /dev/null";
-    return finish(std::system(cmd.c_str()), o, e);
-  }
-  static Result finish(int status, const fs::path& o, const fs::path& e) {
-    Result r;
-    r.signalled = WIFSIGNALED(status);
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = read_file(o);
-    r.err = read_file(e);
-    return r;
+  // `sailprop [--plugin-dir BAD] run FILE --output OUT`.
+  Result run(const fs::path& scenario, bool bad_plugins = true, const sailforce::test::RunOptions& options = {}) {
+    std::vector<std::string> args;
+    if (bad_plugins) args = {"--plugin-dir", SAILFORCE_BAD_PLUGIN_DIR};
+    args.insert(args.end(), {"run", scenario, "--output", out_});
+    return run_sailprop(args, options);
   }
   json summary() const { return json::parse(read_file(out_ / "summary.json")); }
   // A failed run: status, partial duration, no temporary files left.
@@ -122,7 +94,7 @@ TEST_F(SailpropFaults, AccelerationThatThrowsStopsTheRunNamingPluginModelEpochAn
   Scenario s;
   s.forces += "\n[[forces]]\nmodel = \"fault.throw_on_eval\"\nafter_calls = 200\n";
   const Result r = run(write(s));
-  EXPECT_FALSE(r.signalled) << r.all();
+  EXPECT_FALSE(r.signalled()) << r.all();
   EXPECT_EQ(r.exit_code, 3) << r.all();
   EXPECT_CONTAINS(r.out, "faults: model_error");
   expect_failed_summary("model_error");
@@ -139,7 +111,7 @@ TEST_F(SailpropFaults, NonStdExceptionFromTheAccelerationDoesNotAbort) {
   Scenario s;
   s.forces += "\n[[forces]]\nmodel = \"fault.throw_on_eval\"\nexception = \"int\"\nafter_calls = 10\n";
   const Result r = run(write(s));
-  EXPECT_FALSE(r.signalled) << r.all();
+  EXPECT_FALSE(r.signalled()) << r.all();
   EXPECT_EQ(r.exit_code, 3) << r.all();
   expect_failed_summary("model_error");
   const std::string msg = summary().at("message");
@@ -207,7 +179,7 @@ TEST_F(SailpropFaults, FactoryThatThrowsNonStdFailsCleanlyNamingModelPluginAndLi
   s.forces += "\n[[forces]]\nmodel = \"fault.throw_in_factory\"\n";
   const fs::path file = write(s);
   const Result r = run(file);
-  EXPECT_FALSE(r.signalled) << r.all();
+  EXPECT_FALSE(r.signalled()) << r.all();
   EXPECT_EQ(r.exit_code, 2) << r.all();
   // Line of the second [[forces]] header in the text written above.
   const std::string text = s.text();
@@ -323,15 +295,12 @@ TEST_F(SailpropFaults, SigtermEndsTheRunAsInterruptedWithAFreshSummary) {
   s.propagation = "[propagation]\nduration_days = 1000.0\noutput_step_s = 86400.0\n";
   s.propagation += "\n[output]\ncsv = false\noem = false\n";
   const fs::path file = write(s);
-  const fs::path o = tmp_ / "stdout.txt", e = tmp_ / "stderr.txt";
-  const std::string cmd = "sh -c '" + std::string(SAILPROP_EXECUTABLE) + " run \"" + file.string() + "\" --output \"" +
-                          out_.string() + "\" > \"" + o.string() + "\" 2> \"" + e.string() +
-                          "\" < /dev/null & pid=$!; n=0; "
-                          "while ! grep -q \"model(s)\" \"" +
-                          e.string() +
-                          "\" && [ $n -lt 600 ]; do sleep 0.05; n=$((n+1)); done; "
-                          "sleep 1; kill -TERM $pid; wait $pid'";
-  const Result r = finish(std::system(cmd.c_str()), o, e);
+  sailforce::test::RunOptions options;
+  options.interrupt =
+      sailforce::test::RunOptions::Interrupt{.when_stderr_has = "model(s)", .signal = SIGTERM, .delay_s = 1.0};
+  options.timeout_s = 60.0;
+  const Result r = run(file, false, options);
+  EXPECT_FALSE(r.timed_out) << r.all();
   EXPECT_EQ(r.exit_code, 3) << r.all();
   expect_failed_summary("interrupted");
   EXPECT_EQ(summary().at("message"), "stopped by request");

@@ -4,8 +4,9 @@
 #include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
+
 #include <unistd.h>
+#include <sailprop_test_support.hpp>
 
 #include <cstdio>
 #include <cstdlib>
@@ -15,38 +16,19 @@
 #include <sstream>
 #include <string>
 
-#ifndef SAILPROP_EXECUTABLE
-#error "SAILPROP_EXECUTABLE must name the built sailprop binary"
-#endif
-
 namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
+using sailforce::test::fresh_test_folder;
+using sailforce::test::read_file;
+using sailforce::test::run_sailprop;
 
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
-
-#define EXPECT_CONTAINS(haystack, needle) \
-  EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << "in: " << (haystack) << "\nwanted: " << (needle)
-
-struct Result {
-  int exit_code = -1;
-  std::string out, err;
-};
+using Result = sailforce::test::ProgramResult;
 
 class SailpropFormats : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    tmp_ = fs::temp_directory_path() / ("sailprop-formats-" + std::to_string(::getpid()) + "-" + info->name());
-    fs::remove_all(tmp_);
-    fs::create_directories(tmp_);
+    tmp_ = fresh_test_folder("sailprop-formats");
     out_ = tmp_ / "out";
   }
   void TearDown() override { fs::remove_all(tmp_); }
@@ -62,15 +44,7 @@ class SailpropFormats : public ::testing::Test {
                      << "[propagation]\nduration_days = 0.2\noutput_step_s = 60.0\n"
                      << "[output]\n"
                      << output;
-    const fs::path o = tmp_ / "stdout.txt", e = tmp_ / "stderr.txt";
-    const std::string cmd = q(SAILPROP_EXECUTABLE) + " run " + q(s) + " --output " + q(out_) + " > " + q(o) + " 2> " +
-                            q(e) + " < /dev/null";
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = read_file(o);
-    r.err = read_file(e);
-    return r;
+    return run_sailprop({"run", s, "--output", out_});
   }
   std::set<std::string> files() const {
     std::set<std::string> out;

@@ -5,8 +5,9 @@
 #include <nlohmann/json.hpp>
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
+
 #include <unistd.h>
+#include <sailprop_test_support.hpp>
 
 #include <chrono>
 #include <cstdlib>
@@ -16,9 +17,6 @@
 #include <string>
 #include <vector>
 
-#ifndef SAILPROP_EXECUTABLE
-#error "SAILPROP_EXECUTABLE must name the built sailprop binary"
-#endif
 #ifndef SAILFORCE_BAD_PLUGIN_DIR
 #error "SAILFORCE_BAD_PLUGIN_DIR must name the directory of tests/bad_plugins"
 #endif
@@ -26,15 +24,9 @@
 namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-std::string read_file(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string q(const fs::path& p) { return "'" + p.string() + "'"; }
+using sailforce::test::fresh_test_folder;
+using sailforce::test::read_file;
+using sailforce::test::run_sailprop;
 
 // A short LEO run (0.02 d, 60 s output); each test replaces what it needs.
 struct Scenario {
@@ -52,21 +44,12 @@ struct Scenario {
 };
 std::string quoted(const std::string& s) { return "\"" + s + "\""; }
 
-struct Result {
-  int exit_code = -1;
-  std::string out, err;
-  std::string all() const { return out + err; }
-};
-
-#define EXPECT_CONTAINS(haystack, needle) \
-  EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << "in: " << (haystack) << "\nwanted: " << (needle)
+using Result = sailforce::test::ProgramResult;
 
 class SailpropOutputs : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    tmp_ = fs::temp_directory_path() / ("sailprop-outputs-" + std::to_string(::getpid()) + "-" + info->name());
-    fs::remove_all(tmp_);
+    tmp_ = fresh_test_folder("sailprop-outputs");
     fs::create_directories(tmp_ / "work");
     out_ = tmp_ / "out";
   }
@@ -77,20 +60,13 @@ class SailpropOutputs : public ::testing::Test {
     std::ofstream(p) << s.text();
     return p;
   }
-  // `cd tmp/work && sailprop [--plugin-dir BAD] run FILE [--output DIR]` (no --output: default).
+  // `sailprop [--plugin-dir BAD] run FILE [--output DIR]` in tmp/work (no --output: default).
   Result run(const fs::path& scenario, const fs::path& output, bool bad_plugins = false) {
-    const fs::path o = tmp_ / "stdout.txt", e = tmp_ / "stderr.txt";
-    std::string cmd = "cd " + q(tmp_ / "work") + " && " + q(SAILPROP_EXECUTABLE);
-    if (bad_plugins) cmd += " --plugin-dir " + q(SAILFORCE_BAD_PLUGIN_DIR);
-    cmd += " run " + q(scenario);
-    if (!output.empty()) cmd += " --output " + q(output);
-    cmd += " > " + q(o) + " 2> " + q(e) + " < /dev/null";
-    const int status = std::system(cmd.c_str());
-    Result r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = read_file(o);
-    r.err = read_file(e);
-    return r;
+    std::vector<std::string> args;
+    if (bad_plugins) args = {"--plugin-dir", SAILFORCE_BAD_PLUGIN_DIR};
+    args.insert(args.end(), {"run", scenario});
+    if (!output.empty()) args.insert(args.end(), {"--output", output});
+    return run_sailprop(args, {.cwd = tmp_ / "work"});
   }
   // Every entry below `dir`, for "nothing was written" checks.
   static std::vector<std::string> listing(const fs::path& dir) {

@@ -2,51 +2,33 @@
 // SVG and PNG written and well-formed, shadow intervals from events.csv, a folder without
 // trajectory.csv, malformed CSVs named by file and line, a hostile folder name that must not be
 // run as a command, and gnuplot missing from PATH.
-#include <fcntl.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
+
+#include <sailprop_test_support.hpp>
+
 #include <unistd.h>
 
 #include <cstdlib>
-#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
-#ifndef SAILPROP_EXECUTABLE
-#error "SAILPROP_EXECUTABLE must name the built sailprop binary"
-#endif
-
-extern char** environ;
-
 namespace {
 namespace fs = std::filesystem;
+using sailforce::test::fresh_test_folder;
+using sailforce::test::read_file;
+using sailforce::test::run_sailprop;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using Result = sailforce::test::ProgramResult;
 
-#define EXPECT_CONTAINS(haystack, needle) \
-  EXPECT_NE(std::string(haystack).find(needle), std::string::npos) << "in: " << (haystack) << "\nwanted: " << (needle)
-
-struct Result {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-bool have_gnuplot() { return std::system("gnuplot --version > /dev/null 2>&1") == 0; }
+bool have_gnuplot() { return sailforce::test::run_program({"gnuplot", "--version"}).exit_code == 0; }
 
 class SailpropPlot : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    tmp_ = fs::temp_directory_path() / ("sailprop-plot-" + std::to_string(::getpid()) + "-" + info->name());
-    fs::remove_all(tmp_);
+    tmp_ = fresh_test_folder("sailprop-plot");
     fs::create_directories(tmp_ / "work");
   }
   void TearDown() override { fs::remove_all(tmp_); }
@@ -54,35 +36,9 @@ class SailpropPlot : public ::testing::Test {
   // sailprop ARGS in tmp/work, without a shell (the folder names here are hostile on purpose).
   // path_override: the child's PATH (to hide gnuplot).
   Result sailprop(const std::vector<std::string>& args, const char* path_override = nullptr) {
-    const fs::path o = tmp_ / "stdout.txt", e = tmp_ / "stderr.txt";
-    std::vector<std::string> env;
-    for (char** p = environ; *p; ++p)
-      if (!path_override || std::strncmp(*p, "PATH=", 5) != 0) env.emplace_back(*p);
-    if (path_override) env.push_back(std::string("PATH=") + path_override);
-    std::vector<std::string> argv = {SAILPROP_EXECUTABLE};
-    argv.insert(argv.end(), args.begin(), args.end());
-    const pid_t pid = ::fork();
-    if (pid == 0) {
-      std::vector<char*> a, en;
-      for (auto& s : argv) a.push_back(s.data());
-      a.push_back(nullptr);
-      for (auto& s : env) en.push_back(s.data());
-      en.push_back(nullptr);
-      const int fo = ::open(o.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      const int fe = ::open(e.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-      if (fo < 0 || fe < 0 || ::chdir((tmp_ / "work").c_str()) != 0) ::_exit(126);
-      ::dup2(fo, 1);
-      ::dup2(fe, 2);
-      ::execve(a[0], a.data(), en.data());
-      ::_exit(127);
-    }
-    int status = 0;
-    ::waitpid(pid, &status, 0);
-    Result r;
-    r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-    r.out = slurp(o);
-    r.err = slurp(e);
-    return r;
+    sailforce::test::RunOptions options{.cwd = tmp_ / "work"};
+    if (path_override) options.env = {{"PATH", path_override}};
+    return run_sailprop(args, options);
   }
 
   fs::path write_scenario(const std::string& output) {
@@ -114,7 +70,7 @@ class SailpropPlot : public ::testing::Test {
   static void expect_plots(const fs::path& dir, bool accelerations = true) {
     for (const std::string stem : {"run_elements", "run_accelerations"}) {
       if (stem == "run_accelerations" && !accelerations) continue;
-      const std::string svg = slurp(dir / (stem + ".svg")), png = slurp(dir / (stem + ".png"));
+      const std::string svg = read_file(dir / (stem + ".svg")), png = read_file(dir / (stem + ".png"));
       ASSERT_GT(svg.size(), 1000u) << stem;
       ASSERT_GT(png.size(), 1000u) << stem;
       EXPECT_TRUE(svg.rfind("<?xml", 0) == 0 || svg.rfind("<svg", 0) == 0) << svg.substr(0, 80);
@@ -141,11 +97,11 @@ TEST_F(SailpropPlot, PlotsARunFolder) {
   expect_plots(out);
   // The legend names each model; the elements panels are labelled; the shadow is drawn (the
   // rectangles are the only filled areas of the elements plot).
-  const std::string acc = slurp(out / "run_accelerations.svg");
+  const std::string acc = read_file(out / "run_accelerations.svg");
   EXPECT_CONTAINS(acc, "srp.optical");
   EXPECT_CONTAINS(acc, "gravity");
-  EXPECT_CONTAINS(slurp(out / "run_elements.svg"), "a - R (km)");
-  EXPECT_CONTAINS(slurp(out / "plot.gp"), "set object 2 rect");
+  EXPECT_CONTAINS(read_file(out / "run_elements.svg"), "a - R (km)");
+  EXPECT_CONTAINS(read_file(out / "plot.gp"), "set object 2 rect");
 }
 
 TEST_F(SailpropPlot, WithoutDependentOrEventsOnlyTheElements) {
@@ -158,7 +114,7 @@ TEST_F(SailpropPlot, WithoutDependentOrEventsOnlyTheElements) {
   ASSERT_EQ(r.exit_code, 0) << r.err;
   expect_plots(out, false);
   EXPECT_FALSE(fs::exists(out / "run_accelerations.svg"));
-  EXPECT_EQ(slurp(out / "plot.gp").find("set object"), std::string::npos);
+  EXPECT_EQ(read_file(out / "plot.gp").find("set object"), std::string::npos);
 }
 
 TEST_F(SailpropPlot, PlotsAtTheEndOfARunWhenAsked) {
@@ -188,7 +144,7 @@ TEST_F(SailpropPlot, FolderWithoutTrajectoryIsAClearError) {
 TEST_F(SailpropPlot, MalformedCsvNamesFileAndLine) {
   if (!have_gnuplot()) GTEST_SKIP() << "gnuplot not installed";
   const fs::path out = results();
-  const std::string good = slurp(out / "trajectory.csv");
+  const std::string good = read_file(out / "trajectory.csv");
   const std::size_t second = good.find('\n', good.find('\n') + 1) + 1;  // start of line 3
   std::ofstream(out / "trajectory.csv") << good.substr(0, second) << "1,2,3\n";
   Result r = sailprop({"plot", out.string()});
