@@ -49,7 +49,7 @@ set_source_files_properties(src/outputs/summary_json.cpp PROPERTIES COMPILE_DEFI
 add_library(sailforce_run STATIC src/run.cpp src/attitude.cpp)
 target_link_libraries(sailforce_run PUBLIC sailforce_outputs)
 
-add_library(sailforce_study STATIC src/sweep_spec.cpp src/sweep_log.cpp src/sweep_run.cpp src/sweep_report.cpp
+add_library(sailforce_study STATIC src/sweep_spec.cpp src/sweep_cases.cpp src/sweep_log.cpp src/sweep_run.cpp src/sweep_report.cpp
   src/sweep_differences.cpp src/sweep_plots.cpp)
 target_link_libraries(sailforce_study PUBLIC sailforce_run PRIVATE Threads::Threads)
 

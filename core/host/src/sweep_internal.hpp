@@ -1,6 +1,6 @@
 #pragma once
-// Shared by the sweep sources (sweep_spec.cpp, sweep_log.cpp, sweep_run.cpp, sweep_report.cpp);
-// not installed.
+// Shared by the sweep sources (sweep_spec.cpp, sweep_cases.cpp, sweep_log.cpp, sweep_run.cpp and
+// the reports); not installed.
 #include <sailforce/host/sweep.hpp>
 
 namespace sailforce::host::detail {
