@@ -1,5 +1,6 @@
 add_library(sailforce_earth STATIC
   src/maps.cpp
+  src/map_file.cpp
   src/insolation.cpp
   src/map_import.cpp
   src/gz_io.cpp
