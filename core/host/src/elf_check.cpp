@@ -1,3 +1,9 @@
+// The plugin file check: a 64-bit ELF shared object read through bounded reads on one open
+// descriptor, every header, segment, dynamic entry and section table checked against the file's
+// size before anything is read from where it points, then the exported names listed.
+// One file on purpose (about 400 lines): the checks follow the order in which the dynamic loader
+// reads the image and share the bounds helpers at the top; split, a reader could no longer see
+// in one place that every offset is checked before it is used.
 #include <sailforce/host/elf_check.hpp>
 
 #include <elf.h>
