@@ -6,6 +6,8 @@
 // in one place that every offset is checked before it is used.
 #include <sailforce/host/elf_check.hpp>
 
+#include <sailforce/io/files.hpp>
+
 #include <elf.h>
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -317,22 +319,13 @@ std::string check_sections(int fd, const Elf64_Ehdr& h, const std::vector<Elf64_
   return "";
 }
 
-const char* file_kind(mode_t mode) {
-  if (S_ISDIR(mode)) return "a directory";
-  if (S_ISFIFO(mode)) return "a FIFO";
-  if (S_ISCHR(mode)) return "a character device";
-  if (S_ISBLK(mode)) return "a block device";
-  if (S_ISSOCK(mode)) return "a socket";
-  return "not a regular file";
-}
-
 /// Opens without blocking (a FIFO) and refuses what is not a regular file; sets `size`.
 std::string open_regular(const std::filesystem::path& file, Fd& fd, std::uint64_t& size) {
   fd.fd = ::open(file.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY);
   if (fd.fd < 0) return std::string("cannot open: ") + std::strerror(errno);
   struct stat st {};
   if (::fstat(fd.fd, &st) != 0) return std::string("cannot stat: ") + std::strerror(errno);
-  if (!S_ISREG(st.st_mode)) return std::string("not a regular file (") + file_kind(st.st_mode) + ")";
+  if (!S_ISREG(st.st_mode)) return std::string("not a regular file (") + io::file_kind(st.st_mode) + ")";
   size = static_cast<std::uint64_t>(st.st_size);
   return "";
 }

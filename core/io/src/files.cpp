@@ -20,16 +20,16 @@ std::string errno_text(int e) { return std::strerror(e); }
   throw FileError(p, what, why);
 }
 
-const char* kind_of(mode_t m) {
+}  // namespace
+
+const char* file_kind(mode_t m) {
   if (S_ISDIR(m)) return "a directory";
-  if (S_ISFIFO(m)) return "a FIFO (named pipe)";
+  if (S_ISFIFO(m)) return "a FIFO";
   if (S_ISCHR(m)) return "a character device";
   if (S_ISBLK(m)) return "a block device";
   if (S_ISSOCK(m)) return "a socket";
   return "not a regular file";
 }
-
-}  // namespace
 
 FileError::FileError(const fs::path& path, std::string_view what, const std::string& reason)
     : std::runtime_error(std::string(what) + " " + path.string() + ": " + reason), path_(path), reason_(reason) {}
@@ -47,7 +47,7 @@ InputFile::InputFile(const fs::path& path, std::string_view what) : path_(path),
     const mode_t m = st.st_mode;
     ::close(fd_);
     fd_ = -1;
-    fail(path_, what_, std::string("not a regular file (it is ") + kind_of(m) + ")");
+    fail(path_, what_, std::string("not a regular file (it is ") + file_kind(m) + ")");
   }
   size_ = static_cast<std::uint64_t>(st.st_size);
   // Back to blocking reads: a regular file never blocks, but some filesystems

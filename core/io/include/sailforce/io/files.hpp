@@ -6,6 +6,8 @@
 /// temporary in the target folder and renamed, so a planted symlink is never
 /// followed and a failed write never destroys the previous file.
 
+#include <sys/types.h>
+
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
@@ -26,13 +28,17 @@ class FileError : public std::runtime_error {
   /// The file concerned (empty when built from a message only).
   const std::filesystem::path& path() const { return path_; }
   /// Why it failed, without the file name ("no such file", "not a regular
-  /// file (it is a FIFO (named pipe))", ...); what() when built from a message.
+  /// file (it is a FIFO)", ...); what() when built from a message.
   std::string reason() const { return reason_.empty() ? what() : reason_; }
 
  private:
   std::filesystem::path path_;
   std::string reason_;
 };
+
+/// What a file of stat mode `mode` is, for "not a regular file (...)" messages:
+/// "a directory", "a FIFO", "a character device", ...
+const char* file_kind(mode_t mode);
 
 /// Size limits for text inputs (scenario, sweep, table files). Generous for any
 /// real file and small enough that /dev/zero or a mistaken multi-gigabyte file
