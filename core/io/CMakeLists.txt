@@ -4,7 +4,8 @@ add_library(sailforce_io STATIC
   src/files.cpp
   src/folders.cpp
   src/names.cpp
-  src/process.cpp)
+  src/process.cpp
+  src/text.cpp)
 add_library(sailforce::io ALIAS sailforce_io)
 target_include_directories(sailforce_io PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>")
 set_target_properties(sailforce_io PROPERTIES POSITION_INDEPENDENT_CODE ON)

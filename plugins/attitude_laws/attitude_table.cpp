@@ -4,6 +4,7 @@
 #include <sailforce/constants.hpp>
 #include <sailforce/io/files.hpp>
 #include <sailforce/io/names.hpp>
+#include <sailforce/io/text.hpp>
 
 #include <algorithm>
 #include <charconv>
@@ -14,22 +15,6 @@ namespace sailforce::attitude_laws {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-  return s;
-}
-
-std::vector<std::string_view> split(std::string_view line) {
-  std::vector<std::string_view> out;
-  while (true) {
-    const auto comma = line.find(',');
-    out.push_back(trim(line.substr(0, comma)));
-    if (comma == std::string_view::npos) return out;
-    line.remove_prefix(comma + 1);
-  }
-}
 
 [[noreturn]] void fail_at(const fs::path& file, int line, const std::string& what) {
   throw ConfigError(file.string() + ":" + std::to_string(line) + ": attitude table: " + what);
@@ -76,11 +61,12 @@ AttitudeTable read_attitude_table(const fs::path& file, double epoch_tt_s) {
   std::size_t pos = 0;
   while (pos < text.size()) {
     const auto nl = text.find('\n', pos);
-    const std::string_view line = trim(std::string_view(text).substr(pos, nl == std::string::npos ? nl : nl - pos));
+    const std::string_view line =
+        io::trim_blanks(std::string_view(text).substr(pos, nl == std::string::npos ? nl : nl - pos));
     pos = nl == std::string::npos ? text.size() : nl + 1;
     ++line_no;
     if (line.empty() || line.front() == '#') continue;
-    const auto fields = split(line);
+    const auto fields = io::split_commas(line);
     if (header.empty()) {
       for (auto f : fields) header.emplace_back(f);
       const auto cols = [&](std::initializer_list<const char*> want) {

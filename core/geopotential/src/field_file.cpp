@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <sailforce/geopotential/field.hpp>
+#include <sailforce/io/text.hpp>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -58,22 +59,6 @@ std::string read_bounded(const std::string& path) {
   return out;
 }
 
-std::string_view trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\r')) s.remove_suffix(1);
-  return s;
-}
-
-std::vector<std::string_view> split_commas(std::string_view line) {
-  std::vector<std::string_view> out;
-  for (;;) {
-    const std::size_t k = line.find(',');
-    out.push_back(trim(line.substr(0, k)));
-    if (k == std::string_view::npos) return out;
-    line.remove_prefix(k + 1);
-  }
-}
-
 // A number that fills the whole field and is finite; the message names the column.
 double to_number(std::string_view tok, const char* what, const std::string& path, int line) {
   double v = 0.0;
@@ -110,11 +95,11 @@ FieldCoefficients read_field_coefficients(const std::string& path, int degree, i
   std::size_t pos = 0;
   while (pos < text.size() && next_n <= degree) {
     const std::size_t eol = std::min(text.find('\n', pos), text.size());
-    const std::string_view line = trim(std::string_view(text).substr(pos, eol - pos));
+    const std::string_view line = io::trim_blanks(std::string_view(text).substr(pos, eol - pos));
     pos = eol + 1;
     ++line_no;
     if (line.empty() || line.front() == '#') continue;
-    const auto f = split_commas(line);
+    const auto f = io::split_commas(line);
     if (!header) {
       // R [m], GM [m³/s²], ω [rad/s], max degree, max order, normalisation flag (1 = fully), …
       if (f.size() < 6)
