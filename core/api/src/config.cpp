@@ -74,46 +74,29 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 
 }  // namespace
 
-ConfigNode ConfigNode::boolean(bool v, SourcePosition pos) {
-  ConfigNode n;
-  n.kind_ = Kind::kBool;
-  n.b_ = v;
-  n.pos_ = std::move(pos);
+namespace {
+// A node made by a factory, with its one value member (b_, i_, d_ or s_) set.
+template <class T>
+ConfigNode with_value(ConfigNode n, T ConfigNode::*member, T value) {
+  n.*member = std::move(value);
   return n;
+}
+}  // namespace
+
+ConfigNode ConfigNode::boolean(bool v, SourcePosition pos) {
+  return with_value({Kind::kBool, std::move(pos)}, &ConfigNode::b_, v);
 }
 ConfigNode ConfigNode::integer(std::int64_t v, SourcePosition pos) {
-  ConfigNode n;
-  n.kind_ = Kind::kInteger;
-  n.i_ = v;
-  n.pos_ = std::move(pos);
-  return n;
+  return with_value({Kind::kInteger, std::move(pos)}, &ConfigNode::i_, v);
 }
 ConfigNode ConfigNode::number(double v, SourcePosition pos) {
-  ConfigNode n;
-  n.kind_ = Kind::kNumber;
-  n.d_ = v;
-  n.pos_ = std::move(pos);
-  return n;
+  return with_value({Kind::kNumber, std::move(pos)}, &ConfigNode::d_, v);
 }
 ConfigNode ConfigNode::string(std::string v, SourcePosition pos) {
-  ConfigNode n;
-  n.kind_ = Kind::kString;
-  n.s_ = std::move(v);
-  n.pos_ = std::move(pos);
-  return n;
+  return with_value({Kind::kString, std::move(pos)}, &ConfigNode::s_, std::move(v));
 }
-ConfigNode ConfigNode::array(SourcePosition pos) {
-  ConfigNode n;
-  n.kind_ = Kind::kArray;
-  n.pos_ = std::move(pos);
-  return n;
-}
-ConfigNode ConfigNode::table(SourcePosition pos) {
-  ConfigNode n;
-  n.kind_ = Kind::kTable;
-  n.pos_ = std::move(pos);
-  return n;
-}
+ConfigNode ConfigNode::array(SourcePosition pos) { return {Kind::kArray, std::move(pos)}; }
+ConfigNode ConfigNode::table(SourcePosition pos) { return {Kind::kTable, std::move(pos)}; }
 
 namespace {
 // Innermost live recorder of this thread. find() tests it first: one load when none is alive.

@@ -69,6 +69,9 @@ class SAILFORCE_FORCE_API ConfigNode {
   static const char* kind_name(Kind k);
 
  private:
+  // The factories' constructor: the kind and the position; each factory then sets its value.
+  ConfigNode(Kind k, SourcePosition pos) : kind_(k), pos_(std::move(pos)) {}
+
   Kind kind_ = Kind::kNull;
   bool b_ = false;
   std::int64_t i_ = 0;
