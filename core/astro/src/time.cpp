@@ -173,11 +173,7 @@ double tt_seconds_j2000(const Epoch& epoch) {
 Epoch utc_iso_to_tt_epoch(std::string_view text) {
   if (text.empty()) bad_time(text, "empty string");
   std::size_t pos = 0;
-  int year = 0;
-  int month = 0;
-  int day = 0;
-  int hour = 0;
-  int minute = 0;
+  int year = 0, month = 0, day = 0, hour = 0, minute = 0;  // the fields ISO 8601 spells
   double second = 0.0;
   if (!read_fixed_digits(text, pos, 4, year)) bad_time(text, "the year must be 4 digits");
   expect_char(text, pos, '-', "year");
@@ -229,12 +225,8 @@ double utc_julian_date_to_tt_seconds_j2000(double jd_utc) {
   // Split at midnight so the UTC day ERFA sees is the calendar day.
   const double utc1 = std::floor(jd_utc - 0.5) + 0.5;
   const double utc2 = jd_utc - utc1;
-  int iy = 0;
-  int im = 0;
-  int id = 0;
-  double fd = 0.0;
-  double tai1 = 0.0;
-  double tai2 = 0.0;
+  int iy = 0, im = 0, id = 0;  // the calendar date, only to check its year
+  double fd = 0.0, tai1 = 0.0, tai2 = 0.0;
   if (eraJd2cal(utc1, utc2, &iy, &im, &id, &fd) != 0 || iy < kFirstYear || iy > kLastYear ||
       eraUtctai(utc1, utc2, &tai1, &tai2) < 0) {
     throw std::out_of_range("utc_julian_date_to_tt_seconds_j2000: JD " + format_double(jd_utc) +
