@@ -13,7 +13,7 @@
 // rk8pd half step from its start for a midpoint node (13 evaluations per restart), which is as
 // accurate as the step itself. Across a restart the dynamics may change (a shadow or switch
 // event), so a node from before it is never used.
-#include "methods.hpp"
+#include "last_step.hpp"
 
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
@@ -82,7 +82,7 @@ struct Hermite8 {
   }
 };
 
-class Rk8pd final : public Stepper {
+class Rk8pd final : public LastStepStepper {
  public:
   explicit Rk8pd(const StepperTolerances& tol)
       : step_(gsl_odeiv2_step_alloc(gsl_odeiv2_step_rk8pd, 6)),
@@ -151,25 +151,14 @@ class Rk8pd final : public Stepper {
     }
   }
 
+ private:
   // The interpolant's velocity is one order below the step's: restarts and the end state take a
   // real rk8pd step from the start of the step instead.
-  void exact_state(const StepperRhs& sys, double t, StepperState& x) override {
-    if (t == t1_) {
-      x = x1_;
-    } else if (t == t0_) {
-      x = x0_;
-    } else {
-      StepperState err{};
-      if (!apply(sys, t - t0_, x, err, nullptr)) calc_state(t, x);
-    }
+  void restep(const StepperRhs& sys, double t, StepperState& x) override {
+    StepperState err{};
+    if (!apply(sys, t - t0_, x, err, nullptr)) calc_state(t, x);
   }
 
-  const StepperState& current_state() const override { return x1_; }
-  double current_time() const override { return t1_; }
-  double previous_time() const override { return t0_; }
-  double current_dt() const override { return dt_; }
-
- private:
   void release() {
     if (control_) gsl_odeiv2_control_free(control_);
     if (step_) gsl_odeiv2_step_free(step_);
@@ -218,8 +207,8 @@ class Rk8pd final : public Stepper {
 
   gsl_odeiv2_step* step_ = nullptr;
   gsl_odeiv2_control* control_ = nullptr;
-  StepperState xb_{}, fb_{}, x0_{}, f0_{}, x1_{}, f1_{};
-  double tb_ = 0, t0_ = 0, t1_ = 0, dt_ = 0;
+  StepperState xb_{}, fb_{};  // the start of the step before (the back node)
+  double tb_ = 0;
   bool have_deriv_ = false;
   long long steps_since_init_ = 0;
   Hermite8 poly_[3];

@@ -1,7 +1,7 @@
 // rkf78: Boost.Odeint's Fehlberg 7(8) controlled stepper (the 8th-order solution is propagated)
 // with quintic Hermite interpolation on position (r, v, a at both ends of the step) for output and
 // event location: O(h⁶) in position, well below the step's own error at these tolerances.
-#include "methods.hpp"
+#include "last_step.hpp"
 #include "odeint_common.hpp"
 
 #include <cmath>
@@ -9,7 +9,7 @@
 namespace sailforce::host::steppers {
 namespace {
 
-class Rkf78 final : public Stepper {
+class Rkf78 final : public LastStepStepper {
  public:
   using Controlled = odeint::controlled_runge_kutta<odeint::runge_kutta_fehlberg78<StepperState>, Checker>;
   Rkf78(double abs_tol, double rel_tol) : ctrl_(Checker(abs_tol, rel_tol, 1.0, 0.0)) {}
@@ -59,27 +59,16 @@ class Rkf78 final : public Stepper {
           h == 0.0 ? v0 : (d0 * p0 + d1 * h * v0 + d2 * h * h * a0 + d3 * h * h * a1 + d4 * h * v1 + d5 * p1) / h;
     }
   }
+
+ private:
   // The velocity of the Hermite interpolant (its derivative) is only O(h⁵), ~1e-6..1e-5 m/s for
   // 100 s LEO steps, far above the step tolerance: restarting from it (events) or reporting it as
   // the final state would cost much more than the step's error. Re-step from the start instead.
-  void exact_state(const StepperRhs& sys, double t, StepperState& x) override {
-    if (t == t1_) {
-      x = x1_;
-    } else if (t == t0_) {
-      x = x0_;
-    } else {
-      ctrl_.stepper().do_step(std::ref(sys), x0_, f0_, t0_, x, t - t0_);
-    }
+  void restep(const StepperRhs& sys, double t, StepperState& x) override {
+    ctrl_.stepper().do_step(std::ref(sys), x0_, f0_, t0_, x, t - t0_);
   }
-  const StepperState& current_state() const override { return x1_; }
-  double current_time() const override { return t1_; }
-  double previous_time() const override { return t0_; }
-  double current_dt() const override { return dt_; }
 
- private:
   Controlled ctrl_;
-  StepperState x0_{}, x1_{}, f0_{}, f1_{};
-  double t0_ = 0, t1_ = 0, dt_ = 0;
   bool have_deriv_ = false;
 };
 
