@@ -34,14 +34,10 @@ Dynamics::Dynamics(const std::vector<ForceTerm>& forces, const AttitudeLaw& law,
 }
 
 AttitudeInput Dynamics::attitude_input(double t_s, const State& x) const {
-  AttitudeInput in;
-  in.t_tt_s = t0_tt_s_ + t_s;
-  in.r_gcrf_m = {x[0], x[1], x[2]};
-  in.v_gcrf_mps = {x[3], x[4], x[5]};
-  const Eigen::Vector3d r_sun = sun_.position_gcrf_m(in.t_tt_s);
-  in.s_hat_gcrf = (in.r_gcrf_m - r_sun).normalized();
-  in.branch = frozen_branch_;
-  return in;
+  const double t_tt_s = t0_tt_s_ + t_s;
+  const Eigen::Vector3d r{x[0], x[1], x[2]};
+  const Eigen::Vector3d s_hat = (r - sun_.position_gcrf_m(t_tt_s)).normalized();
+  return AttitudeInput{t_tt_s, r, {x[3], x[4], x[5]}, s_hat, frozen_branch_};
 }
 
 EvalContext Dynamics::context(double t_s, const State& x, EvalNeeds needs) const {
@@ -69,15 +65,9 @@ EvalContext Dynamics::context(double t_s, const State& x, EvalNeeds needs) const
     ctx.sun_fraction = sh.sun_fraction;
     ctx.sunlit = frozen_sunlit_ >= 0 ? frozen_sunlit_ == 1 : sh.sunlit;
   }
-  if (attitude) {
-    AttitudeInput in;
-    in.t_tt_s = ctx.t_tt_s;
-    in.r_gcrf_m = ctx.r_gcrf_m;
-    in.v_gcrf_mps = ctx.v_gcrf_mps;
-    in.s_hat_gcrf = ctx.s_hat_gcrf;
-    in.branch = frozen_branch_;
-    ctx.rot_gcrf_from_body = law_.rot_gcrf_from_body(in);
-  }
+  if (attitude)
+    ctx.rot_gcrf_from_body =
+        law_.rot_gcrf_from_body({ctx.t_tt_s, ctx.r_gcrf_m, ctx.v_gcrf_mps, ctx.s_hat_gcrf, frozen_branch_});
   return ctx;
 }
 
