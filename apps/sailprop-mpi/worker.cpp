@@ -10,7 +10,6 @@
 #include <mutex>
 #include <optional>
 #include <stdexcept>
-#include <system_error>
 #include <thread>
 
 namespace sailforce::mpi {
@@ -55,17 +54,9 @@ void work(const SweepSpec& spec, CaseRunner& runner, const Options& opt) {
 
   // The same bound as the threaded sweep (sweep_worker_count): at most the cases, 4 per core,
   // 256; a thread that cannot be started is not announced, so the coordinator never waits on it.
-  std::vector<std::thread> pool;
-  const unsigned wanted = sweep_worker_count(opt.threads, cases.size());
   std::string start_error;
-  for (unsigned k = 0; k < wanted; ++k) {
-    try {
-      pool.emplace_back(case_thread);
-    } catch (const std::system_error& e) {
-      start_error = e.what();
-      break;
-    }
-  }
+  std::vector<std::thread> pool =
+      start_sweep_threads(sweep_worker_count(opt.threads, cases.size()), case_thread, start_error);
   if (pool.empty()) throw std::runtime_error("cannot start a case thread: " + start_error);
   const int threads = static_cast<int>(pool.size());
   send_text(

@@ -113,6 +113,19 @@ unsigned sweep_worker_count(int jobs, std::size_t cases) {
   return static_cast<unsigned>(std::max<std::size_t>(1, n));
 }
 
+std::vector<std::thread> start_sweep_threads(unsigned wanted, const std::function<void()>& body, std::string& error) {
+  std::vector<std::thread> pool;
+  for (unsigned k = 0; k < wanted; ++k) {
+    try {
+      pool.emplace_back(body);
+    } catch (const std::system_error& e) {
+      error = e.what();
+      break;
+    }
+  }
+  return pool;
+}
+
 SweepOutcome run_sweep(const SweepSpec& spec, const PluginRegistry& registry,
                        const std::shared_ptr<spdlog::logger>& log, const SweepOptions& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
@@ -151,16 +164,8 @@ SweepOutcome run_sweep(const SweepSpec& spec, const PluginRegistry& registry,
   if (log && workers < static_cast<unsigned>(opt.jobs))
     log->info("--jobs {}: running {} worker thread(s) (at most the {} case(s) to run, {} per hardware thread, {})",
               opt.jobs, workers, plan.todo.size(), kSweepJobsPerCore, kMaxSweepJobs);
-  std::vector<std::thread> pool;
   std::string start_error;
-  for (unsigned j = 0; j < workers; ++j) {
-    try {
-      pool.emplace_back(worker);
-    } catch (const std::system_error& e) {
-      start_error = e.what();
-      break;
-    }
-  }
+  std::vector<std::thread> pool = start_sweep_threads(workers, worker, start_error);
   if (pool.empty()) {
     throw std::runtime_error("cannot start a sweep worker thread: " + start_error +
                              "; finished cases are kept, rerun with --resume");

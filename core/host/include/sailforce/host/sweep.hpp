@@ -14,11 +14,13 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace sailforce::host {
@@ -222,6 +224,10 @@ constexpr unsigned kMaxSweepJobs = 256;
 /// The worker threads a sweep starts for `jobs` (>= 1) and `cases` to run: at most the cases, at
 /// most kSweepJobsPerCore × std::thread::hardware_concurrency(), at most kMaxSweepJobs, at least 1.
 unsigned sweep_worker_count(int jobs, std::size_t cases);
+
+/// Starts up to `wanted` threads running `body`, stopping at the first one the system refuses
+/// (a sweep then runs on fewer rather than not at all); `error` gets that refusal's message.
+std::vector<std::thread> start_sweep_threads(unsigned wanted, const std::function<void()>& body, std::string& error);
 
 struct SweepOptions {
   std::filesystem::path output_dir;
