@@ -228,15 +228,7 @@ py::dict sweep(const fs::path& sweep_file, const fs::path& output_dir, int jobs,
       table = host::write_sweep_reports(spec, output_dir, host::read_case_log(output_dir, host::expand_cases(spec)),
                                         o.errors, o.wall_time_s);
   });
-  py::dict out;
-  out["name"] = spec.name;
-  out["reference"] = spec.reference;
-  out["total"] = o.total;
-  out["done_before"] = o.done_before;
-  out["done_now"] = o.done_now;
-  out["failed"] = o.failed;
-  out["interrupted"] = o.interrupted;
-  out["wall_time_s"] = o.wall_time_s;
+  py::dict out = json_to_python(host::sweep_outcome_json(spec, o));
   out["table"] = table;
   return out;
 }

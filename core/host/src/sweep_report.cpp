@@ -272,4 +272,15 @@ int finish_sweep(const SweepSpec& spec, const fs::path& dir, const SweepOutcome&
   return counts.failed == 0 && counts.missing == 0 ? 0 : 3;
 }
 
+json sweep_outcome_json(const SweepSpec& spec, const SweepOutcome& o) {
+  return {{"name", spec.name},
+          {"reference", spec.reference},
+          {"total", o.total},
+          {"done_before", o.done_before},
+          {"done_now", o.done_now},
+          {"failed", o.failed},
+          {"interrupted", o.interrupted},
+          {"wall_time_s", o.wall_time_s}};
+}
+
 }  // namespace sailforce::host

@@ -9,6 +9,7 @@
 #include <sailforce/io/files.hpp>
 
 #include <spdlog/logger.h>
+#include <nlohmann/json.hpp>
 
 #include <atomic>
 #include <chrono>
@@ -270,5 +271,10 @@ std::string write_sweep_reports(const SweepSpec& spec, const std::filesystem::pa
 /// `out`; unless interrupted, writes the reports from DIR/cases.jsonl and prints the table.
 /// Returns the exit status: 0, 3 when any case failed or is missing, 130 when interrupted.
 int finish_sweep(const SweepSpec& spec, const std::filesystem::path& dir, const SweepOutcome& outcome, std::FILE* out);
+
+/// The outcome of a sweep run as a record (what the Python module's sweep() returns, with the
+/// table): "name", "reference", "total", "done_before", "done_now", "failed", "interrupted",
+/// "wall_time_s".
+nlohmann::json sweep_outcome_json(const SweepSpec& spec, const SweepOutcome& outcome);
 
 }  // namespace sailforce::host
