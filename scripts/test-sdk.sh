@@ -4,9 +4,10 @@
 #  2. installs it into a fresh temporary prefix and checks the installed layout;
 #  3. configures, builds and tests examples/third-party-plugin (a force model) and
 #     examples/third-party-law (an attitude law) against that prefix only;
-#  4. runs the installed sailprop on the force example's scenario with and without drag.exponential
-#     and checks summary.json: the model was loaded from the example's build, and drag lowered the
-#     orbit; then on the law example's scenario with user.cone-clock and with the shipped
+#  4. runs the installed sailprop on the force example's scenario with and without
+#     thrust.solar-electric and checks summary.json: the model was loaded from the example's build,
+#     and the thruster raised the orbit by what Gauss's equation gives for the time it was lit;
+#     then on the law example's scenario with user.cone-clock and with the shipped
 #     fixed-pitch law at the same angles: the law was loaded from the example's build, and the two
 #     runs end in the same state.
 #   BUILD_DIR=build-x scripts/test-sdk.sh   another sailforce build directory (default build/)
@@ -128,13 +129,13 @@ build_example "$EXAMPLE" "$EX_BUILD" "examples/third-party-plugin"
 build_example "$LAW_EXAMPLE" "$LAW_BUILD" "examples/third-party-law"
 
 PLUGIN_DIR="$EX_BUILD/lib/sailforce/plugins-$ABI"
-PLUGIN="$PLUGIN_DIR/libsailforce_force_drag_exponential.so"
+PLUGIN="$PLUGIN_DIR/libsailforce_force_solar_electric.so"
 [[ -f "$PLUGIN" ]] || fail "no $PLUGIN"
 # Hidden visibility: the descriptor alias is exported, the model's own symbols are not.
 nm -D --defined-only "$PLUGIN" | grep -q " sailforce_force_plugin_v$ABI\$" ||
   fail "$PLUGIN does not export sailforce_force_plugin_v$ABI"
-if nm -D --defined-only -C "$PLUGIN" | grep -q "drag_exponential::"; then
-  fail "$PLUGIN exports symbols of namespace drag_exponential (visibility not hidden)"
+if nm -D --defined-only -C "$PLUGIN" | grep -q "solar_electric::"; then
+  fail "$PLUGIN exports symbols of namespace solar_electric (visibility not hidden)"
 fi
 LAW_PLUGIN_DIR="$LAW_BUILD/lib/sailforce/plugins-$ABI"
 LAW_PLUGIN="$LAW_PLUGIN_DIR/libsailforce_force_cone_clock.so"
@@ -157,8 +158,8 @@ run_case() {
   }
   sed 's/^/  /' "$WORK/$out.log"
 }
-run_case "$PLUGIN_DIR" "$EXAMPLE/scenario/leo-drag.toml" run-drag "gravity + drag.exponential"
-run_case "$PLUGIN_DIR" "$EXAMPLE/scenario/leo-gravity-only.toml" run-nodrag "the reference without drag"
+run_case "$PLUGIN_DIR" "$EXAMPLE/scenario/leo-thrust.toml" run-thrust "gravity + thrust.solar-electric"
+run_case "$PLUGIN_DIR" "$EXAMPLE/scenario/leo-coast.toml" run-coast "the reference without thrust"
 run_case "$LAW_PLUGIN_DIR" "$LAW_EXAMPLE/scenario/leo-cone-clock.toml" run-cone-clock "steered by user.cone-clock"
 run_case "$LAW_PLUGIN_DIR" "$LAW_EXAMPLE/scenario/leo-fixed-pitch.toml" run-fixed-pitch "the shipped fixed-pitch"
 
@@ -177,43 +178,50 @@ by_model = {m: e for e in plugins["files"] for m in e["models"] if e["status"] =
 refused = [e["message"] for e in plugins["files"] if e["status"] != "loaded"]
 if refused:
     errors.append("sailprop plugins refused: " + "; ".join(refused))
-drag_file = by_model.get("drag.exponential", {}).get("file", "")
-if os.path.realpath(drag_file) != os.path.realpath(plugin):
-    errors.append(f"drag.exponential loaded from '{drag_file}', expected {plugin}")
+thrust_file = by_model.get("thrust.solar-electric", {}).get("file", "")
+if os.path.realpath(thrust_file) != os.path.realpath(plugin):
+    errors.append(f"thrust.solar-electric loaded from '{thrust_file}', expected {plugin}")
 gravity_file = by_model.get("gravity", {}).get("file", "")
 if not os.path.realpath(gravity_file).startswith(os.path.realpath(prefix) + os.sep):
     errors.append(f"gravity loaded from '{gravity_file}', not from the installed prefix")
 
-drag = load(os.path.join(work, "run-drag", "summary.json"))
-ref = load(os.path.join(work, "run-nodrag", "summary.json"))
-for name, s in (("leo-drag", drag), ("leo-gravity-only", ref)):
+thrust = load(os.path.join(work, "run-thrust", "summary.json"))
+ref = load(os.path.join(work, "run-coast", "summary.json"))
+for name, s in (("leo-thrust", thrust), ("leo-coast", ref)):
     if s.get("status") != "completed":
         errors.append(f"{name}: status {s.get('status')!r} ({s.get('message', '')})")
-models = {p["model"]: p for p in drag.get("plugins", [])}
-entry = models.get("drag.exponential")
+models = {p["model"]: p for p in thrust.get("plugins", [])}
+entry = models.get("thrust.solar-electric")
 if not entry:
-    errors.append("leo-drag summary.json does not list drag.exponential among its plugins")
-elif entry.get("file") != os.path.basename(plugin) or entry.get("plugin") != "drag_exponential":
-    errors.append(f"leo-drag summary.json lists drag.exponential as {entry}")
-if "drag.exponential" in {p["model"] for p in ref.get("plugins", [])}:
-    errors.append("leo-gravity-only must not use drag.exponential")
+    errors.append("leo-thrust summary.json does not list thrust.solar-electric among its plugins")
+elif entry.get("file") != os.path.basename(plugin) or entry.get("plugin") != "solar_electric":
+    errors.append(f"leo-thrust summary.json lists thrust.solar-electric as {entry}")
+if "thrust.solar-electric" in {p["model"] for p in ref.get("plugins", [])}:
+    errors.append("leo-coast must not use thrust.solar-electric")
 
-a0, a1 = drag["initial"]["semi_major_axis_km"], drag["final"]["semi_major_axis_km"]
-h0, h1 = drag["initial"]["radial_altitude_km"], drag["final"]["radial_altitude_km"]
+a0, a1 = thrust["initial"]["semi_major_axis_km"], thrust["final"]["semi_major_axis_km"]
 r0, r1 = ref["initial"]["semi_major_axis_km"], ref["final"]["semi_major_axis_km"]
-print(f"  with drag:    a {a0:.6f} -> {a1:.6f} km (change {a1 - a0:+.6f} km), "
-      f"altitude {h0:.3f} -> {h1:.3f} km")
-print(f"  without drag: a {r0:.6f} -> {r1:.6f} km (change {r1 - r0:+.6f} km)")
+# Gauss's equation for a constant tangential acceleration f = T/m on a near-circular orbit,
+# da/dt = 2 f sqrt(a^3/mu), over the time the arrays were lit (the shadow from summary.json;
+# the penumbra, a few seconds per orbit at 700 km, counts as shadow here).
+mu_km3ps2, thrust_n, mass_kg = 398600.4415, 1e-3, 16.0
+duration_s = 86400.0 * thrust["duration_done_days"]
+lit_s = duration_s - thrust["eclipses"]["time_in_shadow_s"]
+a_mid = 0.5 * (a0 + a1)
+expected = 2.0 * (thrust_n / mass_kg) * 1e-3 * (a_mid**3 / mu_km3ps2) ** 0.5 * lit_s
+print(f"  with thrust:    a {a0:.6f} -> {a1:.6f} km (change {a1 - a0:+.6f} km; Gauss, {lit_s:.0f} s lit: "
+      f"{expected:+.6f} km)")
+print(f"  without thrust: a {r0:.6f} -> {r1:.6f} km (change {r1 - r0:+.6f} km)")
 if abs(a0 - r0) > 1e-6:
     errors.append(f"the two scenarios start from different orbits (a = {a0} vs {r0} km)")
-# Drag must lower the orbit clearly (> 0.1 km; gravity alone keeps a to ~1e-6 km) ...
-if not a1 < a0 - 0.1:
-    errors.append(f"semi-major axis did not decrease under drag: {a0} -> {a1} km")
-if not h1 < h0:
-    errors.append(f"altitude did not decrease under drag: {h0} -> {h1} km")
-# ... and end below the same case without drag.
-if not a1 < r1 - 0.1:
-    errors.append(f"final semi-major axis with drag ({a1} km) is not below the one without ({r1} km)")
+if not lit_s < duration_s:
+    errors.append("leo-thrust saw no shadow: the shadow gating is not exercised")
+# Within 3 % of Gauss (the orbit's small eccentricity and the penumbra are the difference) ...
+if not abs((a1 - a0) / expected - 1.0) < 0.03:
+    errors.append(f"semi-major axis changed by {a1 - a0} km under thrust, Gauss gives {expected} km")
+# ... and clearly above the same case without thrust (gravity alone keeps a to ~1e-6 km).
+if not a1 > r1 + 1.0:
+    errors.append(f"final semi-major axis with thrust ({a1} km) is not above the one without ({r1} km)")
 
 # The steering-law example: listed with its kind, loaded from its build, and flying like the
 # shipped fixed-pitch law at the same angles (two implementations of one convention).
@@ -250,5 +258,5 @@ sys.exit(1 if errors else 0)
 EOF
 
 say "OK in $((SECONDS - start)) s (sailforce ABI $ABI, installed prefix layout checked, both examples built" \
-  "and tested against it, drag.exponential loaded and lowering the orbit, user.cone-clock loaded and" \
-  "flying like fixed-pitch)"
+  "and tested against it, thrust.solar-electric loaded and raising the orbit as Gauss says," \
+  "user.cone-clock loaded and flying like fixed-pitch)"
