@@ -117,7 +117,7 @@ build_example() {
     fail "$label compiles with include paths into the sailforce tree (compile_commands.json)"
   fi
   say "running the tests of $label"
-  ctest --test-dir "$build" --output-on-failure -j"$(nproc)" >"$build.ctest.log" 2>&1 || {
+  ctest --test-dir "$build" --output-on-failure --no-tests=error -j"$(nproc)" >"$build.ctest.log" 2>&1 || {
     cat "$build.ctest.log" >&2
     fail "the tests of $label failed"
   }

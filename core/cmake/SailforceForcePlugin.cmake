@@ -88,3 +88,69 @@ function(sailforce_add_force_plugin name)
     install(TARGETS ${name} LIBRARY DESTINATION "${install_dir}")
   endif()
 endfunction()
+
+# sailforce_add_plugin(<name> SOURCES <source>... [TESTS <test source>...])
+#
+# The whole of an out-of-tree plugin project after find_package(sailforce):
+#  - the SOURCES (models, laws and the one file with SAILFORCE_FORCE_PLUGIN(...)) compiled once,
+#    position-independent and with hidden visibility, into the object library <name>_objects,
+#    whose include path is the folders of the sources;
+#  - the plugin module <name> from those objects, made by sailforce_add_force_plugin() (file
+#    name, visibility, --no-undefined, ABI stamp, output and install folders, RPATH);
+#  - SAILFORCE_PLUGIN_VERSION defined as "${PROJECT_VERSION}" (the version the descriptor
+#    reports) and the compiler's warnings on;
+#  - with TESTS, and unless BUILD_TESTING is OFF: the GoogleTest program test_<name> from the
+#    TESTS linked with the same objects (so tests construct and evaluate the models directly),
+#    its tests registered with CTest;
+#  - Release when no build type is chosen: a plugin runs inside every right-hand-side call.
+# Add further libraries with target_link_libraries(<name>_objects PUBLIC ...).
+function(sailforce_add_plugin name)
+  cmake_parse_arguments(PARSE_ARGV 1 P "" "" "SOURCES;TESTS")
+  if(NOT P_SOURCES)
+    message(FATAL_ERROR "sailforce_add_plugin(${name}): no SOURCES given")
+  endif()
+  if(P_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "sailforce_add_plugin(${name}): unknown arguments ${P_UNPARSED_ARGUMENTS}")
+  endif()
+  if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  endif()
+
+  set(include_dirs "")
+  foreach(src IN LISTS P_SOURCES)
+    get_filename_component(dir "${src}" DIRECTORY)
+    get_filename_component(dir "${dir}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+    list(APPEND include_dirs "${dir}")
+  endforeach()
+  list(REMOVE_DUPLICATES include_dirs)
+
+  set(objects ${name}_objects)
+  add_library(${objects} OBJECT ${P_SOURCES})
+  target_include_directories(${objects} PUBLIC ${include_dirs})
+  target_link_libraries(${objects} PUBLIC sailforce::plugin_api)
+  target_compile_definitions(${objects} PRIVATE SAILFORCE_PLUGIN_VERSION="${PROJECT_VERSION}")
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${objects} PRIVATE -Wall -Wextra -Wpedantic)
+  endif()
+  set_target_properties(${objects} PROPERTIES
+    POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+
+  sailforce_add_force_plugin(${name} SOURCES $<TARGET_OBJECTS:${objects}>)
+  # Objects only: CMake cannot tell the link language from the sources.
+  set_target_properties(${name} PROPERTIES LINKER_LANGUAGE CXX)
+
+  if(P_TESTS AND (NOT DEFINED BUILD_TESTING OR BUILD_TESTING))
+    # enable_testing() records itself in CMAKE_TESTING_ENABLED of the scope it runs in, and a
+    # function's scope ends here: set it in the caller's (the project's) directory scope too.
+    enable_testing()
+    set(CMAKE_TESTING_ENABLED ON PARENT_SCOPE)
+    find_package(GTest REQUIRED)
+    include(GoogleTest)
+    add_executable(test_${name} ${P_TESTS})
+    target_link_libraries(test_${name} PRIVATE ${objects} GTest::gtest GTest::gtest_main)
+    if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+      target_compile_options(test_${name} PRIVATE -Wall -Wextra -Wpedantic)
+    endif()
+    gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 60)
+  endif()
+endfunction()

@@ -3,9 +3,5 @@
 
 #include <sailforce/plugin.hpp>
 
-#ifndef CONE_CLOCK_VERSION
-#define CONE_CLOCK_VERSION "0.0.0"
-#endif
-
-SAILFORCE_FORCE_PLUGIN("cone_clock", CONE_CLOCK_VERSION,
+SAILFORCE_FORCE_PLUGIN("cone_clock", SAILFORCE_PLUGIN_VERSION,
                        sailforce::law_entry<cone_clock::ConeClockLaw>("user.cone-clock"))
