@@ -9,16 +9,19 @@
 #include <sailforce/io/files.hpp>
 
 #include <spdlog/logger.h>
+#include <nlohmann/json.hpp>
 
 #include <atomic>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 namespace sailforce::host {
@@ -223,6 +226,10 @@ constexpr unsigned kMaxSweepJobs = 256;
 /// most kSweepJobsPerCore × std::thread::hardware_concurrency(), at most kMaxSweepJobs, at least 1.
 unsigned sweep_worker_count(int jobs, std::size_t cases);
 
+/// Starts up to `wanted` threads running `body`, stopping at the first one the system refuses
+/// (a sweep then runs on fewer rather than not at all); `error` gets that refusal's message.
+std::vector<std::thread> start_sweep_threads(unsigned wanted, const std::function<void()>& body, std::string& error);
+
 struct SweepOptions {
   std::filesystem::path output_dir;
   int jobs = 1;  ///< >= 1 (run_sweep throws otherwise); bounded by sweep_worker_count()
@@ -264,5 +271,10 @@ std::string write_sweep_reports(const SweepSpec& spec, const std::filesystem::pa
 /// `out`; unless interrupted, writes the reports from DIR/cases.jsonl and prints the table.
 /// Returns the exit status: 0, 3 when any case failed or is missing, 130 when interrupted.
 int finish_sweep(const SweepSpec& spec, const std::filesystem::path& dir, const SweepOutcome& outcome, std::FILE* out);
+
+/// The outcome of a sweep run as a record (what the Python module's sweep() returns, with the
+/// table): "name", "reference", "total", "done_before", "done_now", "failed", "interrupted",
+/// "wall_time_s".
+nlohmann::json sweep_outcome_json(const SweepSpec& spec, const SweepOutcome& outcome);
 
 }  // namespace sailforce::host
