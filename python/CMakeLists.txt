@@ -48,7 +48,8 @@ pybind11_add_module(sailforce_python MODULE NO_EXTRAS
   src/module.cpp
   src/config_tree.cpp
   src/engine.cpp
-  src/evaluate.cpp)
+  src/evaluate.cpp
+  src/array_pool.cpp)
 target_link_libraries(sailforce_python PRIVATE sailforce::sailforce)
 target_compile_definitions(sailforce_python PRIVATE SAILFORCE_MODULE_NAME=_core)
 # The module links libsailforce_force_api.so (shared with the plugins): find it from the module's

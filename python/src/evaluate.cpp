@@ -7,6 +7,8 @@
 
 #include "evaluate.hpp"
 
+#include "array_pool.hpp"
+
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
@@ -17,6 +19,8 @@
 #include <memory>
 #include <sailforce/host/propagator.hpp>
 #include <sailforce/steering/attitude.hpp>
+
+#include <Eigen/Geometry>
 
 namespace sailforce::python {
 namespace py = pybind11;
@@ -71,17 +75,26 @@ class ColumnSink final : public DiagnosticSink {
   std::vector<Column> cols_;
 };
 
-/// A new (n,) or (n, 3) array; filled by the caller (while the GIL is released: the results go
-/// straight into numpy's memory, with no copy afterwards).
-py::array_t<double> new_array(std::size_t n, int width) {
-  return width == 1 ? py::array_t<double>(static_cast<py::ssize_t>(n))
-                    : py::array_t<double>({static_cast<py::ssize_t>(n), py::ssize_t{3}});
-}
-
 py::array_t<double> array_of(const std::vector<double>& v, std::size_t n, int width) {
-  py::array_t<double> a = new_array(n, width);
+  py::array_t<double> a = pooled_array(n, width);
   std::copy(v.begin(), v.end(), a.mutable_data());
   return a;
+}
+
+/// The body frame of a given unit normal n̂, as steering::rotation_from_normal(n̂, GCRF x̂) builds it
+/// (x̂ along GCRF x projected on the sail plane, ŷ = n̂ × x̂), with one projection and one square
+/// root where that is well conditioned: |p|² ≥ 0.02 keeps GCRF x at least 8° from n̂, so the
+/// single projection loses no more than a few ulps of orthogonality (the general function's second
+/// projection is for q̂ nearly parallel to n̂). Column 2 is n̂ as given: models read only n̂.
+Eigen::Matrix3d frame_about_normal(const Eigen::Vector3d& n_hat) {
+  const Eigen::Vector3d p = Eigen::Vector3d::UnitX() - n_hat.x() * n_hat;
+  const double p2 = p.squaredNorm();
+  if (!(p2 >= 0.02)) return steering::rotation_from_normal(n_hat, Eigen::Vector3d::UnitX());
+  Eigen::Matrix3d rot;
+  rot.col(0) = p * (1.0 / std::sqrt(p2));
+  rot.col(1) = n_hat.cross(rot.col(0));
+  rot.col(2) = n_hat;
+  return rot;
 }
 
 void require_shape(const Array& a, std::size_t n, bool vec, const char* name) {
@@ -127,11 +140,12 @@ py::dict evaluate(PyScenario& s, const Array& t_s, const Array& r_m, const std::
   std::vector<py::array_t<double>> acc_arrays;
   std::vector<double*> acc;
   for (std::size_t k = 0; k < m; ++k) {
-    acc_arrays.push_back(new_array(n, 3));
+    acc_arrays.push_back(pooled_array(n, 3));
     acc.push_back(acc_arrays.back().mutable_data());
   }
-  py::array_t<double> normal_array = new_array(n, 3), sun_fraction_array = new_array(n, 1),
-                      sunlit_array = new_array(n, 1);
+  // Filled below with the GIL released: the results go straight into numpy's memory.
+  py::array_t<double> normal_array = pooled_array(n, 3), sun_fraction_array = pooled_array(n, 1),
+                      sunlit_array = pooled_array(n, 1);
   double* normal = normal_array.mutable_data();
   double* sun_fraction = sun_fraction_array.mutable_data();
   double* sunlit = sunlit_array.mutable_data();
@@ -160,9 +174,7 @@ py::dict evaluate(PyScenario& s, const Array& t_s, const Array& r_m, const std::
       EvalContext ctx = dyn.context(t[i], x, needs);
       // Models see the attitude only through n̂ (every shipped sail is axisymmetric): the
       // rotation about n̂ is fixed but arbitrary, x̂ from GCRF x.
-      if (nh)
-        ctx.rot_gcrf_from_body =
-            steering::rotation_from_normal({nh[3 * i], nh[3 * i + 1], nh[3 * i + 2]}, Eigen::Vector3d::UnitX());
+      if (nh) ctx.rot_gcrf_from_body = frame_about_normal({nh[3 * i], nh[3 * i + 1], nh[3 * i + 2]});
       const Eigen::Vector3d nn = ctx.n_hat_gcrf();
       normal[3 * i] = nn.x(), normal[3 * i + 1] = nn.y(), normal[3 * i + 2] = nn.z();
       sun_fraction[i] = ctx.sun_fraction;

@@ -103,3 +103,36 @@ def test_bad_shapes_and_times_raise(scenario_file):
         sailforce.evaluate(sc, -2 * 86400.0, r0, v_gcrf_mps=v0)
     with pytest.raises(ValueError, match="unit"):
         sailforce.evaluate(sc, 0.0, r0, [0.0, 0.0, 2.0], v_gcrf_mps=v0)
+
+
+def test_results_stay_valid_after_later_calls(scenario_file):
+    # The result arrays come from recycled memory: a result the caller keeps must not be
+    # overwritten by the next call, dropped ones are reused.
+    sc = sailforce.Scenario.load(scenario_file)
+    t, r, v, nh = states(sc, 300, seed=11)
+    kept = sailforce.evaluate(sc, t, r, nh, v_gcrf_mps=v, diagnostics=False)
+    copies = {name: kept[name].copy() for name in kept}
+    normal = kept.sail_normal_gcrf.copy()
+    for seed in range(5):
+        t2, r2, v2, nh2 = states(sc, 300, seed=100 + seed)
+        other = sailforce.evaluate(sc, t2, r2, nh2, v_gcrf_mps=v2, diagnostics=False)
+        for name in kept:
+            assert not np.shares_memory(kept[name], other[name])
+        del other
+    for name in kept:
+        np.testing.assert_array_equal(kept[name], copies[name], err_msg=name)
+    np.testing.assert_array_equal(kept.sail_normal_gcrf, normal)
+
+
+def test_a_given_normal_is_used_as_given_in_every_direction(scenario_file):
+    # Normals along and near ±GCRF x (where the body frame about n̂ takes its general path),
+    # along the other axes and random: the context's normal is the given one, bit for bit.
+    sc = sailforce.Scenario.load(scenario_file)
+    t, r, v, nh = states(sc, 12, seed=5)
+    special = np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, 0, -1],
+                        [0.995, 0.0998749217771909, 0.0], [-0.99, 0.0, 0.1410673597966588]])
+    nh[: len(special)] = special / np.linalg.norm(special, axis=1, keepdims=True)
+    ev = sailforce.evaluate(sc, t, r, nh, v_gcrf_mps=v, diagnostics=False)
+    np.testing.assert_array_equal(ev.sail_normal_gcrf, nh)
+    for name in ev:
+        assert np.all(np.isfinite(ev[name])), name
