@@ -44,7 +44,7 @@ class Evaluation(dict):
             self[name] = m["acceleration_gcrf_mps2"]
             self.plugins[name] = m["plugin"]
             self.diagnostics[name] = {
-                k: (np.asarray(v, dtype=str) if isinstance(v, list) else v) for k, v in m["diagnostics"].items()
+                k: (np.asarray(v[0], dtype=str)[v[1]] if isinstance(v, tuple) else v) for k, v in m["diagnostics"].items()
             }
         n = len(t_s)
         self.total = sum(self.values()) if self else np.zeros((n, 3))

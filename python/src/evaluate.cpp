@@ -36,9 +36,13 @@ class ColumnSink final : public DiagnosticSink {
  public:
   struct Column {
     std::string key;
-    int width;                   // 1 scalar, 3 vector, 0 text
+    int width = 1;               // 1 scalar, 3 vector, 0 text
     std::vector<double> values;  // N × width, NaN where a state did not report the key
-    std::vector<std::string> texts;
+    // Text values as indices into `distinct` (0: "", a state that did not report the key): a
+    // model reports the same few texts at every state, so each is stored and converted once.
+    std::vector<std::uint32_t> text_index;
+    std::vector<std::string> distinct;
+    std::uint32_t last = 0;
   };
   explicit ColumnSink(std::size_t n) : n_(n) {}
   void at(std::size_t i) {
@@ -50,7 +54,15 @@ class ColumnSink final : public DiagnosticSink {
     double* p = &column(k, 3).values[3 * i_];
     p[0] = v.x(), p[1] = v.y(), p[2] = v.z();
   }
-  void text(std::string_view k, std::string_view v) override { column(k, 0).texts[i_] = std::string(v); }
+  void text(std::string_view k, std::string_view v) override {
+    Column& c = column(k, 0);
+    if (c.distinct[c.last] != v) {
+      const auto it = std::find(c.distinct.begin(), c.distinct.end(), v);
+      c.last = static_cast<std::uint32_t>(it - c.distinct.begin());
+      if (it == c.distinct.end()) c.distinct.emplace_back(v);
+    }
+    c.text_index[i_] = c.last;
+  }
   const std::vector<Column>& columns() const { return cols_; }
 
  private:
@@ -60,11 +72,15 @@ class ColumnSink final : public DiagnosticSink {
       for (j = 0; j < cols_.size() && (cols_[j].key != k || cols_[j].width != width); ++j) {
       }
       if (j == cols_.size()) {
-        Column c{std::string(k), width, {}, {}};
-        if (width > 0)
+        Column c;
+        c.key = std::string(k);
+        c.width = width;
+        if (width > 0) {
           c.values.assign(n_ * width, std::numeric_limits<double>::quiet_NaN());
-        else
-          c.texts.assign(n_, std::string());
+        } else {
+          c.text_index.assign(n_, 0);
+          c.distinct.assign(1, std::string());
+        }
         cols_.push_back(std::move(c));
       }
     }
@@ -95,6 +111,14 @@ Eigen::Matrix3d frame_about_normal(const Eigen::Vector3d& n_hat) {
   rot.col(1) = n_hat.cross(rot.col(0));
   rot.col(2) = n_hat;
   return rot;
+}
+
+/// A text column as (distinct values, (N,) index into them): Python turns it into one str array
+/// by indexing (python/sailforce/_results.py), converting each distinct text once.
+py::tuple text_column(const std::vector<std::uint32_t>& index, const std::vector<std::string>& distinct) {
+  py::array_t<std::uint32_t> idx(static_cast<py::ssize_t>(index.size()));
+  std::copy(index.begin(), index.end(), idx.mutable_data());
+  return py::make_tuple(py::cast(distinct), idx);
 }
 
 void require_shape(const Array& a, std::size_t n, bool vec, const char* name) {
@@ -205,7 +229,7 @@ py::dict evaluate(PyScenario& s, const Array& t_s, const Array& r_m, const std::
     py::dict diag;
     for (const auto& c : sinks[k]->columns()) {
       if (c.width == 0)
-        diag[py::str(c.key)] = py::cast(c.texts);
+        diag[py::str(c.key)] = text_column(c.text_index, c.distinct);
       else
         diag[py::str(c.key)] = array_of(c.values, n, c.width);
     }
