@@ -7,6 +7,8 @@
 
 #include "evaluate.hpp"
 
+#include "array_pool.hpp"
+
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
@@ -17,6 +19,8 @@
 #include <memory>
 #include <sailforce/host/propagator.hpp>
 #include <sailforce/steering/attitude.hpp>
+
+#include <Eigen/Geometry>
 
 namespace sailforce::python {
 namespace py = pybind11;
@@ -32,9 +36,13 @@ class ColumnSink final : public DiagnosticSink {
  public:
   struct Column {
     std::string key;
-    int width;                   // 1 scalar, 3 vector, 0 text
+    int width = 1;               // 1 scalar, 3 vector, 0 text
     std::vector<double> values;  // N × width, NaN where a state did not report the key
-    std::vector<std::string> texts;
+    // Text values as indices into `distinct` (0: "", a state that did not report the key): a
+    // model reports the same few texts at every state, so each is stored and converted once.
+    std::vector<std::uint32_t> text_index;
+    std::vector<std::string> distinct;
+    std::uint32_t last = 0;
   };
   explicit ColumnSink(std::size_t n) : n_(n) {}
   void at(std::size_t i) {
@@ -46,7 +54,15 @@ class ColumnSink final : public DiagnosticSink {
     double* p = &column(k, 3).values[3 * i_];
     p[0] = v.x(), p[1] = v.y(), p[2] = v.z();
   }
-  void text(std::string_view k, std::string_view v) override { column(k, 0).texts[i_] = std::string(v); }
+  void text(std::string_view k, std::string_view v) override {
+    Column& c = column(k, 0);
+    if (c.distinct[c.last] != v) {
+      const auto it = std::find(c.distinct.begin(), c.distinct.end(), v);
+      c.last = static_cast<std::uint32_t>(it - c.distinct.begin());
+      if (it == c.distinct.end()) c.distinct.emplace_back(v);
+    }
+    c.text_index[i_] = c.last;
+  }
   const std::vector<Column>& columns() const { return cols_; }
 
  private:
@@ -56,11 +72,15 @@ class ColumnSink final : public DiagnosticSink {
       for (j = 0; j < cols_.size() && (cols_[j].key != k || cols_[j].width != width); ++j) {
       }
       if (j == cols_.size()) {
-        Column c{std::string(k), width, {}, {}};
-        if (width > 0)
+        Column c;
+        c.key = std::string(k);
+        c.width = width;
+        if (width > 0) {
           c.values.assign(n_ * width, std::numeric_limits<double>::quiet_NaN());
-        else
-          c.texts.assign(n_, std::string());
+        } else {
+          c.text_index.assign(n_, 0);
+          c.distinct.assign(1, std::string());
+        }
         cols_.push_back(std::move(c));
       }
     }
@@ -71,17 +91,34 @@ class ColumnSink final : public DiagnosticSink {
   std::vector<Column> cols_;
 };
 
-/// A new (n,) or (n, 3) array; filled by the caller (while the GIL is released: the results go
-/// straight into numpy's memory, with no copy afterwards).
-py::array_t<double> new_array(std::size_t n, int width) {
-  return width == 1 ? py::array_t<double>(static_cast<py::ssize_t>(n))
-                    : py::array_t<double>({static_cast<py::ssize_t>(n), py::ssize_t{3}});
-}
-
 py::array_t<double> array_of(const std::vector<double>& v, std::size_t n, int width) {
-  py::array_t<double> a = new_array(n, width);
+  py::array_t<double> a = pooled_array(n, width);
   std::copy(v.begin(), v.end(), a.mutable_data());
   return a;
+}
+
+/// The body frame of a given unit normal n̂, as steering::rotation_from_normal(n̂, GCRF x̂) builds it
+/// (x̂ along GCRF x projected on the sail plane, ŷ = n̂ × x̂), with one projection and one square
+/// root where that is well conditioned: |p|² ≥ 0.02 keeps GCRF x at least 8° from n̂, so the
+/// single projection loses no more than a few ulps of orthogonality (the general function's second
+/// projection is for q̂ nearly parallel to n̂). Column 2 is n̂ as given: models read only n̂.
+Eigen::Matrix3d frame_about_normal(const Eigen::Vector3d& n_hat) {
+  const Eigen::Vector3d p = Eigen::Vector3d::UnitX() - n_hat.x() * n_hat;
+  const double p2 = p.squaredNorm();
+  if (!(p2 >= 0.02)) return steering::rotation_from_normal(n_hat, Eigen::Vector3d::UnitX());
+  Eigen::Matrix3d rot;
+  rot.col(0) = p * (1.0 / std::sqrt(p2));
+  rot.col(1) = n_hat.cross(rot.col(0));
+  rot.col(2) = n_hat;
+  return rot;
+}
+
+/// A text column as (distinct values, (N,) index into them): Python turns it into one str array
+/// by indexing (python/sailforce/_results.py), converting each distinct text once.
+py::tuple text_column(const std::vector<std::uint32_t>& index, const std::vector<std::string>& distinct) {
+  py::array_t<std::uint32_t> idx(static_cast<py::ssize_t>(index.size()));
+  std::copy(index.begin(), index.end(), idx.mutable_data());
+  return py::make_tuple(py::cast(distinct), idx);
 }
 
 void require_shape(const Array& a, std::size_t n, bool vec, const char* name) {
@@ -127,11 +164,12 @@ py::dict evaluate(PyScenario& s, const Array& t_s, const Array& r_m, const std::
   std::vector<py::array_t<double>> acc_arrays;
   std::vector<double*> acc;
   for (std::size_t k = 0; k < m; ++k) {
-    acc_arrays.push_back(new_array(n, 3));
+    acc_arrays.push_back(pooled_array(n, 3));
     acc.push_back(acc_arrays.back().mutable_data());
   }
-  py::array_t<double> normal_array = new_array(n, 3), sun_fraction_array = new_array(n, 1),
-                      sunlit_array = new_array(n, 1);
+  // Filled below with the GIL released: the results go straight into numpy's memory.
+  py::array_t<double> normal_array = pooled_array(n, 3), sun_fraction_array = pooled_array(n, 1),
+                      sunlit_array = pooled_array(n, 1);
   double* normal = normal_array.mutable_data();
   double* sun_fraction = sun_fraction_array.mutable_data();
   double* sunlit = sunlit_array.mutable_data();
@@ -160,9 +198,7 @@ py::dict evaluate(PyScenario& s, const Array& t_s, const Array& r_m, const std::
       EvalContext ctx = dyn.context(t[i], x, needs);
       // Models see the attitude only through n̂ (every shipped sail is axisymmetric): the
       // rotation about n̂ is fixed but arbitrary, x̂ from GCRF x.
-      if (nh)
-        ctx.rot_gcrf_from_body =
-            steering::rotation_from_normal({nh[3 * i], nh[3 * i + 1], nh[3 * i + 2]}, Eigen::Vector3d::UnitX());
+      if (nh) ctx.rot_gcrf_from_body = frame_about_normal({nh[3 * i], nh[3 * i + 1], nh[3 * i + 2]});
       const Eigen::Vector3d nn = ctx.n_hat_gcrf();
       normal[3 * i] = nn.x(), normal[3 * i + 1] = nn.y(), normal[3 * i + 2] = nn.z();
       sun_fraction[i] = ctx.sun_fraction;
@@ -193,7 +229,7 @@ py::dict evaluate(PyScenario& s, const Array& t_s, const Array& r_m, const std::
     py::dict diag;
     for (const auto& c : sinks[k]->columns()) {
       if (c.width == 0)
-        diag[py::str(c.key)] = py::cast(c.texts);
+        diag[py::str(c.key)] = text_column(c.text_index, c.distinct);
       else
         diag[py::str(c.key)] = array_of(c.values, n, c.width);
     }
