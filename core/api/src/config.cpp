@@ -290,14 +290,14 @@ std::string ConfigView::choice(std::string_view key, std::initializer_list<std::
   const std::string v = text_or(key, fallback);
   for (auto c : valid)
     if (c == v) return v;
+  fail_choice(key, v, std::vector<std::string>(valid.begin(), valid.end()));
+}
+void ConfigView::fail_choice(std::string_view key, std::string_view value,
+                             const std::vector<std::string>& names) const {
   std::string list;
-  std::vector<std::string> names;
-  for (auto c : valid) {
-    list += (list.empty() ? "" : ", ") + std::string(c);
-    names.emplace_back(c);
-  }
+  for (const auto& c : names) list += (list.empty() ? "" : ", ") + c;
   std::string rule = "must be one of: " + list;
-  const std::string near = nearest_spelling(v, names);
+  const std::string near = nearest_spelling(value, names);
   if (!near.empty()) rule += " (did you mean \"" + near + "\"?)";
   fail(key, rule);
 }

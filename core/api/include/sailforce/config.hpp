@@ -8,15 +8,24 @@
 
 #include <Eigen/Core>
 
+#include <cstddef>
 #include <cstdint>
 #include <initializer_list>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <utility>
 #include <vector>
 
 namespace sailforce {
+
+/// One spelling of a setting and the enumerator it stands for (ConfigView::choice).
+template <class E>
+struct ChoiceOption {
+  std::string_view name;
+  E value;
+};
 
 /// A configuration error. what() names the file and line, the key path, the value and the rule,
 /// e.g. `acs3.toml:14: forces[2] (prp.gridded): "resolution_deg" = 0: must be in (0, 10]`.
@@ -107,6 +116,16 @@ class SAILFORCE_FORCE_API ConfigView {
   /// A string that must be one of `valid`; the error lists them.
   std::string choice(std::string_view key, std::initializer_list<std::string_view> valid,
                      std::string_view fallback) const;
+  /// The enumerator named by `key` (`fallback` when absent), so that a setting is compared as an
+  /// enum, never as a string, after parsing. An unknown name fails as the string choice does:
+  /// file:line, key, value, the names in the order given and "did you mean".
+  template <class E>
+  requires std::is_enum_v<E> E choice(std::string_view key, std::initializer_list<ChoiceOption<E>> options, E fallback)
+  const { return choice(key, options.begin(), options.size(), fallback); }
+  /// The same over a table of options (e.g. one the host also prints from).
+  template <class E>
+  requires std::is_enum_v<E> E choice(std::string_view key, const std::vector<ChoiceOption<E>>& options, E fallback)
+  const { return choice(key, options.data(), options.size(), fallback); }
   std::vector<double> numbers(std::string_view key) const;
   /// A 3-vector written as an array of three numbers.
   Eigen::Vector3d vector3(std::string_view key) const;
@@ -122,8 +141,22 @@ class SAILFORCE_FORCE_API ConfigView {
   [[noreturn]] void fail(std::string_view key, std::string_view rule) const;
   /// Throws ConfigError about the table itself.
   [[noreturn]] void fail_table(std::string_view rule) const;
+  /// Throws ConfigError for `key` with the value `value` not among `names`: "must be one of:
+  /// <names>" and the nearest spelling (what both choice() forms report).
+  [[noreturn]] void fail_choice(std::string_view key, std::string_view value,
+                                const std::vector<std::string>& names) const;
 
  private:
+  template <class E>
+  E choice(std::string_view key, const ChoiceOption<E>* options, std::size_t n, E fallback) const {
+    if (!has(key)) return fallback;
+    const std::string v = text(key);
+    for (std::size_t i = 0; i < n; ++i)
+      if (options[i].name == v) return options[i].value;
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < n; ++i) names.emplace_back(options[i].name);
+    fail_choice(key, v, names);
+  }
   const ConfigNode& require_key(std::string_view key) const;
   const ConfigNode* node_ = nullptr;
   std::string path_;
