@@ -9,8 +9,6 @@ sailforce_add_gtest(test_earth_map_input SOURCES test_map_input.cpp LIBS sailfor
 # The sailforce-maps tool end to end: non-regular inputs, failed writes keep existing maps.
 if(TARGET sailforce-maps)
   sailforce_add_gtest(test_earth_maps_tool SOURCES test_maps_tool.cpp LIBS sailforce::earth)
-  if(TARGET test_earth_maps_tool)
-    target_compile_definitions(test_earth_maps_tool PRIVATE SAILFORCE_MAPS_EXECUTABLE="$<TARGET_FILE:sailforce-maps>")
-    add_dependencies(test_earth_maps_tool sailforce-maps)
-  endif()
+  target_compile_definitions(test_earth_maps_tool PRIVATE SAILFORCE_MAPS_EXECUTABLE="$<TARGET_FILE:sailforce-maps>")
+  add_dependencies(test_earth_maps_tool sailforce-maps)
 endif()

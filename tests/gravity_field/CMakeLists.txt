@@ -2,7 +2,5 @@
 sailforce_add_gtest(test_gravity_field SOURCES test_gravity_field.cpp LIBS sailforce::geopotential gravity_math)
 sailforce_add_gtest(test_gravity_field_errors SOURCES test_gravity_field_errors.cpp
   LIBS sailforce::geopotential sailforce::sailforce ZLIB::ZLIB)
-if(TARGET test_gravity_field_errors)
-  target_compile_definitions(test_gravity_field_errors PRIVATE SAILFORCE_TEST_PLUGIN_DIR="$<TARGET_FILE_DIR:gravity>")
-  add_dependencies(test_gravity_field_errors gravity attitude_laws)
-endif()
+target_compile_definitions(test_gravity_field_errors PRIVATE SAILFORCE_TEST_PLUGIN_DIR="$<TARGET_FILE_DIR:gravity>")
+add_dependencies(test_gravity_field_errors gravity attitude_laws)
