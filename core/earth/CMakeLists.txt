@@ -5,8 +5,6 @@ add_library(sailforce_earth STATIC
   src/gz_io.cpp
   src/zonal_fit.cpp
   src/knocke.cpp
-  src/flux_config.cpp
-  src/prp_settings.cpp
   src/gridded_setup.cpp
   src/gridded_prp.cpp
   src/gridded_cells.cpp

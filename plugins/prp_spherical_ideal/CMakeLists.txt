@@ -1,2 +1,2 @@
 sailforce_add_force_plugin(prp_spherical_ideal prp_spherical_ideal_plugin.cpp)
-target_link_libraries(prp_spherical_ideal PRIVATE sailforce::earth sailforce::radiation)
+target_link_libraries(prp_spherical_ideal PRIVATE prp_spherical_common)

@@ -2,7 +2,8 @@
 // a = (4/3) S/(cσ) [G_FNS,in − G_FNS,out] n̂_out. Its own short code path; a test holds it equal
 // to prp.spherical.optical with the `ideal` optics preset. The sail is ideal by definition, so
 // [spacecraft] optics are read (for validation) but not used.
-#include <sailforce/earth/prp_settings.hpp>
+#include "prp_spherical_settings.hpp"
+
 #include <sailforce/plugin.hpp>
 #include <sailforce/radiation/spherical_prp.hpp>
 
@@ -12,16 +13,16 @@ using namespace sailforce;
 class PrpSphericalIdeal final : public ForceModel {
  public:
   PrpSphericalIdeal(const ConfigView& cfg, const PluginContext& ctx)
-      : s_(earth::parse_spherical_prp_settings(cfg, ctx)) {}
+      : s_(prp_spherical::parse_spherical_prp_settings(cfg, ctx)) {}
   Eigen::Vector3d acceleration_gcrf_mps2(const EvalContext& ctx) const override {
-    const double flux = earth::flux_at(s_.flux, ctx).total_wpm2();
+    const double flux = prp_spherical::flux_at(s_.flux, ctx).total_wpm2();
     return radiation::ideal_spherical_prp_mps2(ctx.r_gcrf_m, ctx.n_hat_gcrf(), flux, s_.a_c_mps2);
   }
   // The flux reads the Sun (albedo) and the spin axis (latitudes of the Knocke and zonal
   // models); the cap geometry reads the attitude.
   EvalNeeds needs() const override { return EvalNeeds::kAttitude | EvalNeeds::kSun | EvalNeeds::kEarthPole; }
   void diagnostics(const EvalContext& ctx, DiagnosticSink& out) const override {
-    const earth::FluxSplit f = earth::flux_at(s_.flux, ctx);
+    const earth::FluxSplit f = prp_spherical::flux_at(s_.flux, ctx);
     const Eigen::Vector3d r_hat = ctx.r_gcrf_m.normalized();
     const double h = kEarthRadius_m / ctx.r_gcrf_m.norm();
     const double c = std::min(1.0, std::abs(ctx.n_hat_gcrf().dot(r_hat)));
@@ -31,14 +32,14 @@ class PrpSphericalIdeal final : public ForceModel {
     out.scalar("view_angle_rad", std::asin(h));
     out.scalar("g_fns_in", g.g_fns_in);
     out.scalar("g_fns_out", g.g_fns_out);
-    earth::report_flux(s_.flux, f, out);
+    prp_spherical::report_flux(s_.flux, f, out);
     const Eigen::Vector3d a = acceleration_gcrf_mps2(ctx);
     out.scalar("a_normal_mps2", a.norm());  // the ideal sail has no transversal part
     out.scalar("a_transversal_mps2", 0.0);
   }
 
  private:
-  const earth::SphericalPrpSettings s_;
+  const prp_spherical::SphericalPrpSettings s_;
 };
 }  // namespace
 

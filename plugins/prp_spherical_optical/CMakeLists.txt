@@ -1,2 +1,2 @@
 sailforce_add_force_plugin(prp_spherical_optical prp_spherical_optical_plugin.cpp)
-target_link_libraries(prp_spherical_optical PRIVATE sailforce::earth sailforce::radiation)
+target_link_libraries(prp_spherical_optical PRIVATE prp_spherical_common)

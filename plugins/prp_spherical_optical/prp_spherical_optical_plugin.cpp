@@ -2,7 +2,8 @@
 // two-sided optical sail from a uniformly radiating spherical Earth cap (model.md §4). The math
 // (view factors, in/out mapping, guards) lives in sailforce::radiation; the flux S in
 // sailforce::earth. The PRP is not multiplied by the sail's shadow factor (model.md §4.2).
-#include <sailforce/earth/prp_settings.hpp>
+#include "prp_spherical_settings.hpp"
+
 #include <sailforce/plugin.hpp>
 #include <sailforce/radiation/flat_plate.hpp>
 #include <sailforce/radiation/spherical_prp.hpp>
@@ -13,20 +14,20 @@ using namespace sailforce;
 class PrpSphericalOptical final : public ForceModel {
  public:
   PrpSphericalOptical(const ConfigView& cfg, const PluginContext& ctx)
-      : s_(earth::parse_spherical_prp_settings(cfg, ctx)), response_(radiation::sail_response(s_.sail)) {
+      : s_(prp_spherical::parse_spherical_prp_settings(cfg, ctx)), response_(radiation::sail_response(s_.sail)) {
     if (ctx.logger)
       ctx.logger->debug("prp.spherical.optical: optics {}, flux {}", s_.sail.preset,
                         earth::flux_model_kind_name(s_.flux.kind));
   }
   Eigen::Vector3d acceleration_gcrf_mps2(const EvalContext& ctx) const override {
-    const double flux = earth::flux_at(s_.flux, ctx).total_wpm2();
+    const double flux = prp_spherical::flux_at(s_.flux, ctx).total_wpm2();
     return radiation::spherical_prp(ctx.r_gcrf_m, ctx.n_hat_gcrf(), response_, flux, s_.a_c_mps2).acceleration_mps2;
   }
   // The flux reads the Sun (albedo) and the spin axis (latitudes of the Knocke and zonal
   // models); the cap geometry reads the attitude.
   EvalNeeds needs() const override { return EvalNeeds::kAttitude | EvalNeeds::kSun | EvalNeeds::kEarthPole; }
   void diagnostics(const EvalContext& ctx, DiagnosticSink& out) const override {
-    const earth::FluxSplit f = earth::flux_at(s_.flux, ctx);
+    const earth::FluxSplit f = prp_spherical::flux_at(s_.flux, ctx);
     const radiation::SphericalPrp p =
         radiation::spherical_prp(ctx.r_gcrf_m, ctx.n_hat_gcrf(), response_, f.total_wpm2(), s_.a_c_mps2);
     out.scalar("shadow_factor", ctx.sun_fraction);  // reported, not applied (model.md §4.2)
@@ -39,7 +40,7 @@ class PrpSphericalOptical final : public ForceModel {
     out.scalar("g_ft_in", p.factors.g_ft_in);
     out.scalar("g_ft_out", p.factors.g_ft_out);
     out.text("in_side", p.front_in ? "front" : "back");
-    earth::report_flux(s_.flux, f, out);
+    prp_spherical::report_flux(s_.flux, f, out);
     out.vector("a_normal_gcrf_mps2", p.normal_mps2);
     out.vector("a_emission_gcrf_mps2", p.emission_mps2);
     out.vector("a_transversal_gcrf_mps2", p.transversal_mps2);
@@ -48,7 +49,7 @@ class PrpSphericalOptical final : public ForceModel {
   }
 
  private:
-  const earth::SphericalPrpSettings s_;
+  const prp_spherical::SphericalPrpSettings s_;
   const radiation::SailResponse response_;
 };
 }  // namespace

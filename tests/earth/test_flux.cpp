@@ -186,9 +186,7 @@ TEST(PlanetaryFlux, BadModelsAndPositionsAreRefused) {
   EXPECT_THROW(planetary_flux(k, Eigen::Vector3d(6.0e6, 0, 0), sun_at(0, 0), 0.0), std::invalid_argument);
   k.solar_flux_1au_wpm2 = -1;
   EXPECT_THROW(validate_flux_model(k), std::invalid_argument);
-  EXPECT_EQ(flux_model_kind_from_name("map-zonal"), FluxModelKind::kMapZonal);
   EXPECT_STREQ(flux_model_kind_name(FluxModelKind::kKnocke), "knocke");
-  EXPECT_THROW(flux_model_kind_from_name("angara"), std::invalid_argument);
 }
 
 }  // namespace

@@ -19,7 +19,7 @@ if(TARGET prp_gridded)
   add_dependencies(test_host_model_robustness prp_gridded)
 endif()
 # Hostile TOML inputs: deep nesting, FIFOs, devices, oversized files (docs/hardening.md).
-sailforce_add_gtest(test_host_toml_input SOURCES test_toml_input.cpp LIBS sailforce::sailforce)
+sailforce_add_gtest(test_host_toml_input SOURCES test_toml_input.cpp LIBS sailforce::sailforce prp_spherical_common)
 # The context filled from the models' declared needs, on the shipped scenarios.
 sailforce_add_gtest(test_host_eval_needs SOURCES test_eval_needs.cpp LIBS sailforce::sailforce)
 target_compile_definitions(test_host_eval_needs PRIVATE SAILFORCE_TEST_PLUGIN_DIR="$<TARGET_FILE_DIR:gravity>")

@@ -5,7 +5,6 @@
 // runs in a forked child with an alarm, so a regression fails the test (killed
 // by a signal, or hung) instead of killing or blocking the test binary.
 #include <sailforce/config.hpp>
-#include <sailforce/earth/flux_config.hpp>
 #include <sailforce/host/scenario.hpp>
 #include <sailforce/host/sweep.hpp>
 #include <sailforce/host/toml_reader.hpp>
@@ -13,6 +12,8 @@
 #include <sailforce/plugin_context.hpp>
 
 #include <child_process.hpp>
+
+#include "flux_config.hpp"  // plugins/prp_spherical_common
 
 #include <gtest/gtest.h>
 #include <sys/stat.h>
@@ -284,7 +285,7 @@ TEST_F(TomlFiles, MapFilesNamedByScenarioKeysAreRefusedWithFileLineAndKey) {
           sailforce::PluginContext ctx;
           ctx.scenario_dir = dir_;
           try {
-            (void)sailforce::earth::parse_flux_model(sailforce::ConfigView(root.find("env"), "env"), ctx);
+            (void)sailforce::prp_spherical::parse_flux_model(sailforce::ConfigView(root.find("env"), "env"), ctx);
           } catch (const ConfigError& e) {
             return std::string("ConfigError: ") + e.what();
           }

@@ -225,14 +225,6 @@ double cap_albedo_cosine_average_exact(const std::vector<double>& a, const Eigen
   return cap_radial_average(H, sP, cP, weighting, ring);
 }
 
-FluxModelKind flux_model_kind_from_name(std::string_view name) {
-  if (name == "knocke") return FluxModelKind::kKnocke;
-  if (name == "constant") return FluxModelKind::kConstant;
-  if (name == "map-zonal") return FluxModelKind::kMapZonal;
-  throw std::invalid_argument("unknown planetary flux model \"" + std::string(name) +
-                              "\" (choose knocke, constant or map-zonal)");
-}
-
 const char* flux_model_kind_name(FluxModelKind kind) {
   switch (kind) {
     case FluxModelKind::kKnocke:

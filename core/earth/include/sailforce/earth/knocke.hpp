@@ -112,8 +112,7 @@ enum class FluxModelKind {
   kMapZonal,  ///< "map-zonal": zonal Legendre fits of gridded OLR and albedo maps
 };
 
-/// "knocke" | "constant" | "map-zonal"; throws std::invalid_argument naming the choices.
-FluxModelKind flux_model_kind_from_name(std::string_view name);
+/// "knocke" | "constant" | "map-zonal" (the [[forces]] `flux` names, for outputs).
 const char* flux_model_kind_name(FluxModelKind kind);
 
 /// How the albedo part averages a(lat)·max(0, cos ζ) over the cap.

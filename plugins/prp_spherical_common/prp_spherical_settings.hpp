@@ -5,26 +5,26 @@
 
 #include <sailforce/config.hpp>
 #include <sailforce/diagnostics.hpp>
-#include <sailforce/earth/flux_config.hpp>
+#include <sailforce/earth/knocke.hpp>
 #include <sailforce/eval_context.hpp>
 #include <sailforce/plugin_context.hpp>
 #include <sailforce/radiation/optics.hpp>
 
-namespace sailforce::earth {
+namespace sailforce::prp_spherical {
 
 struct SphericalPrpSettings {
   radiation::OpticalSail sail;  ///< from [spacecraft]
   double a_c_mps2 = 4.5e-5;     ///< from [spacecraft]
-  FluxModel flux;               ///< from the [[forces]] table
+  earth::FluxModel flux;        ///< from the [[forces]] table
 };
 
 /// Reads [spacecraft] optics and a_c, and the flux keys; rejects any other key of the table.
 SphericalPrpSettings parse_spherical_prp_settings(const ConfigView& cfg, const PluginContext& ctx);
 
 /// The planetary flux S at the evaluation context (albedo and infrared parts) [W/m²].
-FluxSplit flux_at(const FluxModel& flux, const EvalContext& ctx);
+earth::FluxSplit flux_at(const earth::FluxModel& flux, const EvalContext& ctx);
 
 /// Reports flux_albedo_wpm2, flux_infrared_wpm2, flux_total_wpm2 and the flux model name.
-void report_flux(const FluxModel& flux, const FluxSplit& s, DiagnosticSink& out);
+void report_flux(const earth::FluxModel& flux, const earth::FluxSplit& s, DiagnosticSink& out);
 
-}  // namespace sailforce::earth
+}  // namespace sailforce::prp_spherical

@@ -1,6 +1,6 @@
 #pragma once
 /// \file
-/// One parser for the planetary-flux keys shared by the spherical PRP models (`flux = ...`).
+/// One parser for the planetary-flux keys shared by the spherical PRP plugins (`flux = ...`).
 
 #include <sailforce/config.hpp>
 #include <sailforce/earth/knocke.hpp>
@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace sailforce::earth {
+namespace sailforce::prp_spherical {
 
 /// The keys parse_flux_model() reads (for allow_only lists):
 /// flux ("knocke" | "constant" | "map-zonal"), albedo_W_m2, infrared_W_m2 (constant only),
@@ -21,6 +21,6 @@ const std::vector<std::string>& flux_config_keys();
 
 /// Reads and validates the flux keys of a [[forces]] table. Map files are resolved through
 /// ctx.resolve_data(); errors name the key.
-FluxModel parse_flux_model(const ConfigView& cfg, const PluginContext& ctx);
+earth::FluxModel parse_flux_model(const ConfigView& cfg, const PluginContext& ctx);
 
-}  // namespace sailforce::earth
+}  // namespace sailforce::prp_spherical

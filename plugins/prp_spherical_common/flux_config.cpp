@@ -1,11 +1,13 @@
-#include <sailforce/earth/flux_config.hpp>
+#include "flux_config.hpp"
 
 #include <sailforce/earth/maps.hpp>
 #include <sailforce/earth/zonal_fit.hpp>
 
 #include <memory>
 
-namespace sailforce::earth {
+namespace sailforce::prp_spherical {
+
+using namespace earth;
 
 const std::vector<std::string>& flux_config_keys() {
   static const std::vector<std::string> keys = {"flux",
@@ -26,15 +28,19 @@ const std::vector<std::string>& flux_config_keys() {
 
 FluxModel parse_flux_model(const ConfigView& cfg, const PluginContext& ctx) {
   FluxModel m;
-  const std::string kind = cfg.choice("flux", {"knocke", "constant", "map-zonal"}, "knocke");
-  m.kind = flux_model_kind_from_name(kind);
+  m.kind = cfg.choice("flux",
+                      {{"knocke", FluxModelKind::kKnocke},
+                       {"constant", FluxModelKind::kConstant},
+                       {"map-zonal", FluxModelKind::kMapZonal}},
+                      FluxModelKind::kKnocke);
   m.albedo_enabled = cfg.boolean_or("albedo", true);
   m.infrared_enabled = cfg.boolean_or("infrared", true);
-  m.weighting = cfg.choice("averaging", {"area", "solid-angle"}, "area") == "area" ? CapWeighting::kArea
-                                                                                   : CapWeighting::kSolidAngle;
-  m.albedo_integration = cfg.choice("albedo_integration", {"product", "exact"}, "product") == "product"
-                             ? AlbedoCapIntegration::kProductOfAverages
-                             : AlbedoCapIntegration::kExactQuadrature;
+  m.weighting = cfg.choice("averaging", {{"area", CapWeighting::kArea}, {"solid-angle", CapWeighting::kSolidAngle}},
+                           CapWeighting::kArea);
+  m.albedo_integration = cfg.choice(
+      "albedo_integration",
+      {{"product", AlbedoCapIntegration::kProductOfAverages}, {"exact", AlbedoCapIntegration::kExactQuadrature}},
+      AlbedoCapIntegration::kProductOfAverages);
   m.scale_sun_distance = cfg.boolean_or("scale_sun_distance", false);
   m.knocke_seasonal = cfg.boolean_or("seasonal", true);
   const bool constant = m.kind == FluxModelKind::kConstant;
@@ -54,9 +60,9 @@ FluxModel parse_flux_model(const ConfigView& cfg, const PluginContext& ctx) {
   if (zonal) {
     const long long degree = cfg.integer_or("zonal_degree", 2);
     cfg.require(degree >= 1 && degree <= 8, "zonal_degree", "must be in [1, 8]");
-    m.zonal_time_interpolation = cfg.choice("map_time_interpolation", {"linear", "nearest"}, "linear") == "linear"
-                                     ? TimeInterpolation::kLinear
-                                     : TimeInterpolation::kNearest;
+    m.zonal_time_interpolation = cfg.choice(
+        "map_time_interpolation", {{"linear", TimeInterpolation::kLinear}, {"nearest", TimeInterpolation::kNearest}},
+        TimeInterpolation::kLinear);
     const auto load = [&](const char* key, const char* fallback) {
       const std::string file = cfg.text_or(key, fallback);
       const auto path = ctx.resolve_data(file, cfg, key);
@@ -78,4 +84,4 @@ FluxModel parse_flux_model(const ConfigView& cfg, const PluginContext& ctx) {
   return m;
 }
 
-}  // namespace sailforce::earth
+}  // namespace sailforce::prp_spherical

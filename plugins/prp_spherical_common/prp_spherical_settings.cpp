@@ -1,6 +1,8 @@
-#include <sailforce/earth/prp_settings.hpp>
+#include "prp_spherical_settings.hpp"
 
-namespace sailforce::earth {
+#include "flux_config.hpp"
+
+namespace sailforce::prp_spherical {
 
 SphericalPrpSettings parse_spherical_prp_settings(const ConfigView& cfg, const PluginContext& ctx) {
   std::vector<std::string> keys = flux_config_keys();
@@ -13,15 +15,15 @@ SphericalPrpSettings parse_spherical_prp_settings(const ConfigView& cfg, const P
   return s;
 }
 
-FluxSplit flux_at(const FluxModel& flux, const EvalContext& ctx) {
-  return planetary_flux(flux, ctx.r_gcrf_m, ctx.r_sun_gcrf_m, ctx.t_utc_s, &ctx.rot_itrf_from_gcrf);
+earth::FluxSplit flux_at(const earth::FluxModel& flux, const EvalContext& ctx) {
+  return earth::planetary_flux(flux, ctx.r_gcrf_m, ctx.r_sun_gcrf_m, ctx.t_utc_s, &ctx.rot_itrf_from_gcrf);
 }
 
-void report_flux(const FluxModel& flux, const FluxSplit& s, DiagnosticSink& out) {
-  out.text("flux_model", flux_model_kind_name(flux.kind));
+void report_flux(const earth::FluxModel& flux, const earth::FluxSplit& s, DiagnosticSink& out) {
+  out.text("flux_model", earth::flux_model_kind_name(flux.kind));
   out.scalar("flux_albedo_wpm2", s.albedo_wpm2);
   out.scalar("flux_infrared_wpm2", s.infrared_wpm2);
   out.scalar("flux_total_wpm2", s.total_wpm2());
 }
 
-}  // namespace sailforce::earth
+}  // namespace sailforce::prp_spherical
