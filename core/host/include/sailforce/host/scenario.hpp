@@ -46,7 +46,6 @@ struct Scenario {
   /// it computes besides the trajectory. summary.json is always written.
   struct Output {
     bool csv = true, oem = true, events = true;  ///< trajectory.csv, trajectory.oem, events.csv
-    bool diagnostics = false;                    ///< add model diagnostics at each output step? (not yet in CSV)
     bool dependent = false;         ///< compute the dependent variables (RunResult::dependent, host/dependent.hpp)
     bool write_dependent = true;    ///< ... and write them to dependent.csv (`formats` lists "dependent", or is absent)
     double dependent_step_s = 0.0;  ///< a multiple of propagation.output_step_s (0: that step)
