@@ -108,7 +108,7 @@ int cmd_run(const GlobalOptions& g, const fs::path& scenario_file, const fs::pat
   opt.progress = true;
   opt.stop = &g_stop;
   g.logger->info("{}: {} model(s), law {}, {} days, {} at rel_tol {}", sc.name, models.forces.size(),
-                 models.law->name(), sc.propagation.duration_s / 86400.0, sc.propagation.integrator,
+                 models.law->name(), sc.propagation.duration_s / 86400.0, to_string(sc.propagation.integrator),
                  sc.propagation.rel_tol);
   const RunResult r = run_scenario(sc, models, out, opt);
   print_run_report(r, out);

@@ -154,9 +154,10 @@ class Table final : public AttitudeLaw {
     const std::filesystem::path scenario = cfg.position().file;
     if (file.is_relative() && !scenario.empty()) file = scenario.parent_path() / file;
     table_ = read_attitude_table(file, run.t0_tt_s);
-    table_.interpolation = cfg.choice("interpolation", {"linear", "previous"}, "linear") == "previous"
-                               ? AttitudeTable::Interpolation::kPrevious
-                               : AttitudeTable::Interpolation::kLinear;
+    table_.interpolation = cfg.choice(
+        "interpolation",
+        {{"linear", AttitudeTable::Interpolation::kLinear}, {"previous", AttitudeTable::Interpolation::kPrevious}},
+        AttitudeTable::Interpolation::kLinear);
     const double first = table_.t_s.front(), last = table_.t_s.back();
     cfg.require(first <= 0.0 && last >= run.duration_s, "file",
                 "the table covers t = [" + std::to_string(first) + ", " + std::to_string(last) +

@@ -29,10 +29,11 @@ DragSettings parse_drag_settings(const ConfigView& cfg, const ConfigView& spacec
   cfg.allow_only(
       {"model", "atmosphere", "solar_activity", "harris_priester_exponent", "density_kg_m3", "rotating_atmosphere"});
   DragSettings s;
-  const std::string atm = cfg.choice("atmosphere", {"harris-priester", "exponential", "constant"}, "harris-priester");
-  s.atmosphere = atm == "exponential" ? Atmosphere::kExponential
-                 : atm == "constant"  ? Atmosphere::kConstant
-                                      : Atmosphere::kHarrisPriester;
+  s.atmosphere = cfg.choice("atmosphere",
+                            {{"harris-priester", Atmosphere::kHarrisPriester},
+                             {"exponential", Atmosphere::kExponential},
+                             {"constant", Atmosphere::kConstant}},
+                            Atmosphere::kHarrisPriester);
   // A key that the chosen atmosphere would ignore is an error, not a silent no-op.
   const auto only_with = [&](const char* key, Atmosphere a, const char* name) {
     if (cfg.has(key) && s.atmosphere != a) cfg.fail(key, std::string("applies only to atmosphere = \"") + name + "\"");
@@ -41,8 +42,10 @@ DragSettings parse_drag_settings(const ConfigView& cfg, const ConfigView& spacec
   only_with("harris_priester_exponent", Atmosphere::kHarrisPriester, "harris-priester");
   only_with("density_kg_m3", Atmosphere::kConstant, "constant");
   if (s.atmosphere == Atmosphere::kHarrisPriester) {
-    const std::string act = cfg.choice("solar_activity", {"low", "mean", "high"}, "mean");
-    s.activity = act == "low" ? SolarActivity::kLow : act == "high" ? SolarActivity::kHigh : SolarActivity::kMean;
+    s.activity =
+        cfg.choice("solar_activity",
+                   {{"low", SolarActivity::kLow}, {"mean", SolarActivity::kMean}, {"high", SolarActivity::kHigh}},
+                   SolarActivity::kMean);
     s.hp_exponent = cfg.number_or("harris_priester_exponent", 6.0);
     cfg.require(s.hp_exponent >= 2.0 && s.hp_exponent <= 6.0, "harris_priester_exponent",
                 "must be in [2, 6] (2: low-inclination orbits, 6: polar orbits)");

@@ -58,14 +58,17 @@ Settings parse(const ConfigView& cfg, const PluginContext& ctx) {
   s.sail = radiation::parse_optical_sail(ctx.spacecraft);
   s.a_c_mps2 = radiation::parse_characteristic_acceleration_mps2(ctx.spacecraft);
   // "cell" and "nearest" are one Earth (the value of the cell containing the point).
-  s.space = cfg.choice("map_spatial_interpolation", {"bilinear", "cell", "nearest"}, "bilinear") == "bilinear"
-                ? earth::SpatialInterpolation::kBilinear
-                : earth::SpatialInterpolation::kNearest;
-  s.scheme = cfg.choice("quadrature", {"rings", "cells"}, "rings") == "cells" ? earth::GriddedScheme::kCells
-                                                                              : earth::GriddedScheme::kRings;
-  s.time = cfg.choice("map_time_interpolation", {"linear", "nearest"}, "linear") == "linear"
-               ? earth::TimeInterpolation::kLinear
-               : earth::TimeInterpolation::kNearest;
+  s.space = cfg.choice("map_spatial_interpolation",
+                       {{"bilinear", earth::SpatialInterpolation::kBilinear},
+                        {"cell", earth::SpatialInterpolation::kNearest},
+                        {"nearest", earth::SpatialInterpolation::kNearest}},
+                       earth::SpatialInterpolation::kBilinear);
+  s.scheme =
+      cfg.choice("quadrature", {{"rings", earth::GriddedScheme::kRings}, {"cells", earth::GriddedScheme::kCells}},
+                 earth::GriddedScheme::kRings);
+  s.time = cfg.choice("map_time_interpolation",
+                      {{"linear", earth::TimeInterpolation::kLinear}, {"nearest", earth::TimeInterpolation::kNearest}},
+                      earth::TimeInterpolation::kLinear);
   const long long n_beta = cfg.integer_or("n_beta", s.resolution.n_beta);
   cfg.require(n_beta >= 1 && n_beta <= earth::kMaxBetaNodes, "n_beta",
               "must be in [1, " + std::to_string(earth::kMaxBetaNodes) + "]");

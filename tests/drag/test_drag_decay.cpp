@@ -113,11 +113,11 @@ class DragDecay : public ::testing::Test {
     }
     const FaceOnLaw law(rotating ? kOmega : 0.0);
     sailforce::host::EnvironmentSettings env;
-    env.shadow = "none";
+    env.shadow = sailforce::host::Shadow::kNone;
     const double duration = days * 86400.0;
     sailforce::host::Dynamics dyn(forces, law, env, kTt0, 69.184, duration);
     sailforce::host::PropagationSettings s;
-    s.integrator = "dp54";
+    s.integrator = sailforce::host::Integrator::kDp54;
     s.rel_tol = 1e-12;
     s.abs_tol = 1e-9;
     s.duration_s = duration;
@@ -126,7 +126,7 @@ class DragDecay : public ::testing::Test {
     const double v = std::sqrt(kMu / kA0);
     const State x0{kA0, 0.0, 0.0, 0.0, v * std::cos(kInc), v * std::sin(kInc)};
     const auto res = sailforce::host::propagate(dyn, x0, s, [](double, const State&) {});
-    EXPECT_EQ(res.status, "completed") << res.message;
+    EXPECT_EQ(res.status, sailforce::host::RunStatus::kCompleted) << res.message;
     return semi_major_axis_m(res.x_end) - semi_major_axis_m(x0);
   }
 

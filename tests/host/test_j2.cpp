@@ -96,11 +96,11 @@ TEST(J2, SecularRaanDriftMatchesClassicalRateOverTenDays) {
 
   IdentityLaw law;
   sailforce::host::EnvironmentSettings env;
-  env.shadow = "none";
+  env.shadow = sailforce::host::Shadow::kNone;
   const double duration = 10.0 * kDay_s;
   sailforce::host::Dynamics dyn(forces, law, env, 727012869.184, 69.184, duration);
   sailforce::host::PropagationSettings s;
-  s.integrator = "dp54";
+  s.integrator = sailforce::host::Integrator::kDp54;
   s.rel_tol = 1e-12;
   s.abs_tol = 1e-9;
   s.duration_s = duration;
@@ -120,7 +120,7 @@ TEST(J2, SecularRaanDriftMatchesClassicalRateOverTenDays) {
     raan.push_back(w);
     inc.push_back(inclination_rad(x));
   });
-  ASSERT_EQ(res.status, "completed") << res.message;
+  ASSERT_EQ(res.status, sailforce::host::RunStatus::kCompleted) << res.message;
   ASSERT_EQ(t.size(), 14401u);
 
   // Least-squares slope.

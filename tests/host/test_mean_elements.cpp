@@ -53,7 +53,7 @@ Track propagate_j2(double days) {
   forces[0].instance = registry.create("gravity", ConfigView(&cfg, "forces[0] (gravity)"), sailforce::PluginContext{});
   IdentityLaw law;
   sailforce::host::EnvironmentSettings env;
-  env.shadow = "none";
+  env.shadow = sailforce::host::Shadow::kNone;
   const double duration = days * kDay_s;
   sailforce::host::Dynamics dyn(forces, law, env, 727012869.184, 69.184, duration);
   sailforce::host::PropagationSettings s;
@@ -69,7 +69,7 @@ Track propagate_j2(double days) {
     tr.t.push_back(tt);
     tr.x.push_back({Eigen::Vector3d(x[0], x[1], x[2]), Eigen::Vector3d(x[3], x[4], x[5])});
   });
-  EXPECT_EQ(res.status, "completed") << res.message;
+  EXPECT_EQ(res.status, sailforce::host::RunStatus::kCompleted) << res.message;
   return tr;
 }
 

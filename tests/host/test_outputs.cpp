@@ -142,10 +142,15 @@ TEST(Writers, SummaryFromTheTypedResult) {
   EXPECT_EQ(j.at("function_evaluations"), 19);
   EXPECT_EQ(j.at("plugins").at(0).at("file"), "libgravity.so");
   EXPECT_EQ(j.at("created_utc"), "2026-01-02T03:04:05");
-  for (const RunStatus s : {RunStatus::kCompleted, RunStatus::kImpact, RunStatus::kMaxSteps, RunStatus::kStepUnderflow,
-                            RunStatus::kInterrupted, RunStatus::kModelError, RunStatus::kError})
-    EXPECT_EQ(run_status_from(to_string(s)), s);
-  EXPECT_EQ(run_status_from("no such status"), RunStatus::kError);
+  // The names summary.json and the sweep log use (share/scenarios/README.md).
+  const std::vector<std::pair<RunStatus, std::string>> names = {{RunStatus::kCompleted, "completed"},
+                                                                {RunStatus::kImpact, "impact"},
+                                                                {RunStatus::kMaxSteps, "max_steps"},
+                                                                {RunStatus::kStepUnderflow, "step_underflow"},
+                                                                {RunStatus::kInterrupted, "interrupted"},
+                                                                {RunStatus::kModelError, "model_error"},
+                                                                {RunStatus::kError, "error"}};
+  for (const auto& [status, name] : names) EXPECT_EQ(to_string(status), name);
 }
 
 // ---- [output] formats

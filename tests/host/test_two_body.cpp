@@ -129,11 +129,13 @@ class TwoBody : public ::testing::TestWithParam<std::string> {
   Trajectory propagate(const State& x0, double duration_s, double output_step_s, const std::string& integrator,
                        bool shadow_events = false) {
     sailforce::host::EnvironmentSettings env;
-    env.shadow = shadow_events ? "conical" : "none";
+    env.shadow = shadow_events ? sailforce::host::Shadow::kConical : sailforce::host::Shadow::kNone;
 
     sailforce::host::Dynamics dyn(forces_, law_, env, kTt0_s, 69.184, duration_s);
     sailforce::host::PropagationSettings s;
-    s.integrator = integrator;
+    for (const auto& o : sailforce::host::integrator_options())
+      if (o.name == integrator) s.integrator = o.value;
+    EXPECT_EQ(sailforce::host::to_string(s.integrator), integrator);
     s.rel_tol = 1e-12;
     s.abs_tol = 1e-9;
     s.duration_s = duration_s;
@@ -159,7 +161,7 @@ std::unique_ptr<sailforce::host::PluginRegistry> TwoBody::registry_;
 TEST_P(TwoBody, EnergyAndAngularMomentumConservedOverTenDays) {
   const State x0 = kepler_state(kLeo, 0.0);
   const Trajectory tr = propagate(x0, 10.0 * kDay_s, 0.0, GetParam());
-  ASSERT_EQ(tr.result.status, "completed") << tr.result.message;
+  ASSERT_EQ(tr.result.status, sailforce::host::RunStatus::kCompleted) << tr.result.message;
   EXPECT_DOUBLE_EQ(tr.result.t_end_s, 10.0 * kDay_s);
   ASSERT_GT(tr.x.size(), 1000u);
   const double e0 = energy(x0);
@@ -194,7 +196,7 @@ TEST_P(TwoBody, EnergyAndAngularMomentumConservedOverTenDays) {
 TEST_P(TwoBody, EnergyConservedAcrossShadowEventRestarts) {
   const State x0 = kepler_state(kLeo, 0.0);
   const Trajectory tr = propagate(x0, 3.0 * kDay_s, 60.0, GetParam(), /*shadow_events=*/true);
-  ASSERT_EQ(tr.result.status, "completed") << tr.result.message;
+  ASSERT_EQ(tr.result.status, sailforce::host::RunStatus::kCompleted) << tr.result.message;
   // 2023-01-15, i = 51.6°, Ω = 30°: the orbit is eclipsed every revolution, entry and exit.
   EXPECT_GT(tr.result.events, 80);
   const double de = std::abs(energy(tr.result.x_end) - energy(x0)) / std::abs(energy(x0));
@@ -207,7 +209,7 @@ TEST_P(TwoBody, ReturnsToStartAfterOneKeplerianPeriod) {
   const State x0 = kepler_state(kLeo, 0.0);
   const double t = period_s(kLeo);
   const Trajectory tr = propagate(x0, t, 60.0, GetParam());
-  ASSERT_EQ(tr.result.status, "completed") << tr.result.message;
+  ASSERT_EQ(tr.result.status, sailforce::host::RunStatus::kCompleted) << tr.result.message;
   EXPECT_EQ(tr.result.t_end_s, t);
   EXPECT_LE(position_error_m(tr.result.x_end, x0), 1.0) << GetParam();
   RecordProperty("closure_error_m", sci(position_error_m(tr.result.x_end, x0)));
@@ -224,7 +226,7 @@ TEST_P(TwoBody, ReturnsToStartAfterOneKeplerianPeriod) {
 TEST_P(TwoBody, DenseOutputMatchesAnalyticKeplerOverOneDay) {
   const State x0 = kepler_state(kLeo, 0.0);
   const Trajectory tr = propagate(x0, kDay_s, 60.0, GetParam());
-  ASSERT_EQ(tr.result.status, "completed") << tr.result.message;
+  ASSERT_EQ(tr.result.status, sailforce::host::RunStatus::kCompleted) << tr.result.message;
   ASSERT_EQ(tr.x.size(), 1441u);
   double max_err = 0.0, max_verr = 0.0;
   for (std::size_t k = 0; k < tr.x.size(); ++k) {
@@ -249,9 +251,9 @@ TEST_P(TwoBody, OutputGridIsExactAndStepsDoNotDependOnIt) {
   const Trajectory tr60 = propagate(x0, duration, 60.0, GetParam());
   const Trajectory tr7 = propagate(x0, duration, 7.0, GetParam());
   const Trajectory tr_steps = propagate(x0, duration, 0.0, GetParam());
-  ASSERT_EQ(tr60.result.status, "completed");
-  ASSERT_EQ(tr7.result.status, "completed");
-  ASSERT_EQ(tr_steps.result.status, "completed");
+  ASSERT_EQ(tr60.result.status, sailforce::host::RunStatus::kCompleted);
+  ASSERT_EQ(tr7.result.status, sailforce::host::RunStatus::kCompleted);
+  ASSERT_EQ(tr_steps.result.status, sailforce::host::RunStatus::kCompleted);
 
   // 60 s: 0, 60, ..., 86400 → 1441 outputs, all exactly on the grid.
   ASSERT_EQ(tr60.t_s.size(), 1441u);

@@ -8,16 +8,27 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <memory>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace {
 
-using sailforce::host::make_stepper;
+using sailforce::host::Integrator;
 using sailforce::host::Stepper;
 using sailforce::host::StepperRhs;
 using sailforce::host::StepperState;
 using sailforce::host::StepperTolerances;
+
+// The method of the table row called `name` (the tests are named by the scenario's spellings).
+std::unique_ptr<Stepper> make_stepper(const std::string& name, const StepperTolerances& tol) {
+  for (const auto& m : sailforce::host::stepper_methods())
+    if (m.name == name) return sailforce::host::make_stepper(m.id, tol);
+  ADD_FAILURE() << "no method " << name;
+  return nullptr;
+}
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kMu_m3ps2 = 398600.4415e9;  // the gravity plugin's default, any value works here
@@ -60,25 +71,22 @@ std::string sci(double v) {
 }
 
 TEST(StepperTable, HoldsTheThreeMethodsSortedByName) {
-  EXPECT_EQ(sailforce::host::stepper_names(), (std::vector<std::string>{"dp54", "rk8pd", "rkf78"}));
-  for (const auto& m : sailforce::host::stepper_methods()) {
-    EXPECT_FALSE(m.description.empty()) << m.name;
-    EXPECT_NE(make_stepper(m.name, {}), nullptr) << m.name;
+  const auto& table = sailforce::host::stepper_methods();
+  ASSERT_EQ(table.size(), 3u);
+  const std::vector<std::pair<std::string, Integrator>> expected = {
+      {"dp54", Integrator::kDp54}, {"rk8pd", Integrator::kRk8pd}, {"rkf78", Integrator::kRkf78}};
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_EQ(table[i].name, expected[i].first);
+    EXPECT_EQ(table[i].id, expected[i].second) << expected[i].first;
+    EXPECT_FALSE(table[i].description.empty()) << table[i].name;
+    EXPECT_NE(sailforce::host::make_stepper(table[i].id, {}), nullptr) << table[i].name;
+    // The scenario reads the names (integrator_options) and the summary writes them (to_string).
+    EXPECT_EQ(sailforce::host::to_string(expected[i].second), expected[i].first);
+    EXPECT_EQ(sailforce::host::integrator_options().at(i).name, expected[i].first);
+    EXPECT_EQ(sailforce::host::integrator_options().at(i).value, expected[i].second);
   }
-}
-
-TEST(StepperTable, UnknownNameListsTheMethodsAndTheNearest) {
-  try {
-    (void)make_stepper("rk8p", {});
-    FAIL() << "no exception";
-  } catch (const sailforce::host::UnknownStepper& e) {
-    const std::string msg = e.what();
-    EXPECT_NE(msg.find("\"rk8p\""), std::string::npos) << msg;
-    EXPECT_NE(msg.find("must be one of: dp54, rk8pd, rkf78"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("did you mean \"rk8pd\"?"), std::string::npos) << msg;
-  }
-  EXPECT_THROW((void)make_stepper("", {}), sailforce::host::UnknownStepper);
-  EXPECT_THROW((void)make_stepper("DP54", {}), sailforce::host::UnknownStepper);  // names are exact
+  // A value from outside the enum is a bug, never silently another method.
+  EXPECT_THROW((void)sailforce::host::make_stepper(static_cast<Integrator>(99), {}), std::invalid_argument);
 }
 
 class Method : public ::testing::TestWithParam<std::string> {};

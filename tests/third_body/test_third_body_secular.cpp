@@ -98,10 +98,10 @@ Drift propagate_with(const std::string& body) {
 
   IdentityLaw law;
   sailforce::host::EnvironmentSettings env;  // Sun: ERFA eraEpv00 (the default)
-  env.shadow = "none";
+  env.shadow = sailforce::host::Shadow::kNone;
   sailforce::host::Dynamics dyn(forces, law, env, kT0_tt_s, 69.184, kDuration_s);
   sailforce::host::PropagationSettings s;
-  s.integrator = "rkf78";
+  s.integrator = sailforce::host::Integrator::kRkf78;
   s.rel_tol = 1e-12;
   s.abs_tol = 1e-9;
   s.duration_s = kDuration_s;
@@ -116,7 +116,7 @@ Drift propagate_with(const std::string& body) {
     if (t <= period) d.h0 += h_hat(x), ++n0;
     if (t >= kDuration_s - period) d.h1 += h_hat(x), ++n1;
   });
-  EXPECT_EQ(res.status, "completed") << res.message;
+  EXPECT_EQ(res.status, sailforce::host::RunStatus::kCompleted) << res.message;
   d.h0 /= n0;
   d.h1 /= n1;
   return d;

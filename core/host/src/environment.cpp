@@ -8,11 +8,39 @@
 
 namespace sailforce::host {
 
-SunTable::SunTable(const std::string& ephemeris, double t_begin_tt_s, double t_end_tt_s, double step_s)
+const std::vector<ChoiceOption<astro::SunEphemeris>>& sun_ephemeris_options() {
+  static const std::vector<ChoiceOption<astro::SunEphemeris>> t = {
+      {"erfa", astro::SunEphemeris::kErfaEpv00},
+      {"almanac", astro::SunEphemeris::kAlmanac},
+      {"montenbruck-gill", astro::SunEphemeris::kMontenbruckGill}};
+  return t;
+}
+const std::vector<ChoiceOption<astro::EarthRotationModel>>& earth_rotation_options() {
+  static const std::vector<ChoiceOption<astro::EarthRotationModel>> t = {
+      {"gmst", astro::EarthRotationModel::kGmst}, {"iau2006", astro::EarthRotationModel::kIau2006}};
+  return t;
+}
+const std::vector<ChoiceOption<Shadow>>& shadow_options() {
+  static const std::vector<ChoiceOption<Shadow>> t = {
+      {"conical", Shadow::kConical}, {"none", Shadow::kNone}};
+  return t;
+}
+
+namespace {
+template <class E>
+std::string_view name_in(const std::vector<ChoiceOption<E>>& options, E value) {
+  for (const auto& o : options)
+    if (o.value == value) return o.name;
+  return "?";  // not reached: every enumerator has a name in its table
+}
+}  // namespace
+
+std::string_view to_string(astro::SunEphemeris e) { return name_in(sun_ephemeris_options(), e); }
+std::string_view to_string(astro::EarthRotationModel m) { return name_in(earth_rotation_options(), m); }
+std::string_view to_string(Shadow s) { return name_in(shadow_options(), s); }
+
+SunTable::SunTable(astro::SunEphemeris model, double t_begin_tt_s, double t_end_tt_s, double step_s)
     : t0_(t_begin_tt_s - 2.0 * step_s), step_(step_s) {
-  const astro::SunEphemeris model = ephemeris == "almanac"            ? astro::SunEphemeris::kAlmanac
-                                    : ephemeris == "montenbruck-gill" ? astro::SunEphemeris::kMontenbruckGill
-                                                                      : astro::SunEphemeris::kErfaEpv00;
   const int n = static_cast<int>(std::ceil((t_end_tt_s - t_begin_tt_s) / step_s)) + 5;
   nodes_.reserve(n);
   for (int i = 0; i < n; ++i) nodes_.push_back(astro::sun_position_gcrf_m(t0_ + i * step_s, model));
@@ -30,8 +58,9 @@ Eigen::Vector3d SunTable::position_gcrf_m(double t_tt_s) const {
   return l0 * nodes_[i] + l1 * nodes_[i + 1] + l2 * nodes_[i + 2] + l3 * nodes_[i + 3];
 }
 
-EarthRotation::EarthRotation(const std::string& model, double t_ref_tt_s, double /*tt_minus_utc_s*/, double t_end_tt_s)
-    : full_(model == "iau2006") {
+EarthRotation::EarthRotation(astro::EarthRotationModel model, double t_ref_tt_s, double /*tt_minus_utc_s*/,
+                             double t_end_tt_s)
+    : full_(model == astro::EarthRotationModel::kIau2006) {
   // One day of padding each side (adaptive steps overshoot the end). A span outside the time
   // scales leaves the table empty: every call then takes the exact path, which reports the
   // epoch as before.

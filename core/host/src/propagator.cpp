@@ -13,6 +13,26 @@
 
 namespace sailforce::host {
 
+std::string_view to_string(RunStatus status) {
+  switch (status) {
+    case RunStatus::kCompleted:
+      return "completed";
+    case RunStatus::kImpact:
+      return "impact";
+    case RunStatus::kMaxSteps:
+      return "max_steps";
+    case RunStatus::kStepUnderflow:
+      return "step_underflow";
+    case RunStatus::kInterrupted:
+      return "interrupted";
+    case RunStatus::kModelError:
+      return "model_error";
+    case RunStatus::kError:
+      return "error";
+  }
+  return "error";
+}
+
 Dynamics::Dynamics(const std::vector<ForceTerm>& forces, const AttitudeLaw& law, const EnvironmentSettings& env,
                    double t0_tt_s, double tt_minus_utc_s, double duration_s)
     : forces_(forces),
@@ -23,7 +43,6 @@ Dynamics::Dynamics(const std::vector<ForceTerm>& forces, const AttitudeLaw& law,
       // Pad the table: adaptive steps overshoot the end by up to one step.
       sun_(env.sun_ephemeris, t0_tt_s - 86400.0, t0_tt_s + duration_s + 86400.0),
       earth_(env.earth_rotation, t0_tt_s, tt_minus_utc_s, t0_tt_s + duration_s),
-      shadow_on_(env.shadow != "none"),
       impact_radius_m_(kEarthRadius_m) {
   for (const auto& f : forces_) needs_ = needs_ | f.instance->needs();
   try {
@@ -64,7 +83,7 @@ EvalContext Dynamics::context(double t_s, const State& x, EvalNeeds needs) const
     ctx.rot_itrf_from_gcrf = earth_.rot_itrf_from_gcrf(ctx.t_tt_s);
   else if (needs_any(needs, EvalNeeds::kEarthPole))
     ctx.rot_itrf_from_gcrf = earth_.pole_frame();
-  if (shadow && shadow_on_) {
+  if (shadow && env_.shadow != Shadow::kNone) {
     const radiation::ShadowSample sh = radiation::conical_shadow_sample(ctx.r_gcrf_m, ctx.r_sun_gcrf_m);
     ctx.sun_fraction = sh.sun_fraction;
     ctx.sunlit = frozen_sunlit_ >= 0 ? frozen_sunlit_ == 1 : sh.sunlit;
@@ -178,7 +197,6 @@ PropagationResult propagate(Dynamics& dyn, const State& x0, const PropagationSet
     ++evals;
     dyn(x, dxdt, t);
   };
-  // An unknown name throws UnknownStepper here, before the run: a setting, not a run status.
   const std::unique_ptr<Stepper> st = make_stepper(s.integrator, {s.abs_tol, s.rel_tol});
 
   const double t_end = s.duration_s;
@@ -210,7 +228,7 @@ PropagationResult propagate(Dynamics& dyn, const State& x0, const PropagationSet
   try {
     if (on_output) on_output(0.0, x0);
     if (radius(x0) < r_min) {
-      res.status = "impact";
+      res.status = RunStatus::kImpact;
       res.message = "initial position is below the minimum altitude";
       res.x_end = x0;
       return res;
@@ -219,12 +237,12 @@ PropagationResult propagate(Dynamics& dyn, const State& x0, const PropagationSet
     bool done = false;
     while (!done) {
       if (stop && stop->load(std::memory_order_relaxed)) {
-        res.status = "interrupted";
+        res.status = RunStatus::kInterrupted;
         res.message = "stopped by request";
         break;
       }
       if (res.steps >= s.max_steps) {
-        res.status = "max_steps";
+        res.status = RunStatus::kMaxSteps;
         res.message = "too many steps (" + std::to_string(s.max_steps) + ") before t = " + std::to_string(t_end) + " s";
         break;
       }
@@ -241,7 +259,7 @@ PropagationResult propagate(Dynamics& dyn, const State& x0, const PropagationSet
           ++res.events;
           t = t_prev;
           x = x_prev;
-          res.status = "impact";
+          res.status = RunStatus::kImpact;
           res.message = impact_message(t);
           if (on_output) on_output(t, x);
           break;
@@ -251,7 +269,7 @@ PropagationResult propagate(Dynamics& dyn, const State& x0, const PropagationSet
         continue;
       }
       if (!stepped) {
-        res.status = "step_underflow";
+        res.status = RunStatus::kStepUnderflow;
         res.message =
             "step size fell below " + std::to_string(s.min_step_s) + " s at t = " + std::to_string(t_prev) + " s";
         t = t_prev;
@@ -315,7 +333,7 @@ PropagationResult propagate(Dynamics& dyn, const State& x0, const PropagationSet
           } catch (const BelowImpactRadius&) {
             st->calc_state(t_event, x);
           }
-          res.status = "impact";
+          res.status = RunStatus::kImpact;
           res.message = impact_message(t);
           if (on_output) on_output(t, x);
           break;
@@ -332,15 +350,15 @@ PropagationResult propagate(Dynamics& dyn, const State& x0, const PropagationSet
   } catch (const BelowImpactRadius&) {
     // Reached below r_min outside a step (an event restart): the last accepted state is the impact.
     ++res.events;
-    res.status = "impact";
+    res.status = RunStatus::kImpact;
     res.message = impact_message(t);
   } catch (const ForceEvaluationError& e) {
-    res.status = "model_error";
+    res.status = RunStatus::kModelError;
     res.message = e.what();
   } catch (const std::exception& e) {
     // Not a model: the environment (time scales, Earth rotation), the attitude law or the
     // output callback. Still a status, never an escape that would lose the partial result.
-    res.status = "error";
+    res.status = RunStatus::kError;
     res.message = std::string(e.what()) + " (after t = " + std::to_string(t) + " s)";
   }
   res.t_end_s = t;

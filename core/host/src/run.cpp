@@ -166,15 +166,15 @@ RunInfo make_run_info(const Scenario& sc, const ComposedModels& models) {
   info.epoch_utc = sc.epoch_utc;
   info.t0_tt_s = sc.t0_tt_s;
   info.duration_requested_s = sc.propagation.duration_s;
-  info.integrator = {sc.propagation.integrator, sc.propagation.rel_tol, sc.propagation.abs_tol,
+  info.integrator = {std::string(to_string(sc.propagation.integrator)), sc.propagation.rel_tol, sc.propagation.abs_tol,
                      sc.propagation.shadow_events, sc.propagation.switch_events};
   info.attitude_law = models.law->name();
   info.optics_preset = radiation::parse_optical_sail(sc.spacecraft()).preset;
   for (const auto& f : models.forces)
     info.plugins.push_back({f.model, f.plugin, f.plugin_version, fs::path(f.file).filename().string(), f.build_id});
-  info.sun_ephemeris = sc.environment.sun_ephemeris;
-  info.earth_rotation = sc.environment.earth_rotation;
-  info.shadow = sc.environment.shadow;
+  info.sun_ephemeris = to_string(sc.environment.sun_ephemeris);
+  info.earth_rotation = to_string(sc.environment.earth_rotation);
+  info.shadow = to_string(sc.environment.shadow);
   return info;
 }
 
@@ -263,7 +263,7 @@ RunResult run_scenario(const Scenario& sc, ComposedModels& models, const fs::pat
     send_dependent_rows();
   }
 
-  res.status = run_status_from(p.status);
+  res.status = p.status;
   res.message = p.message;
   res.t_end_s = p.t_end_s;
   const auto m0 = samples.initial(), m1 = samples.last();

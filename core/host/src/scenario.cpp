@@ -104,8 +104,9 @@ void parse_orbit(Scenario& sc, const ConfigView& orbit) {
     o.raan_from_ltan = true;
     o.raan_rad = astro::ltan_to_raan_rad(o.ltan_h, sc.t0_tt_s);
     // "j2000": the same frame as "gcrf" here (GCRF is treated as J2000 throughout).
-    o.ltan_frame = orbit.choice("ltan_frame", {"gcrf", "j2000", "of-date"}, "gcrf") == "of-date" ? LtanFrame::kOfDate
-                                                                                                 : LtanFrame::kGcrf;
+    o.ltan_frame = orbit.choice(
+        "ltan_frame", {{"gcrf", LtanFrame::kGcrf}, {"j2000", LtanFrame::kGcrf}, {"of-date", LtanFrame::kOfDate}},
+        LtanFrame::kGcrf);
   } else {
     if (orbit.has("ltan_frame"))
       orbit.fail("ltan_frame", "applies to an orbit given by ltan_h only (raan_deg is a GCRF node)");
@@ -150,7 +151,7 @@ void parse_propagation(Scenario& sc, const ConfigView& p) {
                                 " would end after 2100-12-30, outside the UTC years 1960-2100 that the time scales "
                                 "and the Earth rotation cover");
   }
-  s.integrator = stepper_name(p, "integrator", "dp54");
+  s.integrator = p.choice("integrator", integrator_options(), Integrator::kDp54);
   s.rel_tol = p.number_or("rel_tol", 1e-12);
   p.require(s.rel_tol > 0.0 && s.rel_tol < 1.0, "rel_tol", "must be in (0, 1)");
   s.abs_tol = p.number_or("abs_tol", 1e-9);
@@ -172,9 +173,10 @@ void parse_propagation(Scenario& sc, const ConfigView& p) {
 void parse_environment(Scenario& sc, const ConfigView& e) {
   if (!e.valid()) return;
   e.allow_only({"sun_ephemeris", "earth_rotation", "shadow"});
-  sc.environment.sun_ephemeris = e.choice("sun_ephemeris", {"erfa", "almanac", "montenbruck-gill"}, "erfa");
-  sc.environment.earth_rotation = e.choice("earth_rotation", {"gmst", "iau2006"}, "gmst");
-  sc.environment.shadow = e.choice("shadow", {"conical", "none"}, "conical");
+  EnvironmentSettings& env = sc.environment;
+  env.sun_ephemeris = e.choice("sun_ephemeris", sun_ephemeris_options(), astro::SunEphemeris::kErfaEpv00);
+  env.earth_rotation = e.choice("earth_rotation", earth_rotation_options(), astro::EarthRotationModel::kGmst);
+  env.shadow = e.choice("shadow", shadow_options(), Shadow::kConical);
 }
 
 // The scenario name is the default output folder (results/<name>): one path component, so that

@@ -9,33 +9,6 @@
 
 namespace sailforce::host {
 
-std::string_view to_string(RunStatus status) {
-  switch (status) {
-    case RunStatus::kCompleted:
-      return "completed";
-    case RunStatus::kImpact:
-      return "impact";
-    case RunStatus::kMaxSteps:
-      return "max_steps";
-    case RunStatus::kStepUnderflow:
-      return "step_underflow";
-    case RunStatus::kInterrupted:
-      return "interrupted";
-    case RunStatus::kModelError:
-      return "model_error";
-    case RunStatus::kError:
-      return "error";
-  }
-  return "error";
-}
-
-RunStatus run_status_from(std::string_view name) {
-  for (const RunStatus s : {RunStatus::kCompleted, RunStatus::kImpact, RunStatus::kMaxSteps, RunStatus::kStepUnderflow,
-                            RunStatus::kInterrupted, RunStatus::kModelError})
-    if (to_string(s) == name) return s;
-  return RunStatus::kError;
-}
-
 StateReport report_state(const State& x) {
   astro::CartesianState cs{{x[0], x[1], x[2]}, {x[3], x[4], x[5]}};
   const astro::KeplerElements el = astro::cartesian_to_elements(cs, kEarthMu_m3ps2);

@@ -3,22 +3,41 @@
 /// The host's environment for one propagation: Sun position, Earth rotation and shadow, cheap to
 /// evaluate at every right-hand-side call.
 
+#include <sailforce/astro/earth_rotation.hpp>
+#include <sailforce/astro/sun.hpp>
 #include <sailforce/astro/utc_offsets.hpp>
+#include <sailforce/config.hpp>
 
 #include <Eigen/Core>
 
-#include <string>
+#include <string_view>
 #include <vector>
 
 namespace sailforce::host {
 
+/// The host's shadow geometry ([environment] shadow), handed to the models as sun_fraction.
+enum class Shadow {
+  kConical,  ///< "conical": the Earth's conical shadow
+  kNone,     ///< "none": no shadow
+};
+
 /// Environment options ([environment] in a scenario).
 struct EnvironmentSettings {
-  std::string sun_ephemeris =
-      "erfa";  ///< "erfa" (eraEpv00) | "almanac" (Astronomical Almanac series, ~0.01°) | "montenbruck-gill"
-  std::string earth_rotation = "gmst";  ///< "gmst" | "iau2006" (UT1 ≈ UTC, no polar motion)
-  std::string shadow = "conical";       ///< "conical" (Earth's conical shadow) | "none"
+  /// "erfa" (eraEpv00) | "almanac" (Astronomical Almanac series, ~0.01°) | "montenbruck-gill"
+  astro::SunEphemeris sun_ephemeris = astro::SunEphemeris::kErfaEpv00;
+  /// "gmst" | "iau2006" (UT1 ≈ UTC, no polar motion)
+  astro::EarthRotationModel earth_rotation = astro::EarthRotationModel::kGmst;
+  Shadow shadow = Shadow::kConical;
 };
+
+/// The scenario names of each setting, in the order the error messages list them: the one table
+/// both the reader (ConfigView::choice) and the outputs (to_string) use.
+const std::vector<ChoiceOption<astro::SunEphemeris>>& sun_ephemeris_options();
+const std::vector<ChoiceOption<astro::EarthRotationModel>>& earth_rotation_options();
+const std::vector<ChoiceOption<Shadow>>& shadow_options();
+std::string_view to_string(astro::SunEphemeris e);
+std::string_view to_string(astro::EarthRotationModel m);
+std::string_view to_string(Shadow s);
 
 /// Sun position tabulated once per propagation (hourly nodes over the arc, cubic Lagrange
 /// interpolation: < 1e-9 relative error for 1-hour nodes) so that an evaluation costs
@@ -27,7 +46,7 @@ class SunTable {
  public:
   SunTable() = default;
   /// Tabulates over [t_begin_tt_s, t_end_tt_s] (padded by two nodes each side).
-  SunTable(const std::string& ephemeris, double t_begin_tt_s, double t_end_tt_s, double step_s = 3600.0);
+  SunTable(astro::SunEphemeris ephemeris, double t_begin_tt_s, double t_end_tt_s, double step_s = 3600.0);
   /// Earth→Sun vector [m], GCRF.
   Eigen::Vector3d position_gcrf_m(double t_tt_s) const;
 
@@ -43,7 +62,7 @@ class SunTable {
 class EarthRotation {
  public:
   EarthRotation() = default;
-  EarthRotation(const std::string& model, double t_ref_tt_s, double tt_minus_utc_s, double t_end_tt_s);
+  EarthRotation(astro::EarthRotationModel model, double t_ref_tt_s, double tt_minus_utc_s, double t_end_tt_s);
   Eigen::Matrix3d rot_itrf_from_gcrf(double t_tt_s) const;
   /// A matrix whose third row is the spin axis in GCRF, the same at every epoch of the arc (the
   /// third row of rot_itrf_from_gcrf(t), bit for bit: R3(θ) leaves it alone), for models that

@@ -6,17 +6,25 @@
 #include <sailforce/host/attitude.hpp>
 #include <sailforce/host/environment.hpp>
 #include <sailforce/host/registry.hpp>
+#include <sailforce/host/stepper.hpp>
 
 #include <array>
 #include <atomic>
 #include <functional>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace sailforce::host {
 
 using State = std::array<double, 6>;  ///< r [m], v [m/s], GCRF
+
+/// How a run ended (summary.json "status").
+enum class RunStatus { kCompleted, kImpact, kMaxSteps, kStepUnderflow, kInterrupted, kModelError, kError };
+
+/// `completed`, `impact`, `max_steps`, `step_underflow`, `interrupted`, `model_error`, `error`.
+std::string_view to_string(RunStatus status);
 
 /// One force model in use, with where it came from (for messages and outputs).
 struct ForceTerm {
@@ -64,7 +72,7 @@ class Dynamics {
   double shadow_function(double t_s, const State& x) const;
   double switching_function(double t_s, const State& x) const;
   bool law_has_switch() const { return law_.has_switch(); }
-  bool shadow_enabled() const { return shadow_on_; }
+  bool shadow_enabled() const { return env_.shadow != Shadow::kNone; }
 
   /// Mode freezing for event-located integration: -1 = decide from geometry.
   void freeze_sunlit(int sunlit) { frozen_sunlit_ = sunlit; }
@@ -87,7 +95,6 @@ class Dynamics {
   // TT − UTC by leap-second interval over the arc: an epoch outside it is checked against the
   // time scales (an "error" status past 2100 even when no model reads the Earth's rotation).
   astro::TtUtcOffsets utc_offsets_;
-  bool shadow_on_ = true;  // env_.shadow != "none", decided once (not a string compare per call)
   EvalNeeds needs_ = EvalNeeds::kNone;
   int frozen_sunlit_ = -1;
   int frozen_branch_ = 0;
@@ -96,7 +103,7 @@ class Dynamics {
 
 /// Integrator settings ([propagation]).
 struct PropagationSettings {
-  std::string integrator = "dp54";  ///< a name of stepper_methods() (stepper.hpp): dp54, rk8pd, rkf78
+  Integrator integrator = Integrator::kDp54;
   double rel_tol = 1e-12;
   double abs_tol = 1e-9;  ///< SI: m for position, m/s for velocity (1e-12 km = 1e-9 m)
   double duration_s = 86400.0;
@@ -110,10 +117,9 @@ struct PropagationSettings {
 };
 
 struct PropagationResult {
-  /// completed | impact | step_underflow | max_steps | model_error (a model threw or returned
-  /// NaN/Inf: the message names model, plugin, epoch and state) | error (anything else that
-  /// threw during the run, e.g. an epoch outside the time scales) | interrupted
-  std::string status = "completed";
+  /// kModelError: a model threw or returned NaN/Inf (the message names model, plugin, epoch and
+  /// state); kError: anything else that threw during the run, e.g. an epoch outside the time scales.
+  RunStatus status = RunStatus::kCompleted;
   std::string message;
   double t_end_s = 0.0;
   State x_end{};
@@ -127,8 +133,7 @@ using OutputCallback = std::function<void(double t_s, const State& x)>;
 
 /// Integrates from t = 0 to duration. Calls `on_output` at t = 0, every output_step_s (by dense
 /// output / interpolation: steps are never clamped to the output grid) and at the end. Never
-/// throws for numerical trouble or model faults: the status says what ended the run. An unknown
-/// `settings.integrator` throws UnknownStepper before the run starts.
+/// throws for numerical trouble or model faults: the status says what ended the run.
 PropagationResult propagate(Dynamics& dynamics, const State& x0, const PropagationSettings& settings,
                             const OutputCallback& on_output, const std::atomic<bool>* stop = nullptr);
 

@@ -16,14 +16,6 @@
 
 namespace sailforce::host {
 
-/// How a run ended (summary.json "status").
-enum class RunStatus { kCompleted, kImpact, kMaxSteps, kStepUnderflow, kInterrupted, kModelError, kError };
-
-/// `completed`, `impact`, `max_steps`, `step_underflow`, `interrupted`, `model_error`, `error`.
-std::string_view to_string(RunStatus status);
-/// The status named by PropagationResult::status; an unknown name is kError (never silently "completed").
-RunStatus run_status_from(std::string_view name);
-
 /// Osculating elements (GCRF-referenced: i against the GCRF equator) and the radial altitude
 /// |r| − R⊕ of a state, for outputs. The altitude of the headline is a − R⊕, not this one.
 struct StateReport {

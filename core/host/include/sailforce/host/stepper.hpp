@@ -4,19 +4,23 @@
 /// scenario's `[propagation] integrator` name. The methods live in core/host/src/steppers/, one
 /// file each; the table of names is stepper_registry.cpp.
 
+#include <sailforce/config.hpp>
+
 #include <array>
 #include <functional>
 #include <memory>
-#include <stdexcept>
 #include <string>
 #include <string_view>
 #include <vector>
 
-namespace sailforce {
-class ConfigView;
-}
-
 namespace sailforce::host {
+
+/// The shipped integrators ([propagation] integrator), each one entry of stepper_methods().
+enum class Integrator {
+  kDp54,   ///< "dp54": Dormand–Prince 5(4), Boost.Odeint
+  kRk8pd,  ///< "rk8pd": Prince–Dormand 8(9), GSL
+  kRkf78,  ///< "rkf78": Fehlberg 7(8), Boost.Odeint
+};
 
 using StepperState = std::array<double, 6>;  ///< r [m], v [m/s]: the propagator's State
 /// dx/dt = f(x, t). May throw (a model fault, the impact radius): the stepper lets it through
@@ -52,16 +56,11 @@ class Stepper {
   virtual double current_dt() const = 0;
 };
 
-/// An integrator name the table does not hold; the message lists the names and the nearest one.
-class UnknownStepper : public std::invalid_argument {
- public:
-  using std::invalid_argument::invalid_argument;
-};
-
 using StepperFactory = std::unique_ptr<Stepper> (*)(const StepperTolerances&);
 
-/// One entry of the table: the scenario name, a one-line description and the factory.
+/// One entry of the table: the method, its scenario name, a one-line description and the factory.
 struct StepperMethod {
+  Integrator id;
   std::string_view name;
   std::string_view description;
   StepperFactory make;
@@ -69,11 +68,10 @@ struct StepperMethod {
 
 /// Every method, sorted by name.
 const std::vector<StepperMethod>& stepper_methods();
-std::vector<std::string> stepper_names();
-/// The method called `name`; throws UnknownStepper.
-std::unique_ptr<Stepper> make_stepper(std::string_view name, const StepperTolerances& tolerances);
-/// Reads `key` of table `p` (default `fallback`) as a method name: an unknown name is a
-/// ConfigError with the file, line, key, value, the valid names and "did you mean".
-std::string stepper_name(const ConfigView& p, std::string_view key, std::string_view fallback);
+/// The scenario names of the methods, in the table's order (for ConfigView::choice).
+const std::vector<ChoiceOption<Integrator>>& integrator_options();
+/// The scenario name of a method (summary.json, `sailprop run`).
+std::string_view to_string(Integrator method);
+std::unique_ptr<Stepper> make_stepper(Integrator method, const StepperTolerances& tolerances);
 
 }  // namespace sailforce::host
