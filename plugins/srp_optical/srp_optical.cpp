@@ -5,26 +5,18 @@
 namespace sailforce::srp_optical {
 
 SrpSettings parse_srp_settings(const ConfigView& cfg, const ConfigView& spacecraft) {
-  cfg.allow_only({"model", "shadow", "scale_sun_distance"});
+  // The shadow is the scenario's, one setting for every model: a key per model would let two
+  // models of one run see different shadows.
+  if (cfg.has("shadow"))
+    cfg.fail("shadow",
+             "has moved to [environment] shadow, the one shadow setting for every model (\"conical-hard\", the "
+             "default, \"conical\" or \"none\"): set it there and remove it here");
+  cfg.allow_only({"model", "scale_sun_distance"});
   SrpSettings s;
   s.sail = radiation::parse_optical_sail(spacecraft);
   s.a_c_mps2 = radiation::parse_characteristic_acceleration_mps2(spacecraft);
-  const std::string shadow = cfg.choice("shadow", {"conical-hard", "conical", "none"}, "conical-hard");
-  s.shadow = shadow == "conical" ? ShadowUse::kConical : shadow == "none" ? ShadowUse::kNone : ShadowUse::kConicalHard;
   s.scale_sun_distance = cfg.boolean_or("scale_sun_distance", false);
   return s;
-}
-
-double shadow_factor(const SrpSettings& s, const EvalContext& ctx) {
-  switch (s.shadow) {
-    case ShadowUse::kConicalHard:
-      return ctx.sunlit ? 1.0 : 0.0;
-    case ShadowUse::kConical:
-      return ctx.sun_fraction;
-    case ShadowUse::kNone:
-      return 1.0;
-  }
-  return 1.0;
 }
 
 double sun_distance_scale(const SrpSettings& s, const EvalContext& ctx) {
@@ -35,7 +27,7 @@ double sun_distance_scale(const SrpSettings& s, const EvalContext& ctx) {
 
 Eigen::Vector3d srp_acceleration_gcrf_mps2(const SrpSettings& s, const radiation::SailResponse& response,
                                            const EvalContext& ctx) {
-  const double nu = shadow_factor(s, ctx);
+  const double nu = ctx.sun_fraction;
   if (nu == 0.0) return Eigen::Vector3d::Zero();
   return radiation::srp_acceleration_mps2(response, s.a_c_mps2, ctx.n_hat_gcrf(), ctx.s_hat_gcrf, nu,
                                           sun_distance_scale(s, ctx));

@@ -2,6 +2,7 @@
 #include "srp_optical.hpp"
 
 #include <sailforce/plugin.hpp>
+#include <sailforce/radiation/shadow.hpp>
 
 #include <cmath>
 
@@ -19,26 +20,16 @@ class SrpOptical final : public ForceModel {
   Eigen::Vector3d acceleration_gcrf_mps2(const EvalContext& ctx) const override {
     return srp_optical::srp_acceleration_gcrf_mps2(s_, response_, ctx);
   }
-  // The hard shadow reads `sunlit` only, the conical one `sun_fraction` only.
-  EvalNeeds needs() const override {
-    const EvalNeeds base = EvalNeeds::kAttitude | EvalNeeds::kSun;
-    switch (s_.shadow) {
-      case srp_optical::ShadowUse::kConicalHard:
-        return base | EvalNeeds::kSunlit;
-      case srp_optical::ShadowUse::kConical:
-        return base | EvalNeeds::kSunFraction;
-      case srp_optical::ShadowUse::kNone:
-        return base;
-    }
-    return EvalNeeds::kAll;
-  }
+  // ν (whichever shadow the scenario chose) and the sunlight direction, at the sail's attitude.
+  EvalNeeds needs() const override { return EvalNeeds::kAttitude | EvalNeeds::kSun | EvalNeeds::kSunFraction; }
   void diagnostics(const EvalContext& ctx, DiagnosticSink& out) const override {
     const Eigen::Vector3d& s_hat = ctx.s_hat_gcrf;
     const Eigen::Vector3d n_hat = ctx.n_hat_gcrf();
     const Eigen::Vector3d a = acceleration_gcrf_mps2(ctx);
     const double cos_pitch = std::clamp(n_hat.dot(s_hat), -1.0, 1.0);
-    out.scalar("shadow_factor", srp_optical::shadow_factor(s_, ctx));
-    out.scalar("sun_fraction_geometric", ctx.sun_fraction);
+    out.scalar("shadow_factor", ctx.sun_fraction);
+    // The conical geometry itself, whatever the scenario's shadow setting applies.
+    out.scalar("sun_fraction_geometric", radiation::fractional_shadow_factor(ctx.r_gcrf_m, ctx.r_sun_gcrf_m));
     out.scalar("pitch_rad", std::acos(cos_pitch));
     out.scalar("sun_distance_scale", srp_optical::sun_distance_scale(s_, ctx));
     out.scalar("kappa", radiation::kappa(s_.sail));

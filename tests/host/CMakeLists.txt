@@ -37,3 +37,7 @@ sailforce_add_gtest(test_host_outputs SOURCES test_outputs.cpp LIBS sailforce::s
 # The output rows' number text (an internal header of the host's writers) against printf.
 sailforce_add_gtest(test_host_number_text SOURCES test_number_text.cpp)
 target_include_directories(test_host_number_text PRIVATE "${PROJECT_SOURCE_DIR}/core/host/src")
+# [environment] shadow on the real srp.optical through the right-hand side, against disk geometry.
+sailforce_add_gtest(test_host_shadow_setting SOURCES test_shadow_setting.cpp LIBS sailforce::sailforce)
+target_compile_definitions(test_host_shadow_setting PRIVATE SAILFORCE_TEST_PLUGIN_DIR="$<TARGET_FILE_DIR:gravity>")
+add_dependencies(test_host_shadow_setting srp_optical)

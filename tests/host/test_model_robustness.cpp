@@ -147,8 +147,8 @@ std::vector<Eigen::Vector3d> normals(const Eigen::Vector3d& r, const Eigen::Vect
 std::vector<ModelCase> shipped_cases() {
   return {
       {"gravity", "gravity", {}, "acs3", false},
-      {"srp.optical hard shadow", "srp.optical", {}, "acs3", false},
-      {"srp.optical conical", "srp.optical", {{"shadow", "conical"}}, "acs3", false},
+      // ν comes in the context (the geometric fraction here: the hard shadow's 0 and 1 are among its values).
+      {"srp.optical", "srp.optical", {}, "acs3", false},
       {"prp.spherical.optical knocke", "prp.spherical.optical", {}, "acs3", true},
       {"prp.spherical.optical ideal optics", "prp.spherical.optical", {}, "ideal", true},
       {"prp.spherical.optical map-zonal", "prp.spherical.optical", {{"flux", "map-zonal"}}, "acs3", true},

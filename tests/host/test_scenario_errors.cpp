@@ -518,7 +518,12 @@ std::vector<BadInput> bad_inputs(const fs::path& dir) {
       {"unknown shadow model",
        env("shadow = \"cylindrical\"\n"),
        "shadow = \"cylindrical\"",
-       {"\"shadow\" = \"cylindrical\": must be one of: conical, none"}},
+       {"\"shadow\" = \"cylindrical\": must be one of: conical-hard, conical, none"}},
+      {"misspelt shadow model",
+       env("shadow = \"conical-hrad\"\n"),
+       "shadow = \"conical-hrad\"",
+       {"environment: \"shadow\" = \"conical-hrad\": must be one of: conical-hard, conical, none (did you mean "
+        "\"conical-hard\"?)"}},
       {"unknown earth rotation",
        env("earth_rotation = \"iau1980\"\n"),
        "earth_rotation = \"iau1980\"",
@@ -589,13 +594,23 @@ std::vector<BadInput> bad_inputs(const fs::path& dir) {
        "colour = \"silver\"",
        {"spacecraft: \"colour\" = \"silver\": unknown key"},
        true},
+      {"srp shadow key, moved to [environment]",
+       [](Toml& t) {
+         with_ac(t);
+         t.forces += "\n[[forces]]\nmodel = \"srp.optical\"\nshadow = \"conical-hard\"\n";
+       },
+       "shadow = \"conical-hard\"",
+       {"forces[1] (srp.optical): \"shadow\" = \"conical-hard\": has moved to [environment] shadow, the one "
+        "shadow setting for every model (\"conical-hard\", the default, \"conical\" or \"none\"): set it there "
+        "and remove it here"},
+       true},
       {"unknown srp key",
        [](Toml& t) {
          with_ac(t);
-         t.forces += "\n[[forces]]\nmodel = \"srp.optical\"\nshadow = \"soft\"\n";
+         t.forces += "\n[[forces]]\nmodel = \"srp.optical\"\nscale_sun_distnce = true\n";
        },
-       "shadow = \"soft\"",
-       {"forces[1] (srp.optical): \"shadow\" = \"soft\": must be one of: "},
+       "scale_sun_distnce = true",
+       {"forces[1] (srp.optical): \"scale_sun_distnce\" = true: unknown key (did you mean \"scale_sun_distance\"?)"},
        true},
       {"unknown flux model",
        [](Toml& t) {

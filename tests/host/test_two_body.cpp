@@ -129,7 +129,7 @@ class TwoBody : public ::testing::TestWithParam<std::string> {
   Trajectory propagate(const State& x0, double duration_s, double output_step_s, const std::string& integrator,
                        bool shadow_events = false) {
     sailforce::host::EnvironmentSettings env;
-    env.shadow = shadow_events ? sailforce::host::Shadow::kConical : sailforce::host::Shadow::kNone;
+    env.shadow = shadow_events ? sailforce::host::Shadow::kConicalHard : sailforce::host::Shadow::kNone;
 
     sailforce::host::Dynamics dyn(forces_, law_, env, kTt0_s, 69.184, duration_s);
     sailforce::host::PropagationSettings s;

@@ -22,7 +22,7 @@ const std::vector<ChoiceOption<astro::EarthRotationModel>>& earth_rotation_optio
 }
 const std::vector<ChoiceOption<Shadow>>& shadow_options() {
   static const std::vector<ChoiceOption<Shadow>> t = {
-      {"conical", Shadow::kConical}, {"none", Shadow::kNone}};
+      {"conical-hard", Shadow::kConicalHard}, {"conical", Shadow::kConical}, {"none", Shadow::kNone}};
   return t;
 }
 

@@ -85,8 +85,10 @@ EvalContext Dynamics::context(double t_s, const State& x, EvalNeeds needs) const
     ctx.rot_itrf_from_gcrf = earth_.pole_frame();
   if (shadow && env_.shadow != Shadow::kNone) {
     const radiation::ShadowSample sh = radiation::conical_shadow_sample(ctx.r_gcrf_m, ctx.r_sun_gcrf_m);
-    ctx.sun_fraction = sh.sun_fraction;
     ctx.sunlit = frozen_sunlit_ >= 0 ? frozen_sunlit_ == 1 : sh.sunlit;
+    // The one shadow factor the models apply: the hard shadow follows `sunlit` (held per segment
+    // with shadow events), the conical one the visible fraction of the disk.
+    ctx.sun_fraction = env_.shadow == Shadow::kConicalHard ? (ctx.sunlit ? 1.0 : 0.0) : sh.sun_fraction;
   }
   if (attitude) {
     AttitudeInput in;

@@ -176,7 +176,7 @@ void parse_environment(Scenario& sc, const ConfigView& e) {
   EnvironmentSettings& env = sc.environment;
   env.sun_ephemeris = e.choice("sun_ephemeris", sun_ephemeris_options(), astro::SunEphemeris::kErfaEpv00);
   env.earth_rotation = e.choice("earth_rotation", earth_rotation_options(), astro::EarthRotationModel::kGmst);
-  env.shadow = e.choice("shadow", shadow_options(), Shadow::kConical);
+  env.shadow = e.choice("shadow", shadow_options(), Shadow::kConicalHard);
 }
 
 // The scenario name is the default output folder (results/<name>): one path component, so that

@@ -15,10 +15,12 @@
 
 namespace sailforce::host {
 
-/// The host's shadow geometry ([environment] shadow), handed to the models as sun_fraction.
+/// The shadow factor ν every model reads from EvalContext::sun_fraction ([environment] shadow):
+/// the one setting for the Earth's shadow, applied by whichever models scale with sunlight.
 enum class Shadow {
-  kConical,  ///< "conical": the Earth's conical shadow
-  kNone,     ///< "none": no shadow
+  kConicalHard,  ///< "conical-hard": ν = 1 outside the penumbra cone, 0 inside (the paper's; default)
+  kConical,      ///< "conical": ν = the visible fraction of the solar disk (fractional penumbra)
+  kNone,         ///< "none": ν = 1 always, no shadow
 };
 
 /// Environment options ([environment] in a scenario).
@@ -27,7 +29,7 @@ struct EnvironmentSettings {
   astro::SunEphemeris sun_ephemeris = astro::SunEphemeris::kErfaEpv00;
   /// "gmst" | "iau2006" (UT1 ≈ UTC, no polar motion)
   astro::EarthRotationModel earth_rotation = astro::EarthRotationModel::kGmst;
-  Shadow shadow = Shadow::kConical;
+  Shadow shadow = Shadow::kConicalHard;
 };
 
 /// The scenario names of each setting, in the order the error messages list them: the one table
