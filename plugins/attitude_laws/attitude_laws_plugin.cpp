@@ -92,8 +92,8 @@ class FixedPitch final : public AttitudeLaw {
 /// closed form of the ideal sail.
 class LocallyOptimal : public AttitudeLaw {
  public:
-  LocallyOptimal(const ConfigView& cfg, const ConfigView& spacecraft, std::initializer_list<std::string_view> extra)
-      : optimizer_(radiation::parse_optical_sail(spacecraft)) {
+  LocallyOptimal(const ConfigView& cfg, const Spacecraft& craft, std::initializer_list<std::string_view> extra)
+      : optimizer_(craft.optics) {
     std::vector<std::string> keys = {"law", "optimizer"};
     for (auto k : extra) keys.emplace_back(k);
     cfg.allow_only(keys);
@@ -115,7 +115,7 @@ class LocallyOptimal : public AttitudeLaw {
 /// Maximise dE/dt: q̂ = v̂.
 class OrbitRaising final : public LocallyOptimal {
  public:
-  OrbitRaising(const ConfigView& cfg, const LawContext& ctx) : LocallyOptimal(cfg, ctx.spacecraft, {}) {}
+  OrbitRaising(const ConfigView& cfg, const LawContext& ctx) : LocallyOptimal(cfg, ctx.craft, {}) {}
   Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const override {
     return steer(steering::orbit_raising_target(in.r_gcrf_m, in.v_gcrf_mps), in);
   }
@@ -125,7 +125,7 @@ class OrbitRaising final : public LocallyOptimal {
 /// Maximise |di/dt|: q̂ = ±sign(cos u) ĥ; switches at cos u = 0 (an event when switch_events).
 class InclinationChange final : public LocallyOptimal {
  public:
-  InclinationChange(const ConfigView& cfg, const LawContext& ctx) : LocallyOptimal(cfg, ctx.spacecraft, {"direction"}) {
+  InclinationChange(const ConfigView& cfg, const LawContext& ctx) : LocallyOptimal(cfg, ctx.craft, {"direction"}) {
     increase_ = cfg.choice("direction", {"increase", "decrease"}, "increase") == "increase";
   }
   Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const override {

@@ -25,7 +25,8 @@ Eigen::Vector3d flat_plate_drag_mps2(double density_kg_m3, double drag_coefficie
   return -0.5 * density_kg_m3 * drag_coefficient * area_p / mass_kg * v_rel_mps.norm() * v_rel_mps;
 }
 
-DragSettings parse_drag_settings(const ConfigView& cfg, const ConfigView& spacecraft) {
+DragSettings parse_drag_settings(const ConfigView& cfg, const PluginContext& ctx) {
+  const ConfigView& spacecraft = ctx.spacecraft;
   cfg.allow_only(
       {"model", "atmosphere", "solar_activity", "harris_priester_exponent", "density_kg_m3", "rotating_atmosphere"});
   DragSettings s;
@@ -62,19 +63,22 @@ DragSettings parse_drag_settings(const ConfigView& cfg, const ConfigView& spacec
   s.drag_coefficient = spacecraft.number_or("drag_coefficient", 2.2);
   spacecraft.require(s.drag_coefficient > 0.0 && s.drag_coefficient <= 10.0, "drag_coefficient",
                      "must be in (0, 10] (dimensionless; 2.2 is the usual flat-plate value)");
-  if (!spacecraft.has("mass_kg"))
+  // Mass and sail area as the host parsed them (each > 0 when given); drag_area_m2 is drag's own.
+  if (!ctx.craft.mass_kg)
     spacecraft.fail("mass_kg",
                     "missing: the drag model needs the spacecraft mass [kg]; give mass_kg and "
                     "sail_area_m2 (they also define a_c) instead of characteristic_acceleration_mm_s2");
-  s.mass_kg = spacecraft.number("mass_kg");
-  spacecraft.require(s.mass_kg > 0.0, "mass_kg", "must be > 0");
-  const char* area_key = spacecraft.has("drag_area_m2") ? "drag_area_m2" : "sail_area_m2";
-  if (!spacecraft.has(area_key))
+  s.mass_kg = *ctx.craft.mass_kg;
+  if (spacecraft.has("drag_area_m2")) {
+    s.area_m2 = spacecraft.number("drag_area_m2");
+    spacecraft.require(s.area_m2 > 0.0, "drag_area_m2", "must be > 0");
+  } else if (ctx.craft.sail_area_m2) {
+    s.area_m2 = *ctx.craft.sail_area_m2;
+  } else {
     spacecraft.fail("sail_area_m2",
                     "missing: the drag model needs the sail area [m^2] (sail_area_m2, or "
                     "drag_area_m2 for drag alone)");
-  s.area_m2 = spacecraft.number(area_key);
-  spacecraft.require(s.area_m2 > 0.0, area_key, "must be > 0");
+  }
   return s;
 }
 

@@ -12,6 +12,7 @@
 
 #include <sailforce/config.hpp>
 #include <sailforce/eval_context.hpp>
+#include <sailforce/plugin_context.hpp>
 
 #include <Eigen/Core>
 
@@ -46,7 +47,8 @@ struct DragSettings {
 };
 
 /// Reads and checks the settings; ConfigError names file:line, key, value and rule.
-DragSettings parse_drag_settings(const ConfigView& cfg, const ConfigView& spacecraft);
+/// Mass and sail area from ctx.craft; drag_coefficient and drag_area_m2 from ctx.spacecraft.
+DragSettings parse_drag_settings(const ConfigView& cfg, const PluginContext& ctx);
 
 /// What the model evaluates at one state (shared by the acceleration and the diagnostics).
 struct DragState {

@@ -21,7 +21,7 @@ const char* atmosphere_name(sailforce::drag::Atmosphere a) {
 class Drag final : public sailforce::ForceModel {
  public:
   Drag(const sailforce::ConfigView& cfg, const sailforce::PluginContext& ctx)
-      : s_(sailforce::drag::parse_drag_settings(cfg, ctx.spacecraft)) {
+      : s_(sailforce::drag::parse_drag_settings(cfg, ctx)) {
     if (ctx.logger)
       ctx.logger->debug("drag: {} atmosphere, C_D = {}, A = {} m^2, m = {} kg, {}", atmosphere_name(s_.atmosphere),
                         s_.drag_coefficient, s_.area_m2, s_.mass_kg,

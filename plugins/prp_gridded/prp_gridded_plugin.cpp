@@ -27,7 +27,7 @@
 //   infrared                  bool, emitted long-wave part on/off, default true.
 //   scale_sun_distance        bool, E_sun = S_sun (1 AU/d)² instead of S_sun = 1367 W/m² (the
 //                             paper's constant, as the spherical models), default false.
-// Sail optics and a_c come from [spacecraft] (the same parsers as every radiation model).
+// Sail optics and a_c are the host's typed spacecraft's (ctx.craft), as for every radiation model.
 #include <sailforce/earth/gridded_prp.hpp>
 #include <sailforce/earth/maps.hpp>
 #include <sailforce/plugin.hpp>
@@ -55,8 +55,8 @@ Settings parse(const ConfigView& cfg, const PluginContext& ctx) {
   cfg.allow_only({"model", "olr_map", "albedo_map", "map_spatial_interpolation", "map_time_interpolation", "quadrature",
                   "n_beta", "n_psi", "albedo", "infrared", "scale_sun_distance"});
   Settings s;
-  s.sail = radiation::parse_optical_sail(ctx.spacecraft);
-  s.a_c_mps2 = radiation::parse_characteristic_acceleration_mps2(ctx.spacecraft);
+  s.sail = ctx.craft.optics;
+  s.a_c_mps2 = radiation::characteristic_acceleration_mps2(ctx.craft, ctx.spacecraft);
   // "cell" and "nearest" are one Earth (the value of the cell containing the point).
   s.space = cfg.choice("map_spatial_interpolation",
                        {{"bilinear", earth::SpatialInterpolation::kBilinear},

@@ -9,8 +9,8 @@ SphericalPrpSettings parse_spherical_prp_settings(const ConfigView& cfg, const P
   keys.emplace_back("model");
   cfg.allow_only(keys);
   SphericalPrpSettings s;
-  s.sail = radiation::parse_optical_sail(ctx.spacecraft);
-  s.a_c_mps2 = radiation::parse_characteristic_acceleration_mps2(ctx.spacecraft);
+  s.sail = ctx.craft.optics;
+  s.a_c_mps2 = radiation::characteristic_acceleration_mps2(ctx.craft, ctx.spacecraft);
   s.flux = parse_flux_model(cfg, ctx);
   return s;
 }

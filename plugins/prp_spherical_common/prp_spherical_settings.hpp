@@ -13,12 +13,12 @@
 namespace sailforce::prp_spherical {
 
 struct SphericalPrpSettings {
-  radiation::OpticalSail sail;  ///< from [spacecraft]
-  double a_c_mps2 = 4.5e-5;     ///< from [spacecraft]
+  radiation::OpticalSail sail;  ///< the typed spacecraft's (ctx.craft)
+  double a_c_mps2 = 4.5e-5;     ///< the typed spacecraft's (ctx.craft)
   earth::FluxModel flux;        ///< from the [[forces]] table
 };
 
-/// Reads [spacecraft] optics and a_c, and the flux keys; rejects any other key of the table.
+/// Takes optics and a_c from ctx.craft and reads the flux keys; rejects any other key of the table.
 SphericalPrpSettings parse_spherical_prp_settings(const ConfigView& cfg, const PluginContext& ctx);
 
 /// The planetary flux S at the evaluation context (albedo and infrared parts) [W/m²].

@@ -5,6 +5,7 @@
 
 #include <sailforce/config.hpp>
 #include <sailforce/eval_context.hpp>
+#include <sailforce/plugin_context.hpp>
 #include <sailforce/radiation/flat_plate.hpp>
 #include <sailforce/radiation/optics.hpp>
 
@@ -18,9 +19,9 @@ struct SrpSettings {
   bool scale_sun_distance = false;  ///< multiply by (1 AU / d)² (off in the paper)
 };
 
-/// Keys of the [[forces]] table: scale_sun_distance (bool). Optics and a_c come from
-/// [spacecraft]. The former `shadow` key is refused, naming [environment] shadow.
-SrpSettings parse_srp_settings(const ConfigView& cfg, const ConfigView& spacecraft);
+/// Keys of the [[forces]] table: scale_sun_distance (bool). Optics and a_c come from the typed
+/// spacecraft (ctx.craft). The former `shadow` key is refused, naming [environment] shadow.
+SrpSettings parse_srp_settings(const ConfigView& cfg, const PluginContext& ctx);
 
 /// (1 AU / d)² for the Sun–sail distance d, or 1 when scaling is off.
 double sun_distance_scale(const SrpSettings& s, const EvalContext& ctx);

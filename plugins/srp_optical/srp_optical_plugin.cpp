@@ -12,7 +12,7 @@ using namespace sailforce;
 class SrpOptical final : public ForceModel {
  public:
   SrpOptical(const ConfigView& cfg, const PluginContext& ctx)
-      : s_(srp_optical::parse_srp_settings(cfg, ctx.spacecraft)), response_(radiation::sail_response(s_.sail)) {
+      : s_(srp_optical::parse_srp_settings(cfg, ctx)), response_(radiation::sail_response(s_.sail)) {
     if (ctx.logger)
       ctx.logger->debug("srp.optical: optics {}, a_c = {} m/s^2, kappa = {}", s_.sail.preset, s_.a_c_mps2,
                         radiation::kappa(s_.sail));

@@ -26,6 +26,8 @@ bad_plugin(test_unresolved unresolved.cpp)
 bad_plugin(test_fault fault_models.cpp)
 # Loads fine; test.along_track returns a constant acceleration along v (dependent variables).
 bad_plugin(test_along_track along_track.cpp)
+# Loads fine; test.spacecraft_probe reports the typed spacecraft and a [spacecraft] key of its own.
+bad_plugin(test_spacecraft_probe spacecraft_probe.cpp)
 # Built for plugin ABI 1 (its descriptor and alias): refused by name, with what to do.
 bad_plugin(test_abi1 abi1_plugin.cpp)
 # Attitude laws only (test.cone, test.sun); the second claims test.cone again from the same folder.
@@ -35,5 +37,5 @@ bad_plugin(test_zz_law_clash laws_only.cpp LAW_CLASH)
 file(WRITE "${BAD_PLUGIN_DIR}/libsailforce_force_junk.so" "this is not an ELF file\n")
 
 add_custom_target(bad_plugins DEPENDS test_counter test_bad_abi test_bad_size test_bad_build_id test_bad_name
-  test_old_alias test_throwing test_zz_duplicate test_no_entry test_unresolved test_fault test_along_track test_abi1
-  test_laws test_zz_law_clash)
+  test_old_alias test_throwing test_zz_duplicate test_no_entry test_unresolved test_fault test_along_track
+  test_spacecraft_probe test_abi1 test_laws test_zz_law_clash)

@@ -2,6 +2,7 @@
 // a = −½ ρ C_D (A |n̂·v̂_rel|/m) |v_rel| v_rel evaluated here by hand at chosen states: face-on,
 // edge-on, 45°, the co-rotation of the atmosphere, and its diagnostics.
 #include <sailforce/host/registry.hpp>
+#include <sailforce/radiation/optics.hpp>
 
 #include <gtest/gtest.h>
 #include <Eigen/Geometry>
@@ -59,6 +60,8 @@ class DragAcceleration : public ::testing::Test {
     sailforce::PluginContext ctx;
     ctx.model_name = "drag";
     ctx.spacecraft = ConfigView(&sc, "spacecraft");
+    ctx.craft = sailforce::radiation::parse_spacecraft(ctx.spacecraft);
+    ctx.craft = sailforce::radiation::parse_spacecraft(ctx.spacecraft);  // as the host does
     return registry_->create("drag", ConfigView(&cfg, "forces[0] (drag)"), ctx);
   }
 
@@ -148,6 +151,7 @@ TEST_F(DragAcceleration, DegenerateStatesGiveFiniteAccelerations) {
   sc.set("sail_area_m2", ConfigNode::number(kArea));
   sailforce::PluginContext ctx;
   ctx.spacecraft = ConfigView(&sc, "spacecraft");
+  ctx.craft = sailforce::radiation::parse_spacecraft(ctx.spacecraft);
   for (const char* atm : {"harris-priester", "exponential"}) {
     cfg.set("atmosphere", ConfigNode::string(atm));
     const auto m = registry_->create("drag", ConfigView(&cfg, "forces[0] (drag)"), ctx);

@@ -12,6 +12,7 @@
 #include <sailforce/host/attitude.hpp>
 #include <sailforce/host/propagator.hpp>
 #include <sailforce/host/registry.hpp>
+#include <sailforce/radiation/optics.hpp>
 
 #include <gtest/gtest.h>
 
@@ -105,6 +106,7 @@ class DragDecay : public ::testing::Test {
     for (auto* cfg : {&grav, &drag}) {
       sailforce::PluginContext ctx;
       ctx.spacecraft = ConfigView(&sc, "spacecraft");
+      ctx.craft = sailforce::radiation::parse_spacecraft(ctx.spacecraft);  // as the host does
       sailforce::host::ForceTerm t;
       t.model = cfg->find("model")->as_string();
       ctx.model_name = t.model;

@@ -7,7 +7,6 @@
 #include <sailforce/host/registry.hpp>
 #include <sailforce/host/scenario.hpp>
 #include <sailforce/host/toml_reader.hpp>
-#include <sailforce/radiation/optics.hpp>
 
 #include <cmath>
 #include <cstddef>
@@ -27,9 +26,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     static const bool loaded = laws.load_file(SAILFORCE_ATTITUDE_LAWS_PLUGIN).ok();
     if (!loaded) __builtin_trap();
     const auto law = sailforce::host::create_attitude_law(sc, laws, nullptr, {});
-    (void)sailforce::radiation::parse_optical_sail(sc.spacecraft());
-    if (sc.spacecraft().has("characteristic_acceleration_mm_s2") || sc.spacecraft().has("mass_kg"))
-      (void)sailforce::radiation::parse_characteristic_acceleration_mps2(sc.spacecraft());
+    // The typed spacecraft was parsed with the scenario: a loaded a_c is a usable one.
+    if (sc.craft.characteristic_acceleration_mps2 && !(*sc.craft.characteristic_acceleration_mps2 > 0.0))
+      __builtin_trap();
   } catch (const sailforce::ConfigError&) {
     // the documented outcome for bad input
   }

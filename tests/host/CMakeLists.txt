@@ -41,3 +41,8 @@ target_include_directories(test_host_number_text PRIVATE "${PROJECT_SOURCE_DIR}/
 sailforce_add_gtest(test_host_shadow_setting SOURCES test_shadow_setting.cpp LIBS sailforce::sailforce)
 target_compile_definitions(test_host_shadow_setting PRIVATE SAILFORCE_TEST_PLUGIN_DIR="$<TARGET_FILE_DIR:gravity>")
 add_dependencies(test_host_shadow_setting srp_optical)
+# The typed [spacecraft] reaching an out-of-tree-style plugin (tests/bad_plugins' probe) and its own key.
+sailforce_add_gtest(test_host_typed_spacecraft SOURCES test_typed_spacecraft.cpp LIBS sailforce::sailforce)
+target_compile_definitions(test_host_typed_spacecraft PRIVATE SAILFORCE_TEST_PLUGIN_DIR="$<TARGET_FILE_DIR:gravity>"
+  SAILFORCE_PROBE_PLUGIN="$<TARGET_FILE:test_spacecraft_probe>")
+add_dependencies(test_host_typed_spacecraft gravity attitude_laws srp_optical test_spacecraft_probe)

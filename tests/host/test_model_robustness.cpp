@@ -8,6 +8,7 @@
 #include <sailforce/astro/earth_rotation.hpp>
 #include <sailforce/constants.hpp>
 #include <sailforce/host/registry.hpp>
+#include <sailforce/radiation/optics.hpp>
 #include <sailforce/radiation/shadow.hpp>
 
 #include <gtest/gtest.h>
@@ -75,6 +76,7 @@ std::unique_ptr<Built> build(const ModelCase& c) {
   b->spacecraft.set("characteristic_acceleration_mm_s2", ConfigNode::number(0.045));
   PluginContext ctx;
   ctx.spacecraft = ConfigView(&b->spacecraft, "spacecraft");
+  ctx.craft = radiation::parse_spacecraft(ctx.spacecraft);  // as the host does
   ctx.model_name = c.model;
   ctx.data_dirs = {fs::path(SAILFORCE_SOURCE_DIR) / "share"};
   b->model = registry().create(c.model, ConfigView(&b->cfg, "forces[0] (" + c.model + ")"), ctx);

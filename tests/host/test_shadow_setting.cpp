@@ -8,6 +8,7 @@
 #include <sailforce/host/registry.hpp>
 #include <sailforce/host/scenario.hpp>
 #include <sailforce/host/toml_reader.hpp>
+#include <sailforce/radiation/optics.hpp>
 
 #include <gtest/gtest.h>
 
@@ -78,6 +79,7 @@ class ShadowSetting : public ::testing::Test {
     cfg_.set("model", ConfigNode::string("srp.optical"));
     PluginContext ctx;
     ctx.spacecraft = ConfigView(&spacecraft_, "spacecraft");
+    ctx.craft = radiation::parse_spacecraft(ctx.spacecraft);  // as the host does
     host::ForceTerm term;
     term.model = term.plugin = "srp.optical";
     term.instance = registry_->create("srp.optical", ConfigView(&cfg_, "forces[0] (srp.optical)"), ctx);

@@ -66,6 +66,7 @@ class PrpGriddedPlugin : public ::testing::Test {
     ctx.data_dirs = {fs::path(SAILFORCE_SOURCE_DIR) / "share"};
     ctx.scenario_dir = dir_;
     ctx.spacecraft = ConfigView(&spacecraft_, "spacecraft");
+    ctx.craft = sailforce::radiation::parse_spacecraft(ctx.spacecraft);  // as the host does
     return ctx;
   }
   static ConfigNode table() {

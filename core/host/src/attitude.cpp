@@ -9,6 +9,7 @@ PluginContext plugin_context_for(const Scenario& sc, const std::string& name,
   PluginContext ctx;
   ctx.logger = log ? log->clone(name) : nullptr;
   ctx.data_dirs = data_dirs;
+  ctx.craft = sc.craft;
   ctx.spacecraft = sc.spacecraft();
   ctx.model_name = name;
   ctx.scenario_dir = sc.file.parent_path();

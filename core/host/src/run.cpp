@@ -11,7 +11,6 @@
 #include <sailforce/config_key_recorder.hpp>
 #include <sailforce/constants.hpp>
 #include <sailforce/radiation/eclipse_events.hpp>
-#include <sailforce/radiation/optics.hpp>
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -169,7 +168,7 @@ RunInfo make_run_info(const Scenario& sc, const ComposedModels& models) {
   info.integrator = {std::string(to_string(sc.propagation.integrator)), sc.propagation.rel_tol, sc.propagation.abs_tol,
                      sc.propagation.shadow_events, sc.propagation.switch_events};
   info.attitude_law = models.law->name();
-  info.optics_preset = radiation::parse_optical_sail(sc.spacecraft()).preset;
+  info.optics_preset = sc.craft.optics.preset;
   for (const auto& f : models.forces)
     info.plugins.push_back({f.model, f.plugin, f.plugin_version, fs::path(f.file).filename().string(), f.build_id});
   info.sun_ephemeris = to_string(sc.environment.sun_ephemeris);

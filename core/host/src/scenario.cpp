@@ -7,6 +7,7 @@
 #include <sailforce/host/stepper.hpp>
 #include <sailforce/host/toml_reader.hpp>
 #include <sailforce/io/names.hpp>
+#include <sailforce/radiation/optics.hpp>
 
 #include <fmt/format.h>
 
@@ -316,6 +317,7 @@ Scenario scenario_from_tree(ConfigNode root, const std::filesystem::path& file) 
   parse_orbit(sc, top.child("orbit"));
   if (!top.has("spacecraft")) top.fail("spacecraft", "missing table [spacecraft]");
   parse_object_name(sc, top.child("spacecraft"));
+  sc.craft = radiation::parse_spacecraft(top.child("spacecraft"));
   if (!top.has("attitude")) top.fail("attitude", "missing table [attitude] with law = \"...\"");
   (void)top.child("attitude");
   const ConfigNode* forces = sc.root.find("forces");

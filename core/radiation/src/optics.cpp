@@ -3,6 +3,7 @@
 #include <sailforce/constants.hpp>
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 namespace sailforce::radiation {
@@ -78,23 +79,35 @@ OpticalSail parse_optical_sail(const ConfigView& spacecraft) {
   return sail;
 }
 
-double parse_characteristic_acceleration_mps2(const ConfigView& spacecraft) {
-  if (spacecraft.has("characteristic_acceleration_mm_s2")) {
-    const double ac = spacecraft.number("characteristic_acceleration_mm_s2");
-    spacecraft.require(ac > 0.0, "characteristic_acceleration_mm_s2", "must be > 0");
-    spacecraft.require(!spacecraft.has("mass_kg") && !spacecraft.has("sail_area_m2"),
-                       "characteristic_acceleration_mm_s2",
+Spacecraft parse_spacecraft(const ConfigView& spacecraft) {
+  Spacecraft craft;
+  craft.optics = parse_optical_sail(spacecraft);
+  const auto positive = [&](const char* key) -> std::optional<double> {
+    if (!spacecraft.has(key)) return std::nullopt;
+    const double v = spacecraft.number(key);
+    spacecraft.require(v > 0.0, key, "must be > 0");
+    return v;
+  };
+  const std::optional<double> ac_mm = positive("characteristic_acceleration_mm_s2");
+  craft.mass_kg = positive("mass_kg");
+  craft.sail_area_m2 = positive("sail_area_m2");
+  if (ac_mm) {
+    spacecraft.require(!craft.mass_kg && !craft.sail_area_m2, "characteristic_acceleration_mm_s2",
                        "give either characteristic_acceleration_mm_s2 or mass_kg and sail_area_m2, not both");
-    return ac * 1e-3;
-  }
-  if (spacecraft.has("mass_kg") || spacecraft.has("sail_area_m2")) {
-    const double m = spacecraft.number("mass_kg");
-    const double area = spacecraft.number("sail_area_m2");
-    spacecraft.require(m > 0.0, "mass_kg", "must be > 0");
-    spacecraft.require(area > 0.0, "sail_area_m2", "must be > 0");
+    craft.characteristic_acceleration_mps2 = *ac_mm * 1e-3;
+  } else if (craft.mass_kg && craft.sail_area_m2) {
     // Eq. 6: a_c = 2 S_sun / (c σ), σ = m / A.
-    return 2.0 * kSolarFlux1Au_wpm2 * area / (kSpeedOfLight_mps * m);
+    craft.characteristic_acceleration_mps2 =
+        2.0 * kSolarFlux1Au_wpm2 * *craft.sail_area_m2 / (kSpeedOfLight_mps * *craft.mass_kg);
   }
+  return craft;
+}
+
+double characteristic_acceleration_mps2(const Spacecraft& craft, const ConfigView& spacecraft) {
+  if (craft.characteristic_acceleration_mps2) return *craft.characteristic_acceleration_mps2;
+  // Half of the mass-and-area form names the other half; nothing names the shorter form.
+  if (craft.mass_kg) spacecraft.fail("sail_area_m2", "missing (required key)");
+  if (craft.sail_area_m2) spacecraft.fail("mass_kg", "missing (required key)");
   spacecraft.fail("characteristic_acceleration_mm_s2",
                   "missing: give characteristic_acceleration_mm_s2, or mass_kg and sail_area_m2");
 }

@@ -57,7 +57,7 @@ Eigen::Vector3d flat_plate_drag_mps2(double density_kgpm3, double cd, double are
   return -0.5 * density_kgpm3 * cd * projected_area_m2 * speed / mass_kg * v_rel_mps;
 }
 
-Settings parse_settings(const sailforce::ConfigView& cfg, const sailforce::ConfigView& spacecraft) {
+Settings parse_settings(const sailforce::ConfigView& cfg, const sailforce::PluginContext& ctx) {
   cfg.allow_only({"model", "cd", "density_scale", "rotating_atmosphere", "altitude"});
   Settings s;
   s.cd = cfg.number_or("cd", 2.2);
@@ -67,22 +67,21 @@ Settings parse_settings(const sailforce::ConfigView& cfg, const sailforce::Confi
   s.rotating_atmosphere = cfg.boolean_or("rotating_atmosphere", true);
   s.ellipsoidal = cfg.choice("altitude", {"ellipsoidal", "spherical"}, "ellipsoidal") == "ellipsoidal";
 
-  // Mass and area come from the scenario's [spacecraft] table. A spacecraft described by its
-  // characteristic acceleration alone has neither: say what to write instead.
+  // Mass and area as the host parsed them from [spacecraft] (each > 0 when given). A spacecraft
+  // described by its characteristic acceleration alone has neither: say what to write instead,
+  // through the table as written (the message then names its file and line).
   const char* hint =
       "missing: drag.exponential needs mass_kg and sail_area_m2 in [spacecraft] "
       "(instead of characteristic_acceleration_mm_s2)";
-  if (!spacecraft.has("mass_kg")) spacecraft.fail("mass_kg", hint);
-  if (!spacecraft.has("sail_area_m2")) spacecraft.fail("sail_area_m2", hint);
-  s.mass_kg = spacecraft.number("mass_kg");
-  spacecraft.require(s.mass_kg > 0.0, "mass_kg", "must be > 0");
-  s.area_m2 = spacecraft.number("sail_area_m2");
-  spacecraft.require(s.area_m2 > 0.0, "sail_area_m2", "must be > 0");
+  if (!ctx.craft.mass_kg) ctx.spacecraft.fail("mass_kg", hint);
+  if (!ctx.craft.sail_area_m2) ctx.spacecraft.fail("sail_area_m2", hint);
+  s.mass_kg = *ctx.craft.mass_kg;
+  s.area_m2 = *ctx.craft.sail_area_m2;
   return s;
 }
 
 ExponentialDrag::ExponentialDrag(const sailforce::ConfigView& cfg, const sailforce::PluginContext& ctx)
-    : s_(parse_settings(cfg, ctx.spacecraft)) {
+    : s_(parse_settings(cfg, ctx)) {
   // The logger is the host's (shared sinks and level); the PluginContext itself is not kept.
   if (ctx.logger)
     ctx.logger->debug("C_D = {}, A = {} m^2, m = {} kg, density scale {}, {} atmosphere, {} altitude", s_.cd,

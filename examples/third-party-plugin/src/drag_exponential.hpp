@@ -71,7 +71,8 @@ struct Settings {
 };
 
 /// Reads and checks the settings; throws sailforce::ConfigError (via cfg.fail) naming the key.
-Settings parse_settings(const sailforce::ConfigView& cfg, const sailforce::ConfigView& spacecraft);
+/// Mass and area are the host's typed spacecraft's (ctx.craft).
+Settings parse_settings(const sailforce::ConfigView& cfg, const sailforce::PluginContext& ctx);
 
 /// The force model the plugin exports.
 class ExponentialDrag final : public sailforce::ForceModel {

@@ -29,6 +29,9 @@ struct Tables {
   ExponentialDrag make() const {
     sailforce::PluginContext ctx;
     ctx.spacecraft = ConfigView(&spacecraft, "spacecraft");
+    // What the host parses from [spacecraft] before it creates a model: here the keys the model reads.
+    if (const ConfigNode* m = spacecraft.find("mass_kg")) ctx.craft.mass_kg = m->as_number();
+    if (const ConfigNode* a = spacecraft.find("sail_area_m2")) ctx.craft.sail_area_m2 = a->as_number();
     ctx.model_name = "drag.exponential";
     return ExponentialDrag(ConfigView(&forces, "forces[1] (drag.exponential)"), ctx);
   }

@@ -4,6 +4,7 @@
 
 #include <sailforce/force_api_export.h>
 #include <sailforce/config.hpp>
+#include <sailforce/spacecraft.hpp>
 
 #include <spdlog/logger.h>
 
@@ -23,8 +24,11 @@ struct SAILFORCE_FORCE_API PluginContext {
   std::shared_ptr<spdlog::logger> logger;
   /// Data directories, searched in order by resolve_data().
   std::vector<std::filesystem::path> data_dirs;
-  /// The scenario's [spacecraft] table: sail optics and characteristic acceleration, shared by
-  /// all radiation models.
+  /// The scenario's [spacecraft] table as the host parsed and checked it: mass, sail area, a_c
+  /// and optics. Read these here, never from `spacecraft` (one parser for every model and law).
+  Spacecraft craft;
+  /// The same table as written, for a plugin's own keys (`drag_coefficient`): a key a composed
+  /// model or law looks up here is accepted in the scenario, any other is refused.
   ConfigView spacecraft;
   /// The model name being created (`prp.gridded`).
   std::string model_name;

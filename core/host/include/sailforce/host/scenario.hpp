@@ -5,6 +5,7 @@
 #include <sailforce/config.hpp>
 #include <sailforce/host/environment.hpp>
 #include <sailforce/host/propagator.hpp>
+#include <sailforce/spacecraft.hpp>
 
 #include <filesystem>
 #include <optional>
@@ -40,6 +41,7 @@ struct Scenario {
   double t0_tt_s = 0.0;     ///< TT seconds since J2000
   double tt_minus_utc_s = 0.0;
   InitialOrbit orbit;
+  Spacecraft craft;  ///< [spacecraft], parsed and checked once (plugins get it in PluginContext::craft)
   EnvironmentSettings environment;
   PropagationSettings propagation;
   /// [output]: which files a run writes (`formats`, or the older `csv`/`oem` switches) and what

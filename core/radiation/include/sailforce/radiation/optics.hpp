@@ -4,25 +4,16 @@
 /// radiation model: one parser, one set of presets.
 
 #include <sailforce/config.hpp>
+#include <sailforce/spacecraft.hpp>
 
 #include <string>
 
 namespace sailforce::radiation {
 
-/// Optical coefficients of one sail face (McInnes): all in [0, 1].
-struct OpticalSide {
-  double reflectivity = 1.0;          ///< r̃
-  double specular_fraction = 1.0;     ///< s
-  double emissivity = 0.0;            ///< ε
-  double non_lambertian = 2.0 / 3.0;  ///< B (2/3 for a Lambertian surface)
-};
-
-/// A two-sided flat sail. The front (Sun-facing) has outward normal −n̂; the back +n̂.
-struct OpticalSail {
-  OpticalSide front;
-  OpticalSide back;
-  std::string preset = "custom";  ///< recorded in outputs
-};
+// The optics types are the plugin API's (sailforce/spacecraft.hpp), so that the host can hand
+// them to plugins in the typed Spacecraft; the math here keeps its names for them.
+using sailforce::OpticalSail;
+using sailforce::OpticalSide;
 
 /// Thermal re-emission coefficient κ = (εf Bf − εb Bb)/(εf + εb); 0 when εf + εb = 0 (ideal set).
 double kappa(const OpticalSail& sail);
@@ -46,9 +37,14 @@ double srp_transversal_coefficient(const OpticalSail& sail, double pitch_rad);
 /// Default when absent: "acs3". Values outside [0, 1] are refused naming the key.
 OpticalSail parse_optical_sail(const ConfigView& spacecraft);
 
-/// Characteristic acceleration a_c [m/s²] from [spacecraft]: either
-/// `characteristic_acceleration_mm_s2`, or `mass_kg` and `sail_area_m2` (a_c = 2 S_sun A/(c m),
-/// Eq. 6). Must be > 0.
-double parse_characteristic_acceleration_mps2(const ConfigView& spacecraft);
+/// The typed [spacecraft] (what the host hands plugins): optics as parse_optical_sail();
+/// `mass_kg` and `sail_area_m2`, each > 0 when given; a_c from
+/// `characteristic_acceleration_mm_s2` (> 0; not together with mass or area) or from both mass
+/// and area (a_c = 2 S_sun A/(c m), Eq. 6). Errors name the key.
+Spacecraft parse_spacecraft(const ConfigView& spacecraft);
+
+/// The a_c of `craft` [m/s²] for a model that needs it; when the scenario gives neither form
+/// completely, throws ConfigError through `spacecraft` (the table as written) naming the key to add.
+double characteristic_acceleration_mps2(const Spacecraft& craft, const ConfigView& spacecraft);
 
 }  // namespace sailforce::radiation
