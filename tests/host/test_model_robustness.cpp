@@ -8,6 +8,7 @@
 #include <sailforce/astro/earth_rotation.hpp>
 #include <sailforce/constants.hpp>
 #include <sailforce/host/registry.hpp>
+#include <sailforce/radiation/optics.hpp>
 #include <sailforce/radiation/shadow.hpp>
 
 #include <gtest/gtest.h>
@@ -75,6 +76,7 @@ std::unique_ptr<Built> build(const ModelCase& c) {
   b->spacecraft.set("characteristic_acceleration_mm_s2", ConfigNode::number(0.045));
   PluginContext ctx;
   ctx.spacecraft = ConfigView(&b->spacecraft, "spacecraft");
+  ctx.craft = radiation::parse_spacecraft(ctx.spacecraft);  // as the host does
   ctx.model_name = c.model;
   ctx.data_dirs = {fs::path(SAILFORCE_SOURCE_DIR) / "share"};
   b->model = registry().create(c.model, ConfigView(&b->cfg, "forces[0] (" + c.model + ")"), ctx);
@@ -147,8 +149,8 @@ std::vector<Eigen::Vector3d> normals(const Eigen::Vector3d& r, const Eigen::Vect
 std::vector<ModelCase> shipped_cases() {
   return {
       {"gravity", "gravity", {}, "acs3", false},
-      {"srp.optical hard shadow", "srp.optical", {}, "acs3", false},
-      {"srp.optical conical", "srp.optical", {{"shadow", "conical"}}, "acs3", false},
+      // ν comes in the context (the geometric fraction here: the hard shadow's 0 and 1 are among its values).
+      {"srp.optical", "srp.optical", {}, "acs3", false},
       {"prp.spherical.optical knocke", "prp.spherical.optical", {}, "acs3", true},
       {"prp.spherical.optical ideal optics", "prp.spherical.optical", {}, "ideal", true},
       {"prp.spherical.optical map-zonal", "prp.spherical.optical", {{"flux", "map-zonal"}}, "acs3", true},

@@ -4,7 +4,7 @@
 
 namespace solar_electric {
 
-Settings parse_settings(const sailforce::ConfigView& cfg, const sailforce::ConfigView& spacecraft) {
+Settings parse_settings(const sailforce::ConfigView& cfg, const sailforce::PluginContext& ctx) {
   cfg.allow_only({"model", "thrust_mN", "direction", "sunlit_only"});
   Settings s;
   const double thrust_mN = cfg.number_or("thrust_mN", 1.0);
@@ -13,12 +13,11 @@ Settings parse_settings(const sailforce::ConfigView& cfg, const sailforce::Confi
   s.prograde = cfg.choice("direction", {"prograde", "retrograde"}, "prograde") == "prograde";
   s.sunlit_only = cfg.boolean_or("sunlit_only", true);
 
-  // The mass comes from the scenario's [spacecraft] table. A spacecraft described by its
-  // characteristic acceleration alone has none: say what to write instead.
-  if (!spacecraft.has("mass_kg"))
-    spacecraft.fail("mass_kg", "missing: thrust.solar-electric needs the spacecraft's mass_kg in [spacecraft]");
-  s.mass_kg = spacecraft.number("mass_kg");
-  spacecraft.require(s.mass_kg > 0.0, "mass_kg", "must be > 0");
+  // The mass comes from the spacecraft the host parsed and checked (> 0 when given). A
+  // spacecraft described by its characteristic acceleration alone has none: say what to write.
+  if (!ctx.craft.mass_kg)
+    ctx.spacecraft.fail("mass_kg", "missing: thrust.solar-electric needs the spacecraft's mass_kg in [spacecraft]");
+  s.mass_kg = *ctx.craft.mass_kg;
   return s;
 }
 
@@ -30,7 +29,7 @@ Eigen::Vector3d thrust_acceleration_mps2(const Settings& s, const Eigen::Vector3
 }
 
 SolarElectricThrust::SolarElectricThrust(const sailforce::ConfigView& cfg, const sailforce::PluginContext& ctx)
-    : s_(parse_settings(cfg, ctx.spacecraft)) {
+    : s_(parse_settings(cfg, ctx)) {
   // The logger is the host's (shared sinks and level); the PluginContext itself is not kept.
   if (ctx.logger)
     ctx.logger->debug("T = {} N, m = {} kg, {}, {}", s_.thrust_n, s_.mass_kg, s_.prograde ? "prograde" : "retrograde",

@@ -33,7 +33,7 @@ struct Settings {
 };
 
 /// Reads and checks the settings; throws sailforce::ConfigError (via cfg.fail) naming the key.
-Settings parse_settings(const sailforce::ConfigView& cfg, const sailforce::ConfigView& spacecraft);
+Settings parse_settings(const sailforce::ConfigView& cfg, const sailforce::PluginContext& ctx);
 
 /// The acceleration [m/s²] for velocity v [m/s] and shadow factor ν (zero when v = 0).
 Eigen::Vector3d thrust_acceleration_mps2(const Settings& s, const Eigen::Vector3d& v_mps, double sun_fraction);

@@ -25,6 +25,8 @@ struct Tables {
   SolarElectricThrust make() const {
     sailforce::PluginContext ctx;
     ctx.spacecraft = ConfigView(&spacecraft, "spacecraft");
+    // What the host parses from that table when the scenario loads.
+    if (spacecraft.find("mass_kg")) ctx.craft.mass_kg = ConfigView(&spacecraft, "spacecraft").number("mass_kg");
     ctx.model_name = "thrust.solar-electric";
     return SolarElectricThrust(ConfigView(&forces, "forces[1] (thrust.solar-electric)"), ctx);
   }

@@ -5,6 +5,7 @@
 #include <sailforce/config.hpp>
 #include <sailforce/host/environment.hpp>
 #include <sailforce/host/propagator.hpp>
+#include <sailforce/spacecraft.hpp>
 
 #include <filesystem>
 #include <optional>
@@ -40,13 +41,13 @@ struct Scenario {
   double t0_tt_s = 0.0;     ///< TT seconds since J2000
   double tt_minus_utc_s = 0.0;
   InitialOrbit orbit;
+  Spacecraft craft;  ///< [spacecraft], parsed and checked once (plugins get it in PluginContext::craft)
   EnvironmentSettings environment;
   PropagationSettings propagation;
   /// [output]: which files a run writes (`formats`, or the older `csv`/`oem` switches) and what
   /// it computes besides the trajectory. summary.json is always written.
   struct Output {
     bool csv = true, oem = true, events = true;  ///< trajectory.csv, trajectory.oem, events.csv
-    bool diagnostics = false;                    ///< add model diagnostics at each output step? (not yet in CSV)
     bool dependent = false;         ///< compute the dependent variables (RunResult::dependent, host/dependent.hpp)
     bool write_dependent = true;    ///< ... and write them to dependent.csv (`formats` lists "dependent", or is absent)
     double dependent_step_s = 0.0;  ///< a multiple of propagation.output_step_s (0: that step)
