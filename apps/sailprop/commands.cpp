@@ -131,6 +131,7 @@ int cmd_eval(const GlobalOptions& g, const fs::path& scenario_file, bool json) {
   out["sail_normal_gcrf"] = {n.x(), n.y(), n.z()};
   out["attitude_law"] = models.law->name();
   out["sun_fraction"] = ctx.sun_fraction;
+  out["shadow_factor"] = ctx.shadow_factor;
   out["sunlit"] = ctx.sunlit;
   out["models"] = nlohmann::json::array();
   Eigen::Vector3d total = Eigen::Vector3d::Zero();

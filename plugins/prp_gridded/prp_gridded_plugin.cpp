@@ -126,7 +126,7 @@ class PrpGridded final : public ForceModel {
     const Eigen::Vector3d a_normal = p.acceleration_mps2.dot(n) * n;
     const Eigen::Vector3d a_transversal = p.acceleration_mps2 - a_normal;
     const double h2 = p.h_ratio * p.h_ratio;
-    out.scalar("shadow_factor", ctx.sun_fraction);  // reported, not applied (model.md §4.2)
+    out.scalar("shadow_factor", ctx.shadow_factor);  // reported, not applied (model.md §4.2)
     out.scalar("elements", p.elements);
     out.text("quadrature", s_.scheme == earth::GriddedScheme::kCells ? "cells" : "rings");
     out.scalar("n_beta", s_.resolution.n_beta);

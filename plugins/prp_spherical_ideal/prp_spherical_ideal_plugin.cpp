@@ -27,7 +27,7 @@ class PrpSphericalIdeal final : public ForceModel {
     const double h = kEarthRadius_m / ctx.r_gcrf_m.norm();
     const double c = std::min(1.0, std::abs(ctx.n_hat_gcrf().dot(r_hat)));
     const radiation::ViewFactors g = radiation::view_factors(h, c);
-    out.scalar("shadow_factor", ctx.sun_fraction);
+    out.scalar("shadow_factor", ctx.shadow_factor);
     out.scalar("pca_rad", std::acos(c));
     out.scalar("view_angle_rad", std::asin(h));
     out.scalar("g_fns_in", g.g_fns_in);

@@ -30,7 +30,7 @@ class PrpSphericalOptical final : public ForceModel {
     const earth::FluxSplit f = prp_spherical::flux_at(s_.flux, ctx);
     const radiation::SphericalPrp p =
         radiation::spherical_prp(ctx.r_gcrf_m, ctx.n_hat_gcrf(), response_, f.total_wpm2(), s_.a_c_mps2);
-    out.scalar("shadow_factor", ctx.sun_fraction);  // reported, not applied (model.md §4.2)
+    out.scalar("shadow_factor", ctx.shadow_factor);  // reported, not applied (model.md §4.2)
     out.scalar("pca_rad", p.pca_rad());
     out.scalar("view_angle_rad", p.view_angle_rad());
     out.scalar("g_fns_in", p.factors.g_fns_in);

@@ -27,7 +27,7 @@ double sun_distance_scale(const SrpSettings& s, const EvalContext& ctx) {
 
 Eigen::Vector3d srp_acceleration_gcrf_mps2(const SrpSettings& s, const radiation::SailResponse& response,
                                            const EvalContext& ctx) {
-  const double nu = ctx.sun_fraction;
+  const double nu = ctx.shadow_factor;
   if (nu == 0.0) return Eigen::Vector3d::Zero();
   return radiation::srp_acceleration_mps2(response, s.a_c_mps2, ctx.n_hat_gcrf(), ctx.s_hat_gcrf, nu,
                                           sun_distance_scale(s, ctx));

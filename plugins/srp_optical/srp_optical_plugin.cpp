@@ -21,13 +21,13 @@ class SrpOptical final : public ForceModel {
     return srp_optical::srp_acceleration_gcrf_mps2(s_, response_, ctx);
   }
   // ν (whichever shadow the scenario chose) and the sunlight direction, at the sail's attitude.
-  EvalNeeds needs() const override { return EvalNeeds::kAttitude | EvalNeeds::kSun | EvalNeeds::kSunFraction; }
+  EvalNeeds needs() const override { return EvalNeeds::kAttitude | EvalNeeds::kSun | EvalNeeds::kShadowFactor; }
   void diagnostics(const EvalContext& ctx, DiagnosticSink& out) const override {
     const Eigen::Vector3d& s_hat = ctx.s_hat_gcrf;
     const Eigen::Vector3d n_hat = ctx.n_hat_gcrf();
     const Eigen::Vector3d a = acceleration_gcrf_mps2(ctx);
     const double cos_pitch = std::clamp(n_hat.dot(s_hat), -1.0, 1.0);
-    out.scalar("shadow_factor", ctx.sun_fraction);
+    out.scalar("shadow_factor", ctx.shadow_factor);
     // The conical geometry itself, whatever the scenario's shadow setting applies.
     out.scalar("sun_fraction_geometric", radiation::fractional_shadow_factor(ctx.r_gcrf_m, ctx.r_sun_gcrf_m));
     out.scalar("pitch_rad", std::acos(cos_pitch));

@@ -145,6 +145,36 @@ TEST_F(ShadowSetting, PenumbraIsZeroWhenHardAndTheVisibleFractionWhenConical) {
   expect_near(srp(Shadow::kNone, r), unshadowed(r), "none");
 }
 
+TEST_F(ShadowSetting, ContextKeepsTheGeometryAndAppliesTheSetting) {
+  // In the penumbra the context reports the visible fraction (the geometry, for dependent.csv
+  // and eval) whatever the setting, and hands the models the setting's factor.
+  double lo = 0.0, hi = kPi / 2;
+  for (int i = 0; i < 100; ++i) {
+    const double m = 0.5 * (lo + hi);
+    (visible_fraction(at(m), sun()) < 0.3 ? lo : hi) = m;
+  }
+  const Eigen::Vector3d r = at(0.5 * (lo + hi));
+  const double nu = visible_fraction(r, sun());
+  ASSERT_GT(nu, 0.2);
+  ASSERT_LT(nu, 0.4);
+  const State x{r.x(), r.y(), r.z(), 0.0, 7.5e3, 0.0};
+  const auto context = [&](Shadow shadow) {
+    host::EnvironmentSettings env;
+    env.shadow = shadow;
+    return host::Dynamics(forces_, law_, env, kTt0_s, 69.184, 86400.0).context(0.0, x, EvalNeeds::kShadowFactor);
+  };
+  const EvalContext hard = context(Shadow::kConicalHard), soft = context(Shadow::kConical),
+                    none = context(Shadow::kNone);
+  EXPECT_NEAR(hard.sun_fraction, nu, 1e-9);
+  EXPECT_FALSE(hard.sunlit);
+  EXPECT_EQ(hard.shadow_factor, 0.0);
+  EXPECT_NEAR(soft.sun_fraction, nu, 1e-9);
+  EXPECT_NEAR(soft.shadow_factor, nu, 1e-9);
+  EXPECT_EQ(none.sun_fraction, 1.0);
+  EXPECT_TRUE(none.sunlit);
+  EXPECT_EQ(none.shadow_factor, 1.0);
+}
+
 TEST_F(ShadowSetting, FullSunIsUnshadowedWithEverySetting) {
   const Eigen::Vector3d r = at(kPi / 2);  // over the terminator, well outside the shadow cones
   ASSERT_EQ(visible_fraction(r, sun()), 1.0);

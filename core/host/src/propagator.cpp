@@ -68,7 +68,7 @@ EvalContext Dynamics::context(double t_s, const State& x, EvalNeeds needs) const
   if (utc_offsets_.offset_s_or_negative(ctx.t_tt_s) < 0.0) (void)astro::tt_minus_utc_s(ctx.t_tt_s);
   ctx.r_gcrf_m = {x[0], x[1], x[2]};
   ctx.v_gcrf_mps = {x[3], x[4], x[5]};
-  const bool shadow = needs_any(needs, EvalNeeds::kSunlit | EvalNeeds::kSunFraction);
+  const bool shadow = needs_any(needs, EvalNeeds::kSunlit | EvalNeeds::kSunFraction | EvalNeeds::kShadowFactor);
   const bool attitude = needs_any(needs, EvalNeeds::kAttitude);
   // The Sun once per call: the attitude law, the shadow and the models share ŝ.
   if (attitude || shadow || needs_any(needs, EvalNeeds::kSun)) {
@@ -82,9 +82,10 @@ EvalContext Dynamics::context(double t_s, const State& x, EvalNeeds needs) const
   if (shadow && env_.shadow != Shadow::kNone) {
     const radiation::ShadowSample sh = radiation::conical_shadow_sample(ctx.r_gcrf_m, ctx.r_sun_gcrf_m);
     ctx.sunlit = frozen_sunlit_ >= 0 ? frozen_sunlit_ == 1 : sh.sunlit;
+    ctx.sun_fraction = sh.sun_fraction;
     // The one shadow factor the models apply: the hard shadow follows `sunlit` (held per segment
     // with shadow events), the conical one the visible fraction of the disk.
-    ctx.sun_fraction = env_.shadow == Shadow::kConicalHard ? (ctx.sunlit ? 1.0 : 0.0) : sh.sun_fraction;
+    ctx.shadow_factor = env_.shadow == Shadow::kConicalHard ? (ctx.sunlit ? 1.0 : 0.0) : sh.sun_fraction;
   }
   if (attitude)
     ctx.rot_gcrf_from_body =

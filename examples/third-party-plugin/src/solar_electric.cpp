@@ -21,10 +21,10 @@ Settings parse_settings(const sailforce::ConfigView& cfg, const sailforce::Plugi
   return s;
 }
 
-Eigen::Vector3d thrust_acceleration_mps2(const Settings& s, const Eigen::Vector3d& v_mps, double sun_fraction) {
+Eigen::Vector3d thrust_acceleration_mps2(const Settings& s, const Eigen::Vector3d& v_mps, double shadow_factor) {
   const double speed = v_mps.norm();
   if (speed == 0.0) return Eigen::Vector3d::Zero();
-  const double nu = s.sunlit_only ? sun_fraction : 1.0;
+  const double nu = s.sunlit_only ? shadow_factor : 1.0;
   return (s.prograde ? 1.0 : -1.0) * s.thrust_n / s.mass_kg * nu / speed * v_mps;
 }
 
@@ -37,17 +37,17 @@ SolarElectricThrust::SolarElectricThrust(const sailforce::ConfigView& cfg, const
 }
 
 sailforce::EvalNeeds SolarElectricThrust::needs() const {
-  return s_.sunlit_only ? sailforce::EvalNeeds::kSunFraction : sailforce::EvalNeeds::kNone;
+  return s_.sunlit_only ? sailforce::EvalNeeds::kShadowFactor : sailforce::EvalNeeds::kNone;
 }
 
 Eigen::Vector3d SolarElectricThrust::acceleration_gcrf_mps2(const sailforce::EvalContext& ctx) const {
-  return thrust_acceleration_mps2(s_, ctx.v_gcrf_mps, ctx.sun_fraction);
+  return thrust_acceleration_mps2(s_, ctx.v_gcrf_mps, ctx.shadow_factor);
 }
 
 void SolarElectricThrust::diagnostics(const sailforce::EvalContext& ctx, sailforce::DiagnosticSink& out) const {
-  const double nu = s_.sunlit_only ? ctx.sun_fraction : 1.0;
+  const double nu = s_.sunlit_only ? ctx.shadow_factor : 1.0;
   out.scalar("thrust_n", s_.thrust_n * nu);
-  out.scalar("sun_fraction", ctx.sun_fraction);
+  out.scalar("shadow_factor", ctx.shadow_factor);
   out.vector("a_thrust_gcrf_mps2", acceleration_gcrf_mps2(ctx));
 }
 

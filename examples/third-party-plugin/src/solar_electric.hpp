@@ -8,9 +8,9 @@
 /// Model:
 ///   a = ±(T / m) ν v̂
 /// with T the thrust (`thrust_mN`), m the spacecraft's `mass_kg`, v̂ the direction of the
-/// velocity (GCRF) and ν the host's shadow factor (`EvalContext::sun_fraction`: 1 in full Sun,
-/// 0 in umbra, in between in the penumbra), or ν = 1 with `sunlit_only = false`. The thrust is
-/// proportional to the power the arrays receive; a constant tangential acceleration f on a
+/// velocity (GCRF) and ν the host's shadow factor (`EvalContext::shadow_factor`, of the scenario's
+/// `[environment] shadow`: 1 in full Sun, 0 in umbra, 0 or in between in the penumbra), or ν = 1 with `sunlit_only =
+/// false`. The thrust is proportional to the power the arrays receive; a constant tangential acceleration f on a
 /// circular orbit of radius a changes it at da/dt = 2 f √(a³/μ) (Gauss's equation), which is what
 /// sailforce's scripts/test-sdk.sh checks a run against.
 
@@ -36,7 +36,7 @@ struct Settings {
 Settings parse_settings(const sailforce::ConfigView& cfg, const sailforce::PluginContext& ctx);
 
 /// The acceleration [m/s²] for velocity v [m/s] and shadow factor ν (zero when v = 0).
-Eigen::Vector3d thrust_acceleration_mps2(const Settings& s, const Eigen::Vector3d& v_mps, double sun_fraction);
+Eigen::Vector3d thrust_acceleration_mps2(const Settings& s, const Eigen::Vector3d& v_mps, double shadow_factor);
 
 /// The force model the plugin exports.
 class SolarElectricThrust final : public sailforce::ForceModel {

@@ -33,12 +33,12 @@ struct Tables {
 };
 
 /// 700 km above the Earth on the GCRF x axis, moving along +y and a little +z, shadow factor ν.
-sailforce::EvalContext leo_context(double sun_fraction) {
+sailforce::EvalContext leo_context(double shadow_factor) {
   sailforce::EvalContext ctx;
   ctx.r_gcrf_m = {7078136.3, 0.0, 0.0};
   ctx.v_gcrf_mps = {0.0, 6000.0, 4500.0};  // 7500 m/s
-  ctx.sun_fraction = sun_fraction;
-  ctx.sunlit = sun_fraction > 0.0;
+  ctx.shadow_factor = shadow_factor;
+  ctx.sunlit = shadow_factor > 0.0;
   return ctx;
 }
 
@@ -62,7 +62,7 @@ TEST(SolarElectric, ThrustFollowsTheShadowFactorUnlessTold) {
   const SolarElectricThrust gated = Tables().make();
   EXPECT_EQ(gated.acceleration_gcrf_mps2(leo_context(0.0)).norm(), 0.0);  // umbra
   EXPECT_NEAR(gated.acceleration_gcrf_mps2(leo_context(0.4)).norm(), 0.4 * 1.25e-4, 1e-18);
-  EXPECT_TRUE(sailforce::needs_any(gated.needs(), sailforce::EvalNeeds::kSunFraction));
+  EXPECT_TRUE(sailforce::needs_any(gated.needs(), sailforce::EvalNeeds::kShadowFactor));
 
   Tables always;
   always.forces.set("sunlit_only", ConfigNode::boolean(false));
@@ -97,7 +97,7 @@ TEST(SolarElectric, DiagnosticsReportTheThrustInForce) {
   MapSink sink;
   Tables().make().diagnostics(leo_context(0.5), sink);
   EXPECT_DOUBLE_EQ(sink.scalars.at("thrust_n"), 1e-3);  // half of 2 mN in the penumbra
-  EXPECT_DOUBLE_EQ(sink.scalars.at("sun_fraction"), 0.5);
+  EXPECT_DOUBLE_EQ(sink.scalars.at("shadow_factor"), 0.5);
   EXPECT_NEAR(sink.vectors.at("a_thrust_gcrf_mps2").norm(), 0.625e-4, 1e-18);
 }
 

@@ -21,6 +21,7 @@ enum class EvalNeeds : std::uint32_t {
   kSunFraction = 1u << 3,    ///< sun_fraction
   kEarthPole = 1u << 4,      ///< only rot_itrf_from_gcrf.row(2), the Earth's spin axis in GCRF
   kEarthRotation = 1u << 5,  ///< rot_itrf_from_gcrf, every row
+  kShadowFactor = 1u << 6,   ///< shadow_factor (and sunlit, sun_fraction: one geometry)
   kAll = 0xffffffffu,        ///< everything, including members added later (the default)
 };
 
@@ -47,12 +48,16 @@ struct EvalContext {
   Eigen::Vector3d r_sun_gcrf_m = Eigen::Vector3d::Zero();            ///< Earth-to-Sun vector
   /// Sunlight direction ŝ = (r − r_sun)/|r − r_sun| (Sun → sail, unit), computed once per call.
   Eigen::Vector3d s_hat_gcrf = Eigen::Vector3d::UnitX();
-  /// ν: fraction of the solar disk visible, conical Earth shadow (Montenbruck & Gill):
-  /// 0 umbra … 1 full Sun.
+  /// Fraction of the solar disk visible, conical Earth shadow (Montenbruck & Gill): 0 umbra …
+  /// 1 full Sun; 1 with `[environment] shadow = "none"`. The geometry, for reports.
   double sun_fraction = 1.0;
-  /// True outside the penumbra cone (ν = 1). With shadow events on, the host holds it fixed
-  /// over an integration segment and flips it exactly at the located entry/exit.
+  /// True outside the penumbra cone (sun_fraction = 1). With shadow events on, the host holds it
+  /// fixed over an integration segment and flips it exactly at the located entry/exit.
   bool sunlit = true;
+  /// ν, the shadow factor every model that scales with sunlight multiplies by: the scenario's
+  /// one `[environment] shadow` setting: "conical-hard" 1 if sunlit else 0, "conical"
+  /// sun_fraction, "none" 1. Apply this one; never a shadow setting of a model's own.
+  double shadow_factor = 1.0;
 
   /// Sail normal n̂ in GCRF.
   Eigen::Vector3d n_hat_gcrf() const { return rot_gcrf_from_body.col(2); }
