@@ -18,9 +18,6 @@
 #include <limits>
 #include <memory>
 #include <sailforce/host/propagator.hpp>
-#include <sailforce/steering/attitude.hpp>
-
-#include <Eigen/Geometry>
 
 namespace sailforce::python {
 namespace py = pybind11;
@@ -97,19 +94,18 @@ py::array_t<double> array_of(const std::vector<double>& v, std::size_t n, int wi
   return a;
 }
 
-/// The body frame of a given unit normal n̂, as steering::rotation_from_normal(n̂, GCRF x̂) builds it
-/// (x̂ along GCRF x projected on the sail plane, ŷ = n̂ × x̂), with one projection and one square
-/// root where that is well conditioned: |p|² ≥ 0.02 keeps GCRF x at least 8° from n̂, so the
-/// single projection loses no more than a few ulps of orthogonality (the general function's second
-/// projection is for q̂ nearly parallel to n̂). Column 2 is n̂ as given: models read only n̂.
-Eigen::Matrix3d frame_about_normal(const Eigen::Vector3d& n_hat) {
-  const Eigen::Vector3d p = Eigen::Vector3d::UnitX() - n_hat.x() * n_hat;
-  const double p2 = p.squaredNorm();
-  if (!(p2 >= 0.02)) return steering::rotation_from_normal(n_hat, Eigen::Vector3d::UnitX());
+/// A body frame whose +z is the given unit normal n̂ (models read only n̂: every shipped sail is
+/// axisymmetric; the rotation about n̂ is fixed but arbitrary). The branchless orthonormal basis of
+/// Duff et al. (JCGT 6(1), 2017): one division, no square root or branch, orthonormal to rounding
+/// for |n̂| = 1, right-handed. Column 2 is n̂ as given.
+Eigen::Matrix3d frame_about_normal(const Eigen::Vector3d& n) {
+  const double sign = std::copysign(1.0, n.z());
+  const double a = -1.0 / (sign + n.z());
+  const double b = n.x() * n.y() * a;
   Eigen::Matrix3d rot;
-  rot.col(0) = p * (1.0 / std::sqrt(p2));
-  rot.col(1) = n_hat.cross(rot.col(0));
-  rot.col(2) = n_hat;
+  rot.col(0) << 1.0 + sign * n.x() * n.x() * a, sign * b, -sign * n.x();
+  rot.col(1) << b, sign + n.y() * n.y() * a, -n.y();
+  rot.col(2) = n;
   return rot;
 }
 
@@ -152,9 +148,9 @@ py::dict evaluate(PyScenario& s, const Array& t_s, const Array& r_m, const std::
     t_max = std::max(t_max, t[i]);
   }
   for (std::size_t i = 0; nh && i < n; ++i) {
-    const double norm =
-        std::sqrt(nh[3 * i] * nh[3 * i] + nh[3 * i + 1] * nh[3 * i + 1] + nh[3 * i + 2] * nh[3 * i + 2]);
-    if (!(std::abs(norm - 1.0) < 1e-6))
+    // |n| within 1e-6 of 1, compared as |n|² (no square root per state).
+    const double n2 = nh[3 * i] * nh[3 * i] + nh[3 * i + 1] * nh[3 * i + 1] + nh[3 * i + 2] * nh[3 * i + 2];
+    if (!(n2 > (1.0 - 1e-6) * (1.0 - 1e-6) && n2 < (1.0 + 1e-6) * (1.0 + 1e-6)))
       throw py::value_error("n_hat_gcrf must hold unit vectors (|n| = 1 within 1e-6)");
   }
 
@@ -196,8 +192,6 @@ py::dict evaluate(PyScenario& s, const Array& t_s, const Array& r_m, const std::
     for (std::size_t i = 0; i < n; ++i) {
       const host::State x{r[3 * i], r[3 * i + 1], r[3 * i + 2], v[3 * i], v[3 * i + 1], v[3 * i + 2]};
       EvalContext ctx = dyn.context(t[i], x, needs);
-      // Models see the attitude only through n̂ (every shipped sail is axisymmetric): the
-      // rotation about n̂ is fixed but arbitrary, x̂ from GCRF x.
       if (nh) ctx.rot_gcrf_from_body = frame_about_normal({nh[3 * i], nh[3 * i + 1], nh[3 * i + 2]});
       const Eigen::Vector3d nn = ctx.n_hat_gcrf();
       normal[3 * i] = nn.x(), normal[3 * i + 1] = nn.y(), normal[3 * i + 2] = nn.z();

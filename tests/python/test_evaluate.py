@@ -125,12 +125,12 @@ def test_results_stay_valid_after_later_calls(scenario_file):
 
 
 def test_a_given_normal_is_used_as_given_in_every_direction(scenario_file):
-    # Normals along and near ±GCRF x (where the body frame about n̂ takes its general path),
-    # along the other axes and random: the context's normal is the given one, bit for bit.
+    # Normals along the axes, near ±GCRF z (where the body frame about n̂ switches sign) and
+    # random: the context's normal is the given one, bit for bit.
     sc = sailforce.Scenario.load(scenario_file)
     t, r, v, nh = states(sc, 12, seed=5)
-    special = np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, 0, -1],
-                        [0.995, 0.0998749217771909, 0.0], [-0.99, 0.0, 0.1410673597966588]])
+    special = np.array([[1, 0, 0], [-1, 0, 0], [0, 1, 0], [0, 0, 1], [0, 0, -1], [0.0, 1e-9, -1.0],
+                        [1e-12, 0.0, 1.0], [0.0998749217771909, 0.0, -0.995]])
     nh[: len(special)] = special / np.linalg.norm(special, axis=1, keepdims=True)
     ev = sailforce.evaluate(sc, t, r, nh, v_gcrf_mps=v, diagnostics=False)
     np.testing.assert_array_equal(ev.sail_normal_gcrf, nh)
