@@ -106,6 +106,16 @@ class ShadowSetting : public ::testing::Test {
     const Eigen::Vector3d e = u.unitOrthogonal();
     return (kEarthRadius_m + kAltitude_m) * (-std::cos(theta) * u + std::sin(theta) * e);
   }
+  // The point of that circle where the independent disk geometry above gives ν = target
+  // (bisection on θ: ν grows from 0 behind the Earth to 1 over the terminator).
+  Eigen::Vector3d at_visible_fraction(double target) const {
+    double lo = 0.0, hi = kPi / 2;
+    for (int i = 0; i < 100; ++i) {
+      const double m = 0.5 * (lo + hi);
+      (visible_fraction(at(m), sun()) < target ? lo : hi) = m;
+    }
+    return at(0.5 * (lo + hi));
+  }
   // The unshadowed acceleration: a_c along ŝ (Sun → sail) for the ideal sail facing the Sun.
   Eigen::Vector3d unshadowed(const Eigen::Vector3d& r) const { return kAc_mps2 * (r - sun()).normalized(); }
 
@@ -130,13 +140,7 @@ TEST_F(ShadowSetting, NoneGivesTheUnshadowedAccelerationInTheUmbra) {
 }
 
 TEST_F(ShadowSetting, PenumbraIsZeroWhenHardAndTheVisibleFractionWhenConical) {
-  // Bisect θ for ν = 1/2 on the independent disk geometry above.
-  double lo = 0.0, hi = kPi / 2;
-  for (int i = 0; i < 100; ++i) {
-    const double m = 0.5 * (lo + hi);
-    (visible_fraction(at(m), sun()) < 0.5 ? lo : hi) = m;
-  }
-  const Eigen::Vector3d r = at(0.5 * (lo + hi));
+  const Eigen::Vector3d r = at_visible_fraction(0.5);
   const double nu = visible_fraction(r, sun());
   ASSERT_GT(nu, 0.4);
   ASSERT_LT(nu, 0.6);
@@ -148,12 +152,7 @@ TEST_F(ShadowSetting, PenumbraIsZeroWhenHardAndTheVisibleFractionWhenConical) {
 TEST_F(ShadowSetting, ContextKeepsTheGeometryAndAppliesTheSetting) {
   // In the penumbra the context reports the visible fraction (the geometry, for dependent.csv
   // and eval) whatever the setting, and hands the models the setting's factor.
-  double lo = 0.0, hi = kPi / 2;
-  for (int i = 0; i < 100; ++i) {
-    const double m = 0.5 * (lo + hi);
-    (visible_fraction(at(m), sun()) < 0.3 ? lo : hi) = m;
-  }
-  const Eigen::Vector3d r = at(0.5 * (lo + hi));
+  const Eigen::Vector3d r = at_visible_fraction(0.3);
   const double nu = visible_fraction(r, sun());
   ASSERT_GT(nu, 0.2);
   ASSERT_LT(nu, 0.4);
