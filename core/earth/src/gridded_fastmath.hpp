@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstddef>
 #include <cmath>
 #include <utility>
 
@@ -29,18 +30,20 @@ constexpr double kTan15 = 0.2679491924311228;  // tan(π/12)
 // polynomial forms are accurate to ≈ 2e-10 rad (atan2) and 1e-15 (sin, cos), far below what a 1°
 // map can resolve.
 
+// c[0] x^(N−1) + … + c[N−1] by Horner's rule, highest power first (a fixed order of operations:
+// the compiler unrolls it, the results are those of the written-out recurrence).
+template <std::size_t N>
+inline double horner(double x, const double (&c)[N]) {
+  double p = c[0];
+  for (std::size_t k = 1; k < N; ++k) p = p * x + c[k];
+  return p;
+}
+
 // atan z for |z| ≤ tan(π/12): Taylor series to z^13 (truncation < 2e-10 rad = 1e-8°, a millionth
 // of the maps' 1° cell).
 inline double atan_small(double z) {
-  const double z2 = z * z;
-  double p = 1.0 / 13;
-  p = p * z2 - 1.0 / 11;
-  p = p * z2 + 1.0 / 9;
-  p = p * z2 - 1.0 / 7;
-  p = p * z2 + 1.0 / 5;
-  p = p * z2 - 1.0 / 3;
-  p = p * z2 + 1.0;
-  return z * p;
+  constexpr double kCoefficients[] = {1.0 / 13, -1.0 / 11, 1.0 / 9, -1.0 / 7, 1.0 / 5, -1.0 / 3, 1.0};
+  return z * horner(z * z, kCoefficients);
 }
 
 // atan2 by octant reduction to t ∈ [0, 1], then atan t = π/6 + atan((√3 t − 1)/(√3 + t)) for
@@ -67,24 +70,18 @@ inline double fast_acos(double x) {
 // two angle doublings.
 inline void fast_sincos(double x, double& s, double& c) {
   const double y = 0.25 * x, y2 = y * y;
-  double ps = -1.0 / 1307674368000.0;  // −1/15!
-  ps = ps * y2 + 1.0 / 6227020800.0;
-  ps = ps * y2 - 1.0 / 39916800.0;
-  ps = ps * y2 + 1.0 / 362880.0;
-  ps = ps * y2 - 1.0 / 5040.0;
-  ps = ps * y2 + 1.0 / 120.0;
-  ps = ps * y2 - 1.0 / 6.0;
-  ps = ps * y2 + 1.0;
-  double pc = 1.0 / 20922789888000.0;  // 1/16!
-  pc = pc * y2 - 1.0 / 87178291200.0;
-  pc = pc * y2 + 1.0 / 479001600.0;
-  pc = pc * y2 - 1.0 / 3628800.0;
-  pc = pc * y2 + 1.0 / 40320.0;
-  pc = pc * y2 - 1.0 / 720.0;
-  pc = pc * y2 + 1.0 / 24.0;
-  pc = pc * y2 - 0.5;
-  pc = pc * y2 + 1.0;
-  double sn = y * ps, cs = pc;
+  constexpr double kSin[] = {-1.0 / 1307674368000.0, 1.0 / 6227020800.0, -1.0 / 39916800.0, 1.0 / 362880.0,
+                             -1.0 / 5040.0,          1.0 / 120.0,        -1.0 / 6.0,        1.0};  // −1/15! … 1
+  constexpr double kCos[] = {1.0 / 20922789888000.0,
+                             -1.0 / 87178291200.0,
+                             1.0 / 479001600.0,
+                             -1.0 / 3628800.0,
+                             1.0 / 40320.0,
+                             -1.0 / 720.0,
+                             1.0 / 24.0,
+                             -0.5,
+                             1.0};  // 1/16! … 1
+  double sn = y * horner(y2, kSin), cs = horner(y2, kCos);
   for (int k = 0; k < 2; ++k) {
     const double s2 = 2.0 * sn * cs;
     cs = (cs - sn) * (cs + sn);
