@@ -1,7 +1,7 @@
 #pragma once
 /// \file
 /// `srp.optical`: optical solar radiation pressure on a two-sided flat sail (model.md §3, paper
-/// Eqs. 2–6), scaled by the host's shadow factor ν (EvalContext::sun_fraction, [environment] shadow).
+/// Eqs. 2–6), scaled by the host's shadow factor ν (EvalContext::shadow_factor, [environment] shadow).
 
 #include <sailforce/config.hpp>
 #include <sailforce/eval_context.hpp>
@@ -26,7 +26,7 @@ SrpSettings parse_srp_settings(const ConfigView& cfg, const PluginContext& ctx);
 /// (1 AU / d)² for the Sun–sail distance d, or 1 when scaling is off.
 double sun_distance_scale(const SrpSettings& s, const EvalContext& ctx);
 
-/// a_SRP = ν (a_c/2) F(ŝ) [m/s²], GCRF, ν = ctx.sun_fraction. Zero when the Sun is behind the sail (n̂·ŝ < 0 lights
+/// a_SRP = ν (a_c/2) F(ŝ) [m/s²], GCRF, ν = ctx.shadow_factor. Zero when the Sun is behind the sail (n̂·ŝ < 0 lights
 /// the back face, which F handles with the back's coefficients).
 Eigen::Vector3d srp_acceleration_gcrf_mps2(const SrpSettings& s, const radiation::SailResponse& response,
                                            const EvalContext& ctx);

@@ -19,8 +19,8 @@
  * enters SAILFORCE_BUILD_ID, so a plugin built against another revision is refused at load time
  * ("build id mismatch") while the plugin directory (plugins-<abi>) stays. Bump it when one of those
  * types changes layout or virtuals. 2: ForceModel::needs(), EvalNeeds, EvalContext::s_hat_gcrf.
- * 3: PluginContext::craft (the typed Spacecraft); EvalContext::sun_fraction is the shadow factor of
- * the scenario's [environment] shadow. */
+ * 3: PluginContext::craft (the typed Spacecraft); EvalContext::shadow_factor, the shadow factor of
+ * the scenario's [environment] shadow (EvalNeeds::kShadowFactor). */
 #define SAILFORCE_FORCE_API_REVISION 3
 
 #ifdef __cplusplus
