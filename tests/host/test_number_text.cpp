@@ -88,8 +88,8 @@ TEST(NumberText, ScientificEqualsPrintf) {
   }
 }
 
-// The row writers' variants: printf's text without the sign of a number printed as zero (the
-// rule of append_without_negative_zeros), everything else unchanged.
+// The row writers' variants: printf's text without the sign of a number printed as zero,
+// everything else unchanged.
 std::string without_negative_zero(std::string text) {
   const std::string mantissa = text.substr(0, text.find_first_of("eE"));
   if (text.size() > 1 && text[0] == '-' && mantissa.find_first_not_of("-0.") == std::string::npos) text.erase(0, 1);

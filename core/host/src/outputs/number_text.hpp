@@ -58,8 +58,8 @@ inline void append_scientific(std::string& out, double value, int digits) {
   out.append(buf, r.ptr);
 }
 
-/// append_fixed without the sign of a number printed as zero ("-0.000" → "0.000"): the word
-/// append_without_negative_zeros (host/outputs.hpp) leaves, without a second pass over the row.
+/// append_fixed without the sign of a number printed as zero ("-0.000" → "0.000"): the rows of
+/// trajectory.csv and trajectory.oem never show a negative zero.
 inline void append_fixed_unsigned_zero(std::string& out, double value, int digits) {
   const std::size_t start = out.size();
   append_fixed(out, value, digits);

@@ -20,8 +20,7 @@ class TrajectoryCsvWriter final : public RunWriter {
     const State& x = s.x;
     const StateReport r = report_state(x);
     // Numbers appended in place (number_text.hpp): the digits of "{:.9f}" etc. without a format
-    // string parsed per row, and without the sign of a number printed as zero, as
-    // append_without_negative_zeros would leave the row (the epoch never starts with '-').
+    // string parsed per row, and without the sign of a number printed as zero.
     const auto field = [&](double v, int decimals) {
       csv_ += ',';
       detail::append_fixed_unsigned_zero(csv_, v, decimals);

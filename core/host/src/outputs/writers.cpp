@@ -59,22 +59,4 @@ std::string replay(const RunResult& r, RunWriter& w) {
   return w.end(r);
 }
 
-void append_without_negative_zeros(std::string& out, std::string_view row) {
-  std::size_t i = 0;
-  while (i < row.size()) {
-    std::size_t end = row.find_first_of(", \n", i);
-    if (end == std::string_view::npos) end = row.size();
-    std::string_view word = row.substr(i, end - i);
-    if (word.size() > 1 && word[0] == '-') {
-      const std::string_view mantissa = word.substr(1, word.find_first_of("eE") - 1);
-      const bool zero =
-          mantissa.find_first_not_of("0.") == std::string_view::npos && mantissa.find('0') != std::string_view::npos;
-      if (zero) word.remove_prefix(1);
-    }
-    out.append(word);
-    if (end < row.size()) out.push_back(row[end]);
-    i = end + 1;
-  }
-}
-
 }  // namespace sailforce::host

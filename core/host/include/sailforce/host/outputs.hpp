@@ -45,8 +45,4 @@ std::vector<std::unique_ptr<RunWriter>> make_writers(const Scenario::Output& out
 /// the file text.
 std::string replay(const RunResult& r, RunWriter& w);
 
-/// Appends `row` to `out` without the sign of a number printed as zero ("-0.000000" becomes
-/// "0.000000", "-0.0e+00" becomes "0.0e+00"); numbers are separated by ',', ' ' or '\n'.
-void append_without_negative_zeros(std::string& out, std::string_view row);
-
 }  // namespace sailforce::host
