@@ -62,7 +62,7 @@ struct Composed {
       const Eigen::Vector3d v = u.cross(n).normalized() * 7.5e3;
       t_s.push_back(86400.0 * static_cast<double>(i) / kStates);
       x.push_back({r.x(), r.y(), r.z(), v.x(), v.y(), v.z()});
-      frame.push_back(steering::rotation_from_normal(n, Eigen::Vector3d::UnitX()));  // as evaluate()
+      frame.push_back(steering::rotation_about_normal(n));  // as evaluate()
     }
   }
 

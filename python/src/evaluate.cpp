@@ -18,6 +18,7 @@
 #include <limits>
 #include <memory>
 #include <sailforce/host/propagator.hpp>
+#include <sailforce/steering/attitude.hpp>
 
 namespace sailforce::python {
 namespace py = pybind11;
@@ -92,21 +93,6 @@ py::array_t<double> array_of(const std::vector<double>& v, std::size_t n, int wi
   py::array_t<double> a = pooled_array(n, width);
   std::copy(v.begin(), v.end(), a.mutable_data());
   return a;
-}
-
-/// A body frame whose +z is the given unit normal n̂ (models read only n̂: every shipped sail is
-/// axisymmetric; the rotation about n̂ is fixed but arbitrary). The branchless orthonormal basis of
-/// Duff et al. (JCGT 6(1), 2017): one division, no square root or branch, orthonormal to rounding
-/// for |n̂| = 1, right-handed. Column 2 is n̂ as given.
-Eigen::Matrix3d frame_about_normal(const Eigen::Vector3d& n) {
-  const double sign = std::copysign(1.0, n.z());
-  const double a = -1.0 / (sign + n.z());
-  const double b = n.x() * n.y() * a;
-  Eigen::Matrix3d rot;
-  rot.col(0) << 1.0 + sign * n.x() * n.x() * a, sign * b, -sign * n.x();
-  rot.col(1) << b, sign + n.y() * n.y() * a, -n.y();
-  rot.col(2) = n;
-  return rot;
 }
 
 /// A text column as (distinct values, (N,) index into them): Python turns it into one str array
@@ -192,7 +178,8 @@ py::dict evaluate(PyScenario& s, const Array& t_s, const Array& r_m, const std::
     for (std::size_t i = 0; i < n; ++i) {
       const host::State x{r[3 * i], r[3 * i + 1], r[3 * i + 2], v[3 * i], v[3 * i + 1], v[3 * i + 2]};
       EvalContext ctx = dyn.context(t[i], x, needs);
-      if (nh) ctx.rot_gcrf_from_body = frame_about_normal({nh[3 * i], nh[3 * i + 1], nh[3 * i + 2]});
+      // Models see the attitude only through n̂ (every shipped sail is axisymmetric).
+      if (nh) ctx.rot_gcrf_from_body = steering::rotation_about_normal({nh[3 * i], nh[3 * i + 1], nh[3 * i + 2]});
       const Eigen::Vector3d nn = ctx.n_hat_gcrf();
       normal[3 * i] = nn.x(), normal[3 * i + 1] = nn.y(), normal[3 * i + 2] = nn.z();
       sun_fraction[i] = ctx.sun_fraction;

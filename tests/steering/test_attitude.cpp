@@ -11,6 +11,7 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
 namespace {
 
@@ -179,6 +180,25 @@ TEST(RotationFromNormal, RightHandedWithNormalAsThirdColumn) {
   const Eigen::Matrix3d rot = rotation_from_normal(Eigen::Vector3d::UnitZ(), Eigen::Vector3d::UnitZ());
   EXPECT_NEAR(rot.determinant(), 1.0, 1e-15);
   EXPECT_TRUE(rot.col(2).isApprox(Eigen::Vector3d::UnitZ(), 0.0));
+}
+
+TEST(RotationAboutNormal, OrthonormalRightHandedWithTheNormalAsGiven) {
+  // Random normals, the axes and normals near ±z, where the basis switches its sign branch.
+  std::mt19937_64 rng(7);
+  std::vector<Eigen::Vector3d> normals;
+  for (int i = 0; i < 500; ++i) normals.push_back(random_unit(rng));
+  for (const Eigen::Vector3d& n :
+       {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, -1, 0), Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(0, 0, -1),
+        Eigen::Vector3d(1e-9, 0, -1).normalized(), Eigen::Vector3d(0, 1e-12, 1).normalized(),
+        Eigen::Vector3d(0.3, 0.4, -0.0).normalized()})
+    normals.push_back(n);
+  for (const Eigen::Vector3d& n : normals) {
+    const Eigen::Matrix3d rot = rotation_about_normal(n);
+    EXPECT_TRUE((rot.transpose() * rot).isApprox(Eigen::Matrix3d::Identity(), 1e-14)) << n.transpose();
+    EXPECT_NEAR(rot.determinant(), 1.0, 1e-14) << n.transpose();
+    EXPECT_EQ(rot.col(2), n);  // exactly the given normal
+    EXPECT_NEAR(rot.col(0).cross(rot.col(1)).dot(n), 1.0, 1e-14) << n.transpose();
+  }
 }
 
 TEST(PerpendicularUnit, IsUnitAndOrthogonal) {

@@ -9,6 +9,8 @@
 
 #include <Eigen/Core>
 
+#include <cmath>
+
 namespace sailforce::steering {
 
 /// Deterministic unit vector ⊥ u_hat (u_hat unit): the Gram–Schmidt projection of the coordinate
@@ -68,6 +70,23 @@ Eigen::Vector3d normal_from_cone_clock(const Eigen::Vector3d& s_hat, const Eigen
 /// \param n_hat      unit sail normal
 /// \param reference  direction fixing the body x axis (need not be unit)
 Eigen::Matrix3d rotation_from_normal(const Eigen::Vector3d& n_hat, const Eigen::Vector3d& reference);
+
+/// A body-to-inertial rotation [x̂ ŷ n̂] for a sail whose attitude about n̂ does not matter (an
+/// axisymmetric sail given only its normal): the branchless orthonormal basis of Duff et al.
+/// (JCGT 6(1), 2017), one division, no square root or branch. Column 2 is n_hat as given, bit
+/// for bit; right-handed and orthonormal to rounding for |n̂| = 1. Cheaper than
+/// rotation_from_normal() where no reference direction is wanted (Python's evaluate, per state;
+/// inline there: a dozen flops).
+inline Eigen::Matrix3d rotation_about_normal(const Eigen::Vector3d& n) {
+  const double sign = std::copysign(1.0, n.z());
+  const double a = -1.0 / (sign + n.z());
+  const double b = n.x() * n.y() * a;
+  Eigen::Matrix3d rot;
+  rot.col(0) << 1.0 + sign * n.x() * n.x() * a, sign * b, -sign * n.x();
+  rot.col(1) << b, sign + n.y() * n.y() * a, -n.y();
+  rot.col(2) = n;
+  return rot;
+}
 
 /// Target of the locally optimal orbit-raising law (maximise dE/dt = v·a): q̂ = v̂, the inertial
 /// velocity direction (model.md §9). r [m], v [m/s] inertial; v ≠ 0.
