@@ -3,8 +3,13 @@
 // (Dynamics::context), the sail normal given, one ForceModel::acceleration_gcrf_mps2 call. The
 // same scenario as bench/python_evaluate.py (ACS3 optics, a_c = 0.045 mm/s², constant 400 W/m²
 // flux or Knocke's, no shadow), at LEO states 300-2000 km in random directions with random
-// normals and a different epoch per state. bench/python_evaluate.py --cxx-bench-model prints
-// the Python per-state cost over these medians: what the binding adds per state.
+// normals and a different epoch per state. bench/python_evaluate.py --cxx-bench prints the
+// Python per-state cost over these medians: what the binding adds per state.
+//
+// BM_EvaluateOneState walks 10^5 states, as many as python_evaluate.py gives evaluate(): the
+// inputs (128 B a state) and results then stream from memory as they do in Python, which costs
+// ≈ 20–30 ns a state over BM_EvaluateOneStateInCache, the same loop over 4096 states that stay
+// in the L2 cache.
 //
 //   bench_evaluate --benchmark_repetitions=7
 #include <sailforce/constants.hpp>
@@ -32,7 +37,8 @@ namespace {
 using namespace sailforce;
 namespace fs = std::filesystem;
 
-constexpr std::size_t kStates = 4096;
+constexpr std::size_t kStreamedStates = 100000;  // python_evaluate.py's N
+constexpr std::size_t kCachedStates = 4096;
 
 struct Composed {
   host::Scenario sc;
@@ -44,7 +50,7 @@ struct Composed {
   std::vector<host::State> x;
   std::vector<Eigen::Matrix3d> frame;  // body frames whose +z is the given normal
 
-  Composed(const std::string& model, const std::string& flux) : sc(load(model, flux)) {
+  Composed(const std::string& model, const std::string& flux, std::size_t states) : sc(load(model, flux)) {
     reg.load(host::default_search_path({}, {}));
     models = host::compose(sc, reg, nullptr, host::default_data_dirs());
     dyn = std::make_unique<host::Dynamics>(models.forces, *models.law, sc.environment, sc.t0_tt_s, sc.tt_minus_utc_s,
@@ -55,12 +61,12 @@ struct Composed {
     std::mt19937_64 rng(1);
     std::normal_distribution<double> g;
     std::uniform_real_distribution<double> alt(300e3, 2000e3);
-    for (std::size_t i = 0; i < kStates; ++i) {
+    for (std::size_t i = 0; i < states; ++i) {
       const Eigen::Vector3d u = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
       const Eigen::Vector3d n = Eigen::Vector3d(g(rng), g(rng), g(rng)).normalized();
       const Eigen::Vector3d r = u * (kEarthRadius_m + alt(rng));
       const Eigen::Vector3d v = u.cross(n).normalized() * 7.5e3;
-      t_s.push_back(86400.0 * static_cast<double>(i) / kStates);
+      t_s.push_back(86400.0 * static_cast<double>(i) / static_cast<double>(states));
       x.push_back({r.x(), r.y(), r.z(), v.x(), v.y(), v.z()});
       frame.push_back(steering::rotation_about_normal(n));  // as evaluate()
     }
@@ -84,21 +90,32 @@ struct Composed {
   }
 };
 
-void BM_EvaluateOneState(benchmark::State& st, const char* model, const char* flux) {
-  const auto c = std::make_unique<Composed>(model, flux);  // outside the timed loop
+void evaluate_one_state(benchmark::State& st, const char* model, const char* flux, std::size_t states) {
+  const auto c = std::make_unique<Composed>(model, flux, states);  // outside the timed loop
   const ForceModel& m = *c->models.forces.at(0).instance;
   std::size_t i = 0;
   for (auto _ : st) {
     EvalContext ctx = c->dyn->context(c->t_s[i], c->x[i], c->needs);
     ctx.rot_gcrf_from_body = c->frame[i];
     benchmark::DoNotOptimize(m.acceleration_gcrf_mps2(ctx));
-    i = i + 1 == kStates ? 0 : i + 1;
+    i = i + 1 == states ? 0 : i + 1;
   }
+}
+
+void BM_EvaluateOneState(benchmark::State& st, const char* model, const char* flux) {
+  evaluate_one_state(st, model, flux, kStreamedStates);
+}
+void BM_EvaluateOneStateInCache(benchmark::State& st, const char* model, const char* flux) {
+  evaluate_one_state(st, model, flux, kCachedStates);
 }
 BENCHMARK_CAPTURE(BM_EvaluateOneState, optical_constant, "prp.spherical.optical", "constant");
 BENCHMARK_CAPTURE(BM_EvaluateOneState, ideal_constant, "prp.spherical.ideal", "constant");
 BENCHMARK_CAPTURE(BM_EvaluateOneState, optical_knocke, "prp.spherical.optical", "knocke");
 BENCHMARK_CAPTURE(BM_EvaluateOneState, ideal_knocke, "prp.spherical.ideal", "knocke");
+BENCHMARK_CAPTURE(BM_EvaluateOneStateInCache, optical_constant, "prp.spherical.optical", "constant");
+BENCHMARK_CAPTURE(BM_EvaluateOneStateInCache, ideal_constant, "prp.spherical.ideal", "constant");
+BENCHMARK_CAPTURE(BM_EvaluateOneStateInCache, optical_knocke, "prp.spherical.optical", "knocke");
+BENCHMARK_CAPTURE(BM_EvaluateOneStateInCache, ideal_knocke, "prp.spherical.ideal", "knocke");
 
 }  // namespace
 

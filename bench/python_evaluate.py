@@ -8,7 +8,9 @@ With --cxx-bench (the folder of bench_radiation and bench_evaluate), two C++ ref
 the same command, before and after the Python measurements (the machine is shared and noisy):
 bench_evaluate, the same model through the plugin host per state as evaluate() does it (host
 context with the model's needs, n given, one virtual call), and bench_radiation, the model's math
-alone; the rows they match get their ratios ("x model", "x math").
+alone; the rows they match get their ratios: "x model" to BM_EvaluateOneState (10^5 states, the
+inputs and results streamed from memory as here), "x model (in cache)" to
+BM_EvaluateOneStateInCache (4096 states that stay in cache), "x math" to bench_radiation.
 
 Each configuration is one model alone (prp.spherical.optical or .ideal) with a constant 400 W/m^2
 flux, as in the benchmark, and the sail normals given; then the same with the host's shadow on,
@@ -89,7 +91,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--n", type=int, default=100_000)
     ap.add_argument("--reps", type=int, default=7)
-    ap.add_argument("--cxx-bench", help="bench_radiation binary: print ratios to its medians")
+    ap.add_argument("--cxx-bench", help="folder of bench_radiation and bench_evaluate: print ratios to their medians")
     a = ap.parse_args()
     t, r, v, nh = states(a.n)
     def references():
@@ -115,13 +117,16 @@ def main():
     ref = {k: statistics.median(before[k] + after[k]) for k in before}
     for k, ns in ref.items():
         print(f"C++ {k}: median {ns:.1f} ns CPU ({2 * a.reps} repetitions, before and after)")
-    print(f"N = {a.n}, median of {a.reps} calls, CPU ns per state" + (", x model, x math" if ref else ""))
+    print(f"N = {a.n}, median of {a.reps} calls, CPU ns per state"
+          + (", x model (10^5 states), x model (in cache), x math" if ref else ""))
     for model, label, ns in results:
         cols = ""
         if ref:
             flux = MODEL_ROWS.get(label)
             m = ref.get(f"BM_EvaluateOneState/{SHORT[model]}_{flux}") if flux else None
-            cols = (f"{ns / m:9.2f}x" if m else " " * 10) + f"{ns / ref[MATH_BENCHMARK[model]]:9.2f}x"
+            c = ref.get(f"BM_EvaluateOneStateInCache/{SHORT[model]}_{flux}") if flux else None
+            cols = "".join(f"{ns / x:9.2f}x" if x else " " * 10 for x in (m, c))
+            cols += f"{ns / ref[MATH_BENCHMARK[model]]:9.2f}x"
         print(f"{model:24s} {label:36s} {ns:8.1f} {cols}")
 
 if __name__ == "__main__":

@@ -1,6 +1,7 @@
 """The objects sailforce.run, .evaluate, .sweep and .plugins return."""
 
 import csv
+import functools
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -46,13 +47,16 @@ class Evaluation(dict):
             self.diagnostics[name] = {
                 k: (np.asarray(v[0], dtype=str)[v[1]] if isinstance(v, tuple) else v) for k, v in m["diagnostics"].items()
             }
-        n = len(t_s)
-        self.total = sum(self.values()) if self else np.zeros((n, 3))
         self.sail_normal_gcrf = raw["sail_normal_gcrf"]
         self.sun_fraction = raw["sun_fraction"]
-        self.sunlit = raw["sunlit"].astype(bool)
+        self.sunlit = raw["sunlit"]
         self.t_s = t_s
         self.attitude_law = raw["attitude_law"]
+
+    @functools.cached_property
+    def total(self):
+        """The sum of the models' accelerations, (N, 3) [m/s^2] (computed when first read)."""
+        return sum(self.values()) if self else np.zeros((len(self.t_s), 3))
 
 
 class SweepResult(dict):

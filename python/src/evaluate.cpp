@@ -109,6 +109,71 @@ void require_shape(const Array& a, std::size_t n, bool vec, const char* name) {
   if (!ok) throw py::value_error(std::string(name) + " must have shape (" + std::to_string(n) + (vec ? ", 3)" : ",)"));
 }
 
+struct States {
+  std::size_t n;
+  const double *t, *r, *v, *n_hat;  // (N,), (N, 3), (N, 3), (N, 3) or null
+};
+
+struct Outputs {
+  double *normal, *sun_fraction;
+  bool* sunlit;
+  const std::vector<double*>& acc;  // per model, (N, 3)
+};
+
+[[noreturn]] void model_failed(const host::ForceTerm& f, std::size_t i, const char* what) {
+  throw std::runtime_error("model \"" + f.model + "\" (plugin " + f.plugin + ") threw " +
+                           (what ? std::string("at state ") + std::to_string(i) + ": " + what
+                                 : "an unknown exception at state " + std::to_string(i)));
+}
+
+/// The per-state loop, one instance with the normals given (the law replaced, each checked as it
+/// is read) and one with the scenario's law: no branch on that inside the loop.
+template <bool kNormalGiven>
+void evaluate_states(const host::Dynamics& dyn, const std::vector<host::ForceTerm>& forces, const States& in,
+                     bool diagnostics, const std::vector<std::unique_ptr<ColumnSink>>& sinks, const Outputs& out) {
+  // The shadow and the normal are returned: always filled. A given n̂ replaces the law.
+  auto bits = static_cast<std::uint32_t>(dyn.needs() | EvalNeeds::kSunlit | EvalNeeds::kSunFraction);
+  const auto attitude_bit = static_cast<std::uint32_t>(EvalNeeds::kAttitude);
+  bits = kNormalGiven ? bits & ~attitude_bit : bits | attitude_bit;
+  const auto needs = static_cast<EvalNeeds>(bits);
+  const std::size_t m = forces.size();
+  for (std::size_t i = 0; i < in.n; ++i) {
+    const double* r = in.r + 3 * i;
+    const double* v = in.v + 3 * i;
+    EvalContext ctx = dyn.context(in.t[i], host::State{r[0], r[1], r[2], v[0], v[1], v[2]}, needs);
+    if constexpr (kNormalGiven) {
+      // |n| within 1e-6 of 1, compared as |n|² (no square root per state).
+      const Eigen::Vector3d nh(in.n_hat[3 * i], in.n_hat[3 * i + 1], in.n_hat[3 * i + 2]);
+      const double n2 = nh.squaredNorm();
+      if (!(n2 > (1.0 - 1e-6) * (1.0 - 1e-6) && n2 < (1.0 + 1e-6) * (1.0 + 1e-6)))
+        throw py::value_error("n_hat_gcrf must hold unit vectors (|n| = 1 within 1e-6)");
+      // Models see the attitude only through n̂ (every shipped sail is axisymmetric).
+      ctx.rot_gcrf_from_body = steering::rotation_about_normal(nh);
+    } else {
+      const Eigen::Vector3d nn = ctx.n_hat_gcrf();
+      out.normal[3 * i] = nn.x(), out.normal[3 * i + 1] = nn.y(), out.normal[3 * i + 2] = nn.z();
+    }
+    out.sun_fraction[i] = ctx.sun_fraction;
+    out.sunlit[i] = ctx.sunlit;
+    for (std::size_t k = 0; k < m; ++k) {
+      const host::ForceTerm& f = forces[k];
+      try {  // as sailprop eval: name the faulty model; a non-std exception must not abort
+        const Eigen::Vector3d a = f.instance->acceleration_gcrf_mps2(ctx);
+        double* acc = out.acc[k] + 3 * i;
+        acc[0] = a.x(), acc[1] = a.y(), acc[2] = a.z();
+        if (diagnostics) {
+          sinks[k]->at(i);
+          f.instance->diagnostics(ctx, *sinks[k]);
+        }
+      } catch (const std::exception& e) {
+        model_failed(f, i, e.what());
+      } catch (...) {
+        model_failed(f, i, nullptr);
+      }
+    }
+  }
+}
+
 }  // namespace
 
 py::dict evaluate(PyScenario& s, const Array& t_s, const Array& r_m, const std::optional<Array>& n_hat,
@@ -133,13 +198,6 @@ py::dict evaluate(PyScenario& s, const Array& t_s, const Array& r_m, const std::
       throw py::value_error("t_s must be finite and >= -86400 (seconds from the scenario epoch)");
     t_max = std::max(t_max, t[i]);
   }
-  for (std::size_t i = 0; nh && i < n; ++i) {
-    // |n| within 1e-6 of 1, compared as |n|² (no square root per state).
-    const double n2 = nh[3 * i] * nh[3 * i] + nh[3 * i + 1] * nh[3 * i + 1] + nh[3 * i + 2] * nh[3 * i + 2];
-    if (!(n2 > (1.0 - 1e-6) * (1.0 - 1e-6) && n2 < (1.0 + 1e-6) * (1.0 + 1e-6)))
-      throw py::value_error("n_hat_gcrf must hold unit vectors (|n| = 1 within 1e-6)");
-  }
-
   const auto models = composed_for(s, dirs);
   const host::Scenario& sc = *s.sc;
   const std::size_t m = models->forces.size();
@@ -150,11 +208,9 @@ py::dict evaluate(PyScenario& s, const Array& t_s, const Array& r_m, const std::
     acc.push_back(acc_arrays.back().mutable_data());
   }
   // Filled below with the GIL released: the results go straight into numpy's memory.
-  py::array_t<double> normal_array = pooled_array(n, 3), sun_fraction_array = pooled_array(n, 1),
-                      sunlit_array = pooled_array(n, 1);
-  double* normal = normal_array.mutable_data();
-  double* sun_fraction = sun_fraction_array.mutable_data();
-  double* sunlit = sunlit_array.mutable_data();
+  py::array_t<double> normal_array = pooled_array(n, 3), sun_fraction_array = pooled_array(n, 1);
+  py::array_t<bool> sunlit_array(static_cast<py::ssize_t>(n));
+  Outputs out{normal_array.mutable_data(), sun_fraction_array.mutable_data(), sunlit_array.mutable_data(), acc};
   std::vector<std::unique_ptr<ColumnSink>> sinks;  // sinks are not copyable (DiagnosticSink)
   for (std::size_t k = 0; k < m; ++k) sinks.push_back(std::make_unique<ColumnSink>(n));
   // As a run's Dynamics: the Sun table from a day before the epoch to a day past the latest state
@@ -167,41 +223,15 @@ py::dict evaluate(PyScenario& s, const Array& t_s, const Array& r_m, const std::
                                                        sc.tt_minus_utc_s, cached.span_s);
   }
   const std::shared_ptr<const host::Dynamics> held = cached.dynamics;
-  const host::Dynamics& dyn = *held;
   {
     py::gil_scoped_release nogil;
-    // The shadow and the normal are returned: always filled. A given n̂ replaces the law.
-    auto bits = static_cast<std::uint32_t>(dyn.needs() | EvalNeeds::kSunlit | EvalNeeds::kSunFraction);
-    const auto attitude_bit = static_cast<std::uint32_t>(EvalNeeds::kAttitude);
-    bits = nh ? bits & ~attitude_bit : bits | attitude_bit;
-    const auto needs = static_cast<EvalNeeds>(bits);
-    for (std::size_t i = 0; i < n; ++i) {
-      const host::State x{r[3 * i], r[3 * i + 1], r[3 * i + 2], v[3 * i], v[3 * i + 1], v[3 * i + 2]};
-      EvalContext ctx = dyn.context(t[i], x, needs);
-      // Models see the attitude only through n̂ (every shipped sail is axisymmetric).
-      if (nh) ctx.rot_gcrf_from_body = steering::rotation_about_normal({nh[3 * i], nh[3 * i + 1], nh[3 * i + 2]});
-      const Eigen::Vector3d nn = ctx.n_hat_gcrf();
-      normal[3 * i] = nn.x(), normal[3 * i + 1] = nn.y(), normal[3 * i + 2] = nn.z();
-      sun_fraction[i] = ctx.sun_fraction;
-      sunlit[i] = ctx.sunlit ? 1.0 : 0.0;
-      for (std::size_t k = 0; k < m; ++k) {
-        const host::ForceTerm& f = models->forces[k];
-        try {  // as sailprop eval: name the faulty model; a non-std exception
-               // must not abort
-          const Eigen::Vector3d a = f.instance->acceleration_gcrf_mps2(ctx);
-          acc[k][3 * i] = a.x(), acc[k][3 * i + 1] = a.y(), acc[k][3 * i + 2] = a.z();
-          if (diagnostics) {
-            sinks[k]->at(i);
-            f.instance->diagnostics(ctx, *sinks[k]);
-          }
-        } catch (const std::exception& e) {
-          throw std::runtime_error("model \"" + f.model + "\" (plugin " + f.plugin + ") threw at state " +
-                                   std::to_string(i) + ": " + e.what());
-        } catch (...) {
-          throw std::runtime_error("model \"" + f.model + "\" (plugin " + f.plugin +
-                                   ") threw an unknown exception at state " + std::to_string(i));
-        }
-      }
+    const States in{n, t, r, v, nh};
+    if (nh) {
+      evaluate_states<true>(*held, models->forces, in, diagnostics, sinks, out);
+      // Column 2 of the frame is n̂ as given, bit for bit: the normals returned are the input's.
+      std::copy(nh, nh + 3 * n, out.normal);
+    } else {
+      evaluate_states<false>(*held, models->forces, in, diagnostics, sinks, out);
     }
   }
 
@@ -221,13 +251,13 @@ py::dict evaluate(PyScenario& s, const Array& t_s, const Array& r_m, const std::
     d["diagnostics"] = diag;
     per_model.append(d);
   }
-  py::dict out;
-  out["models"] = per_model;
-  out["sail_normal_gcrf"] = normal_array;
-  out["sun_fraction"] = sun_fraction_array;
-  out["sunlit"] = sunlit_array;
-  out["attitude_law"] = nh ? std::string("given") : models->law->name();
-  return out;
+  py::dict result;
+  result["models"] = per_model;
+  result["sail_normal_gcrf"] = normal_array;
+  result["sun_fraction"] = sun_fraction_array;
+  result["sunlit"] = sunlit_array;
+  result["attitude_law"] = nh ? std::string("given") : models->law->name();
+  return result;
 }
 
 }  // namespace sailforce::python

@@ -105,6 +105,39 @@ def test_bad_shapes_and_times_raise(scenario_file):
         sailforce.evaluate(sc, 0.0, r0, [0.0, 0.0, 2.0], v_gcrf_mps=v0)
 
 
+def test_a_bad_normal_late_in_a_batch_raises(scenario_file):
+    # Normals are checked as the loop reads them: one off by 1e-5 at the last state, or a NaN
+    # in the middle, still fails the whole call.
+    sc = sailforce.Scenario.load(scenario_file)
+    t, r, v, nh = states(sc, 50, seed=5)
+    for i, bad in ((49, nh[49] * (1.0 + 1e-5)), (20, np.array([np.nan, 0.0, 1.0]))):
+        n2 = nh.copy()
+        n2[i] = bad
+        with pytest.raises(ValueError, match="unit"):
+            sailforce.evaluate(sc, t, r, n2, v_gcrf_mps=v)
+    sailforce.evaluate(sc, t, r, nh * (1.0 + 0.9e-6), v_gcrf_mps=v)  # within 1e-6: accepted
+
+
+def test_total_is_the_sum_and_sunlit_a_bool_array(scenario_file):
+    sc = sailforce.Scenario.load(scenario_file)
+    t, r, v, nh = states(sc, 40, seed=9)
+    ev = sailforce.evaluate(sc, t, r, nh, v_gcrf_mps=v, diagnostics=False)
+    by_hand = np.zeros((40, 3))
+    for name in ev:
+        by_hand = by_hand + ev[name]
+    np.testing.assert_array_equal(ev.total, by_hand)
+    assert ev.sunlit.dtype == np.bool_ and ev.sunlit.shape == (40,)
+    # A ring of equatorial states at 7000 km crosses the Earth's shadow (the Sun within 23.5° of
+    # the equator): full Sun is sunlit and umbra is not, whichever penumbra boundary the shadow
+    # event uses.
+    th = np.radians(np.arange(0.0, 360.0, 2.0))
+    ring = 7.0e6 * np.stack([np.cos(th), np.sin(th), np.zeros_like(th)], axis=1)
+    ev = sailforce.evaluate(sc, 0.0, ring, [0.0, 0.0, 1.0], diagnostics=False)
+    assert ev.sunlit.dtype == np.bool_
+    assert (ev.sun_fraction == 0.0).any() and (ev.sun_fraction == 1.0).any()
+    assert ev.sunlit[ev.sun_fraction == 1.0].all() and not ev.sunlit[ev.sun_fraction == 0.0].any()
+
+
 def test_results_stay_valid_after_later_calls(scenario_file):
     # The result arrays come from recycled memory: a result the caller keeps must not be
     # overwritten by the next call, dropped ones are reused.
