@@ -46,3 +46,5 @@ sailforce_add_gtest(test_host_typed_spacecraft SOURCES test_typed_spacecraft.cpp
 target_compile_definitions(test_host_typed_spacecraft PRIVATE SAILFORCE_TEST_PLUGIN_DIR="$<TARGET_FILE_DIR:gravity>"
   SAILFORCE_PROBE_PLUGIN="$<TARGET_FILE:test_spacecraft_probe>")
 add_dependencies(test_host_typed_spacecraft gravity attitude_laws srp_optical test_spacecraft_probe)
+# The run's Sun table against the ephemerides it tabulates (ERFA and the two series).
+sailforce_add_gtest(test_host_sun_table SOURCES test_sun_table.cpp LIBS sailforce::sailforce)

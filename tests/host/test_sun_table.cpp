@@ -1,0 +1,61 @@
+// The run's Sun table (host::SunTable) against the ephemeris it tabulates, called directly: the
+// interpolant must agree with every ephemeris to the noise of the ephemeris's own evaluation
+// (≈ 6e-14 relative for eraEpv00 near 2023, ≈ 1.7e-13 near 2079, where its time argument is
+// larger), at arbitrary epochs inside an interval, at the nodes and at the arc's ends.
+#include <sailforce/astro/sun.hpp>
+#include <sailforce/host/environment.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace {
+
+using namespace sailforce;
+
+constexpr double kDay_s = 86400.0;
+
+double max_relative_error(astro::SunEphemeris e, double t_begin, double span_s, int samples) {
+  const host::SunTable table(e, t_begin, t_begin + span_s);
+  double worst = 0.0;
+  for (int k = 0; k <= samples; ++k) {
+    // An irrational fraction of the span: samples fall everywhere inside the intervals.
+    const double t = t_begin + span_s * std::fmod(k * 0.6180339887498949, 1.0);
+    const Eigen::Vector3d exact = astro::sun_position_gcrf_m(t, e);
+    worst = std::max(worst, (table.position_gcrf_m(t) - exact).norm() / exact.norm());
+  }
+  return worst;
+}
+
+TEST(SunTable, MatchesErfaToItsNoiseAcrossTheCentury) {
+  // 12-day arcs (a 10-day run and its padding) starting in 1990, 2023 and 2089.
+  for (const double t0 : {-3.1e8, 7.27e8, 2.8e9})
+    EXPECT_LT(max_relative_error(astro::SunEphemeris::kErfaEpv00, t0, 12 * kDay_s, 4000), 3e-13) << "t0 = " << t0;
+}
+
+TEST(SunTable, MatchesTheAnalyticalSeries) {
+  // The Almanac series goes through a precession matrix per node and Montenbruck–Gill is smooth:
+  // the same bound holds.
+  for (const auto e : {astro::SunEphemeris::kAlmanac, astro::SunEphemeris::kMontenbruckGill})
+    EXPECT_LT(max_relative_error(e, 7.27e8, 12 * kDay_s, 2000), 3e-13);
+}
+
+TEST(SunTable, LongAndShortArcs) {
+  // A year-long arc (many intervals) and one shorter than a single interval (clamped to it).
+  EXPECT_LT(max_relative_error(astro::SunEphemeris::kErfaEpv00, 7.27e8, 365 * kDay_s, 4000), 3e-13);
+  EXPECT_LT(max_relative_error(astro::SunEphemeris::kErfaEpv00, 7.27e8, 600.0, 200), 3e-13);
+}
+
+TEST(SunTable, ExactAtTheNodes) {
+  const double t0 = 7.27e8, step = 21600.0;
+  const host::SunTable table(astro::SunEphemeris::kErfaEpv00, t0, t0 + 4 * kDay_s, step);
+  for (int k = 0; k <= 16; ++k) {
+    const double t = t0 + k * step;
+    const Eigen::Vector3d node = astro::sun_position_gcrf_m(t);
+    // The interval starting at the node reproduces it to the rounding of the monomial form.
+    EXPECT_LT((table.position_gcrf_m(t) - node).norm() / node.norm(), 1e-15) << k;
+  }
+}
+
+}  // namespace
