@@ -4,3 +4,4 @@ sailforce_add_gtest(test_radiation_view_factors SOURCES test_view_factors.cpp LI
 sailforce_add_gtest(test_radiation_spherical_prp SOURCES test_spherical_prp.cpp LIBS sailforce::radiation)
 sailforce_add_gtest(test_radiation_shadow SOURCES test_shadow.cpp LIBS sailforce::radiation)
 sailforce_add_gtest(test_radiation_eclipse_events SOURCES test_eclipse_events.cpp LIBS sailforce::radiation)
+sailforce_add_gtest(test_radiation_eclipse_skip SOURCES test_eclipse_skip.cpp LIBS sailforce::radiation)

@@ -51,6 +51,7 @@ class EclipseLocator {
     double t;
     Eigen::Vector3d r, v;
     double g_pen, g_umb;
+    double sun_m;  // |Earth → Sun|
   };
   Sample make(double t, const Eigen::Vector3d& r, const Eigen::Vector3d& v) const;
   void scan(const Sample& a, const Sample& b);
@@ -60,6 +61,21 @@ class EclipseLocator {
   bool have_ = false;
   Sample first_{}, last_{};
 };
+
+/// An upper bound [rad/s] of |dg/dt| for both event functions of shadow.hpp (penumbra and umbra)
+/// along the cubic Hermite interpolant of two samples h_s apart, with the Sun at least
+/// sun_distance_m from the Earth and moving at most kEarthOrbitalSpeedBound_mps. g = c − (b ± a):
+/// |dc/dt| ≤ |d(−r̂)/dt| + |d(ŝ_dir)/dt| ≤ V/ρ + (V + V_sun)/(D − ρ'), |db/dt| ≤ R V/(ρ √(ρ² − R²))
+/// (b = asin(R/|r|)), |da/dt| ≤ R_sun (V + V_sun)/(d √(d² − R_sun²)), with V the interpolant's
+/// largest speed (its derivative is quadratic in time: 1.25 × the largest of the speeds at the
+/// ends and the midpoint, the Lebesgue constant of those three nodes), ρ a lower bound of its
+/// radius (from the radial speed and the largest |p''| at the ends) and ρ' ≥ max(|r0|, |r1|) +
+/// V h/2 an upper one. Infinity when ρ ≤ R (no bound: scan).
+double shadow_event_rate_bound_radps(double h_s, const Eigen::Vector3d& r0, const Eigen::Vector3d& v0,
+                                     const Eigen::Vector3d& r1, const Eigen::Vector3d& v1, double sun_distance_m);
+
+/// The Earth's orbital speed is 29.3–30.3 km/s: a bound for the Sun's motion seen from the Earth.
+inline constexpr double kEarthOrbitalSpeedBound_mps = 3.1e4;
 
 /// Cubic Hermite position at t ∈ [t0, t1] from (r, v) at both ends.
 Eigen::Vector3d hermite_position_m(double t0, const Eigen::Vector3d& r0, const Eigen::Vector3d& v0, double t1,
