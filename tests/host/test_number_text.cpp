@@ -34,7 +34,7 @@ std::vector<double> values() {
 }  // namespace
 
 TEST(NumberText, FixedEqualsPrintf) {
-  for (const int digits : {0, 3, 6, 9, 12, 15}) {
+  for (const int digits : {0, 1, 2, 3, 6, 9, 10, 12, 15}) {
     for (const double v : values()) {
       std::string s;
       sailforce::host::detail::append_fixed(s, v, digits);

@@ -8,6 +8,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <string>
 
 namespace sailforce::host::detail {
@@ -18,6 +19,18 @@ inline void append_fixed_exact(std::string& out, double value, int digits) {
   const auto r = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::fixed, digits);
   out.append(buf, r.ptr);
 }
+
+/// "00" … "99": the two characters of each number below 100.
+struct DigitPairs {
+  char text[200];
+  constexpr DigitPairs() : text() {
+    for (int i = 0; i < 100; ++i) {
+      text[2 * i] = static_cast<char>('0' + i / 10);
+      text[2 * i + 1] = static_cast<char>('0' + i % 10);
+    }
+  }
+};
+inline constexpr DigitPairs kDigitPairs{};
 
 /// `value` with `digits` decimals appended to `out` (e.g. 3 → "-12.346"), the characters of
 /// append_fixed_exact. Fast path: y = |v|·10^d (10^d exact for d ≤ 15) is |v|·10^d within half
@@ -35,18 +48,29 @@ inline void append_fixed(std::string& out, double value, int digits) {
   const double frac = y - whole;  // exact: y and ⌊y⌋ are multiples of ulp(y) below 2⁵⁰
   if (std::fabs(frac - 0.5) <= y * 0x1p-50) return append_fixed_exact(out, value, digits);
   std::uint64_t n = static_cast<std::uint64_t>(whole) + (frac > 0.5 ? 1u : 0u);
-  // Digits from the right: `digits` decimals, the point, then at least one integer digit.
+  // Digits from the right, two per division (half the divisions of one at a time): `digits`
+  // decimals, the point, then at least one integer digit.
   char buf[40];
   char* p = buf + sizeof buf;
-  for (int k = 0; k < digits; ++k) {
+  const auto pair = [&p](std::uint64_t two) {
+    p -= 2;
+    std::memcpy(p, kDigitPairs.text + 2 * two, 2);
+  };
+  int k = digits;
+  for (; k >= 2; k -= 2) {
+    pair(n % 100);
+    n /= 100;
+  }
+  if (k == 1) {
     *--p = static_cast<char>('0' + n % 10);
     n /= 10;
   }
   if (digits > 0) *--p = '.';
-  do {
-    *--p = static_cast<char>('0' + n % 10);
-    n /= 10;
-  } while (n != 0);
+  for (; n >= 100; n /= 100) pair(n % 100);
+  if (n >= 10)
+    pair(n);
+  else
+    *--p = static_cast<char>('0' + n);
   if (std::signbit(value)) *--p = '-';  // printf keeps the sign of -0.0 and of values that round to 0
   out.append(p, buf + sizeof buf);
 }
