@@ -257,3 +257,35 @@ TEST(Elements, WrapTwoPiStaysInRange) {
   EXPECT_GE(tiny, 0.0);
   EXPECT_LT(tiny, kTwoPi);
 }
+
+// osculating_semi_major_axis_m: the semi-major axis of known ellipses (elements → state, an
+// independent path) and, bit for bit, cartesian_to_elements's, with its exceptions and messages.
+TEST(Elements, OsculatingSemiMajorAxisAloneMatchesTheFullConversion) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int i = 0; i < 2000; ++i) {
+    const sa::KeplerElements el{6.6e6 + 4e7 * u(rng), 0.9 * u(rng),    kPi * u(rng),
+                                kTwoPi * u(rng),      kTwoPi * u(rng), kTwoPi * u(rng)};
+    const sa::CartesianState cs = sa::elements_to_cartesian(el, kMu);
+    const double a = sa::osculating_semi_major_axis_m(cs, kMu);
+    EXPECT_NEAR(a, el.semi_major_axis_m, 1e-10 * el.semi_major_axis_m) << i;
+    EXPECT_EQ(a, sa::cartesian_to_elements(cs, kMu).semi_major_axis_m) << i;
+  }
+  const auto message = [](auto f) {
+    try {
+      f();
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no exception");
+  };
+  const sa::CartesianState bad[] = {{Eigen::Vector3d(7e6, 0, 0), Eigen::Vector3d(100, 0, 0)},
+                                    {Eigen::Vector3d::Zero(), Eigen::Vector3d(0, 1, 0)},
+                                    {Eigen::Vector3d(7e6, 0, 0), Eigen::Vector3d(std::nan(""), 7e3, 0)}};
+  for (const auto& cs : bad)
+    EXPECT_EQ(message([&] { (void)sa::osculating_semi_major_axis_m(cs, kMu); }),
+              message([&] { (void)sa::cartesian_to_elements(cs, kMu); }));
+  const sa::CartesianState ok{Eigen::Vector3d(7e6, 0, 0), Eigen::Vector3d(0, 7.5e3, 0)};
+  EXPECT_EQ(message([&] { (void)sa::osculating_semi_major_axis_m(ok, -1.0); }),
+            message([&] { (void)sa::cartesian_to_elements(ok, -1.0); }));
+}

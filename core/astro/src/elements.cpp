@@ -27,7 +27,8 @@ struct PlaneFrame {
   double raan_rad;
 };
 
-PlaneFrame plane_frame(const CartesianState& s, const char* caller) {
+// |r × v| after the checks every element conversion makes (throws naming `caller`).
+double checked_angular_momentum(const CartesianState& s, const char* caller, Eigen::Vector3d& h) {
   const Eigen::Vector3d& r = s.r_m;
   const Eigen::Vector3d& v = s.v_mps;
   if (!r.allFinite() || !v.allFinite()) {
@@ -35,12 +36,24 @@ PlaneFrame plane_frame(const CartesianState& s, const char* caller) {
   }
   const double rn = r.norm();
   if (rn == 0.0) throw std::invalid_argument(std::string(caller) + ": position is zero");
-  const Eigen::Vector3d h = r.cross(v);
+  h = r.cross(v);
   const double hn = h.norm();
   // Relative test: |r × v| against |r||v| catches rectilinear motion at any scale.
   if (!(hn > 1e-14 * rn * v.norm())) {
     throw std::invalid_argument(std::string(caller) + ": rectilinear motion (r × v = 0), the orbit plane is undefined");
   }
+  return hn;
+}
+
+void check_mu(double mu_m3ps2, const char* caller) {
+  if (!(mu_m3ps2 > 0.0) || !std::isfinite(mu_m3ps2)) {
+    throw std::invalid_argument(std::string(caller) + ": mu = " + fmt(mu_m3ps2) + " must be > 0");
+  }
+}
+
+PlaneFrame plane_frame(const CartesianState& s, const char* caller) {
+  Eigen::Vector3d h;
+  const double hn = checked_angular_momentum(s, caller, h);
   PlaneFrame f;
   f.h_hat = h / hn;
   const double sin_i = std::hypot(f.h_hat.x(), f.h_hat.y());
@@ -104,10 +117,17 @@ CartesianState elements_to_cartesian(const KeplerElements& el, double mu_m3ps2) 
   return CartesianState{rot * r_pf, rot * v_pf};
 }
 
+double osculating_semi_major_axis_m(const CartesianState& state, double mu_m3ps2) {
+  // The checks and messages of cartesian_to_elements (a run's callers see the same errors).
+  check_mu(mu_m3ps2, "cartesian_to_elements");
+  Eigen::Vector3d h;
+  (void)checked_angular_momentum(state, "cartesian_to_elements", h);
+  const double rn = state.r_m.norm();
+  return 1.0 / (2.0 / rn - state.v_mps.squaredNorm() / mu_m3ps2);
+}
+
 KeplerElements cartesian_to_elements(const CartesianState& state, double mu_m3ps2) {
-  if (!(mu_m3ps2 > 0.0) || !std::isfinite(mu_m3ps2)) {
-    throw std::invalid_argument("cartesian_to_elements: mu = " + fmt(mu_m3ps2) + " must be > 0");
-  }
+  check_mu(mu_m3ps2, "cartesian_to_elements");
   const PlaneFrame f = plane_frame(state, "cartesian_to_elements");
   const Eigen::Vector3d& r = state.r_m;
   const Eigen::Vector3d& v = state.v_mps;

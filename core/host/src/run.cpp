@@ -86,7 +86,7 @@ class MeanElementSamples {
  public:
   void add(double t, const State& x) {
     const astro::CartesianState cs{{x[0], x[1], x[2]}, {x[3], x[4], x[5]}};
-    const double a = astro::cartesian_to_elements(cs, kEarthMu_m3ps2).semi_major_axis_m;
+    const double a = astro::osculating_semi_major_axis_m(cs, kEarthMu_m3ps2);
     const double period = a > 0.0 && std::isfinite(a) ? astro::orbital_period_s(a, kEarthMu_m3ps2) : 0.0;
     if (head_t_.empty()) head_span_s_ = 2.0 * period;
     if (t - (head_t_.empty() ? t : head_t_.front()) <= head_span_s_) {

@@ -50,6 +50,11 @@ CartesianState elements_to_cartesian(const KeplerElements& el, double mu_m3ps2);
 /// non-finite state, r = 0, μ ≤ 0 or a rectilinear orbit (|r × v| = 0), where the plane is undefined.
 KeplerElements cartesian_to_elements(const CartesianState& state, double mu_m3ps2);
 
+/// The osculating semi-major axis alone, a = 1/(2/r − v²/μ) [m]: the value (bit for bit) and the
+/// exceptions of cartesian_to_elements(state, μ).semi_major_axis_m without the angles' arctangents
+/// (a run's mean-element samples need only a, for the period).
+double osculating_semi_major_axis_m(const CartesianState& state, double mu_m3ps2);
+
 /// Argument of latitude u = ω + ν ∈ [0, 2π) from N̂ towards P̂ (true longitude when equatorial).
 /// Well defined for circular orbits. Throws std::invalid_argument like cartesian_to_elements().
 double argument_of_latitude_rad(const CartesianState& state);
