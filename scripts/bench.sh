@@ -5,7 +5,8 @@
 # times, are what to compare between runs on these shared, noisy machines.
 #   scripts/bench.sh                 all benchmarks, 7 repetitions
 #   REPS=15 scripts/bench.sh Gridded only benchmarks whose name matches the regex "Gridded"
-# Then the peak memory of a gridded-model propagation (GNU time, max resident set size).
+# Then the default job against the two-body baseline (below) and the peak memory of a
+# gridded-model propagation (GNU time, max resident set size).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 REPS="${REPS:-7}"
@@ -50,31 +51,38 @@ EOF
 
 # The default job against the bare two-body Odeint run of the same span and tolerance
 # (bench_rhs BM_TwoBodyDopri5Job): medians of JOB_REPS runs, wall and CPU (user + sys) time,
-# and the ratio of the job's wall time to the baseline, both measured here and now.
-JOB_REPS="${JOB_REPS:-5}"
+# and the job's ratio to the baseline, both measured here and now. JOB_BASE_BIN=path/to/sailprop
+# (e.g. a build of another commit) alternates its runs with build/bin/sailprop's and prints both.
+JOB_REPS="${JOB_REPS:-7}"
+JOB_BASE_BIN="${JOB_BASE_BIN:-}"
 [[ -x build/bin/sailprop ]] || bash scripts/setup.sh
+bins=(build/bin/sailprop)
+[[ -n "$JOB_BASE_BIN" ]] && bins=("$JOB_BASE_BIN" build/bin/sailprop)
 for ((k = 0; k < JOB_REPS; k++)); do
-  /usr/bin/time -f "%e %U %S %M" -o "$out/job$k.time" build/bin/sailprop --log-level warn run \
-    share/scenarios/acs3-orbit-raising.toml -o "$out/job" >"$out/job$k.log"
+  for ((b = 0; b < ${#bins[@]}; b++)); do
+    /usr/bin/time -f "%e %U %S %M" -o "$out/job$b.$k.time" "${bins[$b]}" --log-level warn run \
+      share/scenarios/acs3-orbit-raising.toml -o "$out/job$b" >"$out/job$b.$k.log"
+  done
 done
 "$BUILD_DIR/bin/bench_rhs" --benchmark_filter='^BM_TwoBodyDopri5Job$' --benchmark_repetitions="$REPS" \
   --benchmark_format=json >"$out/twobody.json" 2>/dev/null
-python3 - "$out" "$JOB_REPS" <<'EOF2'
+python3 - "$out" "$JOB_REPS" "${bins[@]}" <<'EOF2'
 import json, pathlib, re, statistics, sys
-d, n = pathlib.Path(sys.argv[1]), int(sys.argv[2])
-wall, cpu, rss = [], [], []
-for k in range(n):
-    e, u, s, m = (d / f"job{k}.time").read_text().split()[-4:]
-    wall.append(float(e)); cpu.append(float(u) + float(s)); rss.append(int(m))
-evals = re.search(r"evaluations (\d+)", (d / "job0.log").read_text()).group(1)
+d, n, bins = pathlib.Path(sys.argv[1]), int(sys.argv[2]), sys.argv[3:]
 tb = [b["real_time"] for b in json.loads((d / "twobody.json").read_text())["benchmarks"]
       if b.get("run_type") != "aggregate"]
 base_ms = statistics.median(tb)
-w, c = statistics.median(wall), statistics.median(cpu)
-print(f"default job (acs3-orbit-raising, {evals} evaluations): median wall {w:.3f} s, cpu {c:.3f} s, "
-      f"peak RSS {max(rss)} KB")
-print(f"bare two-body dopri5, same span and tolerance: median {base_ms:.1f} ms; "
-      f"default job / two-body = {1e3 * w / base_ms:.1f}x wall, {1e3 * c / base_ms:.1f}x cpu")
+print(f"bare two-body dopri5, same span and tolerance: median {base_ms:.1f} ms")
+for b, name in enumerate(bins):
+    wall, cpu, rss = [], [], []
+    for k in range(n):
+        e, u, s, m = (d / f"job{b}.{k}.time").read_text().split()[-4:]
+        wall.append(float(e)); cpu.append(float(u) + float(s)); rss.append(int(m))
+    evals = re.search(r"evaluations (\d+)", (d / f"job{b}.0.log").read_text()).group(1)
+    w, c = statistics.median(wall), statistics.median(cpu)
+    print(f"default job ({name}, acs3-orbit-raising, {evals} evaluations, {n} runs): median wall {w:.3f} s, "
+          f"cpu {c:.3f} s, peak RSS {max(rss)} KB; / two-body = {1e3 * w / base_ms:.1f}x wall, "
+          f"{1e3 * c / base_ms:.1f}x cpu")
 EOF2
 
 # Peak memory of one propagation with the gridded model (1 day to keep it short).
