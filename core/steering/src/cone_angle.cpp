@@ -24,11 +24,9 @@ struct Derivs {
 struct Coeffs {
   double a, b, d;
 
-  double value(double c, double s, double ca, double sa) const {
-    const double f = c * (c * (a * c + b) + d * s * s);
-    const double g = c * s * ((a - d) * c + b);
-    return ca * f + sa * g;
-  }
+  double f_of(double c, double s) const { return c * (c * (a * c + b) + d * s * s); }
+  double g_of(double c, double s) const { return c * s * ((a - d) * c + b); }
+  double value(double c, double s, double ca, double sa) const { return ca * f_of(c, s) + sa * g_of(c, s); }
 
   Derivs derivs(double c, double s, double ca, double sa) const {
     const double c2 = c * c;
@@ -120,6 +118,14 @@ OpticalConeAngleOptimizer::OpticalConeAngleOptimizer(const radiation::OpticalSai
   b_ =
       (1.0 - f.specular_fraction) * f.reflectivity * f.non_lambertian + (1.0 - f.reflectivity) * radiation::kappa(sail);
   d_ = 1.0 - rs;
+  const Coeffs k{a_, b_, d_};
+  const ScanGrid& grid = scan_grid();
+  scan_f_.resize(kScanIntervals);
+  scan_g_.resize(kScanIntervals);
+  for (int i = 0; i < kScanIntervals; ++i) {
+    scan_f_[static_cast<std::size_t>(i)] = k.f_of(grid.c[i], grid.s[i]);
+    scan_g_[static_cast<std::size_t>(i)] = k.g_of(grid.c[i], grid.s[i]);
+  }
 
   // Feathering threshold: first α̃ of a coarse grid where the search feathers, then bisection.
   // Beyond the first crossing everything is taken as feathered (J decreases with α̃ for any
@@ -199,7 +205,7 @@ OpticalConeAngleOptimizer::Result OpticalConeAngleOptimizer::solve(double ca, do
   int best = 0;
   double best_j = -std::numeric_limits<double>::infinity();
   for (int i = 0; i < kScanIntervals; ++i) {
-    const double j = k.value(grid.c[i], grid.s[i], ca, sa);
+    const double j = ca * scan_f_[static_cast<std::size_t>(i)] + sa * scan_g_[static_cast<std::size_t>(i)];
     if (j > best_j) {
       best_j = j;
       best = i;

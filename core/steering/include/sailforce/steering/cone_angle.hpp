@@ -108,6 +108,9 @@ class OpticalConeAngleOptimizer {
   double a_ = 0.0;  // 1 + r̃f sf
   double b_ = 0.0;  // (1 − sf) r̃f Bf + (1 − r̃f) κ
   double d_ = 0.0;  // 1 − r̃f sf
+  // f and g at the robust search's scan nodes (J there is cos α̃ f + sin α̃ g: two products per
+  // node instead of the polynomials; the same operations, so the same bits).
+  std::vector<double> scan_f_, scan_g_;
   double feather_threshold_rad_ = 0.0;
   double inv_step_ = 0.0;  // (nodes − 1)/α̃_f
   std::vector<double> alpha_table_;
