@@ -54,7 +54,12 @@ double shadow_event_rate_bound_radps(double h_s, const Eigen::Vector3d& r0, cons
   const double d = sun_distance_m - rho_max;  // sail → Sun, at least
   const double rel_speed = speed + kEarthOrbitalSpeedBound_mps;
   const double c_rate = speed / rho + rel_speed / d;
-  const double b_rate = re * speed / (rho * std::sqrt((rho - re) * (rho + re)));
+  // b changes with the radial speed ṙ = r̂·p' only, small on a near-circular orbit: within τ of
+  // end k, |ṙ| ≤ |ṙ_k| + (V²/ρ + A) τ, as d(r̂·p')/dt = (|p'|² − ṙ²)/|p| + r̂·p''.
+  const double radial_speed =
+      std::min(speed, std::max(std::abs(r0.dot(v0)) / r0.norm(), std::abs(r1.dot(v1)) / r1.norm()) +
+                          (speed * speed / rho + acc) * tau);
+  const double b_rate = re * radial_speed / (rho * std::sqrt((rho - re) * (rho + re)));
   const double a_rate = rs * rel_speed / (d * std::sqrt((d - rs) * (d + rs)));
   return c_rate + b_rate + a_rate;
 }

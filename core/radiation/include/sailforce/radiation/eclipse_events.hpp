@@ -65,12 +65,12 @@ class EclipseLocator {
 /// An upper bound [rad/s] of |dg/dt| for both event functions of shadow.hpp (penumbra and umbra)
 /// along the cubic Hermite interpolant of two samples h_s apart, with the Sun at least
 /// sun_distance_m from the Earth and moving at most kEarthOrbitalSpeedBound_mps. g = c − (b ± a):
-/// |dc/dt| ≤ |d(−r̂)/dt| + |d(ŝ_dir)/dt| ≤ V/ρ + (V + V_sun)/(D − ρ'), |db/dt| ≤ R V/(ρ √(ρ² − R²))
-/// (b = asin(R/|r|)), |da/dt| ≤ R_sun (V + V_sun)/(d √(d² − R_sun²)), with V the interpolant's
-/// largest speed (its derivative is quadratic in time: 1.25 × the largest of the speeds at the
-/// ends and the midpoint, the Lebesgue constant of those three nodes), ρ a lower bound of its
-/// radius (from the radial speed and the largest |p''| at the ends) and ρ' ≥ max(|r0|, |r1|) +
-/// V h/2 an upper one. Infinity when ρ ≤ R (no bound: scan).
+/// |dc/dt| ≤ |d(−r̂)/dt| + |d(ŝ_dir)/dt| ≤ V/ρ + (V + V_sun)/(D − ρ'), |db/dt| ≤ R |ṙ|/(ρ √(ρ² − R²))
+/// (b = asin(R/|r|); |ṙ| from the ends' radial speeds and its largest rate of change), |da/dt| ≤ R_sun (V + V_sun)/(d
+/// √(d² − R_sun²)), with V the interpolant's largest speed (its derivative is quadratic in time: 1.25 × the largest of
+/// the speeds at the ends and the midpoint, the Lebesgue constant of those three nodes), ρ a lower bound of its radius
+/// (from the radial speed and the largest |p''| at the ends) and ρ' ≥ max(|r0|, |r1|) + V h/2 an upper one. Infinity
+/// when ρ ≤ R (no bound: scan).
 double shadow_event_rate_bound_radps(double h_s, const Eigen::Vector3d& r0, const Eigen::Vector3d& v0,
                                      const Eigen::Vector3d& r1, const Eigen::Vector3d& v1, double sun_distance_m);
 
