@@ -5,6 +5,7 @@
 // ≈ 1 000 instructions per value; the rows' values (km, km/s, degrees, seconds) have at most
 // ≈ 13 significant digits at their decimals, which one multiplication and an integer print
 // give exactly except next to a rounding tie (append_fixed).
+#include <array>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -97,6 +98,30 @@ inline void append_fixed_unsigned_zero(std::string& out, double value, int digit
 /// mantissa ("-0.00e+00"), every other double has a non-zero leading digit.
 inline void append_scientific_unsigned_zero(std::string& out, double value, int digits) {
   append_scientific(out, value == 0.0 ? 0.0 : value, digits);
+}
+
+/// A sample's six state numbers as its rows print them: x, y, z [km] with 9 decimals, vx, vy, vz
+/// [km/s] with 12 (append_fixed_unsigned_zero of the SI values / 1000), comma-separated.
+/// trajectory.csv and trajectory.oem print the same six numbers for every sample, one writer after
+/// the other: the text of the last state is kept (compared bit for bit; per thread, as sweeps run
+/// cases side by side), so each sample's numbers are formatted once.
+inline const std::string& state_km_text(const std::array<double, 6>& x_si) {
+  struct Last {
+    std::array<double, 6> x{};
+    bool valid = false;
+    std::string text;
+  };
+  thread_local Last last;
+  if (!last.valid || std::memcmp(last.x.data(), x_si.data(), sizeof last.x) != 0) {
+    last.text.clear();
+    for (int k = 0; k < 6; ++k) {
+      if (k > 0) last.text += ',';
+      append_fixed_unsigned_zero(last.text, x_si[static_cast<std::size_t>(k)] / 1e3, k < 3 ? 9 : 12);
+    }
+    last.x = x_si;
+    last.valid = true;
+  }
+  return last.text;
 }
 
 }  // namespace sailforce::host::detail

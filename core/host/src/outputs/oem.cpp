@@ -43,10 +43,11 @@ class OemWriter final : public RunWriter {
     const State& x = s.x;
     // "{} {:.9f} {:.9f} {:.9f} {:.12f} {:.12f} {:.12f}" (number_text.hpp), zeros without a sign.
     lines_ += info_.epoch_at(s.t_s);
-    for (int k = 0; k < 6; ++k) {
-      lines_ += ' ';
-      detail::append_fixed_unsigned_zero(lines_, x[k] / 1e3, k < 3 ? 9 : 12);
-    }
+    lines_ += ' ';
+    // The six numbers trajectory.csv prints for this sample (formatted once), space-separated.
+    const std::size_t at = lines_.size();
+    lines_ += detail::state_km_text(x);
+    std::replace(lines_.begin() + static_cast<std::ptrdiff_t>(at), lines_.end(), ',', ' ');
     lines_ += '\n';
     ++samples_;
   }

@@ -27,7 +27,8 @@ class TrajectoryCsvWriter final : public RunWriter {
     };
     csv_ += info_.epoch_at(s.t_s);
     field(s.t_s, 3);
-    for (int k = 0; k < 6; ++k) field(x[k] / 1e3, k < 3 ? 9 : 12);
+    csv_ += ',';
+    csv_ += detail::state_km_text(x);  // shared with trajectory.oem's row
     field(r.a_km, 9);
     csv_ += ',';
     detail::append_scientific_unsigned_zero(csv_, r.e, 10);
