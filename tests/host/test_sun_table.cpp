@@ -53,7 +53,7 @@ TEST(SunTable, ExactAtTheNodes) {
   for (int k = 0; k <= 16; ++k) {
     const double t = t0 + k * step;
     const Eigen::Vector3d node = astro::sun_position_gcrf_m(t);
-    // The interval starting at the node reproduces it to the rounding of the monomial form.
+    // At a node the interpolation weights are 0 and 1: the node comes back to rounding.
     EXPECT_LT((table.position_gcrf_m(t) - node).norm() / node.norm(), 1e-15) << k;
   }
 }

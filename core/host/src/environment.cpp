@@ -3,7 +3,6 @@
 #include <sailforce/astro/earth_rotation.hpp>
 #include <sailforce/astro/sun.hpp>
 
-#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -40,66 +39,23 @@ std::string_view to_string(astro::SunEphemeris e) { return name_in(sun_ephemeris
 std::string_view to_string(astro::EarthRotationModel m) { return name_in(earth_rotation_options(), m); }
 std::string_view to_string(Shadow s) { return name_in(shadow_options(), s); }
 
-namespace {
-
-// kLagrange[j][k]: the coefficient of x^k in the Lagrange basis polynomial of node j, nodes at
-// x_j = j − 3.5 (the 8 nodes around an interval, x = 0 at its midpoint). Built once from the
-// product form; every entry is a small rational, so rounding here is at the 1e-16 level.
-using LagrangeMatrix = std::array<std::array<double, SunTable::kPoints>, SunTable::kPoints>;
-LagrangeMatrix lagrange_monomial_matrix() {
-  constexpr int n = SunTable::kPoints;
-  constexpr double centre = 0.5 * (n - 1);
-  LagrangeMatrix out{};
-  for (int j = 0; j < n; ++j) {
-    std::array<double, n + 1> poly{};
-    poly[0] = 1.0;
-    double den = 1.0;
-    int deg = 0;
-    for (int m = 0; m < n; ++m) {
-      if (m == j) continue;
-      const double xm = m - centre;
-      for (int k = deg + 1; k >= 1; --k) poly[k] = poly[k - 1] - xm * poly[k];  // · (x − x_m)
-      poly[0] *= -xm;
-      ++deg;
-      den *= (j - centre) - xm;
-    }
-    for (int k = 0; k < n; ++k) out[j][k] = poly[k] / den;
-  }
-  return out;
-}
-
-}  // namespace
-
 SunTable::SunTable(astro::SunEphemeris model, double t_begin_tt_s, double t_end_tt_s, double step_s)
-    : t0_(t_begin_tt_s), inv_step_(1.0 / step_s) {
-  constexpr int half = kPoints / 2;
-  const int intervals = std::max(1, static_cast<int>(std::ceil((t_end_tt_s - t_begin_tt_s) / step_s)));
-  // Nodes t0 + k·step for k = −(half − 1) … intervals + half − 1: every interval has its 8.
-  std::vector<Eigen::Vector3d> nodes;
-  nodes.reserve(static_cast<std::size_t>(intervals + 2 * half - 1));
-  for (int k = -(half - 1); k <= intervals + half - 1; ++k)
-    nodes.push_back(astro::sun_position_gcrf_m(t0_ + k * step_s, model));
-  static const LagrangeMatrix lagrange = lagrange_monomial_matrix();
-  coeffs_.resize(static_cast<std::size_t>(intervals));
-  for (int i = 0; i < intervals; ++i) {
-    auto& c = coeffs_[static_cast<std::size_t>(i)];
-    for (int k = 0; k < kPoints; ++k) {
-      Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-      for (int j = 0; j < kPoints; ++j) sum += lagrange[j][k] * nodes[static_cast<std::size_t>(i + j)];
-      c[k] = sum;
-    }
-  }
+    : t0_(t_begin_tt_s - 2.0 * step_s), step_(step_s) {
+  const int n = static_cast<int>(std::ceil((t_end_tt_s - t_begin_tt_s) / step_s)) + 5;
+  nodes_.reserve(n);
+  for (int i = 0; i < n; ++i) nodes_.push_back(astro::sun_position_gcrf_m(t0_ + i * step_s, model));
 }
 
 Eigen::Vector3d SunTable::position_gcrf_m(double t_tt_s) const {
-  const double u = (t_tt_s - t0_) * inv_step_;
-  const int last = static_cast<int>(coeffs_.size()) - 1;
-  const int i = std::clamp(static_cast<int>(std::floor(u)), 0, last);
-  const double x = u - i - 0.5;
-  const auto& c = coeffs_[static_cast<std::size_t>(i)];
-  Eigen::Vector3d p = c[kPoints - 1];
-  for (int k = kPoints - 2; k >= 0; --k) p = p * x + c[k];
-  return p;
+  // Cubic Lagrange through the four nodes around t. The Sun moves 0.04°/h: with hourly nodes the
+  // interpolation error is ~(2π h / 1 yr)⁴ ≈ 1e-13 relative.
+  const double u = (t_tt_s - t0_) / step_;
+  int i = static_cast<int>(std::floor(u)) - 1;
+  i = std::clamp(i, 0, static_cast<int>(nodes_.size()) - 4);
+  const double x = u - i;  // in [1, 2) normally
+  const double l0 = -(x - 1) * (x - 2) * (x - 3) / 6.0, l1 = x * (x - 2) * (x - 3) / 2.0,
+               l2 = -x * (x - 1) * (x - 3) / 2.0, l3 = x * (x - 1) * (x - 2) / 6.0;
+  return l0 * nodes_[i] + l1 * nodes_[i + 1] + l2 * nodes_[i + 2] + l3 * nodes_[i + 3];
 }
 
 EarthRotation::EarthRotation(astro::EarthRotationModel model, double t_ref_tt_s, double /*tt_minus_utc_s*/,

@@ -10,7 +10,6 @@
 
 #include <Eigen/Core>
 
-#include <array>
 #include <string_view>
 #include <vector>
 
@@ -42,31 +41,25 @@ std::string_view to_string(astro::SunEphemeris e);
 std::string_view to_string(astro::EarthRotationModel m);
 std::string_view to_string(Shadow s);
 
-/// Sun position tabulated once per propagation so that an evaluation costs nanoseconds instead of
-/// a full ephemeris call: nodes every `step_s` (6 h by default) over the arc and, per interval,
-/// the degree-7 polynomial through the 8 nodes around it (Lagrange, stored as coefficients in the
-/// interval's centred time, Horner per call). The Sun moves 1° per day and the Earth's monthly
-/// wobble about the Earth–Moon barycentre is 3e-5 of the distance: the degree-7 remainder at 6 h
-/// is ≈ 1e-16 relative, below the ≈ 6e-14 rounding noise of eraEpv00's series itself, so the table
-/// agrees with the ephemeris to that noise (tests/host/test_sun_table.cpp: ≤ 3e-13 relative to
-/// ERFA at 1990–2090 epochs for all three ephemerides, measured 6e-14 at 2023 and 1.7e-13 at
-/// 2079). 56 ephemeris calls tabulate a 10-day run (the former hourly cubic table took 293).
+/// Sun position tabulated once per propagation (hourly nodes over the arc, cubic Lagrange
+/// interpolation) so that an evaluation costs nanoseconds instead of a full ephemeris call. It
+/// agrees with the ephemeris to the ephemeris's own rounding noise (tests/host/test_sun_table.cpp:
+/// ≤ 3e-13 relative to ERFA and both analytical series at 1990–2090 epochs). A coarser table
+/// (6-hourly nodes, degree 7: 5× fewer ephemeris calls, as accurate) was measured and not kept:
+/// its 1e-13-level differences move the 10-day gain of the few Fig. 3 cases that graze the
+/// Earth's shadow by up to 3 m, 0.015 percentage points of ε_rel, over the 0.01 allowed for a
+/// change that should leave the paper's results as they are.
 class SunTable {
  public:
   SunTable() = default;
-  /// Tabulates over [t_begin_tt_s, t_end_tt_s] (padded by four nodes each side); outside it the
-  /// end intervals' polynomials extrapolate.
-  SunTable(astro::SunEphemeris ephemeris, double t_begin_tt_s, double t_end_tt_s, double step_s = 21600.0);
+  /// Tabulates over [t_begin_tt_s, t_end_tt_s] (padded by two nodes each side).
+  SunTable(astro::SunEphemeris ephemeris, double t_begin_tt_s, double t_end_tt_s, double step_s = 3600.0);
   /// Earth→Sun vector [m], GCRF.
   Eigen::Vector3d position_gcrf_m(double t_tt_s) const;
 
-  static constexpr int kPoints = 8;  ///< nodes per interpolating polynomial (degree kPoints − 1)
-
  private:
-  double t0_ = 0.0, inv_step_ = 1.0 / 21600.0;
-  // Interval i covers [t0 + i·step, t0 + (i + 1)·step); coefficients of x⁰ … x⁷, x = local
-  // time in steps from the interval's midpoint (|x| ≤ 1/2 inside it).
-  std::vector<std::array<Eigen::Vector3d, kPoints>> coeffs_;
+  double t0_ = 0.0, step_ = 3600.0;
+  std::vector<Eigen::Vector3d> nodes_;
 };
 
 /// Earth rotation ITRF←GCRF: GMST about z, or the full IAU 2006/2000A matrix (precession-
