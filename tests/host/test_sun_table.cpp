@@ -9,6 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <thread>
+#include <vector>
 
 namespace {
 
@@ -56,6 +58,37 @@ TEST(SunTable, ExactAtTheNodes) {
     // At a node the interpolation weights are 0 and 1: the node comes back to rounding.
     EXPECT_LT((table.position_gcrf_m(t) - node).norm() / node.norm(), 1e-15) << k;
   }
+}
+
+TEST(SunTable, SharedNodesGiveTheSameSunAsFreshOnes) {
+  // Tables with one key share their nodes within the process: a table built alone, one built
+  // while other threads build the same and others, and one rebuilt after more distinct tables
+  // than the process keeps all give the ephemeris's nodes interpolated the same way, bit for bit.
+  const double t0 = 7.27e8, t1 = t0 + 12 * kDay_s;
+  const host::SunTable first(astro::SunEphemeris::kErfaEpv00, t0, t1);
+  std::vector<Eigen::Vector3d> expected;
+  for (int k = 0; k < 500; ++k) expected.push_back(first.position_gcrf_m(t0 + k * 2003.7));
+  // At a node the cubic's weights are 0 and 1: the first table holds eraEpv00's value there.
+  EXPECT_EQ(first.position_gcrf_m(t0 + 3 * 3600.0), astro::sun_position_gcrf_m(t0 + 3 * 3600.0));
+
+  std::vector<std::thread> threads;
+  std::vector<int> mismatches(4, 0);
+  for (int w = 0; w < 4; ++w)
+    threads.emplace_back([&, w] {
+      for (int rep = 0; rep < 3; ++rep) {
+        const host::SunTable other(astro::SunEphemeris::kErfaEpv00, t0 + (w + 1) * kDay_s, t1);  // another key
+        const host::SunTable same(astro::SunEphemeris::kErfaEpv00, t0, t1);
+        for (int k = 0; k < 500; ++k) mismatches[w] += same.position_gcrf_m(t0 + k * 2003.7) != expected[k];
+        (void)other;
+      }
+    });
+  for (auto& t : threads) t.join();
+  for (int w = 0; w < 4; ++w) EXPECT_EQ(mismatches[w], 0) << "thread " << w;
+
+  for (std::size_t j = 0; j <= host::SunTable::kSharedTables; ++j)  // evicts the first key
+    const host::SunTable evict(astro::SunEphemeris::kErfaEpv00, t0 - (j + 1) * kDay_s, t1);
+  const host::SunTable rebuilt(astro::SunEphemeris::kErfaEpv00, t0, t1);
+  for (int k = 0; k < 500; ++k) EXPECT_EQ(rebuilt.position_gcrf_m(t0 + k * 2003.7), expected[k]) << k;
 }
 
 }  // namespace

@@ -3,8 +3,11 @@
 #include <sailforce/astro/earth_rotation.hpp>
 #include <sailforce/astro/sun.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <mutex>
 #include <stdexcept>
+#include <utility>
 
 namespace sailforce::host {
 
@@ -39,11 +42,48 @@ std::string_view to_string(astro::SunEphemeris e) { return name_in(sun_ephemeris
 std::string_view to_string(astro::EarthRotationModel m) { return name_in(earth_rotation_options(), m); }
 std::string_view to_string(Shadow s) { return name_in(shadow_options(), s); }
 
+namespace {
+
+using SunNodes = std::shared_ptr<const std::vector<Eigen::Vector3d>>;
+
+struct SunNodesKey {
+  astro::SunEphemeris model;
+  double t0_tt_s, step_s;
+  int count;
+  bool operator==(const SunNodesKey&) const = default;
+};
+
+SunNodes compute_sun_nodes(const SunNodesKey& k) {
+  auto nodes = std::make_shared<std::vector<Eigen::Vector3d>>();
+  nodes->reserve(static_cast<std::size_t>(k.count));
+  for (int i = 0; i < k.count; ++i) nodes->push_back(astro::sun_position_gcrf_m(k.t0_tt_s + i * k.step_s, k.model));
+  return nodes;
+}
+
+// The nodes are a pure function of the key, so a table built for one case of a sweep serves
+// every other case with the same epoch and span (in the Fig. 3 grids, 384 cases per start date).
+// Computed outside the lock: two threads that miss together compute the same nodes twice.
+SunNodes shared_sun_nodes(const SunNodesKey& key) {
+  static std::mutex mutex;
+  static std::vector<std::pair<SunNodesKey, SunNodes>> recent;  // most recent first
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    for (const auto& [k, nodes] : recent)
+      if (k == key) return nodes;
+  }
+  SunNodes nodes = compute_sun_nodes(key);
+  const std::lock_guard<std::mutex> lock(mutex);
+  recent.insert(recent.begin(), {key, nodes});
+  if (recent.size() > SunTable::kSharedTables) recent.pop_back();
+  return nodes;
+}
+
+}  // namespace
+
 SunTable::SunTable(astro::SunEphemeris model, double t_begin_tt_s, double t_end_tt_s, double step_s)
     : t0_(t_begin_tt_s - 2.0 * step_s), step_(step_s) {
   const int n = static_cast<int>(std::ceil((t_end_tt_s - t_begin_tt_s) / step_s)) + 5;
-  nodes_.reserve(n);
-  for (int i = 0; i < n; ++i) nodes_.push_back(astro::sun_position_gcrf_m(t0_ + i * step_s, model));
+  nodes_ = shared_sun_nodes({model, t0_, step_s, n});
 }
 
 Eigen::Vector3d SunTable::position_gcrf_m(double t_tt_s) const {
@@ -51,11 +91,12 @@ Eigen::Vector3d SunTable::position_gcrf_m(double t_tt_s) const {
   // interpolation error is ~(2π h / 1 yr)⁴ ≈ 1e-13 relative.
   const double u = (t_tt_s - t0_) / step_;
   int i = static_cast<int>(std::floor(u)) - 1;
-  i = std::clamp(i, 0, static_cast<int>(nodes_.size()) - 4);
+  const std::vector<Eigen::Vector3d>& nodes = *nodes_;
+  i = std::clamp(i, 0, static_cast<int>(nodes.size()) - 4);
   const double x = u - i;  // in [1, 2) normally
   const double l0 = -(x - 1) * (x - 2) * (x - 3) / 6.0, l1 = x * (x - 2) * (x - 3) / 2.0,
                l2 = -x * (x - 1) * (x - 3) / 2.0, l3 = x * (x - 1) * (x - 2) / 6.0;
-  return l0 * nodes_[i] + l1 * nodes_[i + 1] + l2 * nodes_[i + 2] + l3 * nodes_[i + 3];
+  return l0 * nodes[i] + l1 * nodes[i + 1] + l2 * nodes[i + 2] + l3 * nodes[i + 3];
 }
 
 EarthRotation::EarthRotation(astro::EarthRotationModel model, double t_ref_tt_s, double /*tt_minus_utc_s*/,

@@ -10,6 +10,8 @@
 
 #include <Eigen/Core>
 
+#include <memory>
+
 #include <string_view>
 #include <vector>
 
@@ -52,14 +54,19 @@ std::string_view to_string(Shadow s);
 class SunTable {
  public:
   SunTable() = default;
-  /// Tabulates over [t_begin_tt_s, t_end_tt_s] (padded by two nodes each side).
+  /// Tabulates over [t_begin_tt_s, t_end_tt_s] (padded by two nodes each side). The nodes of the
+  /// last few distinct tables are shared within the process (a sweep runs hundreds of cases
+  /// from one epoch over one span): the same nodes, bit for bit, computed once.
   SunTable(astro::SunEphemeris ephemeris, double t_begin_tt_s, double t_end_tt_s, double step_s = 3600.0);
   /// Earth→Sun vector [m], GCRF.
   Eigen::Vector3d position_gcrf_m(double t_tt_s) const;
 
+  /// Distinct node sets the process keeps for reuse, the most recent first.
+  static constexpr std::size_t kSharedTables = 32;
+
  private:
   double t0_ = 0.0, step_ = 3600.0;
-  std::vector<Eigen::Vector3d> nodes_;
+  std::shared_ptr<const std::vector<Eigen::Vector3d>> nodes_;
 };
 
 /// Earth rotation ITRF←GCRF: GMST about z, or the full IAU 2006/2000A matrix (precession-
