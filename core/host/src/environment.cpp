@@ -62,17 +62,23 @@ SunNodes compute_sun_nodes(const SunNodesKey& k) {
 
 // The nodes are a pure function of the key, so a table built for one case of a sweep serves
 // every other case with the same epoch and span (in the Fig. 3 grids, 384 cases per start date).
-// Computed outside the lock: two threads that miss together compute the same nodes twice.
+// Computed outside the lock: two threads that miss together compute the same nodes twice, and
+// the second to finish takes the first's (one entry per key).
 SunNodes shared_sun_nodes(const SunNodesKey& key) {
   static std::mutex mutex;
   static std::vector<std::pair<SunNodesKey, SunNodes>> recent;  // most recent first
-  {
-    const std::lock_guard<std::mutex> lock(mutex);
+  const auto find = [&]() -> SunNodes {
     for (const auto& [k, nodes] : recent)
       if (k == key) return nodes;
+    return nullptr;
+  };
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (SunNodes hit = find()) return hit;
   }
   SunNodes nodes = compute_sun_nodes(key);
   const std::lock_guard<std::mutex> lock(mutex);
+  if (SunNodes hit = find()) return hit;
   recent.insert(recent.begin(), {key, nodes});
   if (recent.size() > SunTable::kSharedTables) recent.pop_back();
   return nodes;

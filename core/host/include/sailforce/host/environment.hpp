@@ -11,7 +11,6 @@
 #include <Eigen/Core>
 
 #include <memory>
-
 #include <string_view>
 #include <vector>
 
