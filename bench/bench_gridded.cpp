@@ -152,10 +152,14 @@ void BM_GriddedAlongOrbit(benchmark::State& state) {
   earth::GriddedExitance ex = shipped_exitance(m);
   ex.sun_hat_gcrf = in.sun_hat;
   std::size_t i = 0;
+  long elements = 0;
   for (auto _ : state) {
     const std::size_t k = i++ & (kOrbitCases - 1);
-    benchmark::DoNotOptimize(earth::gridded_prp(in.r_m[k], in.n_hat[k], kAcs3, 4.5e-5, ex, q).acceleration_mps2);
+    const earth::GriddedPrp p = earth::gridded_prp(in.r_m[k], in.n_hat[k], kAcs3, 4.5e-5, ex, q);
+    elements += p.elements;
+    benchmark::DoNotOptimize(p.acceleration_mps2);
   }
+  state.counters["elements"] = benchmark::Counter(static_cast<double>(elements) / state.iterations());
 }
 BENCHMARK(BM_GriddedAlongOrbit)
     ->ArgNames({"n_beta", "n_psi"})
