@@ -274,4 +274,91 @@ TEST(OpticalConeAngle, NanTargetGivesNan) {
   EXPECT_TRUE(std::isnan(ideal_optimal_cone_angle_rad(std::nan(""))));
 }
 
+// The feathering switch (a law's frozen side). Past the threshold the interior side must be the
+// continued local maximum: checked on the test's own McInnes objective (steering_test_support),
+// dJ/dα ≈ 0 by a central difference and a maximum by its neighbours, not against the optimiser.
+using Side = OpticalConeAngleOptimizer::FeatherSide;
+
+OpticalConeAngleOptimizer::ConeCosSin at_side(const OpticalConeAngleOptimizer& opt, double at, Side side) {
+  return opt.optimal_cos_sin(std::cos(at), std::sin(at), side);
+}
+
+void check_interior_continuation(const std::string& preset) {
+  const auto sail = optical_preset(preset);
+  const OpticalConeAngleOptimizer opt(sail);
+  const FrontOptics o = front_optics(sail);
+  ASSERT_TRUE(opt.has_feather_switch()) << preset;
+  const double thr = opt.feather_threshold_rad();
+  // Below the threshold every side but "feathered" is the global optimum, bit for bit.
+  for (int k = 0; k < 400; ++k) {
+    const double at = thr * (k + 0.5) / 400.0;
+    const auto d = opt.optimal_cos_sin(std::cos(at), std::sin(at));
+    const auto in = at_side(opt, at, Side::kInterior);
+    EXPECT_EQ(in.cos_cone, d.cos_cone) << preset << " " << at;
+    EXPECT_EQ(in.sin_cone, d.sin_cone) << preset << " " << at;
+    EXPECT_FALSE(in.feathered);
+  }
+  // Past it: a regular local maximum with J < 0 (up to 2.3°, short of where the maximum merges
+  // with a minimum, ≈ 3.4° past α̃_f for "acs3"), then continuous everywhere: no jump between
+  // samples 0.086° apart (near the fold α* moves like the square root of the distance to it).
+  const double h = 1e-5;
+  const auto alpha_at = [&](double at) {
+    const auto r = at_side(opt, at, Side::kInterior);
+    EXPECT_FALSE(r.feathered) << preset << " " << at / kDeg;
+    return std::atan2(r.sin_cone, r.cos_cone);
+  };
+  double prev_alpha = alpha_at(thr - 1e-9);
+  for (int k = 1; k <= 400; ++k) {
+    const double at = thr + 0.6 * k / 400.0;
+    const double alpha = alpha_at(at);
+    if (at < thr + 0.04) {
+      const double j0 = objective(o, alpha, at), jm = objective(o, alpha - h, at), jp = objective(o, alpha + h, at);
+      EXPECT_NEAR((jp - jm) / (2 * h), 0.0, 1e-9) << preset << " α̃ = " << at / kDeg;
+      EXPECT_GT(j0, jm) << preset << " " << at / kDeg;
+      EXPECT_GT(j0, jp) << preset << " " << at / kDeg;
+      EXPECT_LT(j0, 0.0) << preset << " " << at / kDeg;
+      EXPECT_NEAR(at_side(opt, at, Side::kInterior).objective, j0, 1e-12);
+    }
+    EXPECT_LT(std::abs(alpha - prev_alpha), 0.05) << preset << " " << at / kDeg;
+    prev_alpha = alpha;
+  }
+  // Feathered side: edge-on to the light whatever α̃.
+  for (double at : {thr - 0.2, thr, thr + 0.2}) {
+    const auto f = at_side(opt, at, Side::kFeathered);
+    EXPECT_TRUE(f.feathered);
+    EXPECT_EQ(f.cos_cone, 0.0);
+    EXPECT_EQ(f.sin_cone, 1.0);
+  }
+}
+
+TEST(FeatherSwitch, InteriorSideContinuesTheMaximumAcs3) { check_interior_continuation("acs3"); }
+TEST(FeatherSwitch, InteriorSideContinuesTheMaximumAcs3Literal) { check_interior_continuation("acs3-literal"); }
+
+TEST(FeatherSwitch, SwitchingFunctionChangesSignWhereTheOptimumFeathers) {
+  for (const char* preset : {"acs3", "acs3-literal"}) {
+    const OpticalConeAngleOptimizer opt(optical_preset(preset));
+    const double thr = opt.feather_threshold_rad();
+    EXPECT_NEAR(opt.feather_switching_function(std::cos(thr), std::sin(thr)), 0.0, 1e-14) << preset;
+    for (int k = 0; k <= 2000; ++k) {
+      const double at = kPi * k / 2000.0;
+      if (std::abs(at - thr) < 1e-9) continue;
+      const double g = opt.feather_switching_function(std::cos(at), std::sin(at));
+      EXPECT_EQ(g > 0.0, at < thr) << preset << " " << at / kDeg;
+      EXPECT_EQ(opt.optimal_cos_sin(std::cos(at), std::sin(at)).feathered, !(g > 0.0)) << preset << " " << at / kDeg;
+    }
+  }
+}
+
+TEST(FeatherSwitch, IdealOpticsHaveNone) {
+  const OpticalConeAngleOptimizer opt(optical_preset("ideal"));
+  EXPECT_FALSE(opt.has_feather_switch());
+  // Every side is then the global optimum.
+  for (double deg : {30.0, 120.0, 170.0}) {
+    const auto d = opt.optimal_cos_sin(std::cos(deg * kDeg), std::sin(deg * kDeg));
+    const auto f = at_side(opt, deg * kDeg, Side::kFeathered);
+    EXPECT_EQ(f.cos_cone, d.cos_cone);
+    EXPECT_EQ(f.sin_cone, d.sin_cone);
+  }
+}
+
 }  // namespace

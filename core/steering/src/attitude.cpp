@@ -63,6 +63,20 @@ Eigen::Vector3d optimal_normal_optical(const OpticalConeAngleOptimizer& optimize
   return r.cos_cone * s_hat + r.sin_cone * tf.p_hat;
 }
 
+Eigen::Vector3d optimal_normal_optical(const OpticalConeAngleOptimizer& optimizer, const Eigen::Vector3d& s_hat,
+                                       const Eigen::Vector3d& q_hat, OpticalConeAngleOptimizer::FeatherSide side) {
+  const TargetFrame tf = target_frame(s_hat, q_hat);
+  const OpticalConeAngleOptimizer::ConeCosSin r =
+      optimizer.optimal_cos_sin(tf.cos_alpha_tilde, tf.sin_alpha_tilde, side);
+  return r.cos_cone * s_hat + r.sin_cone * tf.p_hat;
+}
+
+double feather_switching_function(const OpticalConeAngleOptimizer& optimizer, const Eigen::Vector3d& s_hat,
+                                  const Eigen::Vector3d& q_hat) {
+  const TargetFrame tf = target_frame(s_hat, q_hat);
+  return optimizer.feather_switching_function(tf.cos_alpha_tilde, tf.sin_alpha_tilde);
+}
+
 Eigen::Vector3d normal_from_cone_clock(const Eigen::Vector3d& s_hat, const Eigen::Vector3d& reference_hat,
                                        double cone_rad, double clock_rad) {
   assert(cone_rad >= 0.0 && cone_rad <= 0.5 * kPi + 1e-12);

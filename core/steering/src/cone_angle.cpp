@@ -186,7 +186,50 @@ OpticalConeAngleOptimizer::OpticalConeAngleOptimizer(const radiation::OpticalSai
       if (r.feathered) r = solve(ca, sa);
       cs_table_[static_cast<std::size_t>(i)] = {r.cos_cone, r.sin_cone};
     }
+    build_interior_table(table_nodes);
   }
+}
+
+void OpticalConeAngleOptimizer::build_interior_table(int table_nodes) {
+  // Only a threshold the attitude jumps at is a switch: from below α̃ = 0.9π (the "ideal" optics
+  // feather within ~1e-6 of π, where α* has already reached π/2 continuously).
+  if (!(feather_threshold_rad_ > 0.0 && feather_threshold_rad_ < 0.9 * kPi)) return;
+  const Result at_threshold = solve(std::cos(feather_threshold_rad_), std::sin(feather_threshold_rad_));
+  if (at_threshold.feathered) return;
+  const Coeffs k{a_, b_, d_};
+  const double reach = std::min(feather_threshold_rad_ + kInteriorReach_rad, 0.95 * kPi);
+  const double t_end = std::tan(0.5 * reach);
+  const int n = std::max(16, table_nodes / 8);
+  const double t_step = (t_end - feather_t_) / (n - 1);
+  // Continuation: Newton on dJ/dα = 0 from the previous node's α*, kept while the maximum stays
+  // regular (J″ < 0) and inside (0, π/2); the table ends at the last such node (the maximum
+  // merges with a minimum there and ceases to exist).
+  double alpha = at_threshold.cone_angle_rad;
+  std::vector<CosSin> table;
+  for (int i = 0; i < n; ++i) {
+    const double t = feather_t_ + t_step * i;
+    const double w = 1.0 / (1.0 + t * t);
+    const double ca = (1.0 - t * t) * w, sa = 2.0 * t * w;
+    bool regular = false;
+    for (int it = 0; it < 60; ++it) {
+      const CosSin cs = cos_sin_exact(alpha);
+      const Derivs dv = k.derivs(cs.cos, cs.sin, ca, sa);
+      if (!(dv.d2j < 0.0)) break;
+      const double step = -dv.dj / dv.d2j;
+      alpha += std::clamp(step, -0.05, 0.05);
+      if (std::abs(step) < 1e-15) {
+        regular = true;
+        break;
+      }
+    }
+    if (!regular || !(alpha > 0.0 && alpha < kHalfPi)) break;
+    table.push_back(cos_sin_exact(alpha));
+  }
+  if (table.size() < 4) return;
+  interior_table_ = std::move(table);
+  interior_t_max_ = feather_t_ + t_step * static_cast<double>(interior_table_.size() - 1);
+  inv_interior_t_step_ = 1.0 / t_step;
+  interior_end_ = interior_table_.back();
 }
 
 OpticalConeAngleOptimizer::Result OpticalConeAngleOptimizer::finish(double alpha, double c, double s, double ca,
@@ -303,31 +346,16 @@ OpticalConeAngleOptimizer::Result OpticalConeAngleOptimizer::optimal(double alph
   return finish(alpha, c, s, ca, sa);
 }
 
-OpticalConeAngleOptimizer::ConeCosSin OpticalConeAngleOptimizer::optimal_cos_sin(double ca, double sa) const {
-  if (std::isnan(ca) || std::isnan(sa)) {
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    return {nan, nan, nan, false};
-  }
-  sa = std::max(sa, 0.0);
-  // t = tan(α̃/2) = sin α̃/(1 + cos α̃): exact to rounding away from α̃ = π, monotonic in α̃.
-  const double den = 1.0 + ca;
-  const bool beyond = !(den > 0.0) || sa >= feather_t_ * den;
-  if (beyond) return {0.0, 1.0, 0.0, true};
-  const double tt = sa / den;
-  if (tt > t_max_) {
-    const Result r = optimal(std::atan2(sa, ca), ca, sa);
-    return {r.cos_cone, r.sin_cone, r.objective, r.feathered};
-  }
-
+CosSin OpticalConeAngleOptimizer::interpolate_refine(const std::vector<CosSin>& table, double x, double ca,
+                                                     double sa) const {
   // The same 4-point Lagrange cubic as optimal(), on cos α* and sin α*.
-  const int n = static_cast<int>(cs_table_.size());
-  const double x = tt * inv_t_step_;
+  const int n = static_cast<int>(table.size());
   const int i = std::clamp(static_cast<int>(x), 1, n - 3);
   const double t = x - i;
   const double tp = t + 1.0, tm = t - 1.0, tm2 = t - 2.0;
   const double w0 = -t * tm * tm2 * (1.0 / 6.0), w3 = t * tp * tm * (1.0 / 6.0);
   const double w1 = tp * tm * tm2 * 0.5, w2 = -tp * t * tm2 * 0.5;
-  const CosSin* y = cs_table_.data() + (i - 1);
+  const CosSin* y = table.data() + (i - 1);
   double c = std::max(w0 * y[0].cos + w1 * y[1].cos + w2 * y[2].cos + w3 * y[3].cos, 0.0);
   double s = std::max(w0 * y[0].sin + w1 * y[1].sin + w2 * y[2].sin + w3 * y[3].sin, 0.0);
   // |c² + s² − 1| is of the interpolation error (≲ 1e-12): one Newton step of 1/√ from 1 leaves
@@ -361,9 +389,51 @@ OpticalConeAngleOptimizer::ConeCosSin OpticalConeAngleOptimizer::optimal_cos_sin
     c = 1.0;
     s = 0.0;
   }
+  return {c, s};
+}
+
+OpticalConeAngleOptimizer::ConeCosSin OpticalConeAngleOptimizer::optimal_cos_sin(double ca, double sa) const {
+  if (std::isnan(ca) || std::isnan(sa)) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    return {nan, nan, nan, false};
+  }
+  sa = std::max(sa, 0.0);
+  // t = tan(α̃/2) = sin α̃/(1 + cos α̃): exact to rounding away from α̃ = π, monotonic in α̃.
+  const double den = 1.0 + ca;
+  const bool beyond = !(den > 0.0) || sa >= feather_t_ * den;
+  if (beyond) return {0.0, 1.0, 0.0, true};
+  const double tt = sa / den;
+  if (tt > t_max_) {
+    const Result r = optimal(std::atan2(sa, ca), ca, sa);
+    return {r.cos_cone, r.sin_cone, r.objective, r.feathered};
+  }
+
+  const CosSin cs = interpolate_refine(cs_table_, tt * inv_t_step_, ca, sa);
+  const double c = cs.cos, s = cs.sin;
   const double j = Coeffs{a_, b_, d_}.value(c, s, ca, sa);
   if (!(j > 0.0) || !(c > 0.0)) return {0.0, 1.0, 0.0, true};
   return {c, s, j, false};
+}
+
+OpticalConeAngleOptimizer::ConeCosSin OpticalConeAngleOptimizer::optimal_cos_sin(double ca, double sa,
+                                                                                 FeatherSide side) const {
+  if (side == FeatherSide::kDecide || !has_feather_switch() || std::isnan(ca) || std::isnan(sa))
+    return optimal_cos_sin(ca, sa);
+  if (side == FeatherSide::kFeathered) return {0.0, 1.0, 0.0, true};
+  sa = std::max(sa, 0.0);
+  const double den = 1.0 + ca;
+  if (!(den > 0.0)) return {0.0, 1.0, 0.0, true};
+  const double tt = sa / den;
+  if (tt <= feather_t_) {
+    const ConeCosSin r = optimal_cos_sin(ca, sa);
+    if (!r.feathered) return r;  // (else J ≤ 0 by rounding at α̃_f: take the continuation)
+  }
+  // Past the table's end (the fold of the interior maximum, ≈ 3.4° past α̃_f for "acs3"): its
+  // last cone angle, held.
+  const CosSin cs = tt > interior_t_max_
+                        ? interior_end_
+                        : interpolate_refine(interior_table_, (tt - feather_t_) * inv_interior_t_step_, ca, sa);
+  return {cs.cos, cs.sin, Coeffs{a_, b_, d_}.value(cs.cos, cs.sin, ca, sa), false};
 }
 
 OpticalConeAngleOptimizer::Result OpticalConeAngleOptimizer::optimal_by_search(double alpha_tilde_rad) const {

@@ -50,6 +50,14 @@ OpticalAttitude optimal_attitude_optical(const OpticalConeAngleOptimizer& optimi
 /// trigonometric call. s_hat unit, q_hat non-zero.
 Eigen::Vector3d optimal_normal_optical(const OpticalConeAngleOptimizer& optimizer, const Eigen::Vector3d& s_hat,
                                        const Eigen::Vector3d& q_hat);
+/// The same on a given side of the feathering threshold (OpticalConeAngleOptimizer::FeatherSide:
+/// what a law uses with its feathering switch frozen).
+Eigen::Vector3d optimal_normal_optical(const OpticalConeAngleOptimizer& optimizer, const Eigen::Vector3d& s_hat,
+                                       const Eigen::Vector3d& q_hat, OpticalConeAngleOptimizer::FeatherSide side);
+/// The feathering switch of the optical law as a function of the geometry (continuous; > 0 on
+/// the interior side, α̃ < α̃_f): optimizer.feather_switching_function(cos α̃, sin α̃).
+double feather_switching_function(const OpticalConeAngleOptimizer& optimizer, const Eigen::Vector3d& s_hat,
+                                  const Eigen::Vector3d& q_hat);
 
 /// Normal of a fixed cone/clock law:
 ///   ê1 = (ref − (ref·ŝ)ŝ)/|…| (perpendicular_unit(ŝ) if ref ∥ ŝ), ê2 = ŝ × ê1,

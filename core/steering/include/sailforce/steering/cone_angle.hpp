@@ -85,6 +85,30 @@ class OpticalConeAngleOptimizer {
   };
   ConeCosSin optimal_cos_sin(double cos_alpha_tilde, double sin_alpha_tilde) const;
 
+  /// Side of the feathering threshold an attitude law holds (a switch frozen by the host):
+  /// decide (the global optimum above), the interior maximum continued past α̃_f, or feathered.
+  enum class FeatherSide { kDecide, kInterior, kFeathered };
+  /// The optimum on a given side. kInterior below α̃_f is the global optimum; past α̃_f it is the
+  /// local maximum that was global below it (J < 0 there), from a second table built by Newton
+  /// continuation, until that maximum merges with a minimum (≈ 3.4° past α̃_f for "acs3"; at most
+  /// kInteriorReach_rad), and that last cone angle beyond: a continuous attitude for the
+  /// integrator's stages just past a switch, before the host has located the event (the step
+  /// is then re-taken up to the event, so these values never enter the trajectory).
+  /// kFeathered: α = π/2. Without a feathering switch (has_feather_switch() false) every side
+  /// is kDecide.
+  ConeCosSin optimal_cos_sin(double cos_alpha_tilde, double sin_alpha_tilde, FeatherSide side) const;
+  /// True when the optimum jumps at α̃_f (α̃_f < 0.9π), i.e. the threshold is a switch of the
+  /// law; false for sails that feather only as α̃ → π (the "ideal" optics), whose α* reaches π/2
+  /// continuously.
+  bool has_feather_switch() const { return !interior_table_.empty(); }
+  /// Continuous switching function of the threshold: tan(α̃_f/2)(1 + cos α̃) − sin α̃, > 0 on the
+  /// interior side; its zero is exactly where optimal_cos_sin() starts to feather.
+  double feather_switching_function(double cos_alpha_tilde, double sin_alpha_tilde) const {
+    return feather_t_ * (1.0 + cos_alpha_tilde) - sin_alpha_tilde;
+  }
+  /// How far past α̃_f the interior maximum's table may reach [rad].
+  static constexpr double kInteriorReach_rad = 0.35;
+
   /// The same optimum by the construction-time robust search, without the table: ~15× slower
   /// than optimal(); for diagnostics and reference.
   Result optimal_by_search(double alpha_tilde_rad) const;
@@ -100,6 +124,10 @@ class OpticalConeAngleOptimizer {
 
  private:
   Result solve(double cos_at, double sin_at) const;
+  void build_interior_table(int table_nodes);
+  // 4-point Lagrange cubic of a {cos α*, sin α*} table at fractional node x, renormalised and
+  // refined by one Newton step on dJ/dα = 0.
+  CosSin interpolate_refine(const std::vector<CosSin>& table, double x, double cos_at, double sin_at) const;
   Result finish(double alpha, double c, double s, double cos_at, double sin_at) const;
 
   radiation::OpticalSail sail_;
@@ -119,6 +147,11 @@ class OpticalConeAngleOptimizer {
   double t_max_ = 0.0;      // tan(min(α̃_f, 0.8π)/2)
   double inv_t_step_ = 0.0;
   std::vector<CosSin> cs_table_;
+  // The interior maximum past α̃_f, uniform in t over [tan(α̃_f/2), interior_t_max_].
+  std::vector<CosSin> interior_table_;
+  double interior_t_max_ = 0.0;
+  double inv_interior_t_step_ = 0.0;
+  CosSin interior_end_{1.0, 0.0};
 };
 
 }  // namespace sailforce::steering
