@@ -89,7 +89,9 @@ class FixedPitch final : public AttitudeLaw {
 
 /// Shared part of the locally optimal laws: maximise the SRP component along a target q̂
 /// (model.md §9). The optical sail uses the spacecraft's optics; `optimizer = "ideal"` uses the
-/// closed form of the ideal sail.
+/// closed form of the ideal sail. The optical optimum jumps to feathered (α = π/2) where the
+/// best force along q̂ reaches 0 (α̃ = α̃_f): a switch of the law, so that with `switch_events` the
+/// host locates it and no integrator step straddles the jump.
 class LocallyOptimal : public AttitudeLaw {
  public:
   LocallyOptimal(const ConfigView& cfg, const Spacecraft& craft, std::initializer_list<std::string_view> extra)
@@ -98,49 +100,65 @@ class LocallyOptimal : public AttitudeLaw {
     for (auto k : extra) keys.emplace_back(k);
     cfg.allow_only(keys);
     ideal_ = cfg.choice("optimizer", {"optical", "ideal"}, "optical") == "ideal";
+    feather_switch_ = !ideal_ && optimizer_.has_feather_switch();
   }
 
  protected:
-  Matrix3d steer(const Vector3d& q_hat, const AttitudeInput& in) const {
+  bool feather_switch() const { return feather_switch_; }
+  /// The normal for target q̂; `side` is the frozen branch of the feathering switch (0: decide).
+  Matrix3d steer(const Vector3d& q_hat, const AttitudeInput& in, int side) const {
+    using Side = steering::OpticalConeAngleOptimizer::FeatherSide;
+    const Side s = side > 0 ? Side::kInterior : (side < 0 ? Side::kFeathered : Side::kDecide);
     const Vector3d n = ideal_ ? steering::optimal_normal_ideal(in.s_hat_gcrf, q_hat)
-                              : steering::optimal_normal_optical(optimizer_, in.s_hat_gcrf, q_hat);
+                              : steering::optimal_normal_optical(optimizer_, in.s_hat_gcrf, q_hat, s);
     return frame_for(n, in);
+  }
+  double feather_function(const Vector3d& q_hat, const AttitudeInput& in) const {
+    return steering::feather_switching_function(optimizer_, in.s_hat_gcrf, q_hat);
   }
 
  private:
   steering::OpticalConeAngleOptimizer optimizer_;
   bool ideal_ = false;
+  bool feather_switch_ = false;
 };
 
-/// Maximise dE/dt: q̂ = v̂.
+/// Maximise dE/dt: q̂ = v̂. Switch 0 (optical optimizer): the feathering threshold.
 class OrbitRaising final : public LocallyOptimal {
  public:
   OrbitRaising(const ConfigView& cfg, const LawContext& ctx) : LocallyOptimal(cfg, ctx.craft, {}) {}
   Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const override {
-    return steer(steering::orbit_raising_target(in.r_gcrf_m, in.v_gcrf_mps), in);
+    return steer(steering::orbit_raising_target(in.r_gcrf_m, in.v_gcrf_mps), in, in.branch[0]);
+  }
+  int switch_count() const override { return feather_switch() ? 1 : 0; }
+  double switching_function(const AttitudeInput& in, int k) const override {
+    return k == 0 && feather_switch() ? feather_function(steering::orbit_raising_target(in.r_gcrf_m, in.v_gcrf_mps), in)
+                                      : 1.0;
   }
   std::string name() const override { return "orbit-raising"; }
 };
 
-/// Maximise |di/dt|: q̂ = ±sign(cos u) ĥ; switches at cos u = 0 (an event when switch_events).
+/// Maximise |di/dt|: q̂ = ±sign(cos u) ĥ. Switch 0: cos u = 0, where q̂ flips; switch 1 (optical
+/// optimizer): the feathering threshold for that q̂.
 class InclinationChange final : public LocallyOptimal {
  public:
   InclinationChange(const ConfigView& cfg, const LawContext& ctx) : LocallyOptimal(cfg, ctx.craft, {"direction"}) {
     increase_ = cfg.choice("direction", {"increase", "decrease"}, "increase") == "increase";
   }
-  Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const override {
-    const Vector3d h = in.r_gcrf_m.cross(in.v_gcrf_mps).normalized();
-    const int branch = in.branch != 0 ? in.branch : (switching_function(in) > 0.0 ? 1 : -1);
-    const Vector3d q = (increase_ ? 1.0 : -1.0) * branch * h;
-    return steer(q, in);
-  }
-  bool has_switch() const override { return true; }
-  double switching_function(const AttitudeInput& in) const override {
-    return steering::cos_argument_of_latitude(in.r_gcrf_m, in.v_gcrf_mps);
+  Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const override { return steer(target(in), in, in.branch[1]); }
+  int switch_count() const override { return feather_switch() ? 2 : 1; }
+  double switching_function(const AttitudeInput& in, int k) const override {
+    if (k == 0) return steering::cos_argument_of_latitude(in.r_gcrf_m, in.v_gcrf_mps);
+    return k == 1 && feather_switch() ? feather_function(target(in), in) : 1.0;
   }
   std::string name() const override { return "inclination-change"; }
 
  private:
+  Vector3d target(const AttitudeInput& in) const {
+    const Vector3d h = in.r_gcrf_m.cross(in.v_gcrf_mps).normalized();
+    const int branch = in.branch[0] != 0 ? in.branch[0] : (switching_function(in, 0) > 0.0 ? 1 : -1);
+    return (increase_ ? 1.0 : -1.0) * branch * h;
+  }
   bool increase_ = true;
 };
 

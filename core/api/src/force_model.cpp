@@ -11,8 +11,8 @@ ForceModel::~ForceModel() = default;
 EvalNeeds ForceModel::needs() const { return EvalNeeds::kAll; }
 void ForceModel::diagnostics(const EvalContext&, DiagnosticSink&) const {}
 AttitudeLaw::~AttitudeLaw() = default;
-bool AttitudeLaw::has_switch() const { return false; }
-double AttitudeLaw::switching_function(const AttitudeInput&) const { return 1.0; }
+int AttitudeLaw::switch_count() const { return 0; }
+double AttitudeLaw::switching_function(const AttitudeInput&, int) const { return 1.0; }
 DiagnosticSink::~DiagnosticSink() = default;
 ConfigError::~ConfigError() = default;
 

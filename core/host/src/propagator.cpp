@@ -151,10 +151,11 @@ double Dynamics::shadow_function(double t_s, const State& x) const {
   return radiation::shadow_event_function(r, sun_.position_gcrf_m(t0_tt_s_ + t_s));
 }
 
-double Dynamics::switching_function(double t_s, const State& x) const {
-  AttitudeInput in = attitude_input(t_s, x);
-  return law_.switching_function(in);
+double Dynamics::switching_function(double t_s, const State& x, int k) const {
+  return law_.switching_function(attitude_input(t_s, x), k);
 }
+
+int Dynamics::law_switch_count() const { return std::clamp(law_.switch_count(), 0, kMaxLawSwitches); }
 
 namespace {
 
@@ -197,13 +198,19 @@ PropagationResult propagate(Dynamics& dyn, const State& x0, const PropagationSet
   dyn.set_impact_radius(r_min);
   auto radius = [](const State& x) { return std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]); };
   const bool shadow_events = s.shadow_events && dyn.shadow_enabled();
-  const bool switch_events = s.switch_events && dyn.law_has_switch();
+  const int switches = s.switch_events ? dyn.law_switch_count() : 0;
   auto sign_of = [](double g) { return g > 0.0 ? 1 : -1; };
+  // Every switch frozen from the state, in order (a later switch may depend on an earlier one's
+  // branch: inclination-change's feathering threshold on the sign of its target), except `keep`.
+  auto freeze_switches = [&](double at_t, const State& xs, int keep) {
+    for (int k = 0; k < switches; ++k)
+      if (k != keep) dyn.freeze_branch(k, sign_of(dyn.switching_function(at_t, xs, k)));
+  };
 
   State x = x0;
   double t = 0.0;
   if (shadow_events) dyn.freeze_sunlit(dyn.shadow_function(0.0, x0) > 0.0 ? 1 : 0);
-  if (switch_events) dyn.freeze_branch(sign_of(dyn.switching_function(0.0, x0)));
+  freeze_switches(0.0, x0, -1);
   long long next_out = 1;
   // Impact approach: a step whose stages reach below r_min is dropped (the RHS refuses to call the
   // models there) and retried from the last accepted state with half the length, until the
@@ -278,24 +285,36 @@ PropagationResult propagate(Dynamics& dyn, const State& x0, const PropagationSet
       }
       // Earliest event in (t_prev, t_new]: impact, shadow boundary, law switch.
       double t_event = t_new + 1.0;
-      int event_kind = 0;  // 1 impact, 2 shadow, 3 switch
+      int event_kind = 0;              // 1 impact, 2 shadow, 3 + k switch k
+      bool event_to_positive = false;  // the side the event crosses into (g > 0 after it)
       auto interp = [&](double tt) {
         State xi;
         st->calc_state(tt, xi);
         return xi;
       };
-      auto consider = [&](int kind, auto g) {
+      // `frozen`: the side (±1) the segment runs on, 0 for none. A step that ends on that side
+      // crosses nothing: its start, a re-stepped state 1e-9 s past the last event's root, may
+      // read the old side by rounding, which would only restart the segment again.
+      auto consider = [&](int kind, auto g, int frozen) {
         const double ga = g(t_prev, x_prev), gb = g(t_new, x_new);
         if ((ga > 0.0) == (gb > 0.0)) return;
+        if (frozen != 0 && (gb > 0.0) == (frozen > 0)) return;
         const double tc = locate_crossing([&](double tt) { return g(tt, interp(tt)); }, t_prev, t_new, ga, gb);
         if (tc < t_event) {
           t_event = tc;
           event_kind = kind;
+          event_to_positive = gb > 0.0;
         }
       };
-      consider(1, [&](double, const State& xs) { return radius(xs) - r_min; });
-      if (shadow_events) consider(2, [&](double tt, const State& xs) { return dyn.shadow_function(tt, xs); });
-      if (switch_events) consider(3, [&](double tt, const State& xs) { return dyn.switching_function(tt, xs); });
+      consider(
+          1, [&](double, const State& xs) { return radius(xs) - r_min; }, 0);
+      if (shadow_events)
+        consider(
+            2, [&](double tt, const State& xs) { return dyn.shadow_function(tt, xs); },
+            dyn.frozen_sunlit() == 1 ? 1 : -1);
+      for (int k = 0; k < switches; ++k)
+        consider(
+            3 + k, [&](double tt, const State& xs) { return dyn.switching_function(tt, xs, k); }, dyn.frozen_branch(k));
       const double t_stop = std::min({t_end, t_event});
       if (s.output_step_s > 0.0) {
         while (next_out * s.output_step_s < t_stop - 1e-9 * s.output_step_s && output_time(next_out) <= t_new) {
@@ -332,8 +351,14 @@ PropagationResult propagate(Dynamics& dyn, const State& x0, const PropagationSet
           break;
         }
         st->exact_state(sys, t_event, x);
-        if (event_kind == 2) dyn.freeze_sunlit(dyn.shadow_function(t, x) > 0.0 ? 1 : 0);
-        if (event_kind == 3) dyn.freeze_branch(sign_of(dyn.switching_function(t, x)));
+        // The crossed function's new side is the one the bracket ended on: re-evaluated at the
+        // re-stepped state, 1e-9 s past the root, it can still read the old side by rounding
+        // (the segment would then run frozen on the wrong side until a spurious event).
+        if (event_kind == 2) dyn.freeze_sunlit(event_to_positive ? 1 : 0);
+        if (event_kind >= 3) {
+          dyn.freeze_branch(event_kind - 3, event_to_positive ? 1 : -1);
+          freeze_switches(t, x, event_kind - 3);
+        }
         st->initialize(x, t, std::max(st->current_dt(), 1.0));
       } else {
         t = t_new;

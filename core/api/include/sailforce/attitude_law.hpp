@@ -8,9 +8,13 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <string>
 
 namespace sailforce {
+
+/// Most switches one law may have (AttitudeLaw::switch_count()).
+inline constexpr int kMaxLawSwitches = 4;
 
 /// What a law may depend on, filled by the host at every right-hand-side call that needs the
 /// attitude. GCRF, SI units.
@@ -19,9 +23,11 @@ struct AttitudeInput {
   Eigen::Vector3d r_gcrf_m = Eigen::Vector3d::Zero();
   Eigen::Vector3d v_gcrf_mps = Eigen::Vector3d::Zero();
   Eigen::Vector3d s_hat_gcrf = Eigen::Vector3d::UnitX();  ///< sunlight direction, Sun → sail
-  /// For laws with a switch: 0 = decide from the geometry; ±1 = the branch the host froze for
-  /// this integration segment (switch events on).
-  int branch = 0;
+  /// One entry per switch k < AttitudeLaw::switch_count(): 0 = decide from the geometry; ±1 =
+  /// the side (sign of switching_function(in, k)) the host froze for this integration segment
+  /// (switch events on). A law must give a continuous attitude on a frozen side, also a little
+  /// past the switch, where the integrator's stages reach before the event is located.
+  std::array<int, kMaxLawSwitches> branch{};
 };
 
 /// A steering law. Constructed once from its `[attitude]` table (throw ConfigError on bad
@@ -36,11 +42,13 @@ class SAILFORCE_FORCE_API AttitudeLaw {
 
   /// rot_gcrf_from_body; its third column is the sail normal n̂ (n̂·ŝ ≥ 0 for Sun-facing laws).
   virtual Eigen::Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const = 0;
-  /// True for laws with a discontinuous switch (inclination-change at cos u = 0). Default: none.
-  virtual bool has_switch() const;
-  /// Continuous function whose sign selects the branch (cos u for inclination-change); the host
-  /// locates its zeros as events when `switch_events` is on. Default: 1.
-  virtual double switching_function(const AttitudeInput& in) const;
+  /// Number of switches where the attitude jumps (inclination-change: cos u = 0; the optical
+  /// locally optimal laws: the feathering threshold). 0 … kMaxLawSwitches; default 0.
+  virtual int switch_count() const;
+  /// Continuous function of the state whose sign selects the side of switch k (cos u for
+  /// inclination-change); the host locates its zeros as events when `switch_events` is on.
+  /// Default: 1.
+  virtual double switching_function(const AttitudeInput& in, int k) const;
   /// The scenario name of the law (`orbit-raising`), for logs and outputs.
   virtual std::string name() const = 0;
 };

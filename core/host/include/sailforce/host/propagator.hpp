@@ -70,13 +70,16 @@ class Dynamics {
 
   /// Continuous shadow function (> 0 sunlit, < 0 inside the penumbra cone) at t, x.
   double shadow_function(double t_s, const State& x) const;
-  double switching_function(double t_s, const State& x) const;
-  bool law_has_switch() const { return law_.has_switch(); }
+  /// Switching function k < law_switch_count() of the law at t, x (with the frozen branches).
+  double switching_function(double t_s, const State& x, int k) const;
+  int law_switch_count() const;
   bool shadow_enabled() const { return env_.shadow != Shadow::kNone; }
 
   /// Mode freezing for event-located integration: -1 = decide from geometry.
   void freeze_sunlit(int sunlit) { frozen_sunlit_ = sunlit; }
-  void freeze_branch(int branch) { frozen_branch_ = branch; }
+  void freeze_branch(int k, int side) { frozen_branch_[static_cast<std::size_t>(k)] = side; }
+  int frozen_sunlit() const { return frozen_sunlit_; }
+  int frozen_branch(int k) const { return frozen_branch_[static_cast<std::size_t>(k)]; }
 
   double t0_tt_s() const { return t0_tt_s_; }
   /// Earth → Sun vector [m], GCRF, at t [s from the start], from the run's Sun table.
@@ -97,7 +100,7 @@ class Dynamics {
   astro::TtUtcOffsets utc_offsets_;
   EvalNeeds needs_ = EvalNeeds::kNone;
   int frozen_sunlit_ = -1;
-  int frozen_branch_ = 0;
+  std::array<int, kMaxLawSwitches> frozen_branch_{};
   double impact_radius_m_;
 };
 
