@@ -32,8 +32,9 @@ add_dependencies(test_app_sailprop_analysis sailprop gravity attitude_laws)
 sailforce_add_gtest(test_app_sailprop_formats SOURCES test_sailprop_formats.cpp LIBS nlohmann_json::nlohmann_json sailforce::io)
 target_compile_definitions(test_app_sailprop_formats PRIVATE SAILPROP_EXECUTABLE="$<TARGET_FILE:sailprop>")
 add_dependencies(test_app_sailprop_formats sailprop gravity srp_optical)
-# Steering-law switches (inclination-change's target flip, the optical laws' feathering threshold)
-# located as integrator events: the gain converges with the tolerance.
-sailforce_add_gtest(test_app_sailprop_switch_events SOURCES test_sailprop_switch_events.cpp LIBS nlohmann_json::nlohmann_json sailforce::io)
-target_compile_definitions(test_app_sailprop_switch_events PRIVATE SAILPROP_EXECUTABLE="$<TARGET_FILE:sailprop>")
-add_dependencies(test_app_sailprop_switch_events sailprop gravity attitude_laws srp_optical prp_spherical_optical)
+# Integrator events: steering-law switches (inclination-change's target flip, the optical laws'
+# feathering threshold) and shadow boundaries, grazing ones included; the gain converges with the
+# tolerance.
+sailforce_add_gtest(test_app_sailprop_events SOURCES test_sailprop_events.cpp LIBS nlohmann_json::nlohmann_json sailforce::io)
+target_compile_definitions(test_app_sailprop_events PRIVATE SAILPROP_EXECUTABLE="$<TARGET_FILE:sailprop>")
+add_dependencies(test_app_sailprop_events sailprop gravity attitude_laws srp_optical prp_spherical_optical)
