@@ -57,7 +57,7 @@ struct Composed {
                                            86400.0);
     // As evaluate(): the models' needs and the shadow it returns, the law replaced by the normal.
     auto bits = static_cast<std::uint32_t>(dyn->needs() | EvalNeeds::kSunlit | EvalNeeds::kSunFraction);
-    needs = static_cast<EvalNeeds>(bits & ~static_cast<std::uint32_t>(EvalNeeds::kAttitude));
+    needs = static_cast<EvalNeeds>(bits & ~static_cast<std::uint32_t>(EvalNeeds::kAttitude | EvalNeeds::kSailNormal));
     std::mt19937_64 rng(1);
     std::normal_distribution<double> g;
     std::uniform_real_distribution<double> alt(300e3, 2000e3);

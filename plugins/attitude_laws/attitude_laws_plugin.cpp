@@ -24,9 +24,15 @@ namespace {
 using Eigen::Matrix3d;
 using Eigen::Vector3d;
 
-Matrix3d frame_for(const Vector3d& n_hat, const AttitudeInput& in) {
-  return steering::rotation_from_normal(n_hat, in.r_gcrf_m);
-}
+/// A law given by its normal: the body frame is built around normal_gcrf() (body x from r̂), so
+/// the frame's column 2 and the normal alone (what the models of an axisymmetric sail ask for,
+/// EvalNeeds::kSailNormal) are one computation, bit for bit.
+class NormalLaw : public AttitudeLaw {
+ public:
+  Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const final {
+    return steering::rotation_from_normal(normal_gcrf(in), in.r_gcrf_m);
+  }
+};
 
 /// The unit vector along `key` (three components of any scale). Scaled by the largest |component|
 /// first: [1e200, 0, 0] would overflow |n|² to inf (and normalise to a zero normal, silently no
@@ -45,13 +51,13 @@ Vector3d unit_vector(const ConfigView& cfg, std::string_view key) {
 }
 
 /// n̂ fixed in GCRF.
-class FixedInertial final : public AttitudeLaw {
+class FixedInertial final : public NormalLaw {
  public:
   FixedInertial(const ConfigView& cfg, const LawContext&) {
     cfg.allow_only({"law", "normal"});
     n_hat_ = unit_vector(cfg, "normal");
   }
-  Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const override { return frame_for(n_hat_, in); }
+  Vector3d normal_gcrf(const AttitudeInput&) const override { return n_hat_; }
   std::string name() const override { return "fixed-inertial"; }
 
  private:
@@ -59,16 +65,16 @@ class FixedInertial final : public AttitudeLaw {
 };
 
 /// n̂ = ŝ: the sail faces the Sun (pitch 0).
-class SunPointing final : public AttitudeLaw {
+class SunPointing final : public NormalLaw {
  public:
   SunPointing(const ConfigView& cfg, const LawContext&) { cfg.allow_only({"law"}); }
-  Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const override { return frame_for(in.s_hat_gcrf, in); }
+  Vector3d normal_gcrf(const AttitudeInput& in) const override { return in.s_hat_gcrf; }
   std::string name() const override { return "sun-pointing"; }
 };
 
 /// Cone angle from the Sun line and clock angle about it, measured from the projection of the
 /// orbit normal ĥ onto the plane ⊥ ŝ (steering::normal_from_cone_clock).
-class FixedPitch final : public AttitudeLaw {
+class FixedPitch final : public NormalLaw {
  public:
   FixedPitch(const ConfigView& cfg, const LawContext&) {
     cfg.allow_only({"law", "cone_deg", "clock_deg"});
@@ -77,9 +83,9 @@ class FixedPitch final : public AttitudeLaw {
     cone_rad_ = cone * kDegToRad;
     clock_rad_ = cfg.number_or("clock_deg", 0.0) * kDegToRad;
   }
-  Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const override {
+  Vector3d normal_gcrf(const AttitudeInput& in) const override {
     const Vector3d h = in.r_gcrf_m.cross(in.v_gcrf_mps).normalized();
-    return frame_for(steering::normal_from_cone_clock(in.s_hat_gcrf, h, cone_rad_, clock_rad_), in);
+    return steering::normal_from_cone_clock(in.s_hat_gcrf, h, cone_rad_, clock_rad_);
   }
   std::string name() const override { return "fixed-pitch"; }
 
@@ -90,7 +96,7 @@ class FixedPitch final : public AttitudeLaw {
 /// Shared part of the locally optimal laws: maximise the SRP component along a target q̂
 /// (model.md §9). The optical sail uses the spacecraft's optics; `optimizer = "ideal"` uses the
 /// closed form of the ideal sail.
-class LocallyOptimal : public AttitudeLaw {
+class LocallyOptimal : public NormalLaw {
  public:
   LocallyOptimal(const ConfigView& cfg, const Spacecraft& craft, std::initializer_list<std::string_view> extra)
       : optimizer_(craft.optics) {
@@ -101,10 +107,9 @@ class LocallyOptimal : public AttitudeLaw {
   }
 
  protected:
-  Matrix3d steer(const Vector3d& q_hat, const AttitudeInput& in) const {
-    const Vector3d n = ideal_ ? steering::optimal_normal_ideal(in.s_hat_gcrf, q_hat)
-                              : steering::optimal_normal_optical(optimizer_, in.s_hat_gcrf, q_hat);
-    return frame_for(n, in);
+  Vector3d steer(const Vector3d& q_hat, const AttitudeInput& in) const {
+    return ideal_ ? steering::optimal_normal_ideal(in.s_hat_gcrf, q_hat)
+                  : steering::optimal_normal_optical(optimizer_, in.s_hat_gcrf, q_hat);
   }
 
  private:
@@ -116,7 +121,7 @@ class LocallyOptimal : public AttitudeLaw {
 class OrbitRaising final : public LocallyOptimal {
  public:
   OrbitRaising(const ConfigView& cfg, const LawContext& ctx) : LocallyOptimal(cfg, ctx.craft, {}) {}
-  Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const override {
+  Vector3d normal_gcrf(const AttitudeInput& in) const override {
     return steer(steering::orbit_raising_target(in.r_gcrf_m, in.v_gcrf_mps), in);
   }
   std::string name() const override { return "orbit-raising"; }
@@ -128,7 +133,7 @@ class InclinationChange final : public LocallyOptimal {
   InclinationChange(const ConfigView& cfg, const LawContext& ctx) : LocallyOptimal(cfg, ctx.craft, {"direction"}) {
     increase_ = cfg.choice("direction", {"increase", "decrease"}, "increase") == "increase";
   }
-  Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const override {
+  Vector3d normal_gcrf(const AttitudeInput& in) const override {
     const Vector3d h = in.r_gcrf_m.cross(in.v_gcrf_mps).normalized();
     const int branch = in.branch != 0 ? in.branch : (switching_function(in) > 0.0 ? 1 : -1);
     const Vector3d q = (increase_ ? 1.0 : -1.0) * branch * h;
@@ -146,7 +151,7 @@ class InclinationChange final : public LocallyOptimal {
 
 /// The attitude from a table file (attitude_table.hpp): cone/clock in the fixed-pitch convention or
 /// a GCRF normal, interpolated in time. The table must cover the whole run.
-class Table final : public AttitudeLaw {
+class Table final : public NormalLaw {
  public:
   Table(const ConfigView& cfg, const LawContext& run) : t0_tt_s_(run.t0_tt_s) {
     cfg.allow_only({"law", "file", "interpolation"});
@@ -163,11 +168,11 @@ class Table final : public AttitudeLaw {
                 "the table covers t = [" + std::to_string(first) + ", " + std::to_string(last) +
                     "] s from the epoch, but the run needs [0, " + std::to_string(run.duration_s) + "] s");
   }
-  Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const override {
+  Vector3d normal_gcrf(const AttitudeInput& in) const override {
     const Vector3d v = table_.at(in.t_tt_s - t0_tt_s_);
-    if (table_.kind == AttitudeTable::Kind::kNormalGcrf) return frame_for(v, in);
+    if (table_.kind == AttitudeTable::Kind::kNormalGcrf) return v;
     const Vector3d h = in.r_gcrf_m.cross(in.v_gcrf_mps).normalized();
-    return frame_for(steering::normal_from_cone_clock(in.s_hat_gcrf, h, v.x(), v.y()), in);
+    return steering::normal_from_cone_clock(in.s_hat_gcrf, h, v.x(), v.y());
   }
   std::string name() const override { return "table"; }
 

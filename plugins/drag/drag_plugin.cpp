@@ -33,7 +33,7 @@ class Drag final : public sailforce::ForceModel {
   // The projected area reads the sail normal, the Harris–Priester bulge the Sun, and the height
   // above the ellipsoid the Earth-fixed position (the co-rotation itself is about GCRF z).
   sailforce::EvalNeeds needs() const override {
-    return sailforce::EvalNeeds::kAttitude | sailforce::EvalNeeds::kSun | sailforce::EvalNeeds::kEarthRotation;
+    return sailforce::EvalNeeds::kSailNormal | sailforce::EvalNeeds::kSun | sailforce::EvalNeeds::kEarthRotation;
   }
   void diagnostics(const sailforce::EvalContext& ctx, sailforce::DiagnosticSink& out) const override {
     const sailforce::drag::DragState d = sailforce::drag::evaluate_drag(s_, ctx);

@@ -118,7 +118,7 @@ class PrpGridded final : public ForceModel {
   }
 
   // The maps are Earth-fixed (the whole rotation), lit by the Sun, seen by the attitude.
-  EvalNeeds needs() const override { return EvalNeeds::kAttitude | EvalNeeds::kSun | EvalNeeds::kEarthRotation; }
+  EvalNeeds needs() const override { return EvalNeeds::kSailNormal | EvalNeeds::kSun | EvalNeeds::kEarthRotation; }
 
   void diagnostics(const EvalContext& ctx, DiagnosticSink& out) const override {
     const earth::GriddedPrp p = evaluate(ctx);

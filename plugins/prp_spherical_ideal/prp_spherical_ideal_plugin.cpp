@@ -20,7 +20,7 @@ class PrpSphericalIdeal final : public ForceModel {
   }
   // The flux reads the Sun (albedo) and the spin axis (latitudes of the Knocke and zonal
   // models); the cap geometry reads the attitude.
-  EvalNeeds needs() const override { return EvalNeeds::kAttitude | EvalNeeds::kSun | EvalNeeds::kEarthPole; }
+  EvalNeeds needs() const override { return EvalNeeds::kSailNormal | EvalNeeds::kSun | EvalNeeds::kEarthPole; }
   void diagnostics(const EvalContext& ctx, DiagnosticSink& out) const override {
     const earth::FluxSplit f = prp_spherical::flux_at(s_.flux, ctx);
     const Eigen::Vector3d r_hat = ctx.r_gcrf_m.normalized();

@@ -24,8 +24,8 @@ class PrpSphericalOptical final : public ForceModel {
     return radiation::spherical_prp(ctx.r_gcrf_m, ctx.n_hat_gcrf(), response_, flux, s_.a_c_mps2).acceleration_mps2;
   }
   // The flux reads the Sun (albedo) and the spin axis (latitudes of the Knocke and zonal
-  // models); the cap geometry reads the attitude.
-  EvalNeeds needs() const override { return EvalNeeds::kAttitude | EvalNeeds::kSun | EvalNeeds::kEarthPole; }
+  // models); the cap geometry reads the sail normal (not the rest of the body frame).
+  EvalNeeds needs() const override { return EvalNeeds::kSailNormal | EvalNeeds::kSun | EvalNeeds::kEarthPole; }
   void diagnostics(const EvalContext& ctx, DiagnosticSink& out) const override {
     const earth::FluxSplit f = prp_spherical::flux_at(s_.flux, ctx);
     const radiation::SphericalPrp p =

@@ -20,8 +20,8 @@ class SrpOptical final : public ForceModel {
   Eigen::Vector3d acceleration_gcrf_mps2(const EvalContext& ctx) const override {
     return srp_optical::srp_acceleration_gcrf_mps2(s_, response_, ctx);
   }
-  // ν (whichever shadow the scenario chose) and the sunlight direction, at the sail's attitude.
-  EvalNeeds needs() const override { return EvalNeeds::kAttitude | EvalNeeds::kSun | EvalNeeds::kShadowFactor; }
+  // ν (whichever shadow the scenario chose) and the sunlight direction, at the sail's normal.
+  EvalNeeds needs() const override { return EvalNeeds::kSailNormal | EvalNeeds::kSun | EvalNeeds::kShadowFactor; }
   void diagnostics(const EvalContext& ctx, DiagnosticSink& out) const override {
     const Eigen::Vector3d& s_hat = ctx.s_hat_gcrf;
     const Eigen::Vector3d n_hat = ctx.n_hat_gcrf();

@@ -133,8 +133,8 @@ void evaluate_states(const host::Dynamics& dyn, const std::vector<host::ForceTer
                      bool diagnostics, const std::vector<std::unique_ptr<ColumnSink>>& sinks, const Outputs& out) {
   // The shadow and the normal are returned: always filled. A given n̂ replaces the law.
   auto bits = static_cast<std::uint32_t>(dyn.needs() | EvalNeeds::kSunlit | EvalNeeds::kSunFraction);
-  const auto attitude_bit = static_cast<std::uint32_t>(EvalNeeds::kAttitude);
-  bits = kNormalGiven ? bits & ~attitude_bit : bits | attitude_bit;
+  const auto attitude_bits = static_cast<std::uint32_t>(EvalNeeds::kAttitude | EvalNeeds::kSailNormal);
+  bits = kNormalGiven ? bits & ~attitude_bits : bits | static_cast<std::uint32_t>(EvalNeeds::kSailNormal);
   const auto needs = static_cast<EvalNeeds>(bits);
   const std::size_t m = forces.size();
   for (std::size_t i = 0; i < in.n; ++i) {

@@ -38,6 +38,8 @@ TEST_P(EvalNeedsScenario, ReducedContextGivesTheSameAccelerations) {
   int checked = 0;
   host::propagate(dyn, sc.orbit.state, ps, [&](double t, const State& x) {
     const EvalContext full = dyn.context(t, x);
+    // The normal alone (AttitudeLaw::normal_gcrf()) is the full frame's column 2.
+    ASSERT_EQ(dyn.context(t, x, EvalNeeds::kSailNormal).n_hat_gcrf(), full.n_hat_gcrf()) << "t = " << t;
     for (const auto& f : models.forces) {
       // Each model with only what it declares: another model's needs must not mask a missing one.
       const EvalContext reduced = dyn.context(t, x, f.instance->needs());

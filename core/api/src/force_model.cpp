@@ -13,6 +13,7 @@ void ForceModel::diagnostics(const EvalContext&, DiagnosticSink&) const {}
 AttitudeLaw::~AttitudeLaw() = default;
 bool AttitudeLaw::has_switch() const { return false; }
 double AttitudeLaw::switching_function(const AttitudeInput&) const { return 1.0; }
+Eigen::Vector3d AttitudeLaw::normal_gcrf(const AttitudeInput& in) const { return rot_gcrf_from_body(in).col(2); }
 DiagnosticSink::~DiagnosticSink() = default;
 ConfigError::~ConfigError() = default;
 

@@ -69,9 +69,10 @@ EvalContext Dynamics::context(double t_s, const State& x, EvalNeeds needs) const
   ctx.r_gcrf_m = {x[0], x[1], x[2]};
   ctx.v_gcrf_mps = {x[3], x[4], x[5]};
   const bool shadow = needs_any(needs, EvalNeeds::kSunlit | EvalNeeds::kSunFraction | EvalNeeds::kShadowFactor);
-  const bool attitude = needs_any(needs, EvalNeeds::kAttitude);
+  const bool frame = needs_any(needs, EvalNeeds::kAttitude);
+  const bool normal_only = !frame && needs_any(needs, EvalNeeds::kSailNormal);
   // The Sun once per call: the attitude law, the shadow and the models share ŝ.
-  if (attitude || shadow || needs_any(needs, EvalNeeds::kSun)) {
+  if (frame || normal_only || shadow || needs_any(needs, EvalNeeds::kSun)) {
     ctx.r_sun_gcrf_m = sun_.position_gcrf_m(ctx.t_tt_s);
     ctx.s_hat_gcrf = (ctx.r_gcrf_m - ctx.r_sun_gcrf_m).normalized();
   }
@@ -87,9 +88,15 @@ EvalContext Dynamics::context(double t_s, const State& x, EvalNeeds needs) const
     // with shadow events), the conical one the visible fraction of the disk.
     ctx.shadow_factor = env_.shadow == Shadow::kConicalHard ? (ctx.sunlit ? 1.0 : 0.0) : sh.sun_fraction;
   }
-  if (attitude)
+  if (frame) {
     ctx.rot_gcrf_from_body =
         law_.rot_gcrf_from_body({ctx.t_tt_s, ctx.r_gcrf_m, ctx.v_gcrf_mps, ctx.s_hat_gcrf, frozen_branch_});
+  } else if (normal_only) {
+    // The law's normal without its body x and y axes (≈ 110 instructions less per call); columns
+    // 0 and 1 keep the identity's, as any member no model asked for keeps its default.
+    ctx.rot_gcrf_from_body.col(2) =
+        law_.normal_gcrf({ctx.t_tt_s, ctx.r_gcrf_m, ctx.v_gcrf_mps, ctx.s_hat_gcrf, frozen_branch_});
+  }
   return ctx;
 }
 

@@ -36,6 +36,10 @@ class SAILFORCE_FORCE_API AttitudeLaw {
 
   /// rot_gcrf_from_body; its third column is the sail normal n̂ (n̂·ŝ ≥ 0 for Sun-facing laws).
   virtual Eigen::Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const = 0;
+  /// The sail normal n̂ alone, for evaluations whose models read nothing else
+  /// (EvalNeeds::kSailNormal): must equal rot_gcrf_from_body(in).col(2) bit for bit. Default:
+  /// exactly that; override it when the normal is cheaper than the whole frame.
+  virtual Eigen::Vector3d normal_gcrf(const AttitudeInput& in) const;
   /// True for laws with a discontinuous switch (inclination-change at cos u = 0). Default: none.
   virtual bool has_switch() const;
   /// Continuous function whose sign selects the branch (cos u for inclination-change); the host

@@ -20,8 +20,9 @@
  * ("build id mismatch") while the plugin directory (plugins-<abi>) stays. Bump it when one of those
  * types changes layout or virtuals. 2: ForceModel::needs(), EvalNeeds, EvalContext::s_hat_gcrf.
  * 3: PluginContext::craft (the typed Spacecraft); EvalContext::shadow_factor, the shadow factor of
- * the scenario's [environment] shadow (EvalNeeds::kShadowFactor). */
-#define SAILFORCE_FORCE_API_REVISION 3
+ * the scenario's [environment] shadow (EvalNeeds::kShadowFactor).
+ * 4: AttitudeLaw::normal_gcrf() (a new virtual) and EvalNeeds::kSailNormal. */
+#define SAILFORCE_FORCE_API_REVISION 4
 
 #ifdef __cplusplus
 namespace sailforce {
