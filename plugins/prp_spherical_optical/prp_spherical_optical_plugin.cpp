@@ -21,7 +21,7 @@ class PrpSphericalOptical final : public ForceModel {
   }
   Eigen::Vector3d acceleration_gcrf_mps2(const EvalContext& ctx) const override {
     const double flux = prp_spherical::flux_at(s_.flux, ctx).total_wpm2();
-    return radiation::spherical_prp(ctx.r_gcrf_m, ctx.n_hat_gcrf(), response_, flux, s_.a_c_mps2).acceleration_mps2;
+    return radiation::spherical_prp_mps2(ctx.r_gcrf_m, ctx.n_hat_gcrf(), response_, flux, s_.a_c_mps2);
   }
   // The flux reads the Sun (albedo) and the spin axis (latitudes of the Knocke and zonal
   // models); the cap geometry reads the sail normal (not the rest of the body frame).

@@ -152,6 +152,28 @@ TEST(SphericalPrp, Eq18MatchesPerElementIntegralForRandomGeometries) {
               worst);
 }
 
+// The acceleration-only entry point (the plugins' right-hand side): against the per-element
+// integral like spherical_prp(), and equal to spherical_prp()'s total bit for bit, front and back
+// in, both cases, from 1 m to 400 000 km.
+TEST(SphericalPrp, AccelerationOnlyPathMatchesTheIntegralAndTheFullResult) {
+  std::mt19937_64 rng(7);
+  int case_b = 0;
+  for (int i = 0; i < 400; ++i) {
+    const Vector3d r = (kEarthRadius_m + random_altitude_m(rng)) * random_unit(rng);
+    const Vector3d n = random_unit(rng);
+    const rad::SailResponse response = rad::sail_response(rad::optical_preset("acs3"));
+    const Vector3d got = rad::spherical_prp_mps2(r, n, response, kFlux, kAc);
+    const rad::SphericalPrp full = rad::spherical_prp(r, n, response, kFlux, kAc);
+    ASSERT_EQ(got, full.acceleration_mps2) << "state " << i;
+    if (full.factors.g_fns_out > 0) ++case_b;
+    if (i % 10 == 0) {  // the integral is slow: every tenth state
+      const Vector3d ref = reference_prp(kAcs3, r, n);
+      EXPECT_LE((got - ref).norm() / ref.norm(), 1e-8) << "state " << i;
+    }
+  }
+  EXPECT_GT(case_b, 0);
+}
+
 TEST(SphericalPrp, Eq18MatchesPerElementIntegralAtSpecialAttitudes) {
   // Nadir, anti-nadir, edge-on (α⊕ = 90°) and the case boundary α⊕ + φ = π/2 (both sides).
   const Vector3d r = (kEarthRadius_m + 715e3) * Vector3d(0.2, -0.7, 0.4).normalized();

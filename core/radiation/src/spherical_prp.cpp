@@ -44,12 +44,11 @@ inline double pressure_scale(double flux_wpm2, double a_c_mps2) {
   return 0.5 * a_c_mps2 * flux_wpm2 / kSolarFlux1Au_wpm2;
 }
 
-}  // namespace
-
-SphericalPrp spherical_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n_hat, const SailResponse& response,
-                           double flux_wpm2, double a_c_mps2, double earth_radius_m) {
-  const Frame fr = make_frame(r_gcrf_m, n_hat, earth_radius_m);
-  SphericalPrp out;
+// Eq. 18 at one frame, into `out`'s parts: inline in both entry points, so that the
+// acceleration-only one computes the same sum, operation for operation, and the compiler drops
+// the parts it does not return (≈ 60 instructions of stores and copies per call).
+inline void evaluate_parts(const Frame& fr, const Eigen::Vector3d& n_hat, const SailResponse& response,
+                           double flux_wpm2, double a_c_mps2, SphericalPrp& out) {
   out.front_in = fr.n_dot_r >= 0.0;
   const FaceResponse& in = out.front_in ? response.front : response.back;
   const FaceResponse& ot = out.front_in ? response.back : response.front;
@@ -75,7 +74,23 @@ SphericalPrp spherical_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3
     out.transversal_mps2 = (p * transversal) * out.d_hat;
   }
   out.acceleration_mps2 = out.normal_mps2 + out.emission_mps2 + out.transversal_mps2;
+}
+
+}  // namespace
+
+SphericalPrp spherical_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n_hat, const SailResponse& response,
+                           double flux_wpm2, double a_c_mps2, double earth_radius_m) {
+  SphericalPrp out;
+  evaluate_parts(make_frame(r_gcrf_m, n_hat, earth_radius_m), n_hat, response, flux_wpm2, a_c_mps2, out);
   return out;
+}
+
+Eigen::Vector3d spherical_prp_mps2(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n_hat,
+                                   const SailResponse& response, double flux_wpm2, double a_c_mps2,
+                                   double earth_radius_m) {
+  SphericalPrp parts;
+  evaluate_parts(make_frame(r_gcrf_m, n_hat, earth_radius_m), n_hat, response, flux_wpm2, a_c_mps2, parts);
+  return parts.acceleration_mps2;
 }
 
 SphericalPrp spherical_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n_hat, const OpticalSail& sail,

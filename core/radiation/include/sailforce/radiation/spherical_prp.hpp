@@ -60,6 +60,12 @@ inline constexpr double kTransversalSinPcaFloor = 1e-12;
 SphericalPrp spherical_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n_hat, const SailResponse& response,
                            double flux_wpm2, double a_c_mps2, double earth_radius_m = kEarthRadius_m);
 
+/// spherical_prp(...).acceleration_mps2 alone, bit for bit, without filling the parts: what a
+/// right-hand side needs.
+Eigen::Vector3d spherical_prp_mps2(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n_hat,
+                                   const SailResponse& response, double flux_wpm2, double a_c_mps2,
+                                   double earth_radius_m = kEarthRadius_m);
+
 /// spherical_prp() from the optics (computes κ and the face coefficients on each call).
 SphericalPrp spherical_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n_hat, const OpticalSail& sail,
                            double flux_wpm2, double a_c_mps2, double earth_radius_m = kEarthRadius_m);
