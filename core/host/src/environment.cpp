@@ -96,7 +96,9 @@ Eigen::Vector3d SunTable::position_gcrf_m(double t_tt_s) const {
   // Cubic Lagrange through the four nodes around t. The Sun moves 0.04°/h: with hourly nodes the
   // interpolation error is ~(2π h / 1 yr)⁴ ≈ 1e-13 relative.
   const double u = (t_tt_s - t0_) / step_;
-  int i = static_cast<int>(std::floor(u)) - 1;
+  // Truncation, not floor (≈ 20 instructions of rounding-mode emulation without SSE4.1): the two
+  // differ only for u < 0, where the clamp takes both to node 0.
+  int i = static_cast<int>(u) - 1;
   const std::vector<Eigen::Vector3d>& nodes = *nodes_;
   i = std::clamp(i, 0, static_cast<int>(nodes.size()) - 4);
   const double x = u - i;  // in [1, 2) normally
