@@ -15,8 +15,9 @@ class Gravity final : public sailforce::ForceModel {
                         s_.field, s_.field_degree, s_.field_order);
   }
   Eigen::Vector3d acceleration_gcrf_mps2(const sailforce::EvalContext& ctx) const override {
-    Eigen::Vector3d a = sailforce::gravity::point_mass_acceleration_mps2(ctx.r_gcrf_m, s_.mu_m3ps2) +
-                        sailforce::gravity::zonal_acceleration_mps2(ctx.r_gcrf_m, s_);
+    Eigen::Vector3d a = sailforce::gravity::point_mass_acceleration_mps2(ctx.r_gcrf_m, s_.mu_m3ps2);
+    // Without zonal terms, no call that adds a zero vector (the default job's point mass).
+    if (s_.max_degree >= 2) a += sailforce::gravity::zonal_acceleration_mps2(ctx.r_gcrf_m, s_);
     if (field_) a += sailforce::gravity::field_acceleration_gcrf_mps2(*field_, ctx.r_gcrf_m, ctx.rot_itrf_from_gcrf);
     return a;
   }
