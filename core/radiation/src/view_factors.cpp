@@ -19,52 +19,7 @@ inline double fns_in_case_a(const CapGeometry& g) {
 
 inline double clamp01(double x) { return x < 0.0 ? 0.0 : (x > 1.0 ? 1.0 : x); }
 
-// atan2(y, x) for x, y ≥ 0, all the crossing branch needs (its three angles lie in [0, π/2]),
-// at a fraction of libm's cost (glibc's atan2 carries correct-rounding checks and every quadrant):
-// one division reduces to |r| ≤ tan(π/8) about 0, π/4 or π/2, then atan r = r + r³ P(r²) with a
-// degree-10 Chebyshev fit P (fit error 2.3e-18 at |r| = tan(π/8)). Within 1 ulp (2.2e-16) of std::atan2
-// (tests/radiation: dense scan at five scales, the reduction boundaries, the axes).
-inline double atan2_q1(double y, double x) {
-  constexpr double kTanPi8 = 0.41421356237309504880;
-  // π/4 and π/2 as hi + lo (lo = the rounding error of hi).
-  constexpr double kPi4Hi = 0.78539816339744827900, kPi4Lo = 3.0616169978683787039e-17;
-  constexpr double kPi2Hi = 1.57079632679489655800, kPi2Lo = 6.1232339957367574077e-17;
-  double num, den, base_hi = 0.0, base_lo = 0.0;
-  if (y <= kTanPi8 * x) {
-    num = y;
-    den = x;
-  } else if (x <= kTanPi8 * y) {
-    num = -x;  // π/2 − atan(x/y)
-    den = y;
-    base_hi = kPi2Hi;
-    base_lo = kPi2Lo;
-  } else {
-    num = y - x;  // π/4 + atan((y − x)/(y + x)); y − x is exact next to the diagonal
-    den = y + x;
-    base_hi = kPi4Hi;
-    base_lo = kPi4Lo;
-  }
-  if (!(den > 0.0)) return 0.0;  // atan2(0, 0)
-  const double r = num / den;
-  const double z = r * r;
-  double p = -0.019176887119062258989;
-  p = p * z + 0.039231658295587191303;
-  p = p * z - 0.050854497379402598613;
-  p = p * z + 0.058581489128022098816;
-  p = p * z - 0.066645114473819480001;
-  p = p * z + 0.076921831908260865637;
-  p = p * z - 0.090909045781239018905;
-  p = p * z + 0.11111111015256361727;
-  p = p * z - 0.14285714284666542922;
-  p = p * z + 0.19999999999995520678;
-  p = p * z - 0.3333333333333333016;
-  return base_hi + (r + (r * z * p + base_lo));
-}
-
 }  // namespace
-
-// Out of line for callers elsewhere; the factors below inline atan2_q1().
-double atan2_first_quadrant(double y, double x) { return atan2_q1(y, x); }
 
 ViewFactors view_factors(const CapGeometry& g) {
   const double h = g.h, k = g.k, c = g.c, s = g.s;
@@ -82,10 +37,10 @@ ViewFactors view_factors(const CapGeometry& g) {
   const double hmc = (h - c) * (h + c);
   const double bc = hmc > 0.0 ? std::sqrt(hmc) : 0.0;
   const double ck = c * k;
-  const double acos_a = atan2_q1(bc, ck);  // acos(A),   A = c k/(H s)
+  const double acos_a = atan2_first_quadrant(bc, ck);  // acos(A),   A = c k/(H s)
   const double acos_ma = kPi - acos_a;     // acos(−A)
-  const double asin_ks = atan2_q1(k, bc);  // asin(k/s)
-  const double atan_b = atan2_q1(bc, c);   // atan(B),   B = Bc/c
+  const double asin_ks = atan2_first_quadrant(k, bc);  // asin(k/s)
+  const double atan_b = atan2_first_quadrant(bc, c);   // atan(B),   B = Bc/c
   const double c2 = c * c;
   const double bc2 = bc * bc;
   const double bc3 = bc2 * bc;
@@ -126,8 +81,8 @@ SpecularViewFactors specular_view_factors(const CapGeometry& g) {
   }
   const double hmc = (h - c) * (h + c);
   const double bc = hmc > 0.0 ? std::sqrt(hmc) : 0.0;
-  const double acos_a = atan2_q1(bc, c * k);
-  const double atan_b = atan2_q1(bc, c);
+  const double acos_a = atan2_first_quadrant(bc, c * k);
+  const double atan_b = atan2_first_quadrant(bc, c);
   const double c2 = c * c;
   const double common = atan_b - 1.5 * bc * bc * bc * c - 0.5 * bc * c * (3.0 * c2 - 1.0);
   const double q = 0.5 * k * (h * h * (1.0 - 3.0 * c2) + 2.0);

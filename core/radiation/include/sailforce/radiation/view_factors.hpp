@@ -3,6 +3,8 @@
 /// Geometric view factors of a flat plate seen by a Lambertian sphere (paper Eqs. 19–30,
 /// model.md §4.3–4.6), in the singularity-free form of model.md §4.5.
 
+#include <sailforce/radiation/atan2_first_quadrant.hpp>
+
 #include <cmath>
 
 namespace sailforce::radiation {
@@ -51,12 +53,6 @@ inline CapGeometry cap_geometry(double h_ratio, double cos_pca) {
   g.s = s2 > 0.0 ? std::sqrt(s2) : 0.0;
   return g;
 }
-
-/// atan2(y, x) for x ≥ 0, y ≥ 0 (0 for x = y = 0), the angles of case b below, without libm:
-/// one division to |r| ≤ tan(π/8) about 0, π/4 or π/2 and an odd polynomial (Chebyshev fit,
-/// error 2.3e-18). Within 1 ulp (2.2e-16) of std::atan2 (tested against it); about a quarter of its
-/// instructions.
-double atan2_first_quadrant(double y, double x);
 
 /// All six view factors (model.md §4.5 form of Eqs. 22–30).
 /// - Case a, c ≥ H (α⊕ + φ ≤ π/2): only the in face sees the Earth, out factors are 0 (Eqs. 22,
