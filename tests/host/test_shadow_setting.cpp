@@ -174,6 +174,33 @@ TEST_F(ShadowSetting, ContextKeepsTheGeometryAndAppliesTheSetting) {
   EXPECT_EQ(none.shadow_factor, 1.0);
 }
 
+TEST_F(ShadowSetting, AFrozenHardShadowFollowsTheSegmentAndKeepsTheGeometryForWhoAsks) {
+  // With shadow events the host holds `sunlit` per segment. In the penumbra, a segment frozen lit
+  // gives the unshadowed SRP and one frozen dark none, without the cone geometry; the visible
+  // fraction is still there for kSunFraction and for the full context (diagnostics, eval).
+  const Eigen::Vector3d r = at_visible_fraction(0.5);
+  const double nu = visible_fraction(r, sun());
+  ASSERT_GT(nu, 0.4);
+  ASSERT_LT(nu, 0.6);
+  const Eigen::Vector3d v = r.cross(Eigen::Vector3d::UnitZ()).normalized() * 7.5e3;
+  const State x{r.x(), r.y(), r.z(), v.x(), v.y(), v.z()};
+  host::Dynamics dyn(forces_, law_, {}, kTt0_s, 69.184, 86400.0);  // conical-hard, the default
+  for (const int frozen : {1, 0}) {
+    dyn.freeze_sunlit(frozen);
+    State dxdt{};
+    dyn(x, dxdt, 0.0);
+    expect_near({dxdt[3], dxdt[4], dxdt[5]}, frozen ? unshadowed(r) : Eigen::Vector3d::Zero(), "frozen");
+    const EvalContext factor = dyn.context(0.0, x, EvalNeeds::kShadowFactor);
+    EXPECT_EQ(factor.sunlit, frozen == 1);
+    EXPECT_EQ(factor.shadow_factor, frozen ? 1.0 : 0.0);
+    EXPECT_NEAR(dyn.context(0.0, x, EvalNeeds::kShadowFactor | EvalNeeds::kSunFraction).sun_fraction, nu, 1e-9);
+    const EvalContext all = dyn.context(0.0, x);
+    EXPECT_NEAR(all.sun_fraction, nu, 1e-9);
+    EXPECT_EQ(all.sunlit, frozen == 1);
+    EXPECT_EQ(all.shadow_factor, factor.shadow_factor);
+  }
+}
+
 TEST_F(ShadowSetting, FullSunIsUnshadowedWithEverySetting) {
   const Eigen::Vector3d r = at(kPi / 2);  // over the terminator, well outside the shadow cones
   ASSERT_EQ(visible_fraction(r, sun()), 1.0);

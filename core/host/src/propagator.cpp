@@ -80,7 +80,13 @@ EvalContext Dynamics::context(double t_s, const State& x, EvalNeeds needs) const
     ctx.rot_itrf_from_gcrf = earth_.rot_itrf_from_gcrf(ctx.t_tt_s);
   else if (needs_any(needs, EvalNeeds::kEarthPole))
     ctx.rot_itrf_from_gcrf = earth_.pole_frame();
-  if (shadow && env_.shadow != Shadow::kNone) {
+  if (shadow && env_.shadow == Shadow::kConicalHard && frozen_sunlit_ >= 0 &&
+      !needs_any(needs, EvalNeeds::kSunFraction)) {
+    // Shadow events hold the hard shadow's `sunlit` over the segment: the cone geometry would
+    // only give sun_fraction, which no model asked for (≈ 100 instructions per call in sweeps).
+    ctx.sunlit = frozen_sunlit_ == 1;
+    ctx.shadow_factor = ctx.sunlit ? 1.0 : 0.0;
+  } else if (shadow && env_.shadow != Shadow::kNone) {
     const radiation::ShadowSample sh = radiation::conical_shadow_sample(ctx.r_gcrf_m, ctx.r_sun_gcrf_m);
     ctx.sunlit = frozen_sunlit_ >= 0 ? frozen_sunlit_ == 1 : sh.sunlit;
     ctx.sun_fraction = sh.sun_fraction;

@@ -21,7 +21,7 @@ enum class EvalNeeds : std::uint32_t {
   kSunFraction = 1u << 3,    ///< sun_fraction
   kEarthPole = 1u << 4,      ///< only rot_itrf_from_gcrf.row(2), the Earth's spin axis in GCRF
   kEarthRotation = 1u << 5,  ///< rot_itrf_from_gcrf, every row
-  kShadowFactor = 1u << 6,   ///< shadow_factor (and sunlit, sun_fraction: one geometry)
+  kShadowFactor = 1u << 6,   ///< shadow_factor and sunlit (sun_fraction: ask for kSunFraction)
   /// Only rot_gcrf_from_body.col(2), the sail normal n̂ (n_hat_gcrf()), from
   /// AttitudeLaw::normal_gcrf(): the law's body x and y axes are not computed (columns 0 and 1
   /// keep the identity's). All a model of an axisymmetric sail reads.

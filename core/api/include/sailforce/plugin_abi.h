@@ -21,7 +21,8 @@
  * types changes layout or virtuals. 2: ForceModel::needs(), EvalNeeds, EvalContext::s_hat_gcrf.
  * 3: PluginContext::craft (the typed Spacecraft); EvalContext::shadow_factor, the shadow factor of
  * the scenario's [environment] shadow (EvalNeeds::kShadowFactor).
- * 4: AttitudeLaw::normal_gcrf() (a new virtual) and EvalNeeds::kSailNormal. */
+ * 4: AttitudeLaw::normal_gcrf() (a new virtual) and EvalNeeds::kSailNormal; kShadowFactor no
+ * longer implies sun_fraction (with shadow events the hard shadow skips the geometry). */
 #define SAILFORCE_FORCE_API_REVISION 4
 
 #ifdef __cplusplus
