@@ -22,7 +22,10 @@ Eigen::Vector3d perpendicular_unit(const Eigen::Vector3d& u_hat) {
   return e.normalized();     // |e|² = 1 − û[axis]² ≥ 2/3
 }
 
-TargetFrame target_frame(const Eigen::Vector3d& s_hat, const Eigen::Vector3d& q_hat) {
+namespace {
+// The body of target_frame(), inlined where a right-hand side calls it (the optical law's normal).
+[[gnu::always_inline]] inline TargetFrame target_frame_inline(const Eigen::Vector3d& s_hat,
+                                                              const Eigen::Vector3d& q_hat) {
   const double qn = q_hat.norm();
   const double c = q_hat.dot(s_hat);
   Eigen::Vector3d p = q_hat - c * s_hat;
@@ -36,6 +39,11 @@ TargetFrame target_frame(const Eigen::Vector3d& s_hat, const Eigen::Vector3d& q_
   // normalises the pair; one reciprocal instead of three divisions for p̂.
   const double inv = 1.0 / qn;
   return {p * (1.0 / s), c * inv, s * inv};
+}
+}  // namespace
+
+TargetFrame target_frame(const Eigen::Vector3d& s_hat, const Eigen::Vector3d& q_hat) {
+  return target_frame_inline(s_hat, q_hat);
 }
 
 Eigen::Vector3d optimal_normal_ideal(const Eigen::Vector3d& s_hat, const Eigen::Vector3d& q_hat) {
@@ -58,7 +66,7 @@ OpticalAttitude optimal_attitude_optical(const OpticalConeAngleOptimizer& optimi
 Eigen::Vector3d optimal_normal_optical(const OpticalConeAngleOptimizer& optimizer, const Eigen::Vector3d& s_hat,
                                        const Eigen::Vector3d& q_hat) {
   // No angle needed: the cos/sin path skips the atan2 of α̃ and the sincos of α*.
-  const TargetFrame tf = target_frame(s_hat, q_hat);
+  const TargetFrame tf = target_frame_inline(s_hat, q_hat);
   const OpticalConeAngleOptimizer::ConeCosSin r = optimizer.optimal_cos_sin(tf.cos_alpha_tilde, tf.sin_alpha_tilde);
   return r.cos_cone * s_hat + r.sin_cone * tf.p_hat;
 }
@@ -80,8 +88,6 @@ Eigen::Matrix3d rotation_from_normal(const Eigen::Vector3d& n_hat, const Eigen::
   rot.col(2) = n_hat;
   return rot;
 }
-
-Eigen::Vector3d orbit_raising_target(const Eigen::Vector3d& /*r*/, const Eigen::Vector3d& v) { return v.normalized(); }
 
 namespace {
 struct NodeFrame {

@@ -89,8 +89,11 @@ inline Eigen::Matrix3d rotation_about_normal(const Eigen::Vector3d& n) {
 }
 
 /// Target of the locally optimal orbit-raising law (maximise dE/dt = v·a): q̂ = v̂, the inertial
-/// velocity direction (model.md §9). r [m], v [m/s] inertial; v ≠ 0.
-Eigen::Vector3d orbit_raising_target(const Eigen::Vector3d& r, const Eigen::Vector3d& v);
+/// velocity direction (model.md §9). r [m], v [m/s] inertial; v ≠ 0. Inline: a normalisation, once
+/// per right-hand side.
+inline Eigen::Vector3d orbit_raising_target(const Eigen::Vector3d& /*r*/, const Eigen::Vector3d& v) {
+  return v.normalized();
+}
 
 /// cos u, u the argument of latitude, without elements (model.md §9): ĥ = (r × v)/|r × v|,
 /// N̂ = (ẑ × ĥ)/|ẑ × ĥ| (ascending node), cos u = r̂·N̂. For an equatorial orbit (|ẑ × ĥ| ≤ 1e-12)
