@@ -166,7 +166,9 @@ double cap_sun_cosine_average(double psi_rad, double H, CapWeighting weighting) 
   return cap_sun_cosine_average_cs(std::cos(psi), std::sin(psi), H, weighting);
 }
 
-double cap_sun_cosine_average_cs(double cP, double sP, double H, CapWeighting weighting) {
+namespace {
+// The body of cap_sun_cosine_average_cs(), inlined into planetary_flux() (once per right-hand side).
+[[gnu::always_inline]] inline double sun_cosine_average_inline(double cP, double sP, double H, CapWeighting weighting) {
   check_h(H, "cap_sun_cosine_average");
   // Ψ ≤ π/2 − γm ⟺ cos Ψ ≥ sin γm = √(1 − H²) (γm = acos H; cos falls on [0, π]): no inverse
   // trig to classify. The average is continuous at both edges, so the branch a rounding puts a
@@ -201,6 +203,11 @@ double cap_sun_cosine_average_cs(double cP, double sP, double H, CapWeighting we
   const double phi_s = 0.5 * kPi + (cP > 0 ? kPi * cP * sP * sP : 0.0) - acP * 0.5 * kPi;
   const double lit_core = cP > 0.0 ? kPi * cP * cP * cP : 0.0;  // Ψ < π/2
   return (lit_core + phi_s - phi_h) / (kTwoPi * (1.0 - H));
+}
+}  // namespace
+
+double cap_sun_cosine_average_cs(double cP, double sP, double H, CapWeighting weighting) {
+  return sun_cosine_average_inline(cP, sP, H, weighting);
 }
 
 double cap_albedo_cosine_average_exact(const std::vector<double>& a, const Eigen::Vector3d& r_hat,
@@ -310,7 +317,7 @@ FluxSplit planetary_flux(const FluxModel& m, const Eigen::Vector3d& r_gcrf_m, co
   const double c_psi = r_hat.dot(sun_hat), s_psi = r_hat.cross(sun_hat).norm();
   const double cs_norm = std::sqrt(c_psi * c_psi + s_psi * s_psi);  // ≈ 1: no overflow to guard
   const auto sun_cosine_average = [&] {
-    return cap_sun_cosine_average_cs(c_psi / cs_norm, s_psi / cs_norm, H, m.weighting);
+    return sun_cosine_average_inline(c_psi / cs_norm, s_psi / cs_norm, H, m.weighting);
   };
 
   if (m.kind == FluxModelKind::kKnocke) {
