@@ -92,21 +92,6 @@ SunTable::SunTable(astro::SunEphemeris model, double t_begin_tt_s, double t_end_
   nodes_ = shared_sun_nodes({model, t0_, step_s, n});
 }
 
-Eigen::Vector3d SunTable::position_gcrf_m(double t_tt_s) const {
-  // Cubic Lagrange through the four nodes around t. The Sun moves 0.04°/h: with hourly nodes the
-  // interpolation error is ~(2π h / 1 yr)⁴ ≈ 1e-13 relative.
-  const double u = (t_tt_s - t0_) / step_;
-  // Truncation, not floor (≈ 20 instructions of rounding-mode emulation without SSE4.1): the two
-  // differ only for u < 0, where the clamp takes both to node 0.
-  int i = static_cast<int>(u) - 1;
-  const std::vector<Eigen::Vector3d>& nodes = *nodes_;
-  i = std::clamp(i, 0, static_cast<int>(nodes.size()) - 4);
-  const double x = u - i;  // in [1, 2) normally
-  const double l0 = -(x - 1) * (x - 2) * (x - 3) / 6.0, l1 = x * (x - 2) * (x - 3) / 2.0,
-               l2 = -x * (x - 1) * (x - 3) / 2.0, l3 = x * (x - 1) * (x - 2) / 6.0;
-  return l0 * nodes[i] + l1 * nodes[i + 1] + l2 * nodes[i + 2] + l3 * nodes[i + 3];
-}
-
 EarthRotation::EarthRotation(astro::EarthRotationModel model, double t_ref_tt_s, double /*tt_minus_utc_s*/,
                              double t_end_tt_s)
     : full_(model == astro::EarthRotationModel::kIau2006) {

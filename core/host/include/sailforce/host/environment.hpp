@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <memory>
 #include <string_view>
 #include <vector>
@@ -57,7 +58,7 @@ class SunTable {
   /// last few distinct tables are shared within the process (a sweep runs hundreds of cases
   /// from one epoch over one span): the same nodes, bit for bit, computed once.
   SunTable(astro::SunEphemeris ephemeris, double t_begin_tt_s, double t_end_tt_s, double step_s = 3600.0);
-  /// Earth→Sun vector [m], GCRF.
+  /// Earth→Sun vector [m], GCRF. Inline (below): once per right-hand side.
   Eigen::Vector3d position_gcrf_m(double t_tt_s) const;
 
   /// Distinct node sets the process keeps for reuse, the most recent first.
@@ -67,6 +68,21 @@ class SunTable {
   double t0_ = 0.0, step_ = 3600.0;
   std::shared_ptr<const std::vector<Eigen::Vector3d>> nodes_;
 };
+
+inline Eigen::Vector3d SunTable::position_gcrf_m(double t_tt_s) const {
+  // Cubic Lagrange through the four nodes around t. The Sun moves 0.04°/h: with hourly nodes the
+  // interpolation error is ~(2π h / 1 yr)⁴ ≈ 1e-13 relative.
+  const double u = (t_tt_s - t0_) / step_;
+  // Truncation, not floor (≈ 20 instructions of rounding-mode emulation without SSE4.1): the two
+  // differ only for u < 0, where the clamp takes both to node 0.
+  int i = static_cast<int>(u) - 1;
+  const std::vector<Eigen::Vector3d>& nodes = *nodes_;
+  i = std::clamp(i, 0, static_cast<int>(nodes.size()) - 4);
+  const double x = u - i;  // in [1, 2) normally
+  const double l0 = -(x - 1) * (x - 2) * (x - 3) / 6.0, l1 = x * (x - 2) * (x - 3) / 2.0,
+               l2 = -x * (x - 1) * (x - 3) / 2.0, l3 = x * (x - 1) * (x - 2) / 6.0;
+  return l0 * nodes[i] + l1 * nodes[i + 1] + l2 * nodes[i + 2] + l3 * nodes[i + 3];
+}
 
 /// Earth rotation ITRF←GCRF: GMST about z, or the full IAU 2006/2000A matrix (precession-
 /// nutation tabulated at the start of the arc, times the Earth rotation angle). GMST takes UTC
