@@ -77,11 +77,6 @@ Eigen::Vector3d field_acceleration_gcrf_mps2(const geopotential::SphericalHarmon
   return rot_itrf_from_gcrf.transpose() * field.acceleration_body_mps2(rot_itrf_from_gcrf * r_gcrf_m);
 }
 
-Eigen::Vector3d point_mass_acceleration_mps2(const Eigen::Vector3d& r_m, double mu_m3ps2) {
-  const double r2 = r_m.squaredNorm();
-  return -mu_m3ps2 / (r2 * std::sqrt(r2)) * r_m;
-}
-
 Eigen::Vector3d zonal_acceleration_mps2(const Eigen::Vector3d& r_m, const GravitySettings& s) {
   if (s.max_degree < 2) return Eigen::Vector3d::Zero();
   // U = −(μ/r) Σ J_n (R/r)^n P_n(u), u = z/r. ∇ with ∂u/∂r⃗ = (ẑ − u r̂)/r:

@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <cmath>
 #include <memory>
 #include <sailforce/config.hpp>
 #include <sailforce/geopotential/field.hpp>
@@ -47,8 +48,11 @@ Eigen::Vector3d field_acceleration_gcrf_mps2(const geopotential::SphericalHarmon
                                              const Eigen::Vector3d& r_gcrf_m,
                                              const Eigen::Matrix3d& rot_itrf_from_gcrf);
 
-/// Point-mass acceleration −μ r/|r|³ [m/s²].
-Eigen::Vector3d point_mass_acceleration_mps2(const Eigen::Vector3d& r_m, double mu_m3ps2);
+/// Point-mass acceleration −μ r/|r|³ [m/s²]. Inline: a few flops, on every right-hand side.
+inline Eigen::Vector3d point_mass_acceleration_mps2(const Eigen::Vector3d& r_m, double mu_m3ps2) {
+  const double r2 = r_m.squaredNorm();
+  return -mu_m3ps2 / (r2 * std::sqrt(r2)) * r_m;
+}
 
 /// Zonal harmonic acceleration for J2..J_max [m/s²] (without the point mass), z the pole axis.
 /// Uses the recursion on Legendre polynomials of sin(latitude) and their derivatives.
