@@ -59,7 +59,7 @@ AttitudeInput Dynamics::attitude_input(double t_s, const State& x) const {
   return AttitudeInput{t_tt_s, r, {x[3], x[4], x[5]}, s_hat, frozen_branch_};
 }
 
-EvalContext Dynamics::context(double t_s, const State& x, EvalNeeds needs) const {
+[[gnu::always_inline]] inline EvalContext Dynamics::make_context(double t_s, const State& x, EvalNeeds needs) const {
   EvalContext ctx;
   ctx.t_tt_s = t0_tt_s_ + t_s;
   ctx.t_utc_s = ctx.t_tt_s - tt_minus_utc_s_;
@@ -106,6 +106,8 @@ EvalContext Dynamics::context(double t_s, const State& x, EvalNeeds needs) const
   return ctx;
 }
 
+EvalContext Dynamics::context(double t_s, const State& x, EvalNeeds needs) const { return make_context(t_s, x, needs); }
+
 namespace {
 std::string describe_state(double t_tt_s, const State& x) {
   std::ostringstream os;
@@ -135,7 +137,7 @@ void Dynamics::operator()(const State& x, State& dxdt, double t_s) const {
   const double r = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
   if (r < impact_radius_m_)
     throw BelowImpactRadius("state below the impact radius at " + describe_state(t0_tt_s_ + t_s, x));
-  const EvalContext ctx = context(t_s, x, needs_);
+  const EvalContext ctx = make_context(t_s, x, needs_);
   Eigen::Vector3d a = Eigen::Vector3d::Zero();
   for (const auto& f : forces_) {
     Eigen::Vector3d af;

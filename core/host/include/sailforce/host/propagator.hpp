@@ -86,6 +86,8 @@ class Dynamics {
   const AttitudeLaw& law() const { return law_; }
 
  private:
+  // context()'s body, inlined into operator() (the call and its returned struct: the RHS's).
+  EvalContext make_context(double t_s, const State& x, EvalNeeds needs) const;
   const std::vector<ForceTerm>& forces_;
   const AttitudeLaw& law_;
   EnvironmentSettings env_;
