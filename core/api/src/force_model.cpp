@@ -13,6 +13,7 @@ void ForceModel::diagnostics(const EvalContext&, DiagnosticSink&) const {}
 AttitudeLaw::~AttitudeLaw() = default;
 int AttitudeLaw::switch_count() const { return 0; }
 double AttitudeLaw::switching_function(const AttitudeInput&, int) const { return 1.0; }
+Eigen::Vector3d AttitudeLaw::normal_gcrf(const AttitudeInput& in) const { return rot_gcrf_from_body(in).col(2); }
 DiagnosticSink::~DiagnosticSink() = default;
 ConfigError::~ConfigError() = default;
 

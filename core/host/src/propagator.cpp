@@ -60,7 +60,7 @@ AttitudeInput Dynamics::attitude_input(double t_s, const State& x) const {
   return AttitudeInput{t_tt_s, r, {x[3], x[4], x[5]}, s_hat, frozen_branch_};
 }
 
-EvalContext Dynamics::context(double t_s, const State& x, EvalNeeds needs) const {
+[[gnu::always_inline]] inline EvalContext Dynamics::make_context(double t_s, const State& x, EvalNeeds needs) const {
   EvalContext ctx;
   ctx.t_tt_s = t0_tt_s_ + t_s;
   ctx.t_utc_s = ctx.t_tt_s - tt_minus_utc_s_;
@@ -70,9 +70,10 @@ EvalContext Dynamics::context(double t_s, const State& x, EvalNeeds needs) const
   ctx.r_gcrf_m = {x[0], x[1], x[2]};
   ctx.v_gcrf_mps = {x[3], x[4], x[5]};
   const bool shadow = needs_any(needs, EvalNeeds::kSunlit | EvalNeeds::kSunFraction | EvalNeeds::kShadowFactor);
-  const bool attitude = needs_any(needs, EvalNeeds::kAttitude);
+  const bool frame = needs_any(needs, EvalNeeds::kAttitude);
+  const bool normal_only = !frame && needs_any(needs, EvalNeeds::kSailNormal);
   // The Sun once per call: the attitude law, the shadow and the models share ŝ.
-  if (attitude || shadow || needs_any(needs, EvalNeeds::kSun)) {
+  if (frame || normal_only || shadow || needs_any(needs, EvalNeeds::kSun)) {
     ctx.r_sun_gcrf_m = sun_.position_gcrf_m(ctx.t_tt_s);
     ctx.s_hat_gcrf = (ctx.r_gcrf_m - ctx.r_sun_gcrf_m).normalized();
   }
@@ -80,7 +81,13 @@ EvalContext Dynamics::context(double t_s, const State& x, EvalNeeds needs) const
     ctx.rot_itrf_from_gcrf = earth_.rot_itrf_from_gcrf(ctx.t_tt_s);
   else if (needs_any(needs, EvalNeeds::kEarthPole))
     ctx.rot_itrf_from_gcrf = earth_.pole_frame();
-  if (shadow && env_.shadow != Shadow::kNone) {
+  if (shadow && env_.shadow == Shadow::kConicalHard && frozen_sunlit_ >= 0 &&
+      !needs_any(needs, EvalNeeds::kSunFraction)) {
+    // Shadow events hold the hard shadow's `sunlit` over the segment: the cone geometry would
+    // only give sun_fraction, which no model asked for (≈ 100 instructions per call in sweeps).
+    ctx.sunlit = frozen_sunlit_ == 1;
+    ctx.shadow_factor = ctx.sunlit ? 1.0 : 0.0;
+  } else if (shadow && env_.shadow != Shadow::kNone) {
     const radiation::ShadowSample sh = radiation::conical_shadow_sample(ctx.r_gcrf_m, ctx.r_sun_gcrf_m);
     ctx.sunlit = frozen_sunlit_ >= 0 ? frozen_sunlit_ == 1 : sh.sunlit;
     ctx.sun_fraction = sh.sun_fraction;
@@ -88,11 +95,19 @@ EvalContext Dynamics::context(double t_s, const State& x, EvalNeeds needs) const
     // with shadow events), the conical one the visible fraction of the disk.
     ctx.shadow_factor = env_.shadow == Shadow::kConicalHard ? (ctx.sunlit ? 1.0 : 0.0) : sh.sun_fraction;
   }
-  if (attitude)
+  if (frame) {
     ctx.rot_gcrf_from_body =
         law_.rot_gcrf_from_body({ctx.t_tt_s, ctx.r_gcrf_m, ctx.v_gcrf_mps, ctx.s_hat_gcrf, frozen_branch_});
+  } else if (normal_only) {
+    // The law's normal without its body x and y axes (≈ 110 instructions less per call); columns
+    // 0 and 1 keep the identity's, as any member no model asked for keeps its default.
+    ctx.rot_gcrf_from_body.col(2) =
+        law_.normal_gcrf({ctx.t_tt_s, ctx.r_gcrf_m, ctx.v_gcrf_mps, ctx.s_hat_gcrf, frozen_branch_});
+  }
   return ctx;
 }
+
+EvalContext Dynamics::context(double t_s, const State& x, EvalNeeds needs) const { return make_context(t_s, x, needs); }
 
 namespace {
 std::string describe_state(double t_tt_s, const State& x) {
@@ -123,7 +138,7 @@ void Dynamics::operator()(const State& x, State& dxdt, double t_s) const {
   const double r = std::sqrt(x[0] * x[0] + x[1] * x[1] + x[2] * x[2]);
   if (r < impact_radius_m_)
     throw BelowImpactRadius("state below the impact radius at " + describe_state(t0_tt_s_ + t_s, x));
-  const EvalContext ctx = context(t_s, x, needs_);
+  const EvalContext ctx = make_context(t_s, x, needs_);
   Eigen::Vector3d a = Eigen::Vector3d::Zero();
   for (const auto& f : forces_) {
     Eigen::Vector3d af;

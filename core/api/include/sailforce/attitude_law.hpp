@@ -42,6 +42,10 @@ class SAILFORCE_FORCE_API AttitudeLaw {
 
   /// rot_gcrf_from_body; its third column is the sail normal n̂ (n̂·ŝ ≥ 0 for Sun-facing laws).
   virtual Eigen::Matrix3d rot_gcrf_from_body(const AttitudeInput& in) const = 0;
+  /// The sail normal n̂ alone, for evaluations whose models read nothing else
+  /// (EvalNeeds::kSailNormal): must equal rot_gcrf_from_body(in).col(2) bit for bit. Default:
+  /// exactly that; override it when the normal is cheaper than the whole frame.
+  virtual Eigen::Vector3d normal_gcrf(const AttitudeInput& in) const;
   /// Number of switches where the attitude jumps (inclination-change: cos u = 0; the optical
   /// locally optimal laws: the feathering threshold). 0 … kMaxLawSwitches; default 0.
   virtual int switch_count() const;
