@@ -86,7 +86,8 @@ class Dynamics {
   const AttitudeLaw& law() const { return law_; }
 
  private:
-  // context()'s body, inlined into operator() (the call and its returned struct: the RHS's).
+  // context()'s body, defined inline in propagator.cpp so that operator() saves the call and the
+  // copy through its return slot on every right-hand side.
   EvalContext make_context(double t_s, const State& x, EvalNeeds needs) const;
   const std::vector<ForceTerm>& forces_;
   const AttitudeLaw& law_;
