@@ -181,7 +181,7 @@ TEST(Shadow, EventFunctionIsContinuousAcrossEntry) {
 
 }  // namespace
 
-// conical_shadow_sample() is the exact pair (fractional_shadow_factor(), event > 0) bit for bit:
+// conical_shadow_sample(), in both forms, is the exact pair (fractional_shadow_factor(), event > 0) bit for bit:
 // random sails from 200 km to GEO, with extra samples crowded around both cones.
 // The sample and both event functions at once (the eclipse search) equal the single functions.
 TEST(Shadow, SampleEqualsTheExactFunctions) {
@@ -202,6 +202,11 @@ TEST(Shadow, SampleEqualsTheExactFunctions) {
     const rad::ShadowSample s = rad::conical_shadow_sample(r, kSun);
     ASSERT_EQ(s.sun_fraction, rad::fractional_shadow_factor(r, kSun)) << r.transpose();
     ASSERT_EQ(s.sunlit, rad::shadow_event_function(r, kSun) > 0.0) << r.transpose();
+    // The form given r − r_sun and its length (the right-hand side's, from ŝ): the same pair.
+    const Vector3d sun_to_sail = r - kSun;
+    const rad::ShadowSample given = rad::conical_shadow_sample(r, kSun, sun_to_sail, sun_to_sail.norm());
+    ASSERT_EQ(given.sun_fraction, rad::fractional_shadow_factor(r, kSun)) << r.transpose();
+    ASSERT_EQ(given.sunlit, rad::shadow_event_function(r, kSun) > 0.0) << r.transpose();
     const rad::ShadowEventValues g = rad::shadow_event_values(r, kSun);
     ASSERT_EQ(g.penumbra, rad::shadow_event_function(r, kSun)) << r.transpose();
     ASSERT_EQ(g.umbra, rad::umbra_event_function(r, kSun)) << r.transpose();

@@ -71,10 +71,15 @@ AttitudeInput Dynamics::attitude_input(double t_s, const State& x) const {
   const bool shadow = needs_any(needs, EvalNeeds::kSunlit | EvalNeeds::kSunFraction | EvalNeeds::kShadowFactor);
   const bool frame = needs_any(needs, EvalNeeds::kAttitude);
   const bool normal_only = !frame && needs_any(needs, EvalNeeds::kSailNormal);
-  // The Sun once per call: the attitude law, the shadow and the models share ŝ.
+  // The Sun once per call: the attitude law, the shadow and the models share ŝ, and the shadow
+  // r − r_sun and its length (ŝ as normalized() gives it, the same bits).
+  Eigen::Vector3d sun_to_sail = Eigen::Vector3d::Zero();
+  double sun_distance_m = 0.0;
   if (frame || normal_only || shadow || needs_any(needs, EvalNeeds::kSun)) {
     ctx.r_sun_gcrf_m = sun_.position_gcrf_m(ctx.t_tt_s);
-    ctx.s_hat_gcrf = (ctx.r_gcrf_m - ctx.r_sun_gcrf_m).normalized();
+    sun_to_sail = ctx.r_gcrf_m - ctx.r_sun_gcrf_m;
+    sun_distance_m = sun_to_sail.norm();
+    ctx.s_hat_gcrf = sun_distance_m > 0.0 ? Eigen::Vector3d(sun_to_sail / sun_distance_m) : sun_to_sail;
   }
   if (needs_any(needs, EvalNeeds::kEarthRotation))
     ctx.rot_itrf_from_gcrf = earth_.rot_itrf_from_gcrf(ctx.t_tt_s);
@@ -87,7 +92,8 @@ AttitudeInput Dynamics::attitude_input(double t_s, const State& x) const {
     ctx.sunlit = frozen_sunlit_ == 1;
     ctx.shadow_factor = ctx.sunlit ? 1.0 : 0.0;
   } else if (shadow && env_.shadow != Shadow::kNone) {
-    const radiation::ShadowSample sh = radiation::conical_shadow_sample(ctx.r_gcrf_m, ctx.r_sun_gcrf_m);
+    const radiation::ShadowSample sh =
+        radiation::conical_shadow_sample(ctx.r_gcrf_m, ctx.r_sun_gcrf_m, sun_to_sail, sun_distance_m);
     ctx.sunlit = frozen_sunlit_ >= 0 ? frozen_sunlit_ == 1 : sh.sunlit;
     ctx.sun_fraction = sh.sun_fraction;
     // The one shadow factor the models apply: the hard shadow follows `sunlit` (held per segment

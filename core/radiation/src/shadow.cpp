@@ -93,15 +93,22 @@ ShadowEventValues shadow_event_values(const Eigen::Vector3d& r_gcrf_m, const Eig
 
 ShadowSample conical_shadow_sample(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& r_sun_gcrf_m,
                                    double earth_radius_m, double sun_radius_m) {
-  const Eigen::Vector3d sail_to_sun = r_sun_gcrf_m - r_gcrf_m;
+  const Eigen::Vector3d sun_to_sail = r_gcrf_m - r_sun_gcrf_m;
+  return conical_shadow_sample(r_gcrf_m, r_sun_gcrf_m, sun_to_sail, sun_to_sail.norm(), earth_radius_m, sun_radius_m);
+}
+
+ShadowSample conical_shadow_sample(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& r_sun_gcrf_m,
+                                   const Eigen::Vector3d& sun_to_sail_m, double sun_distance_m, double earth_radius_m,
+                                   double sun_radius_m) {
   const double r = r_gcrf_m.norm();
-  const double d = sail_to_sun.norm();
+  const double d = sun_distance_m;
   const double sin_a = sun_radius_m / d;
   const double sin_b = earth_radius_m / r;
   if (sin_a < 1.0 && sin_b < 1.0) {
     const double cos_a = std::sqrt((1.0 - sin_a) * (1.0 + sin_a));
     const double cos_b = std::sqrt((1.0 - sin_b) * (1.0 + sin_b));
-    const double cos_c = -r_gcrf_m.dot(sail_to_sun) / (r * d);
+    // r·(r − r_sun) is −r·(r_sun − r) exactly: IEEE rounding is symmetric under negation.
+    const double cos_c = r_gcrf_m.dot(sun_to_sail_m) / (r * d);
     constexpr double kMargin = 1e-12;  // in cosine, ≥ 1e-12 rad in angle: far beyond rounding
     if (cos_c < (cos_a * cos_b - sin_a * sin_b) - kMargin) return {1.0, true};                    // c > a + b
     if (sin_b > sin_a && cos_c > (cos_a * cos_b + sin_a * sin_b) + kMargin) return {0.0, false};  // c < b − a

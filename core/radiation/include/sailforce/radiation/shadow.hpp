@@ -77,4 +77,10 @@ struct ShadowSample {
 ShadowSample conical_shadow_sample(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& r_sun_gcrf_m,
                                    double earth_radius_m = kEarthRadius_m, double sun_radius_m = kSunRadius_m);
 
+/// The same sample, bit for bit, given the Sun → sail vector r − r_sun and its length, which a
+/// caller that has computed ŝ already holds (the host's right-hand side).
+ShadowSample conical_shadow_sample(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& r_sun_gcrf_m,
+                                   const Eigen::Vector3d& sun_to_sail_m, double sun_distance_m,
+                                   double earth_radius_m = kEarthRadius_m, double sun_radius_m = kSunRadius_m);
+
 }  // namespace sailforce::radiation
