@@ -19,18 +19,4 @@ SrpSettings parse_srp_settings(const ConfigView& cfg, const PluginContext& ctx) 
   return s;
 }
 
-double sun_distance_scale(const SrpSettings& s, const EvalContext& ctx) {
-  if (!s.scale_sun_distance) return 1.0;
-  const double d2 = (ctx.r_gcrf_m - ctx.r_sun_gcrf_m).squaredNorm();
-  return kAstronomicalUnit_m * kAstronomicalUnit_m / d2;
-}
-
-Eigen::Vector3d srp_acceleration_gcrf_mps2(const SrpSettings& s, const radiation::SailResponse& response,
-                                           const EvalContext& ctx) {
-  const double nu = ctx.shadow_factor;
-  if (nu == 0.0) return Eigen::Vector3d::Zero();
-  return radiation::srp_acceleration_mps2(response, s.a_c_mps2, ctx.n_hat_gcrf(), ctx.s_hat_gcrf, nu,
-                                          sun_distance_scale(s, ctx));
-}
-
 }  // namespace sailforce::srp_optical

@@ -4,6 +4,7 @@
 /// Eqs. 2–6), scaled by the host's shadow factor ν (EvalContext::shadow_factor, [environment] shadow).
 
 #include <sailforce/config.hpp>
+#include <sailforce/constants.hpp>
 #include <sailforce/eval_context.hpp>
 #include <sailforce/plugin_context.hpp>
 #include <sailforce/radiation/flat_plate.hpp>
@@ -24,11 +25,22 @@ struct SrpSettings {
 SrpSettings parse_srp_settings(const ConfigView& cfg, const PluginContext& ctx);
 
 /// (1 AU / d)² for the Sun–sail distance d, or 1 when scaling is off.
-double sun_distance_scale(const SrpSettings& s, const EvalContext& ctx);
+inline double sun_distance_scale(const SrpSettings& s, const EvalContext& ctx) {
+  if (!s.scale_sun_distance) return 1.0;
+  const double d2 = (ctx.r_gcrf_m - ctx.r_sun_gcrf_m).squaredNorm();
+  return kAstronomicalUnit_m * kAstronomicalUnit_m / d2;
+}
 
 /// a_SRP = ν (a_c/2) F(ŝ) [m/s²], GCRF, ν = ctx.shadow_factor. Zero when the Sun is behind the sail (n̂·ŝ < 0 lights
-/// the back face, which F handles with the back's coefficients).
-Eigen::Vector3d srp_acceleration_gcrf_mps2(const SrpSettings& s, const radiation::SailResponse& response,
-                                           const EvalContext& ctx);
+/// the back face, which F handles with the back's coefficients). Inline into the model's right-hand
+/// side: a dozen flops, less than the call.
+[[gnu::always_inline]] inline Eigen::Vector3d srp_acceleration_gcrf_mps2(const SrpSettings& s,
+                                                                         const radiation::SailResponse& response,
+                                                                         const EvalContext& ctx) {
+  const double nu = ctx.shadow_factor;
+  if (nu == 0.0) return Eigen::Vector3d::Zero();
+  return radiation::srp_acceleration_mps2(response, s.a_c_mps2, ctx.n_hat_gcrf(), ctx.s_hat_gcrf, nu,
+                                          sun_distance_scale(s, ctx));
+}
 
 }  // namespace sailforce::srp_optical
