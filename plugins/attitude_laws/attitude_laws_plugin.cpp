@@ -114,9 +114,10 @@ class LocallyOptimal : public NormalLaw {
   /// The normal for target q̂; `side` is the frozen branch of the feathering switch (0: decide).
   Vector3d steer(const Vector3d& q_hat, const AttitudeInput& in, int side) const {
     using Side = steering::OpticalConeAngleOptimizer::FeatherSide;
-    const Side s = side > 0 ? Side::kInterior : (side < 0 ? Side::kFeathered : Side::kDecide);
-    return ideal_ ? steering::optimal_normal_ideal(in.s_hat_gcrf, q_hat)
-                  : steering::optimal_normal_optical(optimizer_, in.s_hat_gcrf, q_hat, s);
+    if (ideal_) return steering::optimal_normal_ideal(in.s_hat_gcrf, q_hat);
+    if (side == 0) return steering::optimal_normal_optical(optimizer_, in.s_hat_gcrf, q_hat);  // no events
+    return steering::optimal_normal_optical(optimizer_, in.s_hat_gcrf, q_hat,
+                                            side > 0 ? Side::kInterior : Side::kFeathered);
   }
   double feather_function(const Vector3d& q_hat, const AttitudeInput& in) const {
     return steering::feather_switching_function(optimizer_, in.s_hat_gcrf, q_hat);

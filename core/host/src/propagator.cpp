@@ -319,11 +319,11 @@ PropagationResult propagate(Dynamics& dyn, const State& x0, const PropagationSet
       // rounding: g is then taken a millisecond later (clearly on the new side of a simple root)
       // as the bracket's start, so that neither a spurious event restarts the segment nor a
       // crossing back within this step (a grazing penumbra shorter than a step) goes unseen.
-      // `reach`: how far g can move over the step (a rate bound × its length), or 0 for no
-      // bound. When the step ends on its start's side but g came within reach of zero, g is
-      // sampled every ≤ 5 s along the interpolant, so that a dip through zero and back inside
-      // the step (a grazing penumbra shorter than a step) is bracketed like any crossing.
-      auto consider = [&](int kind, auto g, int frozen, double reach) {
+      // `reach()`: how far g can move over the step (a rate bound × its length), or 0 for no
+      // bound; asked only when the step ends on its start's side. If g came within reach of zero
+      // there, g is sampled every ≤ 5 s along the interpolant, so that a dip through zero and back
+      // inside the step (a grazing penumbra shorter than a step) is bracketed like any crossing.
+      auto consider = [&](int kind, auto g, int frozen, auto reach) {
         double ta = t_prev, ga = g(t_prev, x_prev);
         double gb = g(t_new, x_new);
         double tb = t_new;
@@ -340,7 +340,7 @@ PropagationResult propagate(Dynamics& dyn, const State& x0, const PropagationSet
           }
         }
         if ((ga > 0.0) == (gb > 0.0)) {
-          if (!(std::min(std::abs(ga), std::abs(gb)) <= reach)) return;
+          if (!(std::min(std::abs(ga), std::abs(gb)) <= reach())) return;
           const int pieces = std::max(2, static_cast<int>(std::ceil((t_new - ta) / 5.0)));
           bool found = false;
           for (int k = 1; k < pieces && !found; ++k) {
@@ -364,17 +364,19 @@ PropagationResult propagate(Dynamics& dyn, const State& x0, const PropagationSet
           event_to_positive = gb > 0.0;
         }
       };
+      const auto no_bound = [] { return 0.0; };
       consider(
-          1, [&](double, const State& xs) { return radius(xs) - r_min; }, 0, 0.0);
+          1, [&](double, const State& xs) { return radius(xs) - r_min; }, 0, no_bound);
       if (shadow_events) {
-        const Eigen::Vector3d r0{x_prev[0], x_prev[1], x_prev[2]}, v0{x_prev[3], x_prev[4], x_prev[5]};
-        const Eigen::Vector3d r1{x_new[0], x_new[1], x_new[2]}, v1{x_new[3], x_new[4], x_new[5]};
-        const double h = t_new - t_prev;
         // The bound is that of the cubic Hermite path through the step's ends; the stepper's own
         // interpolant is closer to the orbit than that, so a margin of 1.5 covers it.
-        const double reach =
-            1.5 * radiation::shadow_event_rate_bound_radps(h, r0, v0, r1, v1, dyn.sun_gcrf_m(t_prev).norm()) * h +
-            1e-12;
+        const auto reach = [&] {
+          const Eigen::Vector3d r0{x_prev[0], x_prev[1], x_prev[2]}, v0{x_prev[3], x_prev[4], x_prev[5]};
+          const Eigen::Vector3d r1{x_new[0], x_new[1], x_new[2]}, v1{x_new[3], x_new[4], x_new[5]};
+          const double h = t_new - t_prev;
+          return 1.5 * radiation::shadow_event_rate_bound_radps(h, r0, v0, r1, v1, dyn.sun_gcrf_m(t_prev).norm()) * h +
+                 1e-12;
+        };
         consider(
             2, [&](double tt, const State& xs) { return dyn.shadow_function(tt, xs); },
             dyn.frozen_sunlit() == 1 ? 1 : -1, reach);
@@ -382,7 +384,7 @@ PropagationResult propagate(Dynamics& dyn, const State& x0, const PropagationSet
       for (int k = 0; k < switches; ++k)
         consider(
             3 + k, [&](double tt, const State& xs) { return dyn.switching_function(tt, xs, k); }, dyn.frozen_branch(k),
-            0.0);
+            no_bound);
       const double t_stop = std::min({t_end, t_event});
       if (s.output_step_s > 0.0) {
         while (next_out * s.output_step_s < t_stop - 1e-9 * s.output_step_s && output_time(next_out) <= t_new) {

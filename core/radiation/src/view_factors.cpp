@@ -38,7 +38,7 @@ ViewFactors view_factors(const CapGeometry& g) {
   const double bc = hmc > 0.0 ? std::sqrt(hmc) : 0.0;
   const double ck = c * k;
   const double acos_a = atan2_first_quadrant(bc, ck);  // acos(A),   A = c k/(H s)
-  const double acos_ma = kPi - acos_a;     // acos(−A)
+  const double acos_ma = kPi - acos_a;                 // acos(−A)
   const double asin_ks = atan2_first_quadrant(k, bc);  // asin(k/s)
   const double atan_b = atan2_first_quadrant(bc, c);   // atan(B),   B = Bc/c
   const double c2 = c * c;

@@ -63,20 +63,26 @@ OpticalAttitude optimal_attitude_optical(const OpticalConeAngleOptimizer& optimi
   return {r.cos_cone * s_hat + r.sin_cone * tf.p_hat, cone};
 }
 
+namespace {
+// n̂ = cos α* ŝ + sin α* p̂ with {cos α*, sin α*} = optimum(cos α̃, sin α̃): no angle needed, the
+// cos/sin path skips the atan2 of α̃ and the sincos of α*. Once per right-hand side, so inline.
+template <class Optimum>
+[[gnu::always_inline]] inline Eigen::Vector3d optical_normal(const Eigen::Vector3d& s_hat, const Eigen::Vector3d& q_hat,
+                                                             Optimum&& optimum) {
+  const TargetFrame tf = target_frame_inline(s_hat, q_hat);
+  const OpticalConeAngleOptimizer::ConeCosSin r = optimum(tf.cos_alpha_tilde, tf.sin_alpha_tilde);
+  return r.cos_cone * s_hat + r.sin_cone * tf.p_hat;
+}
+}  // namespace
+
 Eigen::Vector3d optimal_normal_optical(const OpticalConeAngleOptimizer& optimizer, const Eigen::Vector3d& s_hat,
                                        const Eigen::Vector3d& q_hat) {
-  // No angle needed: the cos/sin path skips the atan2 of α̃ and the sincos of α*.
-  const TargetFrame tf = target_frame_inline(s_hat, q_hat);
-  const OpticalConeAngleOptimizer::ConeCosSin r = optimizer.optimal_cos_sin(tf.cos_alpha_tilde, tf.sin_alpha_tilde);
-  return r.cos_cone * s_hat + r.sin_cone * tf.p_hat;
+  return optical_normal(s_hat, q_hat, [&](double ca, double sa) { return optimizer.optimal_cos_sin(ca, sa); });
 }
 
 Eigen::Vector3d optimal_normal_optical(const OpticalConeAngleOptimizer& optimizer, const Eigen::Vector3d& s_hat,
                                        const Eigen::Vector3d& q_hat, OpticalConeAngleOptimizer::FeatherSide side) {
-  const TargetFrame tf = target_frame(s_hat, q_hat);
-  const OpticalConeAngleOptimizer::ConeCosSin r =
-      optimizer.optimal_cos_sin(tf.cos_alpha_tilde, tf.sin_alpha_tilde, side);
-  return r.cos_cone * s_hat + r.sin_cone * tf.p_hat;
+  return optical_normal(s_hat, q_hat, [&](double ca, double sa) { return optimizer.optimal_cos_sin(ca, sa, side); });
 }
 
 double feather_switching_function(const OpticalConeAngleOptimizer& optimizer, const Eigen::Vector3d& s_hat,

@@ -346,8 +346,11 @@ OpticalConeAngleOptimizer::Result OpticalConeAngleOptimizer::optimal(double alph
   return finish(alpha, c, s, ca, sa);
 }
 
-CosSin OpticalConeAngleOptimizer::interpolate_refine(const std::vector<CosSin>& table, double x, double ca,
-                                                     double sa) const {
+// Inline in both callers: the global optimum's path runs once per right-hand side and must cost
+// what it did before the interior table shared this code (a call here was ≈ 15 instructions).
+[[gnu::always_inline]] inline CosSin OpticalConeAngleOptimizer::interpolate_refine(const std::vector<CosSin>& table,
+                                                                                   double x, double ca,
+                                                                                   double sa) const {
   // The same 4-point Lagrange cubic as optimal(), on cos α* and sin α*.
   const int n = static_cast<int>(table.size());
   const int i = std::clamp(static_cast<int>(x), 1, n - 3);

@@ -47,10 +47,9 @@ std::string_view to_string(Shadow s);
 /// interpolation) so that an evaluation costs nanoseconds instead of a full ephemeris call. It
 /// agrees with the ephemeris to the ephemeris's own rounding noise (tests/host/test_sun_table.cpp:
 /// ≤ 3e-13 relative to ERFA and both analytical series at 1990–2090 epochs). A coarser table
-/// (6-hourly nodes, degree 7: 5× fewer ephemeris calls, as accurate) was measured and not kept:
-/// its 1e-13-level differences move the 10-day gain of the few Fig. 3 cases that graze the
-/// Earth's shadow by up to 3 m, 0.015 percentage points of ε_rel, over the 0.01 allowed for a
-/// change that should leave the paper's results as they are.
+/// (6-hourly nodes, degree 7: 5× fewer ephemeris calls, as accurate) is not used: it is not
+/// bit-identical, and the 2–3 m it moved a few Fig. 3 cases by, when tried, was the fast grid's
+/// integration noise of the time (README, "The fast variant"); it has not been measured since.
 class SunTable {
  public:
   SunTable() = default;
