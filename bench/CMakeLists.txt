@@ -22,6 +22,7 @@ sailforce_add_bench(bench_steering LIBS sailforce::steering)
 # as the baseline, and the accuracy-against-cost table (gridded_accuracy; docs in its header).
 sailforce_add_bench(bench_gridded LIBS sailforce::earth sailforce::radiation)
 sailforce_add_bench(gridded_accuracy LIBS sailforce::earth sailforce::radiation PLAIN)
+sailforce_add_bench(gridded_uniform LIBS sailforce::earth sailforce::radiation PLAIN)
 # Gravity field (20x20 … 180x180) and third-body terms: per-evaluation cost.
 sailforce_add_bench(bench_forces LIBS sailforce::geopotential sailforce::astro)
 # The whole right-hand side of the default job through the plugin host, its parts, and a bare

@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,8 @@ namespace {
 
 using namespace sailforce;
 using Eigen::Vector3d;
+
+constexpr int kRandomGeometries = 90;
 
 struct Geometry {
   Vector3d r_m, n_hat, sun_hat;
@@ -70,6 +73,21 @@ std::vector<Geometry> geometries() {
         g.push_back({r * rh, n.normalized(), sun, pca, psi});
       }
     }
+  }
+  // Random positions, attitudes and Sun directions (fixed seed): the attitudes where the sail
+  // plane's trace runs nearly along a latitude line where the kernel is large, which the grid
+  // above does not sample.
+  std::mt19937_64 rng(2024);
+  std::normal_distribution<double> nd;
+  const auto draw = [&]() {
+    const double x = nd(rng), y = nd(rng), z = nd(rng);  // in a fixed order
+    return Vector3d(x, y, z).normalized();
+  };
+  for (int i = 0; i < kRandomGeometries; ++i) {
+    const Vector3d rh = draw(), n = draw(), sun = draw();
+    const double pca = std::acos(std::clamp(n.dot(rh), -1.0, 1.0)) / kDegToRad;
+    const double psi = std::acos(std::clamp(sun.dot(rh), -1.0, 1.0)) / kDegToRad;
+    g.push_back({r * rh, n, sun, pca, psi});
   }
   return g;
 }
@@ -127,8 +145,10 @@ int main(int argc, char** argv) {
   }
   std::printf(
       "# %zu geometries at 715 km (alpha_pca 0..179 deg incl. both sides of alpha+phi = 90 deg,\n"
-      "# Sun angle 20..125 deg, 3 sub-sail points), %s, bilinear, linear in time;\n",
-      geo.size(), std::getenv("GRIDDED_ACCURACY_SMOOTH") ? "smooth synthetic fields" : "CERES OLR + albedo");
+      "# Sun angle 20..125 deg, 3 sub-sail points; %d random positions, attitudes, Sun directions),\n"
+      "# %s, bilinear, linear in time;\n",
+      geo.size(), kRandomGeometries,
+      std::getenv("GRIDDED_ACCURACY_SMOOTH") ? "smooth synthetic fields" : "CERES OLR + albedo");
   std::printf(
       "# reference: cells, all Gauss (lat 4 x 4, pieces 6); max |a(lat 3 x 2, pieces 4) - a_ref|/|a_ref|"
       " = %.2e;\n# max |a(rings 400 x 800) - a_ref|/|a_ref| = %.2e\n",
@@ -147,8 +167,10 @@ int main(int argc, char** argv) {
     rows.push_back({names[i], earth::GriddedQuadrature({res[i][0], res[i][1]})});
   }
   rows.push_back({"cells (default)", earth::GriddedQuadrature({16, 32}, earth::GriddedScheme::kCells)});
-  rows.push_back(
-      {"cells, lat 2, pieces 2", earth::GriddedQuadrature({16, 32}, earth::GriddedScheme::kCells, {2, 1, 2, true})});
+  earth::GriddedCellRule plain;  // lat_order Gauss latitudes in every row band
+  plain.special_rows = 0;
+  plain.shallow_slope = 0.0;
+  rows.push_back({"cells, lat_order only", earth::GriddedQuadrature({16, 32}, earth::GriddedScheme::kCells, plain)});
   for (const Row& row : rows) {
     const earth::GriddedQuadrature& q = row.q;
     std::vector<double> err_mag;
@@ -176,8 +198,9 @@ int main(int argc, char** argv) {
     } while (dt < 0.2);
     std::sort(err_mag.begin(), err_mag.end());
     if (std::getenv("GRIDDED_ACCURACY_VERBOSE"))
-      std::printf("  worst: pca %.1f deg, Sun angle %.0f deg, sub-sail %zu\n", geo[worst].pca_deg,
-                  geo[worst].sun_angle_deg, worst / 70);
+      std::printf("  worst: geometry %zu (%s), pca %.1f deg, Sun angle %.0f deg\n", worst,
+                  worst < geo.size() - kRandomGeometries ? "grid" : "random", geo[worst].pca_deg,
+                  geo[worst].sun_angle_deg);
     std::printf("%-22s %9ld %12.2e %12.2e %14.2e %12.2e %10.2f%s\n", row.name, elements / static_cast<long>(geo.size()),
                 err_mag.back(), err_mag[err_mag.size() / 2], err_not90, err_vec,
                 1e6 * dt / (reps * static_cast<double>(geo.size())), sink == 0.123 ? " " : "");

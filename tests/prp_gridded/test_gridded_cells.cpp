@@ -33,11 +33,13 @@ const earth::GriddedQuadrature& cells() {
 }
 
 // (a) A uniform 1° OLR map: Eq. 18 with S = OLR at random positions and attitudes (both faces
-// in), across the edge-on boundary α⊕ + φ = π/2 and over the poles, at 715 km (the paper's
-// altitude) to 5e-5 (measured worst 2e-5; 3.5e-6 with 3-node Gauss rules: GriddedCellRule{3, 1, 3}; the remainder under
-// the sail, where the kernel's scale is the altitude, 6 cells); from 300 to 5000 km to 1e-4 (the error grows as the
-// altitude falls towards the cell size). The ring scheme meets 1e-6 here (test_gridded_prp.cpp); the cell scheme is the
-// one that is right on the real maps.
+// in), across the edge-on boundary α⊕ + φ = π/2, over the poles and with the cap's edge near a
+// pole, at 715 km (the paper's altitude) to 2e-5 (measured worst 8e-6; 1.4e-4 with lat_order
+// latitudes in every row band, at attitudes where the sail plane's trace runs nearly along the
+// latitude lines under the sail: GriddedCellRule::special_rows, shallow_slope); from 300 to 5000 km to 1e-4 (the error
+// grows as the altitude falls towards the cell size). The error is relative to |a|, or to 1e-3 of the nadir value where
+// the faces nearly cancel. The ring scheme meets 1e-6 here (test_gridded_prp.cpp); the cell scheme is the one that is
+// right on the real maps.
 TEST(GriddedCells, UniformEarthReproducesEq18) {
   const earth::EarthMap olr = make_map("olr", 180, 360, 1, [](int, double, double) { return 237.5; });
   const earth::PairedMonthMap polr(olr, earth::SpatialInterpolation::kBilinear);
@@ -58,19 +60,31 @@ TEST(GriddedCells, UniformEarthReproducesEq18) {
     EXPECT_LT(e, bound) << "r " << r.transpose() << " n " << n.transpose();
   };
   double worst_polar = 0.0;
-  for (int i = 0; i < 40; ++i) {
-    const Vector3d rh = Vector3d(g(rng), g(rng), g(rng)).normalized();
+  const auto draw = [&]() {
+    const double x = g(rng), y = g(rng), z = g(rng);  // in a fixed order
+    return Vector3d(x, y, z).normalized();
+  };
+  for (int i = 0; i < 200; ++i) {
+    const Vector3d rh = draw(), n = draw();
     const bool polar = std::abs(rh.z()) > std::cos(6.0 * kDegToRad);
-    check(kR715 * rh, Vector3d(g(rng), g(rng), g(rng)).normalized(), 5e-5, polar ? worst_polar : worst715);
+    check(kR715 * rh, n, 2e-5, polar ? worst_polar : worst715);
   }
-  for (double lat : {84.0, 88.0, 90.0}) check(kR715 * unit_at(lat, 10), unit_at(lat - 30, 40), 5e-5, worst_polar);
+  for (double lat : {84.0, 88.0, 90.0, -89.5})
+    for (double dn : {-30.0, 0.0, 45.0})
+      check(kR715 * unit_at(lat, 10), unit_at(lat - 30 + dn, 40 + dn), 2e-5, worst_polar);
+  // Caps whose edge passes near a pole.
+  const double gam = std::acos(kEarthRadius_m / kR715) / kDegToRad;
+  for (double d : {-3.0, -0.3, 0.0, 0.3, 3.0})
+    for (int k = 0; k < 4; ++k) check(kR715 * unit_at(90 - gam + d, 10 + 30 * k), draw(), 2e-5, worst_polar);
   const double phi = std::asin(kEarthRadius_m / kR715);
   const Vector3d rh = unit_at(20, 30), x = rh.unitOrthogonal();
   for (double p : {0.0, 0.5, kPi / 2 - phi - 1e-6, kPi / 2 - phi + 1e-6, kPi / 2, kPi / 2 + phi - 1e-6, 3.0})
-    check(kR715 * rh, std::cos(p) * rh + std::sin(p) * x, 5e-5, worst715);
-  for (int i = 0; i < 30; ++i)
-    check((kEarthRadius_m + alt(rng)) * Vector3d(g(rng), g(rng), g(rng)).normalized(),
-          Vector3d(g(rng), g(rng), g(rng)).normalized(), 1e-4, worst_any);
+    check(kR715 * rh, std::cos(p) * rh + std::sin(p) * x, 2e-5, worst715);
+  for (int i = 0; i < 30; ++i) {
+    const double h = alt(rng);
+    const Vector3d u = draw(), n = draw();
+    check((kEarthRadius_m + h) * u, n, 1e-4, worst_any);
+  }
   RecordProperty("worst_715km", std::to_string(worst715));
   RecordProperty("worst_715km_polar", std::to_string(worst_polar));
   RecordProperty("worst_300_5000km", std::to_string(worst_any));
@@ -115,6 +129,26 @@ TEST(GriddedCells, AccuracyProgramWithin1e4OfConverged) {
         worst_rings = std::max(worst_rings, rel(a(rings), ref));
         EXPECT_LT(e, 1e-4) << "sub-sail " << sp[0] << "/" << sp[1] << ", pca " << pca << ", Sun angle " << psi;
       }
+  }
+  // Random positions, attitudes and Sun directions (the grid above misses the attitudes where
+  // the sail plane's trace runs along a latitude line under the sail).
+  std::mt19937_64 rng(7);
+  std::normal_distribution<double> nd;
+  const auto draw = [&]() {
+    const double x = nd(rng), y = nd(rng), z = nd(rng);  // in a fixed order
+    return Vector3d(x, y, z).normalized();
+  };
+  for (int i = 0; i < 30; ++i) {
+    const Vector3d rh = draw(), n = draw();
+    ex.sun_hat_gcrf = draw();
+    const auto a = [&](const earth::GriddedQuadrature& q) {
+      return earth::gridded_prp(kR715 * rh, n, resp, kAc, ex, q).acceleration_mps2;
+    };
+    const Vector3d ref = a(conv);
+    const double e = rel(a(cells()), ref);
+    worst = std::max(worst, e);
+    worst_half = std::max(worst_half, rel(a(half), ref));
+    EXPECT_LT(e, 1e-4) << "random geometry " << i << ": r̂ " << rh.transpose() << ", n̂ " << n.transpose();
   }
   EXPECT_LT(worst_half, 1e-6);   // the reference has converged
   EXPECT_LT(worst_rings, 5e-5);  // an independent scheme agrees

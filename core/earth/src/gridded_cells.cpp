@@ -46,15 +46,41 @@ CellCircle circle(const Eigen::Vector3d& axis, double c) {
 // Latitude folded back into [−π/2, π/2] over a pole.
 double fold_lat(double x) { return x > kHalfPi ? kPi - x : (x < -kHalfPi ? -kPi - x : x); }
 
-// Latitudes where a line's kink structure changes: each circle's extreme latitudes (tangent to a
-// latitude line) and the points where two circles meet.
-int special_latitudes(const std::array<const CellCircle*, 3>& cs, std::array<double, 16>& out) {
+// Latitudes where a line's kink structure changes inside the cap (P̂·r̂ ≥ H): each circle's
+// extreme latitudes (tangent to a latitude line) and the points where two circles meet; a
+// tangent or meeting point behind the horizon changes nothing on the cap. All but the horizon's
+// own extremes are strong: near them the along-line integral L(φ) has a (φ − φs)^(3/2) term of
+// the kink's size (the sail plane or terminator nearly along the lines where the kernel is
+// large), whose high derivatives reach several rows out.
+struct SpecialLatitudes {
+  std::array<double, 16> lat{};
+  std::array<bool, 16> strong{};
   int n = 0;
-  for (const CellCircle* c : cs) {
-    if (!c->on) continue;
-    const double lat_a = std::asin(std::clamp(c->az, -1.0, 1.0)), theta = std::acos(c->c);
-    out[n++] = fold_lat(lat_a + theta);
-    out[n++] = fold_lat(lat_a - theta);
+  void add(double phi, bool is_strong) {
+    lat[n] = phi;
+    strong[n++] = is_strong;
+  }
+};
+
+SpecialLatitudes special_latitudes(const std::array<const CellCircle*, 3>& cs, const Eigen::Vector3d& rh, double H) {
+  SpecialLatitudes out;
+  const auto visible = [&](const Eigen::Vector3d& p) { return p.dot(rh) >= H - 1e-12; };
+  const auto lat_of = [](const Eigen::Vector3d& p) { return std::asin(std::clamp(p.z(), -1.0, 1.0)); };
+  for (int k = 0; k < 3; ++k) {  // cs[0] is the horizon: its extremes are the cap's own
+    const CellCircle& c = *cs[k];
+    if (!c.on) continue;
+    const Eigen::Vector3d a(c.ax, c.ay, c.az);
+    const Eigen::Vector3d north = Eigen::Vector3d::UnitZ() - c.az * a;
+    const double nn = north.norm();
+    if (!(nn > 1e-12)) {  // a latitude circle: every line lies on one side of it
+      out.add(std::asin(std::clamp(c.c * c.az, -1.0, 1.0)), k > 0);
+      continue;
+    }
+    const double theta = std::acos(c.c);
+    for (double sgn : {1.0, -1.0}) {
+      const Eigen::Vector3d p = std::cos(theta) * a + sgn * (std::sin(theta) / nn) * north;
+      if (k == 0 || visible(p)) out.add(lat_of(p), k > 0);
+    }
   }
   for (int i = 0; i < 3; ++i)
     for (int j = i + 1; j < 3; ++j) {
@@ -67,9 +93,12 @@ int special_latitudes(const std::array<const CellCircle*, 3>& cs, std::array<dou
       const double g2 = (1.0 - (al * a.c + be * b.c)) / den;
       if (!(g2 >= 0.0)) continue;
       const Eigen::Vector3d w = va.cross(vb), p0 = al * va + be * vb;
-      for (double sgn : {-1.0, 1.0}) out[n++] = std::asin(std::clamp(p0.z() + sgn * std::sqrt(g2) * w.z(), -1.0, 1.0));
+      for (double sgn : {-1.0, 1.0}) {
+        const Eigen::Vector3d p = p0 + sgn * std::sqrt(g2) * w;
+        if (i == 0 || visible(p)) out.add(lat_of(p), true);  // on the horizon when i = 0
+      }
     }
-  return n;
+  return out;
 }
 
 // Rows r0, r1 of one map for a line, with their longitude-filtered copies (the stencil's weights).
@@ -79,11 +108,30 @@ LineSource line_source(const PairedMonthMap& pm, const MapLookup& m, int r0, int
   return {m.d + 2L * r0 * m.nlon, m.d + 2L * r1 * m.nlon, f + a, f + b, m.w1, s_row};
 }
 
+// Whether the circle c crosses the latitude line φ inside the cap (P̂·r̂ ≥ H) at an angle to the
+// line whose cotangent exceeds s_max (arc along the line per arc across, |cos φ dλ/dφ|): there
+// the crossing moves fast from line to line and L(φ) has large high derivatives. With cos d = q
+// and sin d the crossings λa ± d need no trigonometry beyond φ's.
+bool shallow_crossing(const CellCircle& c, double cphi, double sphi, const CellFrame& f, double s_max) {
+  const double den = cphi * c.rho;
+  if (!c.on || !(den > 1e-12)) return false;
+  const double q = (c.c - sphi * c.az) / den;
+  if (!(std::abs(q) < 1.0)) return false;
+  const double root = std::sqrt(1.0 - q * q);
+  if (!(std::abs(q * sphi - c.az * cphi / c.rho) > s_max * root)) return false;
+  const double ca = c.ax / c.rho, sa = c.ay / c.rho;
+  for (double sgn : {1.0, -1.0}) {  // λa − d, λa + d
+    const double cl = ca * q + sgn * sa * root, sl = sa * q - sgn * ca * root;
+    if (cphi * (cl * f.rx + sl * f.ry) + sphi * f.rz >= f.R) return true;  // P̂·r ≥ R
+  }
+  return false;
+}
+
 // One pass over the rows of one grid, for the sources on it (null: not in this pass).
 void cells_pass(const CellFrame& f, const CellCircle& horizon, const CellCircle& plane, const CellCircle& term,
-                double lat_lo, double lat_hi, const std::array<double, 16>& special, int n_special,
-                const PairedMonthMap* olr_map, const MapLookup* olr, const PairedMonthMap* alb_map,
-                const MapLookup* alb, const GriddedQuadrature& quad, CellSums& sums) {
+                double lat_lo, double lat_hi, const SpecialLatitudes& special, const PairedMonthMap* olr_map,
+                const MapLookup* olr, const PairedMonthMap* alb_map, const MapLookup* alb,
+                const GriddedQuadrature& quad, CellSums& sums) {
   const MapLookup& m = olr ? *olr : *alb;
   const PairedMonthMap& pm = olr ? *olr_map : *alb_map;
   const GriddedCellRule& rule = quad.cell_rule();
@@ -114,17 +162,29 @@ void cells_pass(const CellFrame& f, const CellCircle& horizon, const CellCircle&
     std::array<double, 18> cut{};
     int nc = 0;
     cut[nc++] = e0;
-    for (int i = 0; i < n_special; ++i)
-      if (special[i] > e0 && special[i] < e1) cut[nc++] = special[i];
+    bool near_strong = false;  // within special_rows rows of a strong special latitude
+    const double reach = rule.special_rows * dlat;
+    for (int i = 0; i < special.n; ++i) {
+      if (special.lat[i] > e0 && special.lat[i] < e1) cut[nc++] = special.lat[i];
+      near_strong = near_strong ||
+                    (reach > 0.0 && special.strong[i] && special.lat[i] > e0 - reach && special.lat[i] < e1 + reach);
+    }
     cut[nc++] = e1;
     sort_small(cut, 1, nc - 1);
+    if (!near_strong && rule.shallow_slope > 0.0) {
+      double sm, cm;
+      fast_sincos(0.5 * (e0 + e1), sm, cm);
+      near_strong = shallow_crossing(plane, cm, sm, f, rule.shallow_slope) ||
+                    (alb && shallow_crossing(term, cm, sm, f, rule.shallow_slope));
+    }
+    const GriddedQuadrature::Rule& lr = near_strong ? quad.cell_special_rule() : lat_rule;
     for (int p = 0; p + 1 < nc; ++p)
       for (int sub = 0; sub < rule.lat_split; ++sub) {
         const double len = (cut[p + 1] - cut[p]) / rule.lat_split, a = cut[p] + sub * len;
-        for (std::size_t t = 0; t < lat_rule.t.size(); ++t) {
-          const double phi = a + len * lat_rule.t[t];
+        for (std::size_t t = 0; t < lr.t.size(); ++t) {
+          const double phi = a + len * lr.t[t];
           const double s_row = r1 == r0 ? 0.0 : (phi - row_lat) / dlat;
-          const double w_line = len * lat_rule.w[t] * std::cos(phi);
+          const double w_line = len * lr.w[t] * std::cos(phi);
           if (olr) si = line_source(*olr_map, *olr, r0, r1, s_row);
           if (alb) sa = line_source(*alb_map, *alb, r0, r1, s_row);
           integrate_cell_line(f, g, horizon, plane, term, phi, w_line, si, sa, sums);
@@ -164,8 +224,7 @@ GriddedPrp gridded_prp_cells(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vecto
   const CellCircle plane = circle(nv, rv.dot(nv) / R);  // l̂·n̂ = 0 ⇔ P̂·n̂ = (r·n̂)/R
   CellCircle term = circle(sv, 0.0);                    // cos ζ = 0
   term.on = term.on && alb_on;
-  std::array<double, 16> special{};
-  const int n_special = special_latitudes({&horizon, &plane, &term}, special);
+  const SpecialLatitudes special = special_latitudes({&horizon, &plane, &term}, rh, H);
   const double lat_r = std::asin(std::clamp(rh.z(), -1.0, 1.0));
   const double lat_lo = std::max(-kHalfPi, lat_r - gamma_m), lat_hi = std::min(kHalfPi, lat_r + gamma_m);
 
@@ -174,15 +233,15 @@ GriddedPrp gridded_prp_cells(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vecto
   CellSums sums;
   const bool together = ir_on && alb_on && olr.same_grid(alb) && olr.bilinear == alb.bilinear;
   if (together) {
-    cells_pass(f, horizon, plane, term, lat_lo, lat_hi, special, n_special, exitance.olr, &olr, exitance.albedo, &alb,
-               quadrature, sums);
+    cells_pass(f, horizon, plane, term, lat_lo, lat_hi, special, exitance.olr, &olr, exitance.albedo, &alb, quadrature,
+               sums);
   } else {
     if (ir_on)
-      cells_pass(f, horizon, plane, term, lat_lo, lat_hi, special, n_special, exitance.olr, &olr, nullptr, nullptr,
-                 quadrature, sums);
+      cells_pass(f, horizon, plane, term, lat_lo, lat_hi, special, exitance.olr, &olr, nullptr, nullptr, quadrature,
+                 sums);
     if (alb_on)
-      cells_pass(f, horizon, plane, term, lat_lo, lat_hi, special, n_special, nullptr, nullptr, exitance.albedo, &alb,
-                 quadrature, sums);
+      cells_pass(f, horizon, plane, term, lat_lo, lat_hi, special, nullptr, nullptr, exitance.albedo, &alb, quadrature,
+                 sums);
   }
   // Σ M F ΔΩ/(π c σ), 1/(cσ) = a_c/(2 S_sun); Σ f_l l̂ = r Σ f_l/l − R Σ f_l P/l.
   const double scale = a_c_mps2 / (2.0 * kSolarFlux1Au_wpm2 * kPi);

@@ -96,8 +96,17 @@ struct GriddedCellRule {
   int lat_order = 2;    ///< Gauss nodes in latitude per row band (or piece of one), 1..8
   int lat_split = 1;    ///< equal sub-bands per row band, 1..16
   int piece_order = 2;  ///< Gauss nodes per longitude piece of a cut cell, 1..8
-  /// true: uncut cells by the 4th-order node stencil; false: every cell by Gauss pieces.
+  /// true: uncut cells by the 6th-order node stencil; false: every cell by Gauss pieces.
   bool stencil = true;
+  /// Row bands within special_rows rows of a latitude where the sail plane or the terminator is
+  /// tangent to a latitude line or meets another kink curve inside the cap take special_order
+  /// Gauss latitudes instead of lat_order (gridded_cells.cpp); 0 rows: none.
+  int special_rows = 1;
+  int special_order = 4;  ///< 1..8
+  /// So do the row bands where the sail plane or the terminator crosses the band's middle
+  /// latitude inside the cap at a shallow angle: arc along the line per arc across above this
+  /// (0: no such bands).
+  double shallow_slope = 2.0;
 };
 
 /// Node counts of the quadrature. n_beta Gauss nodes across the cap (in η) and n_psi
@@ -136,12 +145,13 @@ class GriddedQuadrature {
   /// Gauss rules of the cell scheme on [0, 1]: latitude, and longitude pieces.
   const Rule& cell_lat_rule() const { return cell_lat_; }
   const Rule& cell_piece_rule() const { return cell_piece_; }
+  const Rule& cell_special_rule() const { return cell_special_; }
 
  private:
   GriddedResolution res_;
   GriddedScheme scheme_;
   GriddedCellRule cells_;
-  Rule cell_lat_, cell_piece_;
+  Rule cell_lat_, cell_piece_, cell_special_;
   std::vector<Rule> rules_;
   std::vector<int> ladder_index_;  ///< n → index into rules_
   std::vector<double> ring_cos_, ring_sin_;
