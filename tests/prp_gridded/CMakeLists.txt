@@ -4,3 +4,8 @@ sailforce_add_gtest(test_prp_gridded_cells SOURCES test_gridded_cells.cpp LIBS s
 sailforce_add_gtest(test_prp_gridded_plugin SOURCES test_prp_gridded_plugin.cpp LIBS sailforce::sailforce)
 target_compile_definitions(test_prp_gridded_plugin PRIVATE SAILFORCE_TEST_PLUGIN_DIR="$<TARGET_FILE_DIR:prp_gridded>")
 add_dependencies(test_prp_gridded_plugin prp_gridded)
+# The quadratures' polynomial atan2/acos/sincos (a private header) against libm.
+sailforce_add_gtest(test_prp_gridded_fastmath SOURCES test_gridded_fastmath.cpp LIBS sailforce::earth)
+if(TARGET test_prp_gridded_fastmath)
+  target_include_directories(test_prp_gridded_fastmath PRIVATE "${PROJECT_SOURCE_DIR}/core/earth/src")
+endif()

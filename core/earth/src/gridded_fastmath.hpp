@@ -6,8 +6,8 @@
 
 #include <algorithm>
 #include <array>
-#include <cstddef>
 #include <cmath>
+#include <cstddef>
 #include <utility>
 
 // The vector passes are also compiled for x86-64-v3 (AVX2 + FMA) on x86-64 GCC builds; the
@@ -27,7 +27,7 @@ constexpr double kTan15 = 0.2679491924311228;  // tan(π/12)
 
 // The inner loop needs atan2 twice per element (latitude, longitude) and sin/cos of the azimuth
 // nodes of cut rings. libm calls cost 15–40 ns each and block vectorisation; these branch-light
-// polynomial forms are accurate to ≈ 2e-10 rad (atan2) and 1e-15 (sin, cos), far below what a 1°
+// polynomial forms are accurate to ≈ 2e-10 rad (atan2) and 1e-14 (sin, cos, for |x| ≤ 4), far below what a 1°
 // map can resolve.
 
 // c[0] x^(N−1) + … + c[N−1] by Horner's rule, highest power first (a fixed order of operations:
@@ -46,15 +46,15 @@ inline double atan_small(double z) {
   return z * horner(z * z, kCoefficients);
 }
 
-// atan2 by octant reduction to t ∈ [0, 1], then atan t = π/6 + atan((√3 t − 1)/(√3 + t)) for
-// t > tan(π/12).
+// atan2 by octant reduction to t = lo/hi ∈ [0, 1], then atan t = π/6 + atan((√3 t − 1)/(√3 + t))
+// for t > tan(π/12); both forms as one division of lo and hi (the test t > tan(π/12) needs none).
 inline double fast_atan2(double y, double x) {
   const double ax = std::abs(x), ay = std::abs(y);
   const bool swap = ay > ax;
   const double hi = swap ? ay : ax, lo = swap ? ax : ay;
-  const double t = hi > 0.0 ? lo / hi : 0.0;
-  const bool big = t > kTan15;
-  const double z = big ? (kSqrt3 * t - 1.0) / (kSqrt3 + t) : t;
+  const bool big = lo > kTan15 * hi;
+  const double num = big ? kSqrt3 * lo - hi : lo, den = big ? kSqrt3 * hi + lo : hi;
+  const double z = den > 0.0 ? num / den : 0.0;
   double a = atan_small(z) + (big ? kPi / 6.0 : 0.0);
   if (swap) a = kHalfPi - a;
   if (x < 0.0) a = kPi - a;
