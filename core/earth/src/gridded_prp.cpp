@@ -119,6 +119,29 @@ SAILFORCE_SIMD_CLONES void bilinear_values(const MapLookup& m, const CellBatch& 
   }
 }
 
+// Pass B for two maps on one grid (OLR and albedo): one walk over the shared cells.
+SAILFORCE_SIMD_CLONES void bilinear_values2(const MapLookup& m1, const MapLookup& m2, const CellBatch& c, int n,
+                                            double* __restrict v1, double* __restrict v2) {
+  const long drow = m1.nlat > 1 ? m1.nlon : 0;
+  const float* __restrict d1 = m1.d;
+  const float* __restrict d2 = m2.d;
+  const double w1 = m1.w1, w2 = m2.w1;
+#pragma omp simd
+  for (int i = 0; i < n; ++i) {
+    const long a = c.k[i], b = a + drow, dc = c.dc[i];
+    const double wr = c.wr[i], wc = c.wc[i];
+    const double p00 = (1.0 - wr) * (1.0 - wc), p01 = (1.0 - wr) * wc, p10 = wr * (1.0 - wc), p11 = wr * wc;
+    const double a0 = p00 * d1[2 * a] + p01 * d1[2 * (a + dc)] + p10 * d1[2 * b] + p11 * d1[2 * (b + dc)];
+    const double a1 =
+        p00 * d1[2 * a + 1] + p01 * d1[2 * (a + dc) + 1] + p10 * d1[2 * b + 1] + p11 * d1[2 * (b + dc) + 1];
+    const double b0 = p00 * d2[2 * a] + p01 * d2[2 * (a + dc)] + p10 * d2[2 * b] + p11 * d2[2 * (b + dc)];
+    const double b1 =
+        p00 * d2[2 * a + 1] + p01 * d2[2 * (a + dc) + 1] + p10 * d2[2 * b + 1] + p11 * d2[2 * (b + dc) + 1];
+    v1[i] = a0 + w1 * (a1 - a0);
+    v2[i] = b0 + w2 * (b1 - b0);
+  }
+}
+
 // w·M per node, and the irradiance sums; the albedo part only where the element is lit
 // (m_ir and m_alb hold zeros for a source that is off).
 SAILFORCE_SIMD_CLONES void weigh_exitance(int n, double e_sun, double za, double zb, double zc,
@@ -330,13 +353,18 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
         if (!infrared_on) std::fill_n(batch.m_ir, n, 0.0);
         if (!ring_albedo) std::fill_n(batch.m_alb, n, 0.0);
         if (cells_vectorised) {
-          if (infrared_on) {
+          if (infrared_on && ring_albedo && shared_cells) {
             bilinear_cells(olr, n, batch.lat, batch.lon, cells_ir);
-            bilinear_values(olr, cells_ir, n, batch.m_ir);
-          }
-          if (ring_albedo) {
-            if (!shared_cells) bilinear_cells(albedo, n, batch.lat, batch.lon, cells_alb);
-            bilinear_values(albedo, shared_cells ? cells_ir : cells_alb, n, batch.m_alb);
+            bilinear_values2(olr, albedo, cells_ir, n, batch.m_ir, batch.m_alb);
+          } else {
+            if (infrared_on) {
+              bilinear_cells(olr, n, batch.lat, batch.lon, cells_ir);
+              bilinear_values(olr, cells_ir, n, batch.m_ir);
+            }
+            if (ring_albedo) {
+              if (!shared_cells) bilinear_cells(albedo, n, batch.lat, batch.lon, cells_alb);
+              bilinear_values(albedo, shared_cells ? cells_ir : cells_alb, n, batch.m_alb);
+            }
           }
         } else {  // nearest-cell maps: the scalar look-up
           for (int i = 0; i < n; ++i) {
