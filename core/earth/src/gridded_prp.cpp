@@ -58,6 +58,11 @@ struct RingGeometry {
   double xs[3], ys[3], zc[3];
 };
 
+// A cut of a ring in ψ with its cos and sin.
+struct PsiCut {
+  double psi, c, s;
+};
+
 // Both faces' coefficients, picked per node by the sign of l̂·n̂.
 struct FacePair {
   radiation::FaceResponse front, back;
@@ -317,15 +322,16 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
       const Eigen::Vector3d Xs = sb * X, Ys = sb * Y, Zc = cb * Z;
       const double za = sb * ux, zb = sb * uy, zc = cb * uz;  // cos ζ = za cos ψ + zb sin ψ + zc
 
-      // Cuts in ψ: sail plane at ±ψ0, terminator at ψ_sun ± ψ_t.
-      std::array<double, 5> psi_cut{};
+      // Cuts in ψ: sail plane at ±ψ0, terminator at ψ_sun ± ψ_t, each with its cos and sin (known
+      // algebraically: the arcs' mid-points follow without trigonometry).
+      std::array<PsiCut, 5> psi_cut{};
       int n_psi_cut = 0;
       if (plane_cuts && s > 0.0) {
         const double cos_psi0 = u0 / -u1;
         if (std::abs(cos_psi0) < 1.0) {
-          const double psi0 = fast_acos(cos_psi0);
-          psi_cut[n_psi_cut++] = psi0;
-          psi_cut[n_psi_cut++] = kTwoPi - psi0;
+          const double psi0 = fast_acos(cos_psi0), sin_psi0 = std::sqrt((1.0 - cos_psi0) * (1.0 + cos_psi0));
+          psi_cut[n_psi_cut++] = {psi0, cos_psi0, sin_psi0};
+          psi_cut[n_psi_cut++] = {kTwoPi - psi0, cos_psi0, -sin_psi0};
         }
       }
       bool ring_albedo = albedo_on;
@@ -334,10 +340,13 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
         if (zc <= -amp) {
           ring_albedo = false;  // ring dark
         } else if (zc < amp) {
-          const double psi_t = fast_acos(-zc / amp);
-          for (double a : {psi_sun_rad - psi_t, psi_sun_rad + psi_t}) {
+          const double ct = std::clamp(-zc / amp, -1.0, 1.0), st = std::sqrt((1.0 - ct) * (1.0 + ct));
+          const double psi_t = fast_acos(ct);
+          const double cs = ux / sin_psi_sun, ss = uy / sin_psi_sun;  // cos, sin of ψ_sun
+          for (double sgn : {-1.0, 1.0}) {
+            double a = psi_sun_rad + sgn * psi_t;
             a -= kTwoPi * std::floor(a / kTwoPi);
-            psi_cut[n_psi_cut++] = a;
+            psi_cut[n_psi_cut++] = {a, cs * ct - sgn * ss * st, ss * ct + sgn * cs * st};
           }
         }
       }
@@ -384,17 +393,21 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
         for (int j0 = 0; j0 < res.n_psi; j0 += kBatch)
           flush(cs + j0, sn + j0, batch.w, std::min(kBatch, res.n_psi - j0));
       } else {
-        sort_small(psi_cut, 0, n_psi_cut);
-        psi_cut[n_psi_cut] = psi_cut[0] + kTwoPi;
+        for (int i = 1; i < n_psi_cut; ++i)  // ascending ψ (at most 4 cuts)
+          for (int j = i; j > 0 && psi_cut[j - 1].psi > psi_cut[j].psi; --j) std::swap(psi_cut[j - 1], psi_cut[j]);
+        psi_cut[n_psi_cut] = {psi_cut[0].psi + kTwoPi, psi_cut[0].c, psi_cut[0].s};
         int filled = 0;
         for (int a = 0; a < n_psi_cut; ++a) {
-          const double arc = psi_cut[a + 1] - psi_cut[a];
+          const PsiCut &p0 = psi_cut[a], &p1 = psi_cut[a + 1];
+          const double arc = p1.psi - p0.psi;
           if (!(arc > 0.0)) continue;
           const int want_psi = std::max(kMinNodesPerPiece, static_cast<int>(std::lround(res.n_psi * arc / kTwoPi)));
           const GriddedQuadrature::Rule& rule_p = quadrature.rule_at_least(want_psi);
-          const double half = 0.5 * arc;
-          double sm, cm;
-          fast_sincos(wrap_pi(psi_cut[a] + half), sm, cm);
+          // Mid-point ψ0 + arc/2 by the half-angle of cos arc = cos ψ1 cos ψ0 + sin ψ1 sin ψ0.
+          const double cos_arc = p1.c * p0.c + p1.s * p0.s;
+          const double ch = (arc < kPi ? 1.0 : -1.0) * std::sqrt(std::max(0.0, 0.5 * (1.0 + cos_arc)));
+          const double sh = std::sqrt(std::max(0.0, 0.5 * (1.0 - cos_arc)));
+          const double cm = p0.c * ch - p0.s * sh, sm = p0.s * ch + p0.c * sh;
           const int n_arc = static_cast<int>(rule_p.t.size());
           for (int j0 = 0; j0 < n_arc;) {
             if (filled == kBatch) {
