@@ -43,9 +43,6 @@ CellCircle circle(const Eigen::Vector3d& axis, double c) {
   return k;
 }
 
-// Latitude folded back into [−π/2, π/2] over a pole.
-double fold_lat(double x) { return x > kHalfPi ? kPi - x : (x < -kHalfPi ? -kPi - x : x); }
-
 // Latitudes where a line's kink structure changes inside the cap (P̂·r̂ ≥ H): each circle's
 // extreme latitudes (tangent to a latitude line) and the points where two circles meet; a
 // tangent or meeting point behind the horizon changes nothing on the cap. All but the horizon's

@@ -27,8 +27,8 @@ constexpr double kTan15 = 0.2679491924311228;  // tan(π/12)
 
 // The inner loop needs atan2 twice per element (latitude, longitude) and sin/cos of the azimuth
 // nodes of cut rings. libm calls cost 15–40 ns each and block vectorisation; these branch-light
-// polynomial forms are accurate to ≈ 2e-10 rad (atan2) and 1e-14 (sin, cos, for |x| ≤ 4), far below what a 1°
-// map can resolve.
+// polynomial forms are accurate to ≈ 2e-10 rad (atan2) and 1e-14 (sin, cos, for |x| ≤ 4), far
+// below what a 1° map can resolve (tests/prp_gridded/test_gridded_fastmath.cpp).
 
 // c[0] x^(N−1) + … + c[N−1] by Horner's rule, highest power first (a fixed order of operations:
 // the compiler unrolls it, the results are those of the written-out recurrence).

@@ -21,7 +21,6 @@ using detail::fast_sincos;
 using detail::kHalfPi;
 using detail::MapLookup;
 using detail::sort_small;
-using detail::wrap_pi;
 
 // Per-ring sums of the integrand with the ψ weights (the ring's dΩ/dψ factor applied later).
 struct RingSums {
