@@ -23,13 +23,13 @@
 
 #include <Eigen/Geometry>
 
+#include <unistd.h>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <memory>
 #include <random>
 #include <string>
-#include <unistd.h>
 #include <vector>
 
 namespace {
@@ -73,7 +73,8 @@ struct Composed {
   }
 
   static host::Scenario load(const std::string& model, const std::string& flux) {
-    const fs::path file = fs::temp_directory_path() / ("sailforce-bench-evaluate-" + std::to_string(::getpid()) + ".toml");
+    const fs::path file =
+        fs::temp_directory_path() / ("sailforce-bench-evaluate-" + std::to_string(::getpid()) + ".toml");
     {
       std::ofstream f(file);
       f << "name = \"bench\"\n[epoch]\nutc = \"2023-01-15T00:00:00\"\n"

@@ -11,11 +11,11 @@
 
 #include <Eigen/Geometry>
 
+#include <unistd.h>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
-#include <unistd.h>
 
 namespace fs = std::filesystem;
 using sailforce::ConfigError;

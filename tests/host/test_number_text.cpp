@@ -22,8 +22,21 @@ std::string printf_text(const char* format, int digits, double v) {
 }
 
 std::vector<double> values() {
-  std::vector<double> v{0.0, -0.0, 1e-13, -1e-13, 0.5, -0.5, 0.0005, 0.0015, 9.9999999995, -9.9999999995,
-                        999.9995, 7093.1363, 1.7976931348623157e308, -2.5e300, 5e-324};
+  std::vector<double> v{0.0,
+                        -0.0,
+                        1e-13,
+                        -1e-13,
+                        0.5,
+                        -0.5,
+                        0.0005,
+                        0.0015,
+                        9.9999999995,
+                        -9.9999999995,
+                        999.9995,
+                        7093.1363,
+                        1.7976931348623157e308,
+                        -2.5e300,
+                        5e-324};
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> mantissa(-10.0, 10.0);
   std::uniform_int_distribution<int> exponent(-15, 12);

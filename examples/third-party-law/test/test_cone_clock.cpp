@@ -4,8 +4,8 @@
 
 #include <sailforce/config.hpp>
 
-#include <Eigen/LU>
 #include <gtest/gtest.h>
+#include <Eigen/LU>
 
 #include <cmath>
 
