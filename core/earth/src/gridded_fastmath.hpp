@@ -48,6 +48,7 @@ inline double atan_small(double z) {
 
 // atan2 by octant reduction to t = lo/hi ∈ [0, 1], then atan t = π/6 + atan((√3 t − 1)/(√3 + t))
 // for t > tan(π/12); both forms as one division of lo and hi (the test t > tan(π/12) needs none).
+// For arguments of unit scale (√3·hi overflows above ≈ 1e308).
 inline double fast_atan2(double y, double x) {
   const double ax = std::abs(x), ay = std::abs(y);
   const bool swap = ay > ax;

@@ -402,10 +402,18 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
           if (!(arc > 0.0)) continue;
           const int want_psi = std::max(kMinNodesPerPiece, static_cast<int>(std::lround(res.n_psi * arc / kTwoPi)));
           const GriddedQuadrature::Rule& rule_p = quadrature.rule_at_least(want_psi);
-          // Mid-point ψ0 + arc/2 by the half-angle of cos arc = cos ψ1 cos ψ0 + sin ψ1 sin ψ0.
-          const double cos_arc = p1.c * p0.c + p1.s * p0.s;
-          const double ch = (arc < kPi ? 1.0 : -1.0) * std::sqrt(std::max(0.0, 0.5 * (1.0 + cos_arc)));
-          const double sh = std::sqrt(std::max(0.0, 0.5 * (1.0 - cos_arc)));
+          // Mid-point ψ0 + arc/2 from the cuts' cos and sin: cos(arc/2) and sin(arc/2) ≥ 0, the
+          // larger by its half-angle root (well conditioned there) and the other from
+          // sin arc = 2 sin(arc/2) cos(arc/2).
+          const double cos_arc = p1.c * p0.c + p1.s * p0.s, sin_arc = p1.s * p0.c - p1.c * p0.s;
+          double ch, sh;
+          if (cos_arc >= 0.0) {  // arc/2 within π/4 of 0 or π: |cos(arc/2)| ≥ √½
+            ch = (arc < kPi ? 1.0 : -1.0) * std::sqrt(0.5 * (1.0 + cos_arc));
+            sh = 0.5 * sin_arc / ch;
+          } else {  // arc/2 within π/4 of π/2: sin(arc/2) ≥ √½
+            sh = std::sqrt(0.5 * (1.0 - cos_arc));
+            ch = 0.5 * sin_arc / sh;
+          }
           const double cm = p0.c * ch - p0.s * sh, sm = p0.s * ch + p0.c * sh;
           const int n_arc = static_cast<int>(rule_p.t.size());
           for (int j0 = 0; j0 < n_arc;) {
