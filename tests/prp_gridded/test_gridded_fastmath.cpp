@@ -14,7 +14,7 @@ namespace {
 using namespace sailforce::earth::detail;
 using sailforce::kPi;
 
-TEST(GriddedFastMath, Atan2WithinTwoTenthsOfANanoradianEverywhere) {
+TEST(GriddedFastMath, Atan2WithinAQuarterNanoradianEverywhere) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> ang(-kPi, kPi), mag(-6.0, 3.0);
   double worst = 0.0;

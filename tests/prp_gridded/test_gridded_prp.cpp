@@ -286,6 +286,20 @@ TEST(GriddedPrp, RejectsPositionInsideTheEarthAndBadResolutions) {
   EXPECT_THROW(earth::gridded_prp(Vector3d(1e6, 0, 0), Vector3d::UnitZ(), f.response, kAc, ex, q), std::domain_error);
   EXPECT_THROW(earth::GriddedQuadrature({0, 32}), std::invalid_argument);
   EXPECT_THROW(earth::GriddedQuadrature({16, 2}), std::invalid_argument);
+  // The cell rule: orders, split, special rows and the shallow slope out of range.
+  const auto cells = [](auto&& edit) {
+    earth::GriddedCellRule rule;
+    edit(rule);
+    return earth::GriddedQuadrature({16, 32}, earth::GriddedScheme::kCells, rule);
+  };
+  EXPECT_THROW(cells([](earth::GriddedCellRule& r) { r.lat_order = 0; }), std::invalid_argument);
+  EXPECT_THROW(cells([](earth::GriddedCellRule& r) { r.special_order = 9; }), std::invalid_argument);
+  EXPECT_THROW(cells([](earth::GriddedCellRule& r) { r.special_rows = -1; }), std::invalid_argument);
+  EXPECT_THROW(cells([](earth::GriddedCellRule& r) { r.shallow_slope = -1.0; }), std::invalid_argument);
+  EXPECT_THROW(cells([](earth::GriddedCellRule& r) { r.shallow_slope = std::nan(""); }), std::invalid_argument);
+  EXPECT_NO_THROW(cells([](earth::GriddedCellRule& r) { r.shallow_slope = 0.0; }));
+  // A finer lat_order than special_order keeps the finer rule in the hard bands too.
+  EXPECT_EQ(cells([](earth::GriddedCellRule& r) { r.lat_order = 6; }).cell_special_rule().t.size(), 6u);
   // No source at all: zero, not NaN.
   const Vector3d a =
       earth::gridded_prp(Vector3d(kR715, 0, 0), Vector3d::UnitX(), f.response, kAc, ex, q).acceleration_mps2;

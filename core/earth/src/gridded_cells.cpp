@@ -52,10 +52,12 @@ CellCircle circle(const Eigen::Vector3d& axis, double c) {
 struct SpecialLatitudes {
   std::array<double, 16> lat{};
   std::array<bool, 16> strong{};
+  std::array<bool, 16> albedo_only{};  // from the terminator: no kink for the OLR alone
   int n = 0;
-  void add(double phi, bool is_strong) {
+  void add(double phi, bool is_strong, bool terminator) {
     lat[n] = phi;
-    strong[n++] = is_strong;
+    strong[n] = is_strong;
+    albedo_only[n++] = terminator;
   }
 };
 
@@ -70,13 +72,13 @@ SpecialLatitudes special_latitudes(const std::array<const CellCircle*, 3>& cs, c
     const Eigen::Vector3d north = Eigen::Vector3d::UnitZ() - c.az * a;
     const double nn = north.norm();
     if (!(nn > 1e-12)) {  // a latitude circle: every line lies on one side of it
-      out.add(std::asin(std::clamp(c.c * c.az, -1.0, 1.0)), k > 0);
+      out.add(std::asin(std::clamp(c.c * c.az, -1.0, 1.0)), k > 0, k == 2);
       continue;
     }
     const double theta = std::acos(c.c);
     for (double sgn : {1.0, -1.0}) {
       const Eigen::Vector3d p = std::cos(theta) * a + sgn * (std::sin(theta) / nn) * north;
-      if (k == 0 || visible(p)) out.add(lat_of(p), k > 0);
+      if (k == 0 || visible(p)) out.add(lat_of(p), k > 0, k == 2);
     }
   }
   for (int i = 0; i < 3; ++i)
@@ -92,7 +94,7 @@ SpecialLatitudes special_latitudes(const std::array<const CellCircle*, 3>& cs, c
       const Eigen::Vector3d w = va.cross(vb), p0 = al * va + be * vb;
       for (double sgn : {-1.0, 1.0}) {
         const Eigen::Vector3d p = p0 + sgn * std::sqrt(g2) * w;
-        if (i == 0 || visible(p)) out.add(lat_of(p), true);  // on the horizon when i = 0
+        if (i == 0 || visible(p)) out.add(lat_of(p), true, j == 2);  // on the horizon when i = 0
       }
     }
   return out;
@@ -163,8 +165,8 @@ void cells_pass(const CellFrame& f, const CellCircle& horizon, const CellCircle&
     const double reach = rule.special_rows * dlat;
     for (int i = 0; i < special.n; ++i) {
       if (special.lat[i] > e0 && special.lat[i] < e1) cut[nc++] = special.lat[i];
-      near_strong = near_strong ||
-                    (reach > 0.0 && special.strong[i] && special.lat[i] > e0 - reach && special.lat[i] < e1 + reach);
+      near_strong = near_strong || (reach > 0.0 && special.strong[i] && (alb || !special.albedo_only[i]) &&
+                                    special.lat[i] > e0 - reach && special.lat[i] < e1 + reach);
     }
     cut[nc++] = e1;
     sort_small(cut, 1, nc - 1);

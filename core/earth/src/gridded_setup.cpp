@@ -88,12 +88,15 @@ GriddedQuadrature::GriddedQuadrature(GriddedResolution resolution, GriddedScheme
     : res_(resolution), scheme_(scheme), cells_(cells) {
   if (cells_.lat_order < 1 || cells_.lat_order > 8 || cells_.piece_order < 1 || cells_.piece_order > 8 ||
       cells_.lat_split < 1 || cells_.lat_split > 16 || cells_.special_order < 1 || cells_.special_order > 8 ||
-      cells_.special_rows < 0 || cells_.special_rows > 90)
+      cells_.special_rows < 0 || cells_.special_rows > 90 || !std::isfinite(cells_.shallow_slope) ||
+      cells_.shallow_slope < 0.0)
     throw std::invalid_argument(
-        "gridded PRP: cell rule orders must be in [1, 8], the split in [1, 16], the special rows in [0, 90]");
+        "gridded PRP: cell rule orders must be in [1, 8], the split in [1, 16], the special rows in [0, 90], the "
+        "shallow slope finite and >= 0");
   cell_lat_ = gauss_rule_01(cells_.lat_order);
   cell_piece_ = gauss_rule_01(cells_.piece_order);
-  cell_special_ = gauss_rule_01(cells_.special_order);
+  // Never fewer latitudes in the hard bands than in the others.
+  cell_special_ = gauss_rule_01(std::max(cells_.lat_order, cells_.special_order));
   if (res_.n_beta < 1 || res_.n_beta > kMaxBetaNodes || res_.n_psi < 3 || res_.n_psi > kMaxPsiNodes)
     throw std::invalid_argument("gridded PRP: n_beta must be in [1, " + std::to_string(kMaxBetaNodes) +
                                 "], n_psi in [3, " + std::to_string(kMaxPsiNodes) + "]");

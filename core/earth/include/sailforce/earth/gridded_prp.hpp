@@ -99,13 +99,14 @@ struct GriddedCellRule {
   /// true: uncut cells by the 6th-order node stencil; false: every cell by Gauss pieces.
   bool stencil = true;
   /// Row bands within special_rows rows of a latitude where the sail plane or the terminator is
-  /// tangent to a latitude line or meets another kink curve inside the cap take special_order
-  /// Gauss latitudes instead of lat_order (gridded_cells.cpp); 0 rows: none.
+  /// tangent to a latitude line or meets another kink curve inside the cap take
+  /// max(special_order, lat_order) Gauss latitudes instead of lat_order (gridded_cells.cpp);
+  /// 0 rows: none.
   int special_rows = 1;
   int special_order = 4;  ///< 1..8
   /// So do the row bands where the sail plane or the terminator crosses the band's middle
   /// latitude inside the cap at a shallow angle: arc along the line per arc across above this
-  /// (0: no such bands).
+  /// (finite, ≥ 0; 0: no such bands).
   double shallow_slope = 2.0;
 };
 
