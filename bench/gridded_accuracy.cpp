@@ -1,16 +1,18 @@
 // Accuracy against cost of the gridded-map PRP (sailforce::earth::gridded_prp) at 715 km on the
-// shipped CERES maps: for each resolution, the worst and median relative error of |a| and of the
-// vector a against a very fine grid, over geometries spanning the planetary cone angle α⊕
-// (0 … 170°, both faces towards the Earth), the Sun–Earth–sail angle Ψ (cap lit, terminator
-// across the cap, dark) and three sub-sail points, plus the mean time per evaluation.
+// shipped CERES maps: for each scheme, the worst and median relative error of |a| and of the
+// vector a against a converged evaluation, over 210 grid geometries spanning the planetary cone
+// angle α⊕ (0 … 179°, both faces towards the Earth, both sides of the edge-on boundary), the
+// Sun–Earth–sail angle Ψ (cap lit, terminator across the cap, dark) and three sub-sail points,
+// plus 90 random positions, attitudes and Sun directions; and the mean time per evaluation.
 //
 //   gridded_accuracy [data_dir]        (default: the source tree's share/)
 //
-// The reference is n_beta = 400, n_psi = 800 (≈ 3e5 elements); the program checks it against
-// n_beta = 300, n_psi = 600 and prints that difference, which bounds the reference's own error.
-// The error is also split by α⊕ class (near 90°, where the two faces' forces nearly cancel and
-// |a| is smallest, against the rest). Times are wall-clock means over the geometry set (which
-// jumps across the globe, so map look-ups miss the cache; bench_gridded has an along-orbit case).
+// The reference is the cell scheme with every cell by 6-node Gauss pieces and 4 × 4 Gauss
+// latitudes per row band; the program checks it against the halved rule (3 × 2, 4-node pieces)
+// and against the ring scheme at 400 × 800, and prints both differences. The error is also split
+// by α⊕ class (near 90°, where the two faces' forces nearly cancel and |a| is smallest, against
+// the rest). Times are wall-clock means over the geometry set (which jumps across the globe, so
+// map look-ups miss the cache; bench_gridded has an along-orbit case).
 // GRIDDED_ACCURACY_SMOOTH=1 replaces the maps by smooth fields on the same grid (isolates the
 // effect of the 1° map structure); GRIDDED_ACCURACY_VERBOSE=1 names the worst geometry.
 
@@ -144,8 +146,8 @@ int main(int argc, char** argv) {
     ring_check = std::max(ring_check, (eval(g, qring).acceleration_mps2 - ref.back()).norm() / ref.back().norm());
   }
   std::printf(
-      "# %zu geometries at 715 km (alpha_pca 0..179 deg incl. both sides of alpha+phi = 90 deg,\n"
-      "# Sun angle 20..125 deg, 3 sub-sail points; %d random positions, attitudes, Sun directions),\n"
+      "# %zu geometries at 715 km (a grid: alpha_pca 0..179 deg incl. both sides of alpha+phi = 90 deg,\n"
+      "# Sun angle 20..125 deg, 3 sub-sail points; and %d random positions, attitudes, Sun directions),\n"
       "# %s, bilinear, linear in time;\n",
       geo.size(), kRandomGeometries,
       std::getenv("GRIDDED_ACCURACY_SMOOTH") ? "smooth synthetic fields" : "CERES OLR + albedo");
