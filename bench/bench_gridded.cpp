@@ -19,6 +19,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include "gridded_bench_support.hpp"
+
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -41,10 +43,7 @@ struct Inputs {
   std::array<Vector3d, kCases> r_m, n_hat, sun_hat;
 };
 constexpr std::size_t kOrbitCases = 4096;  // power of two
-struct OrbitInputs {
-  std::vector<Vector3d> r_m, n_hat;
-  Vector3d sun_hat;
-};
+using OrbitInputs = gridded_bench::Orbit;
 
 Vector3d random_unit(std::mt19937_64& rng) {
   std::normal_distribution<double> g;
@@ -65,23 +64,10 @@ const Inputs& inputs() {
   return in;
 }
 
-// States 5 s apart along a 715 km circular polar orbit (5.7 h, several orbits), normal along the
-// velocity tilted 30° towards the zenith: consecutive evaluations see neighbouring map regions,
-// as in a propagation (an integrator step evaluates the model a few times within seconds).
+// The along-orbit workload (gridded_bench_support.hpp): 5.7 h of states 5 s apart, as in a
+// propagation (an integrator step evaluates the model a few times within seconds).
 const OrbitInputs& orbit_inputs() {
-  static const OrbitInputs in = [] {
-    OrbitInputs v;
-    const double a = kEarthRadius_m + 715e3, w = std::sqrt(kEarthMu_m3ps2 / (a * a * a));
-    for (std::size_t i = 0; i < kOrbitCases; ++i) {
-      const double u = w * 5.0 * static_cast<double>(i);
-      const Vector3d rh(std::cos(u), 0.3 * std::sin(u), 0.954 * std::sin(u));
-      const Vector3d vh(-std::sin(u), 0.3 * std::cos(u), 0.954 * std::cos(u));
-      v.r_m.push_back(a * rh.normalized());
-      v.n_hat.push_back((std::cos(0.52) * vh + std::sin(0.52) * rh).normalized());
-    }
-    v.sun_hat = Vector3d(0.5, 0.8, 0.33).normalized();
-    return v;
-  }();
+  static const OrbitInputs in = gridded_bench::bench_orbit(kOrbitCases);
   return in;
 }
 

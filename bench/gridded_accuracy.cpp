@@ -23,6 +23,8 @@
 
 #include <Eigen/Geometry>
 
+#include "gridded_bench_support.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -44,11 +46,7 @@ struct Geometry {
   double pca_deg, sun_angle_deg;
 };
 
-// Unit vector at geocentric latitude/longitude [deg].
-Vector3d unit_at(double lat_deg, double lon_deg) {
-  const double la = lat_deg * kDegToRad, lo = lon_deg * kDegToRad;
-  return {std::cos(la) * std::cos(lo), std::cos(la) * std::sin(lo), std::sin(la)};
-}
+using gridded_bench::unit_at;
 
 // Orthonormal pair ⊥ z.
 void perp(const Vector3d& z, Vector3d& x, Vector3d& y) {
@@ -81,10 +79,7 @@ std::vector<Geometry> geometries() {
   // above does not sample.
   std::mt19937_64 rng(2024);
   std::normal_distribution<double> nd;
-  const auto draw = [&]() {
-    const double x = nd(rng), y = nd(rng), z = nd(rng);  // in a fixed order
-    return Vector3d(x, y, z).normalized();
-  };
+  const auto draw = [&]() { return gridded_bench::random_unit(rng, nd); };
   for (int i = 0; i < kRandomGeometries; ++i) {
     const Vector3d rh = draw(), n = draw(), sun = draw();
     const double pca = std::acos(std::clamp(n.dot(rh), -1.0, 1.0)) / kDegToRad;

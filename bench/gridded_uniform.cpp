@@ -21,6 +21,8 @@
 
 #include <Eigen/Geometry>
 
+#include "gridded_bench_support.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -34,11 +36,7 @@ namespace {
 using namespace sailforce;
 using Eigen::Vector3d;
 
-Vector3d unit_at(double la, double lo) {
-  la *= kDegToRad;
-  lo *= kDegToRad;
-  return {std::cos(la) * std::cos(lo), std::cos(la) * std::sin(lo), std::sin(la)};
-}
+using gridded_bench::unit_at;
 
 // The bench_gridded orbit on the shipped maps, every stride-th of 4096 states; prints the mean
 // elements and a checksum of |a|.
@@ -53,18 +51,14 @@ int orbit_mode(const earth::GriddedQuadrature& q, int stride) {
   ex.albedo = &palb;
   ex.olr_blend = ex.albedo_blend =
       earth::month_blend(earth::fractional_month_from_utc_seconds(727012800.0), 12, earth::TimeInterpolation::kLinear);
-  ex.sun_hat_gcrf = Vector3d(0.5, 0.8, 0.33).normalized();
   const radiation::SailResponse resp = radiation::sail_response(radiation::optical_preset("acs3"));
-  const double a = kEarthRadius_m + 715e3, w = std::sqrt(kEarthMu_m3ps2 / (a * a * a));
+  const gridded_bench::Orbit orbit = gridded_bench::bench_orbit(4096);
+  ex.sun_hat_gcrf = orbit.sun_hat;
   double sum = 0;
   long el = 0;
   int n = 0;
-  for (int i = 0; i < 4096; i += stride) {
-    const double u = w * 5.0 * i;
-    const Vector3d rh(std::cos(u), 0.3 * std::sin(u), 0.954 * std::sin(u));
-    const Vector3d vh(-std::sin(u), 0.3 * std::cos(u), 0.954 * std::cos(u));
-    const Vector3d nn = (std::cos(0.52) * vh + std::sin(0.52) * rh).normalized();  // as bench_gridded
-    const earth::GriddedPrp p = earth::gridded_prp(a * rh.normalized(), nn, resp, 4.5e-5, ex, q);
+  for (std::size_t i = 0; i < orbit.r_m.size(); i += static_cast<std::size_t>(stride)) {
+    const earth::GriddedPrp p = earth::gridded_prp(orbit.r_m[i], orbit.n_hat[i], resp, 4.5e-5, ex, q);
     sum += p.acceleration_mps2.norm();
     el += p.elements;
     ++n;
@@ -116,10 +110,7 @@ int main(int argc, char** argv) {
     }
     worst[c] = std::max(worst[c], e);
   };
-  const auto draw = [&]() {
-    const double x = g(rng), y = g(rng), z = g(rng);  // in a fixed order
-    return Vector3d(x, y, z).normalized();
-  };
+  const auto draw = [&]() { return gridded_bench::random_unit(rng, g); };
   if (const char* one = std::getenv("GEOMETRY")) {  // "rx ry rz nx ny nz" [m, 1]: that one only
     double v[6] = {};
     if (std::sscanf(one, "%lf %lf %lf %lf %lf %lf", v, v + 1, v + 2, v + 3, v + 4, v + 5) != 6) return 2;

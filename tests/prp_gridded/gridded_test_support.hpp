@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -26,6 +27,13 @@ constexpr double kR715 = kEarthRadius_m + 715e3;  // m
 inline Vector3d unit_at(double lat_deg, double lon_deg) {
   const double la = lat_deg * kDegToRad, lo = lon_deg * kDegToRad;
   return {std::cos(la) * std::cos(lo), std::cos(la) * std::sin(lo), std::sin(la)};
+}
+
+// A random unit vector, its three normal draws in a fixed order (the geometries must not depend
+// on the compiler's argument-evaluation order).
+inline Vector3d random_unit(std::mt19937_64& rng, std::normal_distribution<double>& g) {
+  const double x = g(rng), y = g(rng), z = g(rng);
+  return Vector3d(x, y, z).normalized();
 }
 
 // A map from a function of (lat, lon) [deg], sampled at the cell centres of an nlat × nlon grid.

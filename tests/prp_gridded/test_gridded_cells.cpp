@@ -60,10 +60,7 @@ TEST(GriddedCells, UniformEarthReproducesEq18) {
     EXPECT_LT(e, bound) << "r " << r.transpose() << " n " << n.transpose();
   };
   double worst_polar = 0.0;
-  const auto draw = [&]() {
-    const double x = g(rng), y = g(rng), z = g(rng);  // in a fixed order
-    return Vector3d(x, y, z).normalized();
-  };
+  const auto draw = [&]() { return random_unit(rng, g); };
   for (int i = 0; i < 200; ++i) {
     const Vector3d rh = draw(), n = draw();
     const bool polar = std::abs(rh.z()) > std::cos(6.0 * kDegToRad);
@@ -134,10 +131,7 @@ TEST(GriddedCells, AccuracyProgramWithin1e4OfConverged) {
   // the sail plane's trace runs along a latitude line under the sail).
   std::mt19937_64 rng(7);
   std::normal_distribution<double> nd;
-  const auto draw = [&]() {
-    const double x = nd(rng), y = nd(rng), z = nd(rng);  // in a fixed order
-    return Vector3d(x, y, z).normalized();
-  };
+  const auto draw = [&]() { return random_unit(rng, nd); };
   for (int i = 0; i < 30; ++i) {
     const Vector3d rh = draw(), n = draw();
     ex.sun_hat_gcrf = draw();

@@ -112,9 +112,8 @@ LineSource line_source(const PairedMonthMap& pm, const MapLookup& m, int r0, int
 // the crossing moves fast from line to line and L(φ) has large high derivatives. With cos d = q
 // and sin d the crossings λa ± d need no trigonometry beyond φ's.
 bool shallow_crossing(const CellCircle& c, double cphi, double sphi, const CellFrame& f, double s_max) {
-  const double den = cphi * c.rho;
-  if (!c.on || !(den > 1e-12)) return false;
-  const double q = (c.c - sphi * c.az) / den;
+  if (!c.on) return false;
+  const double q = crossing_cos(c, cphi, sphi);
   if (!(std::abs(q) < 1.0)) return false;
   const double root = std::sqrt(1.0 - q * q);
   if (!(std::abs(q * sphi - c.az * cphi / c.rho) > s_max * root)) return false;

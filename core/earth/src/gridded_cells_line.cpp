@@ -102,12 +102,7 @@ SAILFORCE_SIMD_CLONES void kernel_sum(const CellFrame& f, double cphi, double sp
 
 // Longitudes where the line meets a circle: cos(λ − λa) = q; returns how many (0 or 2).
 int crossings(const CellCircle& c, double cphi, double sphi, double& q, double out[2]) {
-  const double den = cphi * c.rho;
-  if (!(den > 1e-15)) {
-    q = c.c > sphi * c.az ? 2.0 : -2.0;  // the line lies on one side of the circle
-    return 0;
-  }
-  q = (c.c - sphi * c.az) / den;
+  q = crossing_cos(c, cphi, sphi);
   if (!(std::abs(q) < 1.0)) return 0;
   const double d = fast_acos(q);
   out[0] = c.lam - d;

@@ -38,6 +38,14 @@ struct CellCircle {
   bool on = false;
 };
 
+// Where the latitude line (cos φ, sin φ) meets the circle c: cos(λ − λa) = q; |q| ≥ 1, no
+// crossing (±2 for a line on the circle's axis: 2 when the whole line is on the side P̂·a < c).
+inline double crossing_cos(const CellCircle& c, double cphi, double sphi) {
+  const double den = cphi * c.rho;
+  if (!(den > 1e-15)) return c.c > sphi * c.az ? 2.0 : -2.0;
+  return (c.c - sphi * c.az) / den;
+}
+
 // One map on one latitude line: rows row0, row1 (float month pairs), blended by w_month in
 // time and s_row in latitude; both null: the source is off. filtered0/1, if set, are the same
 // rows filtered in longitude (PairedMonthMap::lon_filtered_pair_data), the node weights.

@@ -112,37 +112,39 @@ SAILFORCE_SIMD_CLONES void bilinear_cells(const MapLookup& m, int n, const doubl
   }
 }
 
-// Pass B on the vector path: M_IR and the lit albedo exitance E_sun max(0, cos ζ) a of a batch.
+// The month-blended bilinear value of one map at a node: corners a, a + dc (row r0) and b, b + dc
+// (row r0 + 1), weights p = (1 − wr, wr) ⊗ (1 − wc, wc), each corner a float month pair.
+struct BilinearCorners {
+  long a, b, dc;
+  double p00, p01, p10, p11;
+};
+inline BilinearCorners bilinear_corners(const CellBatch& c, int i, long drow) {
+  const double wr = c.wr[i], wc = c.wc[i];
+  return {c.k[i], c.k[i] + drow, c.dc[i], (1.0 - wr) * (1.0 - wc), (1.0 - wr) * wc, wr * (1.0 - wc), wr * wc};
+}
+inline double bilinear_at(const float* __restrict d, double w_month, const BilinearCorners& q) {
+  const double v0 = q.p00 * d[2 * q.a] + q.p01 * d[2 * (q.a + q.dc)] + q.p10 * d[2 * q.b] + q.p11 * d[2 * (q.b + q.dc)];
+  const double v1 = q.p00 * d[2 * q.a + 1] + q.p01 * d[2 * (q.a + q.dc) + 1] + q.p10 * d[2 * q.b + 1] +
+                    q.p11 * d[2 * (q.b + q.dc) + 1];
+  return v0 + w_month * (v1 - v0);
+}
+
+// Pass B on the vector path: the values of one map at a batch.
 SAILFORCE_SIMD_CLONES void bilinear_values(const MapLookup& m, const CellBatch& c, int n, double* __restrict v) {
   const long drow = m.nlat > 1 ? m.nlon : 0;
 #pragma omp simd
-  for (int i = 0; i < n; ++i) {
-    const long a = c.k[i], b = a + drow, dc = c.dc[i];
-    const double wr = c.wr[i], wc = c.wc[i];
-    v[i] = (1.0 - wr) * ((1.0 - wc) * m.at(a) + wc * m.at(a + dc)) + wr * ((1.0 - wc) * m.at(b) + wc * m.at(b + dc));
-  }
+  for (int i = 0; i < n; ++i) v[i] = bilinear_at(m.d, m.w1, bilinear_corners(c, i, drow));
 }
 
 // Pass B for two maps on one grid (OLR and albedo): one walk over the shared cells.
 SAILFORCE_SIMD_CLONES void bilinear_values2(const MapLookup& m1, const MapLookup& m2, const CellBatch& c, int n,
                                             double* __restrict v1, double* __restrict v2) {
   const long drow = m1.nlat > 1 ? m1.nlon : 0;
-  const float* __restrict d1 = m1.d;
-  const float* __restrict d2 = m2.d;
-  const double w1 = m1.w1, w2 = m2.w1;
 #pragma omp simd
   for (int i = 0; i < n; ++i) {
-    const long a = c.k[i], b = a + drow, dc = c.dc[i];
-    const double wr = c.wr[i], wc = c.wc[i];
-    const double p00 = (1.0 - wr) * (1.0 - wc), p01 = (1.0 - wr) * wc, p10 = wr * (1.0 - wc), p11 = wr * wc;
-    const double a0 = p00 * d1[2 * a] + p01 * d1[2 * (a + dc)] + p10 * d1[2 * b] + p11 * d1[2 * (b + dc)];
-    const double a1 =
-        p00 * d1[2 * a + 1] + p01 * d1[2 * (a + dc) + 1] + p10 * d1[2 * b + 1] + p11 * d1[2 * (b + dc) + 1];
-    const double b0 = p00 * d2[2 * a] + p01 * d2[2 * (a + dc)] + p10 * d2[2 * b] + p11 * d2[2 * (b + dc)];
-    const double b1 =
-        p00 * d2[2 * a + 1] + p01 * d2[2 * (a + dc) + 1] + p10 * d2[2 * b + 1] + p11 * d2[2 * (b + dc) + 1];
-    v1[i] = a0 + w1 * (a1 - a0);
-    v2[i] = b0 + w2 * (b1 - b0);
+    const BilinearCorners q = bilinear_corners(c, i, drow);
+    v1[i] = bilinear_at(m1.d, m1.w1, q);
+    v2[i] = bilinear_at(m2.d, m2.w1, q);
   }
 }
 

@@ -229,7 +229,6 @@ void OpticalConeAngleOptimizer::build_interior_table(int table_nodes) {
   interior_table_ = std::move(table);
   interior_t_max_ = feather_t_ + t_step * static_cast<double>(interior_table_.size() - 1);
   inv_interior_t_step_ = 1.0 / t_step;
-  interior_end_ = interior_table_.back();
 }
 
 OpticalConeAngleOptimizer::Result OpticalConeAngleOptimizer::finish(double alpha, double c, double s, double ca,
@@ -434,7 +433,7 @@ OpticalConeAngleOptimizer::ConeCosSin OpticalConeAngleOptimizer::optimal_cos_sin
   // Past the table's end (the fold of the interior maximum, ≈ 3.4° past α̃_f for "acs3"): its
   // last cone angle, held.
   const CosSin cs = tt > interior_t_max_
-                        ? interior_end_
+                        ? interior_table_.back()
                         : interpolate_refine(interior_table_, (tt - feather_t_) * inv_interior_t_step_, ca, sa);
   return {cs.cos, cs.sin, Coeffs{a_, b_, d_}.value(cs.cos, cs.sin, ca, sa), false};
 }

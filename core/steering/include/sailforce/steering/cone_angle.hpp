@@ -151,7 +151,6 @@ class OpticalConeAngleOptimizer {
   std::vector<CosSin> interior_table_;
   double interior_t_max_ = 0.0;
   double inv_interior_t_step_ = 0.0;
-  CosSin interior_end_{1.0, 0.0};
 };
 
 }  // namespace sailforce::steering
