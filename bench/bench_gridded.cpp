@@ -74,6 +74,7 @@ const OrbitInputs& orbit_inputs() {
 struct Maps {
   std::unique_ptr<earth::EarthMap> olr, albedo;
   std::unique_ptr<earth::PairedMonthMap> polr, palb;
+  std::unique_ptr<earth::InterleavedMonthMaps> both;  // as prp.gridded builds it
   earth::FluxModel zonal;
 };
 
@@ -86,6 +87,7 @@ const Maps& maps() {
     x.albedo = std::make_unique<earth::EarthMap>(earth::EarthMap::load(dir + "/" + earth::kShippedAlbedoMap));
     x.polr = std::make_unique<earth::PairedMonthMap>(*x.olr, earth::SpatialInterpolation::kBilinear);
     x.palb = std::make_unique<earth::PairedMonthMap>(*x.albedo, earth::SpatialInterpolation::kBilinear);
+    x.both = std::make_unique<earth::InterleavedMonthMaps>(*x.polr, *x.palb);
     x.zonal.kind = earth::FluxModelKind::kMapZonal;
     x.zonal.zonal_olr = std::make_shared<const earth::ZonalFitSeries>(earth::fit_zonal_series(*x.olr, 2));
     x.zonal.zonal_albedo = std::make_shared<const earth::ZonalFitSeries>(earth::fit_zonal_series(*x.albedo, 2));
@@ -99,6 +101,7 @@ earth::GriddedExitance shipped_exitance(const Maps& m) {
   earth::GriddedExitance ex;
   ex.olr = m.polr.get();
   ex.albedo = m.palb.get();
+  if (!std::getenv("GRIDDED_APART")) ex.interleaved = m.both.get();
   ex.olr_blend = ex.albedo_blend =
       earth::month_blend(earth::fractional_month_from_utc_seconds(kTutc), 12, earth::TimeInterpolation::kLinear);
   return ex;

@@ -85,7 +85,7 @@ Settings parse(const ConfigView& cfg, const PluginContext& ctx) {
 // Loads and checks one map; every failure names the key (and, through the loader, the file).
 std::unique_ptr<const earth::PairedMonthMap> load_map(const ConfigView& cfg, const PluginContext& ctx, const char* key,
                                                       const char* fallback, earth::MapQuantity quantity,
-                                                      earth::SpatialInterpolation space) {
+                                                      earth::SpatialInterpolation space, bool cell_weights) {
   const std::string file = cfg.text_or(key, fallback);
   const auto path = ctx.resolve_data(file, cfg, key);
   try {
@@ -93,7 +93,7 @@ std::unique_ptr<const earth::PairedMonthMap> load_map(const ConfigView& cfg, con
     if (map.quantity() != quantity)
       throw std::runtime_error(path.string() + ": holds \"" + map.header().quantity + "\", expected \"" +
                                (quantity == earth::MapQuantity::kAlbedo ? "albedo" : "olr") + "\"");
-    return std::make_unique<const earth::PairedMonthMap>(map, space);
+    return std::make_unique<const earth::PairedMonthMap>(map, space, cell_weights);
   } catch (const std::exception& e) {
     cfg.fail(key, e.what());
   }
@@ -103,10 +103,16 @@ class PrpGridded final : public ForceModel {
  public:
   PrpGridded(const ConfigView& cfg, const PluginContext& ctx)
       : s_(parse(cfg, ctx)), response_(radiation::sail_response(s_.sail)), quadrature_(s_.resolution, s_.scheme) {
+    const bool cells = s_.scheme == earth::GriddedScheme::kCells;
     if (s_.infrared)
-      olr_ = load_map(cfg, ctx, "olr_map", earth::kShippedOlrMap, earth::MapQuantity::kOutgoingLongwave, s_.space);
+      olr_ =
+          load_map(cfg, ctx, "olr_map", earth::kShippedOlrMap, earth::MapQuantity::kOutgoingLongwave, s_.space, cells);
     if (s_.albedo)
-      albedo_ = load_map(cfg, ctx, "albedo_map", earth::kShippedAlbedoMap, earth::MapQuantity::kAlbedo, s_.space);
+      albedo_ =
+          load_map(cfg, ctx, "albedo_map", earth::kShippedAlbedoMap, earth::MapQuantity::kAlbedo, s_.space, cells);
+    // The rings read both maps in one pass when they share a grid (the shipped maps do).
+    if (!cells && olr_ && albedo_ && earth::InterleavedMonthMaps::compatible(*olr_, *albedo_))
+      interleaved_ = std::make_unique<const earth::InterleavedMonthMaps>(*olr_, *albedo_);
     if (ctx.logger)
       ctx.logger->debug("prp.gridded: optics {}, quadrature {}, n_beta {}, n_psi {}, albedo {}, infrared {}",
                         s_.sail.preset, s_.scheme == earth::GriddedScheme::kCells ? "cells" : "rings",
@@ -169,6 +175,7 @@ class PrpGridded final : public ForceModel {
       ex.solar_flux_wpm2 = solar_flux_wpm2(ctx);
       ex.sun_hat_gcrf = ctx.r_sun_gcrf_m.normalized();
     }
+    ex.interleaved = interleaved_.get();
     ex.rot_itrf_from_gcrf = ctx.rot_itrf_from_gcrf;
     return earth::gridded_prp(ctx.r_gcrf_m, ctx.n_hat_gcrf(), response_, s_.a_c_mps2, ex, quadrature_);
   }
@@ -177,6 +184,7 @@ class PrpGridded final : public ForceModel {
   const radiation::SailResponse response_;
   const earth::GriddedQuadrature quadrature_;
   std::unique_ptr<const earth::PairedMonthMap> olr_, albedo_;
+  std::unique_ptr<const earth::InterleavedMonthMaps> interleaved_;
 };
 }  // namespace
 

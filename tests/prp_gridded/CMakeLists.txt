@@ -9,3 +9,8 @@ sailforce_add_gtest(test_prp_gridded_fastmath SOURCES test_gridded_fastmath.cpp 
 if(TARGET test_prp_gridded_fastmath)
   target_include_directories(test_prp_gridded_fastmath PRIVATE "${PROJECT_SOURCE_DIR}/core/earth/src")
 endif()
+# The rings' interleaved-map look-up (a private header), portable and AVX2, against MapLookup.
+sailforce_add_gtest(test_prp_gridded_interleaved SOURCES test_gridded_interleaved.cpp LIBS sailforce::earth)
+if(TARGET test_prp_gridded_interleaved)
+  target_include_directories(test_prp_gridded_interleaved PRIVATE "${PROJECT_SOURCE_DIR}/core/earth/src")
+endif()

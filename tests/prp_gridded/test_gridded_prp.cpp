@@ -279,6 +279,64 @@ TEST(GriddedPrp, ContinuousWhenTheSailTurnsEdgeOn) {
   }
 }
 
+// The interleaved store (InterleavedMonthMaps) changes how the maps are read, not the sum: the
+// same acceleration and irradiances as the two maps read apart, at random geometries (lit, dark
+// and terminator caps), with other month weights for the albedo; a store of other maps, or month
+// pairs that differ, is not used.
+TEST(GriddedPrp, InterleavedMapsGiveTheSameSumAsTheMapsApart) {
+  Fixture f;
+  const auto olr_f = [](int m, double la, double lo) {
+    return 230 + 40 * std::cos(2 * la * kDegToRad) + 20 * std::sin(3 * lo * kDegToRad) + 6 * std::sin(la * lo) + m;
+  };
+  const auto alb_f = [](int m, double la, double lo) {
+    return 0.3 + 0.2 * std::sin(la * kDegToRad) * std::cos(lo * kDegToRad) + 0.05 * std::cos(0.7 * la * lo) + 0.01 * m;
+  };
+  const earth::EarthMap olr = make_map("olr", 180, 360, 12, olr_f), alb = make_map("albedo", 180, 360, 12, alb_f);
+  const earth::PairedMonthMap po(olr, earth::SpatialInterpolation::kBilinear, false),
+      pa(alb, earth::SpatialInterpolation::kBilinear, false);
+  const earth::InterleavedMonthMaps both(po, pa), swapped(pa, po);
+  const earth::GriddedQuadrature q({8, 16});
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> g;
+  std::uniform_real_distribution<double> alt(300e3, 3000e3);
+  for (int i = 0; i < 200; ++i) {
+    const Vector3d rh = random_unit(rng, g), n = random_unit(rng, g), sun = random_unit(rng, g);
+    const double r = kEarthRadius_m + alt(rng);
+    earth::GriddedExitance ex;
+    ex.olr = &po;
+    ex.albedo = &pa;
+    ex.olr_blend = {i % 12, (i + 1) % 12, 0.3};
+    ex.albedo_blend = {i % 12, (i + 1) % 12, 0.7};
+    ex.sun_hat_gcrf = sun;
+    ex.rot_itrf_from_gcrf = rot_z(0.1 * i);
+    const earth::GriddedPrp apart = earth::gridded_prp(r * rh, n, f.response, kAc, ex, q);
+    ex.interleaved = &both;
+    const earth::GriddedPrp joint = earth::gridded_prp(r * rh, n, f.response, kAc, ex, q);
+    EXPECT_LT(rel(joint.acceleration_mps2, apart.acceleration_mps2), 1e-13) << i;
+    EXPECT_NEAR(joint.irradiance_infrared_wpm2, apart.irradiance_infrared_wpm2, 1e-13 * apart.irradiance_infrared_wpm2);
+    EXPECT_NEAR(joint.irradiance_albedo_wpm2, apart.irradiance_albedo_wpm2, 1e-13 * apart.irradiance_infrared_wpm2);
+    EXPECT_EQ(joint.elements, apart.elements);
+    // Not these maps (OLR and albedo swapped), or the albedo from another month pair: read apart.
+    ex.interleaved = &swapped;
+    EXPECT_EQ(earth::gridded_prp(r * rh, n, f.response, kAc, ex, q).acceleration_mps2, apart.acceleration_mps2) << i;
+    ex.albedo_blend = {(i + 1) % 12, (i + 2) % 12, 0.7};
+    ex.interleaved = nullptr;
+    const earth::GriddedPrp other_month = earth::gridded_prp(r * rh, n, f.response, kAc, ex, q);
+    ex.interleaved = &both;
+    // (With the cap dark the albedo is off and the store serves the OLR: equal to rounding.)
+    EXPECT_LT(
+        rel(earth::gridded_prp(r * rh, n, f.response, kAc, ex, q).acceleration_mps2, other_month.acceleration_mps2),
+        1e-13)
+        << i;
+  }
+  // Maps prepared without the cell weights refuse the cell scheme.
+  earth::GriddedExitance ex;
+  ex.olr = &po;
+  const earth::GriddedQuadrature cells({16, 32}, earth::GriddedScheme::kCells);
+  EXPECT_THROW(earth::gridded_prp(kR715 * Vector3d::UnitX(), Vector3d::UnitX(), f.response, kAc, ex, cells),
+               std::invalid_argument);
+}
+
 TEST(GriddedPrp, RejectsPositionInsideTheEarthAndBadResolutions) {
   Fixture f;
   const earth::GriddedQuadrature q(earth::GriddedResolution{});

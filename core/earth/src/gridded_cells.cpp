@@ -27,6 +27,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <stdexcept>
 
 namespace sailforce::earth::detail {
 namespace {
@@ -210,6 +211,8 @@ GriddedPrp gridded_prp_cells(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vecto
   const Eigen::Vector3d rh = rv / r;
   const double gamma_m = std::acos(H);
   const bool ir_on = exitance.olr != nullptr;
+  if ((ir_on && !exitance.olr->has_cell_weights()) || (exitance.albedo && !exitance.albedo->has_cell_weights()))
+    throw std::invalid_argument("gridded PRP: the cell quadrature needs maps built with their cell weights");
   // The albedo part only when some of the cap is lit (Sun angle < π/2 + γm).
   const bool alb_on = exitance.albedo != nullptr && exitance.solar_flux_wpm2 > 0.0 && sv.dot(rh) > -std::sin(gamma_m);
   if (!ir_on && !alb_on) return out;

@@ -19,6 +19,15 @@
 #define SAILFORCE_SIMD_CLONES
 #endif
 
+// Hand-vectorised kernels for x86-64 CPUs with AVX2 and FMA, picked at run time, beside a
+// portable loop for every other CPU (GCC and Clang on x86-64).
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && !defined(SAILFORCE_NO_SIMD_CLONES)
+#define SAILFORCE_X86_KERNELS 1
+#include <immintrin.h>
+#else
+#define SAILFORCE_X86_KERNELS 0
+#endif
+
 namespace sailforce::earth::detail {
 
 constexpr double kHalfPi = 0.5 * kPi;

@@ -3,6 +3,7 @@
 #include "gridded_cells.hpp"
 #include "gridded_fastmath.hpp"
 #include "gridded_map_lookup.hpp"
+#include "gridded_ring_values.hpp"
 
 #include <Eigen/Geometry>
 
@@ -15,9 +16,12 @@
 namespace sailforce::earth {
 namespace {
 
+using detail::bilinear_values_interleaved;
+using detail::CellBatch;
 using detail::fast_acos;
 using detail::fast_atan2;
 using detail::fast_sincos;
+using detail::kBatch;
 using detail::kHalfPi;
 using detail::MapLookup;
 using detail::sort_small;
@@ -39,8 +43,6 @@ struct RingSums {
 // summed with the weights. Nearest-cell maps take a scalar look-up instead of the middle two. On x86-64 GCC builds the
 // vector passes are also compiled for x86-64-v3 (AVX2 + FMA) and the loader picks that clone on CPUs that have it
 // (ifunc); other builds use the baseline ISA.
-constexpr int kBatch = 64;
-
 struct NodeBatch {
   alignas(64) double cp[kBatch];     // cos ψ
   alignas(64) double sp[kBatch];     // sin ψ
@@ -81,18 +83,8 @@ SAILFORCE_SIMD_CLONES void element_lat_lon_deg(const RingGeometry& g, int n, con
   }
 }
 
-// Bilinear cells of a batch for one map: corner index k (row r0, column c0), the column step to
-// the next corner (1, or 1 − nlon across the seam) and the weights; the same index rules as
-// MapLookup (wrap in longitude, clamp at the outer row centres). The integer clamps keep every
-// index inside the grid whatever the input (a NaN converts to INT_MIN, clamped to 0).
-struct CellBatch {
-  alignas(64) int k[kBatch];
-  alignas(64) int dc[kBatch];
-  alignas(64) double wr[kBatch];
-  alignas(64) double wc[kBatch];
-};
-
-SAILFORCE_SIMD_CLONES void bilinear_cells(const MapLookup& m, int n, const double* __restrict lat_deg,
+// Bilinear cells of a batch for one map (CellBatch, gridded_ring_values.hpp).
+SAILFORCE_SIMD_CLONES void bilinear_cells(const MapLookup& m, int row_stride, int n, const double* __restrict lat_deg,
                                           const double* __restrict lon_deg, CellBatch& out) {
   const double last_row = m.nlat - 1;
   const int max_r0 = m.nlat > 1 ? m.nlat - 2 : 0;
@@ -105,7 +97,7 @@ SAILFORCE_SIMD_CLONES void bilinear_cells(const MapLookup& m, int n, const doubl
     fc -= nlon * std::floor(fc * m.inv_nlon);  // [0, nlon]
     const int r0 = std::clamp(static_cast<int>(fr), 0, max_r0);
     const int c0 = std::clamp(static_cast<int>(fc), 0, m.nlon - 1);
-    out.k[i] = r0 * m.nlon + c0;
+    out.k[i] = r0 * row_stride + c0;
     out.dc[i] = c0 + 1 == m.nlon ? 1 - m.nlon : 1;
     out.wr[i] = has_rows * (fr - r0);
     out.wc[i] = fc - c0;
@@ -210,6 +202,70 @@ SAILFORCE_SIMD_CLONES void accumulate_response(const FacePair& faces, double u0,
   sum.photon += s_l;
 }
 
+// The rings' own set-up, for up to kRingBatch rings at a time in one vector pass (scalar, each
+// ring's chain of sincos, square root, divisions and arccosines waited on its latencies): the ring
+// position η and weight, the sphere crossing (sin β, cos β), the sail plane's cut ±ψ0 and the
+// terminator's half-width ψ_t with their cos and sin.
+constexpr int kRingBatch = 16;
+
+struct RingBatch {
+  alignas(64) double e0[kRingBatch], len[kRingBatch], t[kRingBatch], wt[kRingBatch];  // in: segment, rule
+  alignas(64) double se[kRingBatch], ce[kRingBatch];                                  // sin η, cos η
+  alignas(64) double sb[kRingBatch], cb[kRingBatch], d_omega[kRingBatch];             // sin β, cos β, dΩ/dψ
+  alignas(64) double cos_psi0[kRingBatch], sin_psi0[kRingBatch], psi0[kRingBatch];    // sail-plane cut
+  alignas(64) double ct[kRingBatch], st[kRingBatch], psi_t[kRingBatch];               // terminator cut
+  alignas(64) int seen[kRingBatch];        // the ring's line of sight meets the sphere
+  alignas(64) int plane_cut[kRingBatch];   // the sail plane cuts the ring
+  alignas(64) int terminator[kRingBatch];  // kLit, kTerminatorCut or kDark
+};
+enum : int { kLit = 0, kTerminatorCut = 1, kDark = 2 };
+
+struct RingConstants {
+  double H, r, R, ndr, s, sin_psi_sun, uz;
+  bool plane_cuts, albedo_on;
+};
+
+SAILFORCE_SIMD_CLONES void ring_setup(const RingConstants& k, int m, RingBatch& b) {
+#pragma omp simd
+  for (int j = 0; j < m; ++j) {
+    // η = e0 + len (3t² − 2t³): smooth through the (η − η_cut)^{3/2} terms at the cuts and
+    // the √(φ − η) of β(η) at the horizon.
+    const double t = b.t[j];
+    const double eta = b.e0[j] + b.len[j] * t * t * (3.0 - 2.0 * t);
+    const double w_eta = b.len[j] * 6.0 * t * (1.0 - t) * b.wt[j];
+    double se, ce;
+    fast_sincos(eta, se, ce);
+    // Line of sight from the sail hits the sphere at distance l; element P = (l sin η cos ψ,
+    // l sin η sin ψ, r − l cos η), so sin β = l sin η/R, cos β = (r − l cos η)/R.
+    const double disc = (k.H - se) * (k.H + se);
+    const bool seen = disc > 0.0 && se > 0.0;
+    const double l = k.r * (ce - std::sqrt(seen ? disc : 0.0));
+    const double sb = l * se / k.R, cb = (k.r - l * ce) / k.R;
+    b.se[j] = se;
+    b.ce[j] = ce;
+    b.sb[j] = sb;
+    b.cb[j] = cb;
+    b.d_omega[j] = w_eta * se;  // dΩ = sin η dη dψ
+    b.seen[j] = seen;
+    // Sail plane: l̂·n̂ = u0 + u1 cos ψ = 0 at cos ψ0 = u0/(−u1), u0 = cos η n̂·r̂, −u1 = sin η sin α⊕.
+    const bool plane_on = k.plane_cuts && seen && k.s > 0.0;
+    const double cos_psi0 = plane_on ? (ce * k.ndr) / (se * k.s) : 2.0;
+    const bool plane_cut = std::abs(cos_psi0) < 1.0;
+    b.plane_cut[j] = plane_cut;
+    b.cos_psi0[j] = cos_psi0;
+    b.psi0[j] = fast_acos(cos_psi0);
+    b.sin_psi0[j] = std::sqrt(plane_cut ? (1.0 - cos_psi0) * (1.0 + cos_psi0) : 0.0);
+    // Terminator: cos ζ = zc + amp cos(ψ − ψ_sun) with zc = cos β (û·r̂), amp = sin β sin ψ_sun.
+    const double amp = sb * k.sin_psi_sun, zc = cb * k.uz;
+    const int term = !k.albedo_on ? kLit : (zc <= -amp ? kDark : (zc < amp ? kTerminatorCut : kLit));
+    const double ct = std::clamp(term == kTerminatorCut ? -zc / amp : 0.0, -1.0, 1.0);
+    b.terminator[j] = term;
+    b.ct[j] = ct;
+    b.st[j] = std::sqrt((1.0 - ct) * (1.0 + ct));
+    b.psi_t[j] = fast_acos(ct);
+  }
+}
+
 }  // namespace
 
 GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n_hat_gcrf,
@@ -267,6 +323,14 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
   // Bilinear look-ups take the vector cell pass; OLR and albedo on one grid share its result.
   const bool cells_vectorised = (!infrared_on || olr.bilinear) && (!albedo_on || albedo.bilinear);
   const bool shared_cells = infrared_on && albedo_on && olr.same_grid(albedo);
+  // The interleaved store, when it holds these maps and their month pairs agree.
+  const InterleavedMonthMaps* inter = exitance.interleaved;
+  const bool interleaved = infrared_on && inter != nullptr && inter->holds(exitance.olr, exitance.albedo) &&
+                           (!albedo_on || exitance.albedo_blend.month0 == exitance.olr_blend.month0);
+  const float* quad = interleaved ? inter->quad_data(exitance.olr_blend.month0) : nullptr;
+  const int quad_stride = interleaved ? inter->row_stride() : 0;
+  const long quad_drow = olr.nlat > 1 ? quad_stride : 0;
+  const double w_alb = albedo_on ? albedo.w1 : 0.0;
   // Scratch of the batches: every pass writes what the next one reads (no zeroing needed).
   NodeBatch batch;
   CellBatch cells_ir, cells_alb;
@@ -298,149 +362,155 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
   const GriddedResolution& res = quadrature.resolution();
   double acc_normal = 0.0, acc_x = 0.0, acc_y = 0.0, acc_z = 0.0, irr_alb = 0.0, irr_ir = 0.0;
 
+  const RingConstants ring_k{H, r, R, ndr, s, sin_psi_sun, uz, plane_cuts && s > 0.0, albedo_on};
+  const double cos_psi_sun = sin_psi_sun > 0.0 ? ux / sin_psi_sun : 1.0;
+  const double sin_psi_sun_dir = sin_psi_sun > 0.0 ? uy / sin_psi_sun : 0.0;
+  alignas(64) double trapezoid_w[kBatch];
+  std::fill_n(trapezoid_w, kBatch, kTwoPi / res.n_psi);
+  RingBatch rings;
+
+  // One ring j of the set-up batch: its cuts in ψ, then its nodes in batches through the passes.
+  const auto ring = [&](int j) {
+    if (!rings.seen[j]) return;
+    const double se = rings.se[j], ce = rings.ce[j], sb = rings.sb[j], cb = rings.cb[j];
+    const double d_omega = rings.d_omega[j];
+    const double lz = ce, rho = se;             // l̂ = (−ρ cos ψ, −ρ sin ψ, lz)
+    const double u0 = lz * ndr, u1 = -rho * s;  // l̂·n̂ = u0 + u1 cos ψ
+    const Eigen::Vector3d Xs = sb * X, Ys = sb * Y, Zc = cb * Z;
+    const double za = sb * ux, zb = sb * uy, zc = cb * uz;  // cos ζ = za cos ψ + zb sin ψ + zc
+
+    // Cuts in ψ: sail plane at ±ψ0, terminator at ψ_sun ± ψ_t, each with its cos and sin (known
+    // algebraically: the arcs' mid-points follow without trigonometry).
+    std::array<PsiCut, 5> psi_cut;
+    int n_psi_cut = 0;
+    if (rings.plane_cut[j]) {
+      const double psi0 = rings.psi0[j], cos_psi0 = rings.cos_psi0[j], sin_psi0 = rings.sin_psi0[j];
+      psi_cut[n_psi_cut++] = {psi0, cos_psi0, sin_psi0};
+      psi_cut[n_psi_cut++] = {kTwoPi - psi0, cos_psi0, -sin_psi0};
+    }
+    const bool ring_albedo = albedo_on && rings.terminator[j] != kDark;
+    if (rings.terminator[j] == kTerminatorCut) {
+      const double ct = rings.ct[j], st = rings.st[j], psi_t = rings.psi_t[j];
+      const double cs = cos_psi_sun, ss = sin_psi_sun_dir;
+      for (double sgn : {-1.0, 1.0}) {
+        double a = psi_sun_rad + sgn * psi_t;
+        a -= kTwoPi * std::floor(a / kTwoPi);
+        psi_cut[n_psi_cut++] = {a, cs * ct - sgn * ss * st, ss * ct + sgn * cs * st};
+      }
+    }
+
+    // Node counts per arc are rounded (not ceil'ed): at edge-on the two arcs of a cut ring swap
+    // lengths about π and keep equal counts, so the sum stays continuous there.
+    RingSums sum;
+    if (!infrared_on && !ring_albedo) return;  // nothing radiates on this ring
+    const RingGeometry geom{{Xs.x(), Xs.y(), Xs.z()}, {Ys.x(), Ys.y(), Ys.z()}, {Zc.x(), Zc.y(), Zc.z()}};
+    // The passes of one batch (file comment at NodeBatch).
+    const auto flush = [&](const double* cp, const double* sp, const double* w, int n) {
+      element_lat_lon_deg(geom, n, cp, sp, batch.lat, batch.lon);
+      if (!infrared_on) std::fill_n(batch.m_ir, n, 0.0);
+      if (interleaved) {  // both maps in one read (a dark ring's albedo weighed with E_sun = 0)
+        bilinear_cells(olr, quad_stride, n, batch.lat, batch.lon, cells_ir);
+        bilinear_values_interleaved(quad, quad_drow, olr.w1, w_alb, cells_ir, n, batch.m_ir, batch.m_alb);
+      } else if (cells_vectorised) {
+        if (infrared_on && ring_albedo && shared_cells) {
+          bilinear_cells(olr, olr.nlon, n, batch.lat, batch.lon, cells_ir);
+          bilinear_values2(olr, albedo, cells_ir, n, batch.m_ir, batch.m_alb);
+        } else {
+          if (infrared_on) {
+            bilinear_cells(olr, olr.nlon, n, batch.lat, batch.lon, cells_ir);
+            bilinear_values(olr, cells_ir, n, batch.m_ir);
+          }
+          if (ring_albedo) {
+            if (!shared_cells) bilinear_cells(albedo, albedo.nlon, n, batch.lat, batch.lon, cells_alb);
+            bilinear_values(albedo, shared_cells ? cells_ir : cells_alb, n, batch.m_alb);
+          }
+        }
+      } else {  // nearest-cell maps: the scalar look-up
+        for (int i = 0; i < n; ++i) {
+          if (infrared_on) batch.m_ir[i] = olr(batch.lat[i], batch.lon[i]);
+          if (ring_albedo) batch.m_alb[i] = albedo(batch.lat[i], batch.lon[i]);
+        }
+      }
+      if (!ring_albedo && !interleaved) std::fill_n(batch.m_alb, n, 0.0);
+      weigh_exitance(n, ring_albedo ? e_sun : 0.0, za, zb, zc, cp, sp, w, batch, sum);
+      accumulate_response(faces, u0, u1, n, cp, sp, batch.wm, sum);
+      sum.nodes += n;
+    };
+
+    if (n_psi_cut == 0) {  // smooth periodic ring: trapezoid rule on the precomputed table
+      const double* cs = quadrature.ring_cos().data();
+      const double* sn = quadrature.ring_sin().data();
+      for (int j0 = 0; j0 < res.n_psi; j0 += kBatch)
+        flush(cs + j0, sn + j0, trapezoid_w, std::min(kBatch, res.n_psi - j0));
+    } else {
+      for (int i = 1; i < n_psi_cut; ++i)  // ascending ψ (at most 4 cuts)
+        for (int j = i; j > 0 && psi_cut[j - 1].psi > psi_cut[j].psi; --j) std::swap(psi_cut[j - 1], psi_cut[j]);
+      psi_cut[n_psi_cut] = {psi_cut[0].psi + kTwoPi, psi_cut[0].c, psi_cut[0].s};
+      int filled = 0;
+      for (int a = 0; a < n_psi_cut; ++a) {
+        const PsiCut &p0 = psi_cut[a], &p1 = psi_cut[a + 1];
+        const double arc = p1.psi - p0.psi;
+        if (!(arc > 0.0)) continue;
+        const int want_psi = std::max(kMinNodesPerPiece, static_cast<int>(std::lround(res.n_psi * arc / kTwoPi)));
+        const GriddedQuadrature::Rule& rule_p = quadrature.rule_at_least(want_psi);
+        // Mid-point ψ0 + arc/2 from the cuts' cos and sin: cos(arc/2) and sin(arc/2) ≥ 0, the
+        // larger by its half-angle root (well conditioned there) and the other from
+        // sin arc = 2 sin(arc/2) cos(arc/2).
+        const double cos_arc = p1.c * p0.c + p1.s * p0.s, sin_arc = p1.s * p0.c - p1.c * p0.s;
+        double ch, sh;
+        if (cos_arc >= 0.0) {  // arc/2 within π/4 of 0 or π: |cos(arc/2)| ≥ √½
+          ch = (arc < kPi ? 1.0 : -1.0) * std::sqrt(0.5 * (1.0 + cos_arc));
+          sh = 0.5 * sin_arc / ch;
+        } else {  // arc/2 within π/4 of π/2: sin(arc/2) ≥ √½
+          sh = std::sqrt(0.5 * (1.0 - cos_arc));
+          ch = 0.5 * sin_arc / sh;
+        }
+        const double cm = p0.c * ch - p0.s * sh, sm = p0.s * ch + p0.c * sh;
+        const int n_arc = static_cast<int>(rule_p.t.size());
+        for (int j0 = 0; j0 < n_arc;) {
+          if (filled == kBatch) {
+            flush(batch.cp, batch.sp, batch.w, filled);
+            filled = 0;
+          }
+          const int take = std::min(kBatch - filled, n_arc - j0);
+          arc_nodes(cm, sm, arc, rule_p.t.data() + j0, rule_p.w.data() + j0, take, batch.cp + filled, batch.sp + filled,
+                    batch.w + filled);
+          filled += take;
+          j0 += take;
+        }
+      }
+      if (filled > 0) flush(batch.cp, batch.sp, batch.w, filled);
+    }
+    acc_normal += d_omega * sum.normal;
+    acc_x -= d_omega * rho * sum.photon_c;
+    acc_y -= d_omega * rho * sum.photon_s;
+    acc_z += d_omega * lz * sum.photon;
+    irr_alb += d_omega * lz * sum.albedo;
+    irr_ir += d_omega * lz * sum.infrared;
+    out.elements += sum.nodes;
+  };
+
+  // The rings in order, segment by segment, set up kRingBatch at a time.
+  int n_rings = 0;
+  const auto run_rings = [&] {
+    ring_setup(ring_k, n_rings, rings);
+    for (int j = 0; j < n_rings; ++j) ring(j);
+    n_rings = 0;
+  };
   for (int seg = 0; seg < n_cut; ++seg) {
     const double e0 = eta_cut[seg], len = eta_cut[seg + 1] - e0;
     if (!(len > 0.0)) continue;
     const int want = std::max(kMinNodesPerPiece, static_cast<int>(std::lround(res.n_beta * len / phi)));
     const GriddedQuadrature::Rule& rule_b = quadrature.rule_at_least(want);
     for (std::size_t ib = 0; ib < rule_b.t.size(); ++ib) {
-      // η = e0 + len (3t² − 2t³): smooth through the (η − η_cut)^{3/2} terms at the cuts and
-      // the √(φ − η) of β(η) at the horizon.
-      const double t = rule_b.t[ib];
-      const double eta = e0 + len * t * t * (3.0 - 2.0 * t);
-      const double w_eta = len * 6.0 * t * (1.0 - t) * rule_b.w[ib];
-      double se, ce;
-      fast_sincos(eta, se, ce);
-      // Line of sight from the sail hits the sphere at distance l; element P = (l sin η cos ψ,
-      // l sin η sin ψ, r − l cos η), so sin β = l sin η/R, cos β = (r − l cos η)/R.
-      const double disc = (H - se) * (H + se);
-      if (!(disc > 0.0) || !(se > 0.0)) continue;
-      const double l = r * (ce - std::sqrt(disc));
-      const double sb = l * se / R, cb = (r - l * ce) / R;
-      const double d_omega = w_eta * se;          // dΩ = sin η dη dψ
-      const double lz = ce, rho = se;             // l̂ = (−ρ cos ψ, −ρ sin ψ, lz)
-      const double u0 = lz * ndr, u1 = -rho * s;  // l̂·n̂ = u0 + u1 cos ψ
-      const Eigen::Vector3d Xs = sb * X, Ys = sb * Y, Zc = cb * Z;
-      const double za = sb * ux, zb = sb * uy, zc = cb * uz;  // cos ζ = za cos ψ + zb sin ψ + zc
-
-      // Cuts in ψ: sail plane at ±ψ0, terminator at ψ_sun ± ψ_t, each with its cos and sin (known
-      // algebraically: the arcs' mid-points follow without trigonometry).
-      std::array<PsiCut, 5> psi_cut{};
-      int n_psi_cut = 0;
-      if (plane_cuts && s > 0.0) {
-        const double cos_psi0 = u0 / -u1;
-        if (std::abs(cos_psi0) < 1.0) {
-          const double psi0 = fast_acos(cos_psi0), sin_psi0 = std::sqrt((1.0 - cos_psi0) * (1.0 + cos_psi0));
-          psi_cut[n_psi_cut++] = {psi0, cos_psi0, sin_psi0};
-          psi_cut[n_psi_cut++] = {kTwoPi - psi0, cos_psi0, -sin_psi0};
-        }
-      }
-      bool ring_albedo = albedo_on;
-      if (albedo_on) {
-        const double amp = sb * sin_psi_sun;
-        if (zc <= -amp) {
-          ring_albedo = false;  // ring dark
-        } else if (zc < amp) {
-          const double ct = std::clamp(-zc / amp, -1.0, 1.0), st = std::sqrt((1.0 - ct) * (1.0 + ct));
-          const double psi_t = fast_acos(ct);
-          const double cs = ux / sin_psi_sun, ss = uy / sin_psi_sun;  // cos, sin of ψ_sun
-          for (double sgn : {-1.0, 1.0}) {
-            double a = psi_sun_rad + sgn * psi_t;
-            a -= kTwoPi * std::floor(a / kTwoPi);
-            psi_cut[n_psi_cut++] = {a, cs * ct - sgn * ss * st, ss * ct + sgn * cs * st};
-          }
-        }
-      }
-
-      // Node counts per arc are rounded (not ceil'ed): at edge-on the two arcs of a cut ring swap
-      // lengths about π and keep equal counts, so the sum stays continuous there.
-      RingSums sum;
-      if (!infrared_on && !ring_albedo) continue;  // nothing radiates on this ring
-      const RingGeometry geom{{Xs.x(), Xs.y(), Xs.z()}, {Ys.x(), Ys.y(), Ys.z()}, {Zc.x(), Zc.y(), Zc.z()}};
-      // The passes of one batch (file comment at NodeBatch).
-      const auto flush = [&](const double* cp, const double* sp, const double* w, int n) {
-        element_lat_lon_deg(geom, n, cp, sp, batch.lat, batch.lon);
-        if (!infrared_on) std::fill_n(batch.m_ir, n, 0.0);
-        if (!ring_albedo) std::fill_n(batch.m_alb, n, 0.0);
-        if (cells_vectorised) {
-          if (infrared_on && ring_albedo && shared_cells) {
-            bilinear_cells(olr, n, batch.lat, batch.lon, cells_ir);
-            bilinear_values2(olr, albedo, cells_ir, n, batch.m_ir, batch.m_alb);
-          } else {
-            if (infrared_on) {
-              bilinear_cells(olr, n, batch.lat, batch.lon, cells_ir);
-              bilinear_values(olr, cells_ir, n, batch.m_ir);
-            }
-            if (ring_albedo) {
-              if (!shared_cells) bilinear_cells(albedo, n, batch.lat, batch.lon, cells_alb);
-              bilinear_values(albedo, shared_cells ? cells_ir : cells_alb, n, batch.m_alb);
-            }
-          }
-        } else {  // nearest-cell maps: the scalar look-up
-          for (int i = 0; i < n; ++i) {
-            if (infrared_on) batch.m_ir[i] = olr(batch.lat[i], batch.lon[i]);
-            if (ring_albedo) batch.m_alb[i] = albedo(batch.lat[i], batch.lon[i]);
-          }
-        }
-        weigh_exitance(n, e_sun, za, zb, zc, cp, sp, w, batch, sum);
-        accumulate_response(faces, u0, u1, n, cp, sp, batch.wm, sum);
-        sum.nodes += n;
-      };
-
-      if (n_psi_cut == 0) {  // smooth periodic ring: trapezoid rule on the precomputed table
-        const double* cs = quadrature.ring_cos().data();
-        const double* sn = quadrature.ring_sin().data();
-        std::fill_n(batch.w, kBatch, kTwoPi / res.n_psi);
-        for (int j0 = 0; j0 < res.n_psi; j0 += kBatch)
-          flush(cs + j0, sn + j0, batch.w, std::min(kBatch, res.n_psi - j0));
-      } else {
-        for (int i = 1; i < n_psi_cut; ++i)  // ascending ψ (at most 4 cuts)
-          for (int j = i; j > 0 && psi_cut[j - 1].psi > psi_cut[j].psi; --j) std::swap(psi_cut[j - 1], psi_cut[j]);
-        psi_cut[n_psi_cut] = {psi_cut[0].psi + kTwoPi, psi_cut[0].c, psi_cut[0].s};
-        int filled = 0;
-        for (int a = 0; a < n_psi_cut; ++a) {
-          const PsiCut &p0 = psi_cut[a], &p1 = psi_cut[a + 1];
-          const double arc = p1.psi - p0.psi;
-          if (!(arc > 0.0)) continue;
-          const int want_psi = std::max(kMinNodesPerPiece, static_cast<int>(std::lround(res.n_psi * arc / kTwoPi)));
-          const GriddedQuadrature::Rule& rule_p = quadrature.rule_at_least(want_psi);
-          // Mid-point ψ0 + arc/2 from the cuts' cos and sin: cos(arc/2) and sin(arc/2) ≥ 0, the
-          // larger by its half-angle root (well conditioned there) and the other from
-          // sin arc = 2 sin(arc/2) cos(arc/2).
-          const double cos_arc = p1.c * p0.c + p1.s * p0.s, sin_arc = p1.s * p0.c - p1.c * p0.s;
-          double ch, sh;
-          if (cos_arc >= 0.0) {  // arc/2 within π/4 of 0 or π: |cos(arc/2)| ≥ √½
-            ch = (arc < kPi ? 1.0 : -1.0) * std::sqrt(0.5 * (1.0 + cos_arc));
-            sh = 0.5 * sin_arc / ch;
-          } else {  // arc/2 within π/4 of π/2: sin(arc/2) ≥ √½
-            sh = std::sqrt(0.5 * (1.0 - cos_arc));
-            ch = 0.5 * sin_arc / sh;
-          }
-          const double cm = p0.c * ch - p0.s * sh, sm = p0.s * ch + p0.c * sh;
-          const int n_arc = static_cast<int>(rule_p.t.size());
-          for (int j0 = 0; j0 < n_arc;) {
-            if (filled == kBatch) {
-              flush(batch.cp, batch.sp, batch.w, filled);
-              filled = 0;
-            }
-            const int take = std::min(kBatch - filled, n_arc - j0);
-            arc_nodes(cm, sm, arc, rule_p.t.data() + j0, rule_p.w.data() + j0, take, batch.cp + filled,
-                      batch.sp + filled, batch.w + filled);
-            filled += take;
-            j0 += take;
-          }
-        }
-        if (filled > 0) flush(batch.cp, batch.sp, batch.w, filled);
-      }
-      acc_normal += d_omega * sum.normal;
-      acc_x -= d_omega * rho * sum.photon_c;
-      acc_y -= d_omega * rho * sum.photon_s;
-      acc_z += d_omega * lz * sum.photon;
-      irr_alb += d_omega * lz * sum.albedo;
-      irr_ir += d_omega * lz * sum.infrared;
-      out.elements += sum.nodes;
+      rings.e0[n_rings] = e0;
+      rings.len[n_rings] = len;
+      rings.t[n_rings] = rule_b.t[ib];
+      rings.wt[n_rings] = rule_b.w[ib];
+      if (++n_rings == kRingBatch) run_rings();
     }
   }
+  if (n_rings > 0) run_rings();
   // Σ M F ΔΩ/(π c σ), 1/(cσ) = a_c/(2 S_sun).
   const double scale = a_c_mps2 / (2.0 * kSolarFlux1Au_wpm2 * kPi);
   out.acceleration_mps2 = scale * (acc_normal * n + acc_x * ex + acc_y * ey + acc_z * ez);

@@ -32,7 +32,7 @@ GriddedQuadrature::Rule gauss_rule_01(int n) {
 
 }  // namespace
 
-PairedMonthMap::PairedMonthMap(const EarthMap& map, SpatialInterpolation space)
+PairedMonthMap::PairedMonthMap(const EarthMap& map, SpatialInterpolation space, bool cell_weights)
     : nlat_(map.nlat()),
       nlon_(map.nlon()),
       nmonths_(map.nmonths()),
@@ -61,6 +61,7 @@ PairedMonthMap::PairedMonthMap(const EarthMap& map, SpatialInterpolation space)
   }
   // The cell scheme's node weights along a line (gridded_cells_line.cpp): each row filtered in
   // longitude (periodic) by the 6th-order stencil of the node's hat or cell.
+  if (!cell_weights) return;
   const std::array<double, 3>& s6 =
       space_ == SpatialInterpolation::kBilinear ? detail::kTentStencil6 : detail::kBoxStencil6;
   lon_f_.assign(data_.size(), 0.0f);
@@ -82,6 +83,35 @@ double PairedMonthMap::value(double lat_deg, double lon_deg, const MonthBlend& b
       (blend.weight1 > 0.0 && blend.month1 != (blend.month0 + 1) % nmonths_))
     throw std::out_of_range("PairedMonthMap: month pair not stored");
   return detail::MapLookup(*this, blend)(lat_deg, lon_deg);
+}
+
+bool InterleavedMonthMaps::compatible(const PairedMonthMap& olr, const PairedMonthMap& albedo) {
+  return olr.nlat() == albedo.nlat() && olr.nlon() == albedo.nlon() && olr.nmonths() == albedo.nmonths() &&
+         olr.lat0_deg() == albedo.lat0_deg() && olr.lon0_deg() == albedo.lon0_deg() &&
+         olr.inv_dlat_deg() == albedo.inv_dlat_deg() && olr.inv_dlon_deg() == albedo.inv_dlon_deg() &&
+         olr.spatial_interpolation() == SpatialInterpolation::kBilinear &&
+         albedo.spatial_interpolation() == SpatialInterpolation::kBilinear;
+}
+
+InterleavedMonthMaps::InterleavedMonthMaps(const PairedMonthMap& olr, const PairedMonthMap& albedo)
+    : olr_(&olr), albedo_(&albedo), stride_(olr.nlon() + 1), cells_(static_cast<long>(olr.nlat()) * stride_) {
+  if (!compatible(olr, albedo))
+    throw std::invalid_argument("gridded PRP: maps to interleave need one grid, one month count, bilinear both");
+  const int nlat = olr.nlat(), nlon = olr.nlon();
+  data_.resize(static_cast<std::size_t>(4 * cells_ * olr.nmonths()));
+  for (int m = 0; m < olr.nmonths(); ++m) {
+    const float *o = olr.pair_data(m), *a = albedo.pair_data(m);
+    float* out = data_.data() + 4 * cells_ * m;
+    for (int i = 0; i < nlat; ++i)
+      for (int j = 0; j <= nlon; ++j) {
+        const long src = 2 * (static_cast<long>(i) * nlon + (j == nlon ? 0 : j));
+        float* q = out + 4 * (static_cast<long>(i) * stride_ + j);
+        q[0] = o[src];
+        q[1] = o[src + 1];
+        q[2] = a[src];
+        q[3] = a[src + 1];
+      }
+  }
 }
 
 GriddedQuadrature::GriddedQuadrature(GriddedResolution resolution, GriddedScheme scheme, GriddedCellRule cells)

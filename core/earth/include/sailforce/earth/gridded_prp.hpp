@@ -49,7 +49,9 @@ namespace sailforce::earth {
 /// Immutable after construction, thread-safe.
 class PairedMonthMap {
  public:
-  PairedMonthMap(const EarthMap& map, SpatialInterpolation space);
+  /// \param cell_weights also build the cell scheme's node weights (lon_filtered_pair_data(): as
+  ///        much memory again; the ring scheme does not read them).
+  PairedMonthMap(const EarthMap& map, SpatialInterpolation space, bool cell_weights = true);
 
   int nmonths() const { return nmonths_; }
   SpatialInterpolation spatial_interpolation() const { return space_; }
@@ -69,7 +71,9 @@ class PairedMonthMap {
   const std::vector<double>& column_cos() const { return col_cos_; }
   const std::vector<double>& column_sin() const { return col_sin_; }
   /// The cell scheme's node weights, as month pairs like pair_data(): each row filtered in
-  /// longitude by the 6th-order stencil of the node's hat (bilinear) or cell (nearest).
+  /// longitude by the 6th-order stencil of the node's hat (bilinear) or cell (nearest). Only
+  /// when built with cell_weights.
+  bool has_cell_weights() const { return !lon_f_.empty(); }
   const float* lon_filtered_pair_data(int month0) const { return lon_f_.data() + 2 * cells_ * month0; }
 
  private:
@@ -80,6 +84,32 @@ class PairedMonthMap {
   std::vector<float> data_;  ///< [month0][row][column][2]: value of month0, of month0 + 1
   std::vector<double> col_cos_, col_sin_;
   std::vector<float> lon_f_;
+};
+
+/// OLR and albedo on one grid, interleaved for the ring quadrature's look-up: per month pair (m,
+/// m + 1 mod 12) and cell the four floats [OLR m, OLR m + 1, albedo m, albedo m + 1], and column
+/// 0 repeated after the last, so that a row's two bilinear corners are one contiguous 32-byte
+/// read (no gathers, no seam test). Same values as the two PairedMonthMap's (float copies of
+/// them). Immutable after construction, thread-safe.
+class InterleavedMonthMaps {
+ public:
+  /// True when the two maps can be interleaved: the same grid and month count, both bilinear.
+  static bool compatible(const PairedMonthMap& olr, const PairedMonthMap& albedo);
+  /// Throws std::invalid_argument when !compatible(olr, albedo).
+  InterleavedMonthMaps(const PairedMonthMap& olr, const PairedMonthMap& albedo);
+
+  /// Whether this store holds exactly these two maps (the quadrature uses it only then).
+  bool holds(const PairedMonthMap* olr, const PairedMonthMap* albedo) const { return olr == olr_ && albedo == albedo_; }
+  /// Start of month pair month0: [row][column 0 … nlon][4] floats.
+  const float* quad_data(int month0) const { return data_.data() + 4 * cells_ * month0; }
+  /// Cells per stored row (nlon + 1).
+  int row_stride() const { return stride_; }
+
+ private:
+  const PairedMonthMap *olr_, *albedo_;
+  int stride_;
+  long cells_;  ///< nlat · (nlon + 1)
+  std::vector<float> data_;
 };
 
 /// How the visible cap is summed.
@@ -164,6 +194,9 @@ struct GriddedExitance {
   MonthBlend olr_blend;
   const PairedMonthMap* albedo = nullptr;  ///< albedo coefficient [1]; null: no albedo part
   MonthBlend albedo_blend;
+  /// Optional: olr and albedo interleaved (built from these two), the ring quadrature's faster
+  /// look-up; the same values either way. Null, or another pair: the two maps are read apart.
+  const InterleavedMonthMaps* interleaved = nullptr;
   double solar_flux_wpm2 = kSolarFlux1Au_wpm2;                       ///< E_sun multiplying the albedo
   Eigen::Vector3d sun_hat_gcrf = Eigen::Vector3d::UnitX();           ///< unit Earth → Sun direction
   Eigen::Matrix3d rot_itrf_from_gcrf = Eigen::Matrix3d::Identity();  ///< map frame
