@@ -101,7 +101,7 @@ earth::GriddedExitance shipped_exitance(const Maps& m) {
   earth::GriddedExitance ex;
   ex.olr = m.polr.get();
   ex.albedo = m.palb.get();
-  if (!std::getenv("GRIDDED_APART")) ex.interleaved = m.both.get();
+  if (!std::getenv("GRIDDED_APART") && earth::InterleavedMonthMaps::faster_here()) ex.interleaved = m.both.get();
   ex.olr_blend = ex.albedo_blend =
       earth::month_blend(earth::fractional_month_from_utc_seconds(kTutc), 12, earth::TimeInterpolation::kLinear);
   return ex;

@@ -110,8 +110,10 @@ class PrpGridded final : public ForceModel {
     if (s_.albedo)
       albedo_ =
           load_map(cfg, ctx, "albedo_map", earth::kShippedAlbedoMap, earth::MapQuantity::kAlbedo, s_.space, cells);
-    // The rings read both maps in one pass when they share a grid (the shipped maps do).
-    if (!cells && olr_ && albedo_ && earth::InterleavedMonthMaps::compatible(*olr_, *albedo_))
+    // The rings read both maps in one pass when they share a grid (the shipped maps do) on CPUs
+    // where that is faster.
+    if (!cells && olr_ && albedo_ && earth::InterleavedMonthMaps::faster_here() &&
+        earth::InterleavedMonthMaps::compatible(*olr_, *albedo_))
       interleaved_ = std::make_unique<const earth::InterleavedMonthMaps>(*olr_, *albedo_);
     if (ctx.logger)
       ctx.logger->debug("prp.gridded: optics {}, quadrature {}, n_beta {}, n_psi {}, albedo {}, infrared {}",

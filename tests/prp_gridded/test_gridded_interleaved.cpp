@@ -1,5 +1,5 @@
 // The ring quadrature's look-up of the interleaved OLR + albedo store (InterleavedMonthMaps, the
-// private gridded_ring_values.hpp): the portable loop and the AVX2 kernel against MapLookup, the
+// private gridded_ring_values.hpp): the AVX2 kernel against MapLookup, the
 // scalar bilinear look-up of each map on its own (EarthMap's index rules), at random points, on
 // the seam, at the poles and for every batch length (the AVX2 kernel's last group of four);
 // which map pairs can be interleaved.
@@ -76,9 +76,8 @@ Points points(std::mt19937_64& rng, int n) {
   return p;
 }
 
-using Kernel = void (*)(const float*, long, double, double, const detail::CellBatch&, int, double*, double*);
-
-void expect_kernel_matches_map_lookup(Kernel kernel, const char* name) {
+TEST(GriddedInterleaved, Avx2LookUpMatchesEachMapsBilinearValue) {
+  if (!detail::interleaved_kernel_available()) GTEST_SKIP() << "this CPU or build has no AVX2 + FMA kernel";
   const EarthMap olr = olr_map(180, 360), alb = albedo_map(180, 360);
   const PairedMonthMap po(olr, SpatialInterpolation::kBilinear, false), pa(alb, SpatialInterpolation::kBilinear, false);
   const InterleavedMonthMaps both(po, pa);
@@ -97,27 +96,14 @@ void expect_kernel_matches_map_lookup(Kernel kernel, const char* name) {
       std::fill_n(c.wc, detail::kBatch, std::nan(""));
       for (int i = 0; i < n; ++i) put_cell(po, both.row_stride(), i, p.lat[start + i], p.lon[start + i], c);
       alignas(64) double v_ir[detail::kBatch], v_alb[detail::kBatch];
-      kernel(both.quad_data(month0), both.row_stride(), w_ir, w_alb, c, n, v_ir, v_alb);
+      detail::bilinear_values_interleaved(both.quad_data(month0), both.row_stride(), w_ir, w_alb, c, n, v_ir, v_alb);
       for (int i = 0; i < n; ++i) {
         const double la_deg = p.lat[start + i], lo_deg = p.lon[start + i];
-        ASSERT_NEAR(v_ir[i], lo(la_deg, lo_deg), 1e-11) << name << " OLR at " << la_deg << ", " << lo_deg;
-        ASSERT_NEAR(v_alb[i], la(la_deg, lo_deg), 1e-14) << name << " albedo at " << la_deg << ", " << lo_deg;
+        ASSERT_NEAR(v_ir[i], lo(la_deg, lo_deg), 1e-11) << "OLR at " << la_deg << ", " << lo_deg;
+        ASSERT_NEAR(v_alb[i], la(la_deg, lo_deg), 1e-14) << "albedo at " << la_deg << ", " << lo_deg;
       }
     }
   }
-}
-
-TEST(GriddedInterleaved, PortableLookUpMatchesEachMapsBilinearValue) {
-  expect_kernel_matches_map_lookup(&detail::interleaved_values_portable, "portable");
-}
-
-TEST(GriddedInterleaved, Avx2LookUpMatchesEachMapsBilinearValue) {
-#if SAILFORCE_X86_KERNELS
-  if (!detail::have_avx2_fma()) GTEST_SKIP() << "this CPU has no AVX2 + FMA";
-  expect_kernel_matches_map_lookup(&detail::interleaved_values_avx2, "avx2");
-#else
-  GTEST_SKIP() << "no x86-64 kernels in this build";
-#endif
 }
 
 TEST(GriddedInterleaved, OnlyBilinearMapsOnOneGridInterleave) {
@@ -133,6 +119,7 @@ TEST(GriddedInterleaved, OnlyBilinearMapsOnOneGridInterleave) {
   EXPECT_FALSE(both.holds(&pa, &po));
   EXPECT_FALSE(both.holds(&po, nullptr));
   EXPECT_EQ(both.row_stride(), 37);
+  EXPECT_EQ(InterleavedMonthMaps::faster_here(), detail::interleaved_kernel_available());
 }
 
 }  // namespace

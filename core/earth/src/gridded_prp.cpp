@@ -325,7 +325,8 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
   const bool shared_cells = infrared_on && albedo_on && olr.same_grid(albedo);
   // The interleaved store, when it holds these maps and their month pairs agree.
   const InterleavedMonthMaps* inter = exitance.interleaved;
-  const bool interleaved = infrared_on && inter != nullptr && inter->holds(exitance.olr, exitance.albedo) &&
+  const bool interleaved = infrared_on && inter != nullptr && detail::interleaved_kernel_available() &&
+                           inter->holds(exitance.olr, exitance.albedo) &&
                            (!albedo_on || exitance.albedo_blend.month0 == exitance.olr_blend.month0);
   const float* quad = interleaved ? inter->quad_data(exitance.olr_blend.month0) : nullptr;
   const int quad_stride = interleaved ? inter->row_stride() : 0;

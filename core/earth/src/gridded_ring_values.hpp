@@ -30,23 +30,18 @@ inline bool have_avx2_fma() {
 }
 #endif
 
-// Pass B on the interleaved store (InterleavedMonthMaps): per node the two rows' corner pairs,
-// 8 floats each ([OLR m0, OLR m1, albedo m0, albedo m1] of columns c0 and c0 + 1), one read per
-// row; the corners weighted in the order of bilinear_at. The portable loop first; on x86-64 CPUs
-// with AVX2 and FMA four nodes at a time (the rows' floats transposed to one vector per quantity
-// and corner, then converted and weighted as 4-wide doubles: no gathers).
-inline void interleaved_values_portable(const float* __restrict quad, long drow, double w_ir, double w_alb,
-                                        const CellBatch& c, int n, double* __restrict v_ir, double* __restrict v_alb) {
-  for (int i = 0; i < n; ++i) {
-    const double wr = c.wr[i], wc = c.wc[i];
-    const double p00 = (1.0 - wr) * (1.0 - wc), p01 = (1.0 - wr) * wc, p10 = wr * (1.0 - wc), p11 = wr * wc;
-    const float* a = quad + 4L * c.k[i];
-    const float* b = a + 4 * drow;
-    double v[4];
-    for (int q = 0; q < 4; ++q) v[q] = p00 * a[q] + p01 * a[4 + q] + p10 * b[q] + p11 * b[4 + q];
-    v_ir[i] = v[0] + w_ir * (v[1] - v[0]);
-    v_alb[i] = v[2] + w_alb * (v[3] - v[2]);
-  }
+// Pass B on the interleaved store (InterleavedMonthMaps), on x86-64 CPUs with AVX2 and FMA:
+// per node the two rows' corner pairs, 8 floats each ([OLR m0, OLR m1, albedo m0, albedo m1] of
+// columns c0 and c0 + 1), one read per row; four nodes at a time, the rows' floats transposed to
+// one vector per quantity and corner, then converted and weighted as 4-wide doubles (no
+// gathers), the corners in the order of bilinear_at. Elsewhere the maps are read apart (a
+// portable loop over the interleaved store measured 3 % slower than that without AVX2).
+inline bool interleaved_kernel_available() {
+#if SAILFORCE_X86_KERNELS
+  return have_avx2_fma();
+#else
+  return false;
+#endif
 }
 
 #if SAILFORCE_X86_KERNELS
@@ -98,13 +93,15 @@ __attribute__((target("avx2,fma"))) inline void interleaved_values_avx2(const fl
 }
 #endif
 
-// v_ir and v_alb hold kBatch values (the vector loop may write up to the next multiple of 4).
+// Pass B on the interleaved store where interleaved_kernel_available() (elsewhere it does
+// nothing). v_ir and v_alb hold kBatch values: the last group of four may write past n.
 inline void bilinear_values_interleaved(const float* __restrict quad, long drow, double w_ir, double w_alb,
                                         const CellBatch& c, int n, double* __restrict v_ir, double* __restrict v_alb) {
 #if SAILFORCE_X86_KERNELS
-  if (have_avx2_fma()) return interleaved_values_avx2(quad, drow, w_ir, w_alb, c, n, v_ir, v_alb);
+  interleaved_values_avx2(quad, drow, w_ir, w_alb, c, n, v_ir, v_alb);
+#else
+  (void)quad, (void)drow, (void)w_ir, (void)w_alb, (void)c, (void)n, (void)v_ir, (void)v_alb;
 #endif
-  interleaved_values_portable(quad, drow, w_ir, w_alb, c, n, v_ir, v_alb);
 }
 
 }  // namespace sailforce::earth::detail

@@ -5,6 +5,7 @@
 #include "gauss.hpp"
 #include "gridded_cells_line.hpp"
 #include "gridded_map_lookup.hpp"
+#include "gridded_ring_values.hpp"
 
 #include <array>
 
@@ -92,6 +93,8 @@ bool InterleavedMonthMaps::compatible(const PairedMonthMap& olr, const PairedMon
          olr.spatial_interpolation() == SpatialInterpolation::kBilinear &&
          albedo.spatial_interpolation() == SpatialInterpolation::kBilinear;
 }
+
+bool InterleavedMonthMaps::faster_here() { return detail::interleaved_kernel_available(); }
 
 InterleavedMonthMaps::InterleavedMonthMaps(const PairedMonthMap& olr, const PairedMonthMap& albedo)
     : olr_(&olr), albedo_(&albedo), stride_(olr.nlon() + 1), cells_(static_cast<long>(olr.nlat()) * stride_) {

@@ -31,7 +31,8 @@
 /// only algebraically (bench/gridded_accuracy.cpp prints the table).
 ///
 /// Maps: each month pair (m, m + 1 mod 12) is stored interleaved as float pairs, so one look-up
-/// fetches both months; the shipped maps are 16-bit quantised (steps 2^-7 W/m², 2^-15), which
+/// fetches both months (and, for the rings, OLR and albedo on one grid interleaved too:
+/// InterleavedMonthMaps); the shipped maps are 16-bit quantised (steps 2^-7 W/m², 2^-15), which
 /// float represents exactly. Spatial (bilinear/nearest) and time (linear/nearest) interpolation
 /// follow EarthMap::value / month_blend exactly.
 
@@ -95,6 +96,9 @@ class InterleavedMonthMaps {
  public:
   /// True when the two maps can be interleaved: the same grid and month count, both bilinear.
   static bool compatible(const PairedMonthMap& olr, const PairedMonthMap& albedo);
+  /// True where the ring quadrature reads the store faster than the two maps apart: x86-64
+  /// CPUs with AVX2 and FMA (elsewhere the quadrature ignores it; measured, docs/model.md §7).
+  static bool faster_here();
   /// Throws std::invalid_argument when !compatible(olr, albedo).
   InterleavedMonthMaps(const PairedMonthMap& olr, const PairedMonthMap& albedo);
 
@@ -195,7 +199,8 @@ struct GriddedExitance {
   const PairedMonthMap* albedo = nullptr;  ///< albedo coefficient [1]; null: no albedo part
   MonthBlend albedo_blend;
   /// Optional: olr and albedo interleaved (built from these two), the ring quadrature's faster
-  /// look-up; the same values either way. Null, or another pair: the two maps are read apart.
+  /// look-up where InterleavedMonthMaps::faster_here(); the same values either way. Null, another
+  /// pair, or another CPU: the two maps are read apart.
   const InterleavedMonthMaps* interleaved = nullptr;
   double solar_flux_wpm2 = kSolarFlux1Au_wpm2;                       ///< E_sun multiplying the albedo
   Eigen::Vector3d sun_hat_gcrf = Eigen::Vector3d::UnitX();           ///< unit Earth → Sun direction
