@@ -109,6 +109,7 @@ int main(int argc, char** argv) {
   }
   const earth::PairedMonthMap polr(olr, earth::SpatialInterpolation::kBilinear);
   const earth::PairedMonthMap palb(alb, earth::SpatialInterpolation::kBilinear);
+  const earth::InterleavedMonthMaps both(polr, palb);  // what prp.gridded's rings read
   const radiation::SailResponse resp = radiation::sail_response(radiation::optical_preset("acs3"));
   const double a_c = 4.5e-5;
 
@@ -123,6 +124,7 @@ int main(int argc, char** argv) {
     ex.olr_blend = blend;
     ex.albedo = &palb;
     ex.albedo_blend = blend;
+    if (earth::InterleavedMonthMaps::faster_here()) ex.interleaved = &both;
     ex.sun_hat_gcrf = g.sun_hat;
     return earth::gridded_prp(g.r_m, g.n_hat, resp, a_c, ex, q);
   };
