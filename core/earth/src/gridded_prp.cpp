@@ -203,7 +203,7 @@ SAILFORCE_SIMD_CLONES void accumulate_response(const FacePair& faces, double u0,
 }
 
 // The rings' own set-up, for up to kRingBatch rings at a time in one vector pass (scalar, each
-// ring's chain of sincos, square root, divisions and arccosines waited on its latencies): the ring
+// ring's chain of sincos, square root, divisions and arccosines waits on their latencies): the ring
 // position η and weight, the sphere crossing (sin β, cos β), the sail plane's cut ±ψ0 and the
 // terminator's half-width ψ_t with their cos and sin.
 constexpr int kRingBatch = 16;
@@ -214,18 +214,22 @@ struct RingBatch {
   alignas(64) double sb[kRingBatch], cb[kRingBatch], d_omega[kRingBatch];             // sin β, cos β, dΩ/dψ
   alignas(64) double cos_psi0[kRingBatch], sin_psi0[kRingBatch], psi0[kRingBatch];    // sail-plane cut
   alignas(64) double ct[kRingBatch], st[kRingBatch], psi_t[kRingBatch];               // terminator cut
-  alignas(64) int seen[kRingBatch];        // the ring's line of sight meets the sphere
-  alignas(64) int plane_cut[kRingBatch];   // the sail plane cuts the ring
-  alignas(64) int terminator[kRingBatch];  // kLit, kTerminatorCut or kDark
+  // Flags as 0/1 doubles (a loop of doubles only is what the compiler vectorises).
+  alignas(64) double seen[kRingBatch];       // the ring's line of sight meets the sphere
+  alignas(64) double plane_cut[kRingBatch];  // the sail plane cuts the ring
+  alignas(64) double dark[kRingBatch];       // the albedo is on and the whole ring is dark
+  alignas(64) double term_cut[kRingBatch];   // the albedo is on and the terminator cuts the ring
 };
-enum : int { kLit = 0, kTerminatorCut = 1, kDark = 2 };
 
 struct RingConstants {
   double H, r, R, ndr, s, sin_psi_sun, uz;
-  bool plane_cuts, albedo_on;
+  double plane_cuts, albedo_on;  // 0 or 1
 };
 
+// (Written for GCC's vectoriser: the constants read before the loop, selects between plain
+// values; a conditional read of k, or std::min/max of a select, keeps the loop scalar.)
 SAILFORCE_SIMD_CLONES void ring_setup(const RingConstants& k, int m, RingBatch& b) {
+  const double albedo_on = k.albedo_on, plane_cuts = k.plane_cuts;
 #pragma omp simd
   for (int j = 0; j < m; ++j) {
     // η = e0 + len (3t² − 2t³): smooth through the (η − η_cut)^{3/2} terms at the cuts and
@@ -238,8 +242,8 @@ SAILFORCE_SIMD_CLONES void ring_setup(const RingConstants& k, int m, RingBatch& 
     // Line of sight from the sail hits the sphere at distance l; element P = (l sin η cos ψ,
     // l sin η sin ψ, r − l cos η), so sin β = l sin η/R, cos β = (r − l cos η)/R.
     const double disc = (k.H - se) * (k.H + se);
-    const bool seen = disc > 0.0 && se > 0.0;
-    const double l = k.r * (ce - std::sqrt(seen ? disc : 0.0));
+    const double seen = disc > 0.0 ? (se > 0.0 ? 1.0 : 0.0) : 0.0;
+    const double l = k.r * (ce - std::sqrt(std::max(disc, 0.0)));
     const double sb = l * se / k.R, cb = (k.r - l * ce) / k.R;
     b.se[j] = se;
     b.ce[j] = ce;
@@ -247,19 +251,25 @@ SAILFORCE_SIMD_CLONES void ring_setup(const RingConstants& k, int m, RingBatch& 
     b.cb[j] = cb;
     b.d_omega[j] = w_eta * se;  // dΩ = sin η dη dψ
     b.seen[j] = seen;
-    // Sail plane: l̂·n̂ = u0 + u1 cos ψ = 0 at cos ψ0 = u0/(−u1), u0 = cos η n̂·r̂, −u1 = sin η sin α⊕.
-    const bool plane_on = k.plane_cuts && seen && k.s > 0.0;
-    const double cos_psi0 = plane_on ? (ce * k.ndr) / (se * k.s) : 2.0;
-    const bool plane_cut = std::abs(cos_psi0) < 1.0;
+    // Sail plane: l̂·n̂ = u0 + u1 cos ψ = 0 at cos ψ0 = u0/(−u1), u0 = cos η n̂·r̂, −u1 = sin η sin α⊕
+    // (k.plane_cuts is 0 where k.s is 0; a lane that is off may divide by zero: its value is
+    // replaced).
+    const double ratio = (ce * k.ndr) / (se * k.s);
+    const double cos_psi0 = plane_cuts * seen > 0.0 ? ratio : 2.0;
+    const double plane_cut = std::abs(cos_psi0) < 1.0 ? 1.0 : 0.0;
     b.plane_cut[j] = plane_cut;
     b.cos_psi0[j] = cos_psi0;
     b.psi0[j] = fast_acos(cos_psi0);
-    b.sin_psi0[j] = std::sqrt(plane_cut ? (1.0 - cos_psi0) * (1.0 + cos_psi0) : 0.0);
+    b.sin_psi0[j] = std::sqrt(std::max(0.0, (1.0 - cos_psi0) * (1.0 + cos_psi0)));
     // Terminator: cos ζ = zc + amp cos(ψ − ψ_sun) with zc = cos β (û·r̂), amp = sin β sin ψ_sun.
     const double amp = sb * k.sin_psi_sun, zc = cb * k.uz;
-    const int term = !k.albedo_on ? kLit : (zc <= -amp ? kDark : (zc < amp ? kTerminatorCut : kLit));
-    const double ct = std::clamp(term == kTerminatorCut ? -zc / amp : 0.0, -1.0, 1.0);
-    b.terminator[j] = term;
+    const double dark = zc <= -amp ? albedo_on : 0.0;
+    const double cut = zc > -amp ? (zc < amp ? albedo_on : 0.0) : 0.0;
+    const double q = -zc / amp;
+    const double q0 = cut > 0.0 ? q : 0.0;
+    const double ct = q0 < -1.0 ? -1.0 : (q0 > 1.0 ? 1.0 : q0);
+    b.dark[j] = dark;
+    b.term_cut[j] = cut;
     b.ct[j] = ct;
     b.st[j] = std::sqrt((1.0 - ct) * (1.0 + ct));
     b.psi_t[j] = fast_acos(ct);
@@ -363,7 +373,8 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
   const GriddedResolution& res = quadrature.resolution();
   double acc_normal = 0.0, acc_x = 0.0, acc_y = 0.0, acc_z = 0.0, irr_alb = 0.0, irr_ir = 0.0;
 
-  const RingConstants ring_k{H, r, R, ndr, s, sin_psi_sun, uz, plane_cuts && s > 0.0, albedo_on};
+  const RingConstants ring_k{
+      H, r, R, ndr, s, sin_psi_sun, uz, plane_cuts && s > 0.0 ? 1.0 : 0.0, albedo_on ? 1.0 : 0.0};
   const double cos_psi_sun = sin_psi_sun > 0.0 ? ux / sin_psi_sun : 1.0;
   const double sin_psi_sun_dir = sin_psi_sun > 0.0 ? uy / sin_psi_sun : 0.0;
   alignas(64) double trapezoid_w[kBatch];
@@ -372,7 +383,7 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
 
   // One ring j of the set-up batch: its cuts in ψ, then its nodes in batches through the passes.
   const auto ring = [&](int j) {
-    if (!rings.seen[j]) return;
+    if (rings.seen[j] == 0.0) return;
     const double se = rings.se[j], ce = rings.ce[j], sb = rings.sb[j], cb = rings.cb[j];
     const double d_omega = rings.d_omega[j];
     const double lz = ce, rho = se;             // l̂ = (−ρ cos ψ, −ρ sin ψ, lz)
@@ -384,13 +395,13 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
     // algebraically: the arcs' mid-points follow without trigonometry).
     std::array<PsiCut, 5> psi_cut;
     int n_psi_cut = 0;
-    if (rings.plane_cut[j]) {
+    if (rings.plane_cut[j] != 0.0) {
       const double psi0 = rings.psi0[j], cos_psi0 = rings.cos_psi0[j], sin_psi0 = rings.sin_psi0[j];
       psi_cut[n_psi_cut++] = {psi0, cos_psi0, sin_psi0};
       psi_cut[n_psi_cut++] = {kTwoPi - psi0, cos_psi0, -sin_psi0};
     }
-    const bool ring_albedo = albedo_on && rings.terminator[j] != kDark;
-    if (rings.terminator[j] == kTerminatorCut) {
+    const bool ring_albedo = albedo_on && rings.dark[j] == 0.0;
+    if (rings.term_cut[j] != 0.0) {
       const double ct = rings.ct[j], st = rings.st[j], psi_t = rings.psi_t[j];
       const double cs = cos_psi_sun, ss = sin_psi_sun_dir;
       for (double sgn : {-1.0, 1.0}) {
