@@ -5,6 +5,9 @@
 # times, are what to compare between runs on these shared, noisy machines.
 #   scripts/bench.sh                 all benchmarks, 7 repetitions
 #   REPS=15 scripts/bench.sh Gridded only benchmarks whose name matches the regex "Gridded"
+#   BENCH_SCALAR=1 scripts/bench.sh  also the scalar path: bench_gridded built again without the
+#                                    x86-64-v3 clones and the AVX2 kernel (-DSAILFORCE_NO_SIMD_CLONES,
+#                                    what a CPU without AVX2 runs), in build-bench-scalar/
 # Then the default job against the two-body baseline (below) and the peak memory of a
 # gridded-model propagation (GNU time, max resident set size).
 set -euo pipefail
@@ -16,6 +19,12 @@ BUILD_DIR="${BENCH_BUILD_DIR:-build-bench}"
 source scripts/lib/apt.sh
 ensure_packages bench python3 time
 BUILD_DIR="$BUILD_DIR" CMAKE_ARGS="-DSAILFORCE_BUILD_BENCHMARKS=ON -DSAILFORCE_BUILD_TESTS=OFF" bash scripts/setup.sh
+SCALAR_DIR="${BUILD_DIR}-scalar"
+if [[ "${BENCH_SCALAR:-0}" == 1 ]]; then
+  cmake -S . -B "$SCALAR_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSAILFORCE_BUILD_BENCHMARKS=ON \
+    -DSAILFORCE_BUILD_TESTS=OFF -DCMAKE_CXX_FLAGS=-DSAILFORCE_NO_SIMD_CLONES >/dev/null
+  cmake --build "$SCALAR_DIR" --target bench_gridded >/dev/null
+fi
 
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
@@ -26,6 +35,10 @@ for b in "$BUILD_DIR"/bin/bench_*; do
   "$b" --benchmark_filter="$FILTER" --benchmark_repetitions="$REPS" --benchmark_format=json \
     >"$out/$(basename "$b").json" 2>/dev/null
 done
+if [[ "${BENCH_SCALAR:-0}" == 1 ]]; then
+  "$SCALAR_DIR/bin/bench_gridded" --benchmark_filter="$FILTER" --benchmark_repetitions="$REPS" \
+    --benchmark_format=json >"$out/bench_gridded_scalar.json" 2>/dev/null
+fi
 "$BUILD_DIR/bin/bench_radiation" --benchmark_filter='^BM_Srp$' --benchmark_repetitions="$REPS" \
   --benchmark_format=json >"$out/base1.json" 2>/dev/null
 
