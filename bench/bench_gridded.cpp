@@ -7,7 +7,8 @@
 //
 //   bench_gridded --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // (the ratios use the median when repetitions are on). Maps are read from the source tree's
-// share/, or from $SAILFORCE_DATA_DIR.
+// share/, or from $SAILFORCE_DATA_DIR. The rings read them from the interleaved store as
+// prp.gridded does on this CPU; GRIDDED_APART=1 reads the two maps apart instead.
 
 #include <sailforce/constants.hpp>
 #include <sailforce/earth/gridded_prp.hpp>

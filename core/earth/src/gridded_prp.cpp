@@ -39,7 +39,8 @@ struct RingSums {
 
 // The ring's nodes are processed in batches of kBatch, in passes that each run as one SIMD loop:
 // element position → latitude and longitude; bilinear cells (indices, weights) of each map; the
-// month-blended map values (a gather); w·M with the lit albedo factor; the two-sided face response
+// month-blended map values (scalar loads, or both maps at once from the interleaved store with
+// AVX2: gridded_ring_values.hpp); w·M with the lit albedo factor; the two-sided face response
 // summed with the weights. Nearest-cell maps take a scalar look-up instead of the middle two. On x86-64 GCC builds the
 // vector passes are also compiled for x86-64-v3 (AVX2 + FMA) and the loader picks that clone on CPUs that have it
 // (ifunc); other builds use the baseline ISA.
@@ -375,8 +376,8 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
 
   const RingConstants ring_k{
       H, r, R, ndr, s, sin_psi_sun, uz, plane_cuts && s > 0.0 ? 1.0 : 0.0, albedo_on ? 1.0 : 0.0};
-  const double cos_psi_sun = sin_psi_sun > 0.0 ? ux / sin_psi_sun : 1.0;
-  const double sin_psi_sun_dir = sin_psi_sun > 0.0 ? uy / sin_psi_sun : 0.0;
+  // cos, sin of the Sun's azimuth ψ_sun (only read where the terminator cuts a ring: sin Ψ > 0).
+  const double cs_sun = sin_psi_sun > 0.0 ? ux / sin_psi_sun : 1.0, ss_sun = sin_psi_sun > 0.0 ? uy / sin_psi_sun : 0.0;
   alignas(64) double trapezoid_w[kBatch];
   std::fill_n(trapezoid_w, kBatch, kTwoPi / res.n_psi);
   RingBatch rings;
@@ -403,11 +404,10 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
     const bool ring_albedo = albedo_on && rings.dark[j] == 0.0;
     if (rings.term_cut[j] != 0.0) {
       const double ct = rings.ct[j], st = rings.st[j], psi_t = rings.psi_t[j];
-      const double cs = cos_psi_sun, ss = sin_psi_sun_dir;
       for (double sgn : {-1.0, 1.0}) {
         double a = psi_sun_rad + sgn * psi_t;
         a -= kTwoPi * std::floor(a / kTwoPi);
-        psi_cut[n_psi_cut++] = {a, cs * ct - sgn * ss * st, ss * ct + sgn * cs * st};
+        psi_cut[n_psi_cut++] = {a, cs_sun * ct - sgn * ss_sun * st, ss_sun * ct + sgn * cs_sun * st};
       }
     }
 

@@ -1,7 +1,7 @@
 #pragma once
-// Internal: the ring quadrature's node batches and its look-up of the interleaved OLR + albedo
-// store (InterleavedMonthMaps), portable and AVX2 (tests/prp_gridded/test_gridded_interleaved.cpp
-// checks both against MapLookup).
+// Internal: the ring quadrature's node batches and its AVX2 look-up of the interleaved OLR +
+// albedo store (InterleavedMonthMaps; tests/prp_gridded/test_gridded_interleaved.cpp checks it
+// against MapLookup).
 
 #include "gridded_fastmath.hpp"
 

@@ -87,11 +87,8 @@ double PairedMonthMap::value(double lat_deg, double lon_deg, const MonthBlend& b
 }
 
 bool InterleavedMonthMaps::compatible(const PairedMonthMap& olr, const PairedMonthMap& albedo) {
-  return olr.nlat() == albedo.nlat() && olr.nlon() == albedo.nlon() && olr.nmonths() == albedo.nmonths() &&
-         olr.lat0_deg() == albedo.lat0_deg() && olr.lon0_deg() == albedo.lon0_deg() &&
-         olr.inv_dlat_deg() == albedo.inv_dlat_deg() && olr.inv_dlon_deg() == albedo.inv_dlon_deg() &&
-         olr.spatial_interpolation() == SpatialInterpolation::kBilinear &&
-         albedo.spatial_interpolation() == SpatialInterpolation::kBilinear;
+  const detail::MapLookup o(olr, {}), a(albedo, {});
+  return olr.nmonths() == albedo.nmonths() && o.same_grid(a) && o.bilinear && a.bilinear;
 }
 
 bool InterleavedMonthMaps::faster_here() { return detail::interleaved_kernel_available(); }
