@@ -26,38 +26,46 @@ using detail::kHalfPi;
 using detail::MapLookup;
 using detail::sort_small;
 
-// Per-ring sums of the integrand with the ψ weights (the ring's dΩ/dψ factor applied later).
-struct RingSums {
+// Sums of the integrand over the nodes, each node's weight w = ψ weight × its ring's dΩ/dψ.
+struct NodeSums {
   double normal = 0.0;    // Σ w M f_n          (along n̂)
-  double photon_c = 0.0;  // Σ w M f_l cos ψ    (l̂ part, x̂)
-  double photon_s = 0.0;  // Σ w M f_l sin ψ    (l̂ part, ŷ)
-  double photon = 0.0;    // Σ w M f_l          (l̂ part, ẑ)
-  double albedo = 0.0;    // Σ w M_alb
-  double infrared = 0.0;  // Σ w M_IR
-  int nodes = 0;
+  double photon_x = 0.0;  // Σ w M f_l l̂·x̂    (cap frame)
+  double photon_y = 0.0;  // Σ w M f_l l̂·ŷ
+  double photon_z = 0.0;  // Σ w M f_l l̂·ẑ
+  double albedo = 0.0;    // Σ w M_alb l̂·ẑ
+  double infrared = 0.0;  // Σ w M_IR l̂·ẑ
 };
 
-// The ring's nodes are processed in batches of kBatch, in passes that each run as one SIMD loop:
-// element position → latitude and longitude; bilinear cells (indices, weights) of each map; the
-// month-blended map values (scalar loads, or both maps at once from the interleaved store with
-// AVX2: gridded_ring_values.hpp); w·M with the lit albedo factor; the two-sided face response
-// summed with the weights. Nearest-cell maps take a scalar look-up instead of the middle two. On x86-64 GCC builds the
-// vector passes are also compiled for x86-64-v3 (AVX2 + FMA) and the loader picks that clone on CPUs that have it
-// (ifunc); other builds use the baseline ISA.
+// The nodes of all rings are gathered in batches of kBatch (a ring's nodes may span two), each
+// node carrying its position and line of sight, so a batch mixes rings and every pass runs over
+// full batches: element position → latitude and longitude; bilinear cells (indices, weights) of
+// each map; the month-blended map values (scalar loads, or both maps at once from the
+// interleaved store with AVX2: gridded_ring_values.hpp); w·M with the lit albedo factor; the
+// two-sided face response summed with the weights. Nearest-cell maps take a scalar look-up
+// instead of the middle two. On x86-64 GCC builds the vector passes are also compiled for
+// x86-64-v3 (AVX2 + FMA) and the loader picks that clone on CPUs that have it (ifunc); other
+// builds use the baseline ISA.
 struct NodeBatch {
-  alignas(64) double cp[kBatch];     // cos ψ
-  alignas(64) double sp[kBatch];     // sin ψ
-  alignas(64) double w[kBatch];      // ψ weight
+  alignas(64) double px[kBatch];     // element P̂ (ITRF)
+  alignas(64) double py[kBatch];
+  alignas(64) double pz[kBatch];
+  alignas(64) double lx[kBatch];     // line of sight l̂ (cap frame: x̂ along n̂'s in-plane part, ẑ = r̂)
+  alignas(64) double ly[kBatch];
+  alignas(64) double lz[kBatch];
+  alignas(64) double w[kBatch];      // ψ weight × dΩ/dψ of the node's ring
   alignas(64) double lat[kBatch];    // [deg]
   alignas(64) double lon[kBatch];    // [deg]
   alignas(64) double wm[kBatch];     // w·M [W/m²]
   alignas(64) double m_ir[kBatch];   // OLR [W/m²]
   alignas(64) double m_alb[kBatch];  // albedo coefficient, then E_sun max(0, cos ζ) a [W/m²]
+  int n = 0;
 };
 
-// Element P = cp·xs + sp·ys + zc (unit vector, ITRF) of one ring.
+// One ring's element P̂ = cos ψ xs + sin ψ ys + zc (ITRF: xs, ys the cap axes × sin β, zc the
+// axis × cos β) and line of sight l̂ = (−ρ cos ψ, −ρ sin ψ, lz); d_omega its dΩ/dψ factor.
 struct RingGeometry {
   double xs[3], ys[3], zc[3];
+  double rho, lz, d_omega;
 };
 
 // A cut of a ring in ψ with its cos and sin.
@@ -70,17 +78,67 @@ struct FacePair {
   radiation::FaceResponse front, back;
 };
 
+// Nodes at (cos ψ, sin ψ) with ψ weights wt into the batch at b.n (n ≤ kBatch − b.n).
+SAILFORCE_SIMD_CLONES void ring_nodes(const RingGeometry& g, int n, const double* __restrict cp,
+                                      const double* __restrict sp, const double* __restrict wt, NodeBatch& b) {
+  const int at = b.n;
+  double* __restrict px = b.px + at;
+  double* __restrict py = b.py + at;
+  double* __restrict pz = b.pz + at;
+  double* __restrict lx = b.lx + at;
+  double* __restrict ly = b.ly + at;
+  double* __restrict lz = b.lz + at;
+  double* __restrict w = b.w + at;
+  const double rho = g.rho, lz0 = g.lz, dw = g.d_omega;
+#pragma omp simd
+  for (int i = 0; i < n; ++i) {
+    px[i] = cp[i] * g.xs[0] + sp[i] * g.ys[0] + g.zc[0];
+    py[i] = cp[i] * g.xs[1] + sp[i] * g.ys[1] + g.zc[1];
+    pz[i] = cp[i] * g.xs[2] + sp[i] * g.ys[2] + g.zc[2];
+    lx[i] = -rho * cp[i];
+    ly[i] = -rho * sp[i];
+    lz[i] = lz0;
+    w[i] = dw * wt[i];
+  }
+  b.n = at + n;
+}
+
+// Nodes of one cut arc: ψ = ψ_mid + arc (t − 1/2), by the angle sum from the mid-point's cos/sin.
+SAILFORCE_SIMD_CLONES void arc_nodes(const RingGeometry& g, double cm, double sm, double arc,
+                                     const double* __restrict t, const double* __restrict wt, int n, NodeBatch& b) {
+  const int at = b.n;
+  double* __restrict px = b.px + at;
+  double* __restrict py = b.py + at;
+  double* __restrict pz = b.pz + at;
+  double* __restrict lx = b.lx + at;
+  double* __restrict ly = b.ly + at;
+  double* __restrict lz = b.lz + at;
+  double* __restrict w = b.w + at;
+  const double rho = g.rho, lz0 = g.lz, dw = g.d_omega * arc;
+#pragma omp simd
+  for (int j = 0; j < n; ++j) {
+    double sd, cd;
+    fast_sincos(arc * (t[j] - 0.5), sd, cd);
+    const double cp = cm * cd - sm * sd, sp = sm * cd + cm * sd;
+    px[j] = cp * g.xs[0] + sp * g.ys[0] + g.zc[0];
+    py[j] = cp * g.xs[1] + sp * g.ys[1] + g.zc[1];
+    pz[j] = cp * g.xs[2] + sp * g.ys[2] + g.zc[2];
+    lx[j] = -rho * cp;
+    ly[j] = -rho * sp;
+    lz[j] = lz0;
+    w[j] = dw * wt[j];
+  }
+  b.n = at + n;
+}
+
 // Pass A.
-SAILFORCE_SIMD_CLONES void element_lat_lon_deg(const RingGeometry& g, int n, const double* __restrict cp,
-                                               const double* __restrict sp, double* __restrict lat_deg,
+SAILFORCE_SIMD_CLONES void element_lat_lon_deg(int n, const double* __restrict px, const double* __restrict py,
+                                               const double* __restrict pz, double* __restrict lat_deg,
                                                double* __restrict lon_deg) {
 #pragma omp simd
   for (int i = 0; i < n; ++i) {
-    const double px = cp[i] * g.xs[0] + sp[i] * g.ys[0] + g.zc[0];
-    const double py = cp[i] * g.xs[1] + sp[i] * g.ys[1] + g.zc[1];
-    const double pz = cp[i] * g.xs[2] + sp[i] * g.ys[2] + g.zc[2];
-    lat_deg[i] = kRadToDeg * fast_atan2(pz, std::sqrt(px * px + py * py));
-    lon_deg[i] = kRadToDeg * fast_atan2(py, px);
+    lat_deg[i] = kRadToDeg * fast_atan2(pz[i], std::sqrt(px[i] * px[i] + py[i] * py[i]));
+    lon_deg[i] = kRadToDeg * fast_atan2(py[i], px[i]);
   }
 }
 
@@ -141,66 +199,53 @@ SAILFORCE_SIMD_CLONES void bilinear_values2(const MapLookup& m1, const MapLookup
   }
 }
 
-// w·M per node, and the irradiance sums; the albedo part only where the element is lit
-// (m_ir and m_alb hold zeros for a source that is off).
-SAILFORCE_SIMD_CLONES void weigh_exitance(int n, double e_sun, double za, double zb, double zc,
-                                          const double* __restrict cp, const double* __restrict sp,
-                                          const double* __restrict w, NodeBatch& b, RingSums& sum) {
+// w·M per node, and the irradiance sums; the albedo part only where the element is lit, cos ζ =
+// P̂·û (m_ir and m_alb hold zeros for a source that is off).
+SAILFORCE_SIMD_CLONES void weigh_exitance(double e_sun, double ux, double uy, double uz, NodeBatch& b,
+                                          NodeSums& sum) {
+  const int n = b.n;
   double s_ir = 0.0, s_alb = 0.0;
 #pragma omp simd reduction(+ : s_ir, s_alb)
   for (int i = 0; i < n; ++i) {
-    const double cz = std::max(0.0, za * cp[i] + zb * sp[i] + zc);
+    const double cz = std::max(0.0, b.px[i] * ux + b.py[i] * uy + b.pz[i] * uz);
     const double m_ir = b.m_ir[i];
     const double m_alb = e_sun * cz * b.m_alb[i];
-    s_ir += w[i] * m_ir;
-    s_alb += w[i] * m_alb;
-    b.wm[i] = w[i] * (m_ir + m_alb);
+    const double wl = b.w[i] * b.lz[i];
+    s_ir += wl * m_ir;
+    s_alb += wl * m_alb;
+    b.wm[i] = b.w[i] * (m_ir + m_alb);
   }
   sum.infrared += s_ir;
   sum.albedo += s_alb;
 }
 
-// Nodes of one cut arc: ψ = ψ_mid + arc (t − 1/2), by the angle sum from the mid-point's cos/sin.
-SAILFORCE_SIMD_CLONES void arc_nodes(double cm, double sm, double arc, const double* __restrict t,
-                                     const double* __restrict wt, int n, double* __restrict cp, double* __restrict sp,
-                                     double* __restrict w) {
-#pragma omp simd
-  for (int j = 0; j < n; ++j) {
-    double sd, cd;
-    fast_sincos(arc * (t[j] - 0.5), sd, cd);
-    cp[j] = cm * cd - sm * sd;
-    sp[j] = sm * cd + cm * sd;
-    w[j] = arc * wt[j];
-  }
-}
-
-// Pass C: Σ wm f_n, Σ wm f_l (cos ψ, sin ψ, 1) with l̂·n̂ = u0 + u1 cos ψ.
-SAILFORCE_SIMD_CLONES void accumulate_response(const FacePair& faces, double u0, double u1, int n,
-                                               const double* __restrict cp, const double* __restrict sp,
-                                               const double* __restrict wm, RingSums& sum) {
+// Pass C: Σ wm f_n, Σ wm f_l l̂ with l̂·n̂ = lz (n̂·r̂) + lx sin α⊕ (n̂ = (sin α⊕, 0, n̂·r̂)).
+SAILFORCE_SIMD_CLONES void accumulate_response(const FacePair& faces, double ndr, double s, const NodeBatch& b,
+                                               NodeSums& sum) {
   const radiation::FaceResponse& f = faces.front;
-  const radiation::FaceResponse& b = faces.back;
-  double s_normal = 0.0, s_c = 0.0, s_s = 0.0, s_l = 0.0;
-#pragma omp simd reduction(+ : s_normal, s_c, s_s, s_l)
+  const radiation::FaceResponse& k = faces.back;
+  const int n = b.n;
+  double s_normal = 0.0, s_x = 0.0, s_y = 0.0, s_z = 0.0;
+#pragma omp simd reduction(+ : s_normal, s_x, s_y, s_z)
   for (int i = 0; i < n; ++i) {
-    const double u = u0 + u1 * cp[i];
+    const double u = b.lz[i] * ndr + b.lx[i] * s;
     const bool lit_front = u > 0.0;
-    const double quad = lit_front ? f.specular_normal - f.transversal : b.specular_normal - b.transversal;
-    const double diff = lit_front ? f.diffuse_normal : b.diffuse_normal;
-    const double emis = lit_front ? f.emission : b.emission;
-    const double trans = lit_front ? f.transversal : b.transversal;
+    const double quad = lit_front ? f.specular_normal - f.transversal : k.specular_normal - k.transversal;
+    const double diff = lit_front ? f.diffuse_normal : k.diffuse_normal;
+    const double emis = lit_front ? f.emission : k.emission;
+    const double trans = lit_front ? f.transversal : k.transversal;
     const double au = std::abs(u);
     const double fn = quad * u * au + diff * u + emis * au;
-    const double fl = trans * au * wm[i];
-    s_normal += wm[i] * fn;
-    s_c += fl * cp[i];
-    s_s += fl * sp[i];
-    s_l += fl;
+    const double fl = trans * au * b.wm[i];
+    s_normal += b.wm[i] * fn;
+    s_x += fl * b.lx[i];
+    s_y += fl * b.ly[i];
+    s_z += fl * b.lz[i];
   }
   sum.normal += s_normal;
-  sum.photon_c += s_c;
-  sum.photon_s += s_s;
-  sum.photon += s_l;
+  sum.photon_x += s_x;
+  sum.photon_y += s_y;
+  sum.photon_z += s_z;
 }
 
 // The rings' own set-up, for up to kRingBatch rings at a time in one vector pass (scalar, each
@@ -372,7 +417,6 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
   out.beta_segments = n_cut;
 
   const GriddedResolution& res = quadrature.resolution();
-  double acc_normal = 0.0, acc_x = 0.0, acc_y = 0.0, acc_z = 0.0, irr_alb = 0.0, irr_ir = 0.0;
 
   const RingConstants ring_k{
       H, r, R, ndr, s, sin_psi_sun, uz, plane_cuts && s > 0.0 ? 1.0 : 0.0, albedo_on ? 1.0 : 0.0};
@@ -382,15 +426,58 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
   std::fill_n(trapezoid_w, kBatch, kTwoPi / res.n_psi);
   RingBatch rings;
 
-  // One ring j of the set-up batch: its cuts in ψ, then its nodes in batches through the passes.
+  // The passes over the gathered nodes (file comment at NodeBatch).
+  NodeSums sums;
+  const Eigen::Vector3d sun_itrf = rot * sun;
+  const auto flush = [&]() {
+    const int n = batch.n;
+    if (n == 0) return;
+    element_lat_lon_deg(n, batch.px, batch.py, batch.pz, batch.lat, batch.lon);
+    if (!infrared_on) std::fill_n(batch.m_ir, n, 0.0);
+    if (interleaved) {  // both maps in one read (albedo off: its values weighed with E_sun = 0)
+      bilinear_cells(olr, quad_stride, n, batch.lat, batch.lon, cells_ir);
+      bilinear_values_interleaved(quad, quad_drow, olr.w1, w_alb, cells_ir, n, batch.m_ir, batch.m_alb);
+    } else if (cells_vectorised) {
+      if (infrared_on && albedo_on && shared_cells) {
+        bilinear_cells(olr, olr.nlon, n, batch.lat, batch.lon, cells_ir);
+        bilinear_values2(olr, albedo, cells_ir, n, batch.m_ir, batch.m_alb);
+      } else {
+        if (infrared_on) {
+          bilinear_cells(olr, olr.nlon, n, batch.lat, batch.lon, cells_ir);
+          bilinear_values(olr, cells_ir, n, batch.m_ir);
+        }
+        if (albedo_on) {
+          if (!shared_cells) bilinear_cells(albedo, albedo.nlon, n, batch.lat, batch.lon, cells_alb);
+          bilinear_values(albedo, shared_cells ? cells_ir : cells_alb, n, batch.m_alb);
+        }
+      }
+    } else {  // nearest-cell maps: the scalar look-up
+      for (int i = 0; i < n; ++i) {
+        if (infrared_on) batch.m_ir[i] = olr(batch.lat[i], batch.lon[i]);
+        if (albedo_on) batch.m_alb[i] = albedo(batch.lat[i], batch.lon[i]);
+      }
+    }
+    if (!albedo_on && !interleaved) std::fill_n(batch.m_alb, n, 0.0);
+    weigh_exitance(albedo_on ? e_sun : 0.0, sun_itrf.x(), sun_itrf.y(), sun_itrf.z(), batch, sums);
+    accumulate_response(faces, ndr, s, batch, sums);
+    out.elements += n;
+    batch.n = 0;
+  };
+  // Room for at least one more node in the batch.
+  const auto room = [&]() {
+    if (batch.n == kBatch) flush();
+    return kBatch - batch.n;
+  };
+
+  // One ring j of the set-up batch: its cuts in ψ, then its nodes into the batch. A dark ring's
+  // albedo needs no test: its elements all have cos ζ ≤ 0.
   const auto ring = [&](int j) {
     if (rings.seen[j] == 0.0) return;
+    if (!infrared_on && rings.dark[j] != 0.0) return;  // nothing radiates on this ring
     const double se = rings.se[j], ce = rings.ce[j], sb = rings.sb[j], cb = rings.cb[j];
-    const double d_omega = rings.d_omega[j];
-    const double lz = ce, rho = se;             // l̂ = (−ρ cos ψ, −ρ sin ψ, lz)
-    const double u0 = lz * ndr, u1 = -rho * s;  // l̂·n̂ = u0 + u1 cos ψ
     const Eigen::Vector3d Xs = sb * X, Ys = sb * Y, Zc = cb * Z;
-    const double za = sb * ux, zb = sb * uy, zc = cb * uz;  // cos ζ = za cos ψ + zb sin ψ + zc
+    const RingGeometry geom{{Xs.x(), Xs.y(), Xs.z()}, {Ys.x(), Ys.y(), Ys.z()}, {Zc.x(), Zc.y(), Zc.z()},
+                            se,           ce,           rings.d_omega[j]};
 
     // Cuts in ψ: sail plane at ±ψ0, terminator at ψ_sun ± ψ_t, each with its cos and sin (known
     // algebraically: the arcs' mid-points follow without trigonometry).
@@ -401,7 +488,6 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
       psi_cut[n_psi_cut++] = {psi0, cos_psi0, sin_psi0};
       psi_cut[n_psi_cut++] = {kTwoPi - psi0, cos_psi0, -sin_psi0};
     }
-    const bool ring_albedo = albedo_on && rings.dark[j] == 0.0;
     if (rings.term_cut[j] != 0.0) {
       const double ct = rings.ct[j], st = rings.st[j], psi_t = rings.psi_t[j];
       for (double sgn : {-1.0, 1.0}) {
@@ -413,93 +499,45 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
 
     // Node counts per arc are rounded (not ceil'ed): at edge-on the two arcs of a cut ring swap
     // lengths about π and keep equal counts, so the sum stays continuous there.
-    RingSums sum;
-    if (!infrared_on && !ring_albedo) return;  // nothing radiates on this ring
-    const RingGeometry geom{{Xs.x(), Xs.y(), Xs.z()}, {Ys.x(), Ys.y(), Ys.z()}, {Zc.x(), Zc.y(), Zc.z()}};
-    // The passes of one batch (file comment at NodeBatch).
-    const auto flush = [&](const double* cp, const double* sp, const double* w, int n) {
-      element_lat_lon_deg(geom, n, cp, sp, batch.lat, batch.lon);
-      if (!infrared_on) std::fill_n(batch.m_ir, n, 0.0);
-      if (interleaved) {  // both maps in one read (a dark ring's albedo weighed with E_sun = 0)
-        bilinear_cells(olr, quad_stride, n, batch.lat, batch.lon, cells_ir);
-        bilinear_values_interleaved(quad, quad_drow, olr.w1, w_alb, cells_ir, n, batch.m_ir, batch.m_alb);
-      } else if (cells_vectorised) {
-        if (infrared_on && ring_albedo && shared_cells) {
-          bilinear_cells(olr, olr.nlon, n, batch.lat, batch.lon, cells_ir);
-          bilinear_values2(olr, albedo, cells_ir, n, batch.m_ir, batch.m_alb);
-        } else {
-          if (infrared_on) {
-            bilinear_cells(olr, olr.nlon, n, batch.lat, batch.lon, cells_ir);
-            bilinear_values(olr, cells_ir, n, batch.m_ir);
-          }
-          if (ring_albedo) {
-            if (!shared_cells) bilinear_cells(albedo, albedo.nlon, n, batch.lat, batch.lon, cells_alb);
-            bilinear_values(albedo, shared_cells ? cells_ir : cells_alb, n, batch.m_alb);
-          }
-        }
-      } else {  // nearest-cell maps: the scalar look-up
-        for (int i = 0; i < n; ++i) {
-          if (infrared_on) batch.m_ir[i] = olr(batch.lat[i], batch.lon[i]);
-          if (ring_albedo) batch.m_alb[i] = albedo(batch.lat[i], batch.lon[i]);
-        }
-      }
-      if (!ring_albedo && !interleaved) std::fill_n(batch.m_alb, n, 0.0);
-      weigh_exitance(n, ring_albedo ? e_sun : 0.0, za, zb, zc, cp, sp, w, batch, sum);
-      accumulate_response(faces, u0, u1, n, cp, sp, batch.wm, sum);
-      sum.nodes += n;
-    };
-
     if (n_psi_cut == 0) {  // smooth periodic ring: trapezoid rule on the precomputed table
       const double* cs = quadrature.ring_cos().data();
       const double* sn = quadrature.ring_sin().data();
-      for (int j0 = 0; j0 < res.n_psi; j0 += kBatch)
-        flush(cs + j0, sn + j0, trapezoid_w, std::min(kBatch, res.n_psi - j0));
-    } else {
-      for (int i = 1; i < n_psi_cut; ++i)  // ascending ψ (at most 4 cuts)
-        for (int j = i; j > 0 && psi_cut[j - 1].psi > psi_cut[j].psi; --j) std::swap(psi_cut[j - 1], psi_cut[j]);
-      psi_cut[n_psi_cut] = {psi_cut[0].psi + kTwoPi, psi_cut[0].c, psi_cut[0].s};
-      int filled = 0;
-      for (int a = 0; a < n_psi_cut; ++a) {
-        const PsiCut &p0 = psi_cut[a], &p1 = psi_cut[a + 1];
-        const double arc = p1.psi - p0.psi;
-        if (!(arc > 0.0)) continue;
-        const int want_psi = std::max(kMinNodesPerPiece, static_cast<int>(std::lround(res.n_psi * arc / kTwoPi)));
-        const GriddedQuadrature::Rule& rule_p = quadrature.rule_at_least(want_psi);
-        // Mid-point ψ0 + arc/2 from the cuts' cos and sin: cos(arc/2) and sin(arc/2) ≥ 0, the
-        // larger by its half-angle root (well conditioned there) and the other from
-        // sin arc = 2 sin(arc/2) cos(arc/2).
-        const double cos_arc = p1.c * p0.c + p1.s * p0.s, sin_arc = p1.s * p0.c - p1.c * p0.s;
-        double ch, sh;
-        if (cos_arc >= 0.0) {  // arc/2 within π/4 of 0 or π: |cos(arc/2)| ≥ √½
-          ch = (arc < kPi ? 1.0 : -1.0) * std::sqrt(0.5 * (1.0 + cos_arc));
-          sh = 0.5 * sin_arc / ch;
-        } else {  // arc/2 within π/4 of π/2: sin(arc/2) ≥ √½
-          sh = std::sqrt(0.5 * (1.0 - cos_arc));
-          ch = 0.5 * sin_arc / sh;
-        }
-        const double cm = p0.c * ch - p0.s * sh, sm = p0.s * ch + p0.c * sh;
-        const int n_arc = static_cast<int>(rule_p.t.size());
-        for (int j0 = 0; j0 < n_arc;) {
-          if (filled == kBatch) {
-            flush(batch.cp, batch.sp, batch.w, filled);
-            filled = 0;
-          }
-          const int take = std::min(kBatch - filled, n_arc - j0);
-          arc_nodes(cm, sm, arc, rule_p.t.data() + j0, rule_p.w.data() + j0, take, batch.cp + filled, batch.sp + filled,
-                    batch.w + filled);
-          filled += take;
-          j0 += take;
-        }
+      for (int j0 = 0; j0 < res.n_psi;) {
+        const int take = std::min(room(), res.n_psi - j0);
+        ring_nodes(geom, take, cs + j0, sn + j0, trapezoid_w, batch);
+        j0 += take;
       }
-      if (filled > 0) flush(batch.cp, batch.sp, batch.w, filled);
+      return;
     }
-    acc_normal += d_omega * sum.normal;
-    acc_x -= d_omega * rho * sum.photon_c;
-    acc_y -= d_omega * rho * sum.photon_s;
-    acc_z += d_omega * lz * sum.photon;
-    irr_alb += d_omega * lz * sum.albedo;
-    irr_ir += d_omega * lz * sum.infrared;
-    out.elements += sum.nodes;
+    for (int i = 1; i < n_psi_cut; ++i)  // ascending ψ (at most 4 cuts)
+      for (int k2 = i; k2 > 0 && psi_cut[k2 - 1].psi > psi_cut[k2].psi; --k2) std::swap(psi_cut[k2 - 1], psi_cut[k2]);
+    psi_cut[n_psi_cut] = {psi_cut[0].psi + kTwoPi, psi_cut[0].c, psi_cut[0].s};
+    for (int a = 0; a < n_psi_cut; ++a) {
+      const PsiCut &p0 = psi_cut[a], &p1 = psi_cut[a + 1];
+      const double arc = p1.psi - p0.psi;
+      if (!(arc > 0.0)) continue;
+      const int want_psi = std::max(kMinNodesPerPiece, static_cast<int>(std::lround(res.n_psi * arc / kTwoPi)));
+      const GriddedQuadrature::Rule& rule_p = quadrature.rule_at_least(want_psi);
+      // Mid-point ψ0 + arc/2 from the cuts' cos and sin: cos(arc/2) and sin(arc/2) ≥ 0, the
+      // larger by its half-angle root (well conditioned there) and the other from
+      // sin arc = 2 sin(arc/2) cos(arc/2).
+      const double cos_arc = p1.c * p0.c + p1.s * p0.s, sin_arc = p1.s * p0.c - p1.c * p0.s;
+      double ch, sh;
+      if (cos_arc >= 0.0) {  // arc/2 within π/4 of 0 or π: |cos(arc/2)| ≥ √½
+        ch = (arc < kPi ? 1.0 : -1.0) * std::sqrt(0.5 * (1.0 + cos_arc));
+        sh = 0.5 * sin_arc / ch;
+      } else {  // arc/2 within π/4 of π/2: sin(arc/2) ≥ √½
+        sh = std::sqrt(0.5 * (1.0 - cos_arc));
+        ch = 0.5 * sin_arc / sh;
+      }
+      const double cm = p0.c * ch - p0.s * sh, sm = p0.s * ch + p0.c * sh;
+      const int n_arc = static_cast<int>(rule_p.t.size());
+      for (int j0 = 0; j0 < n_arc;) {
+        const int take = std::min(room(), n_arc - j0);
+        arc_nodes(geom, cm, sm, arc, rule_p.t.data() + j0, rule_p.w.data() + j0, take, batch);
+        j0 += take;
+      }
+    }
   };
 
   // The rings in order, segment by segment, set up kRingBatch at a time.
@@ -523,11 +561,13 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
     }
   }
   if (n_rings > 0) run_rings();
+  flush();
   // Σ M F ΔΩ/(π c σ), 1/(cσ) = a_c/(2 S_sun).
   const double scale = a_c_mps2 / (2.0 * kSolarFlux1Au_wpm2 * kPi);
-  out.acceleration_mps2 = scale * (acc_normal * n + acc_x * ex + acc_y * ey + acc_z * ez);
-  out.irradiance_albedo_wpm2 = irr_alb / kPi;
-  out.irradiance_infrared_wpm2 = irr_ir / kPi;
+  out.acceleration_mps2 =
+      scale * (sums.normal * n + sums.photon_x * ex + sums.photon_y * ey + sums.photon_z * ez);
+  out.irradiance_albedo_wpm2 = sums.albedo / kPi;
+  out.irradiance_infrared_wpm2 = sums.infrared / kPi;
   return out;
 }
 
