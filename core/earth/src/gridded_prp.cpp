@@ -219,28 +219,32 @@ SAILFORCE_SIMD_CLONES void weigh_exitance(double e_sun, double ux, double uy, do
   sum.albedo += s_alb;
 }
 
-// Pass C: Σ wm f_n, Σ wm f_l l̂ with l̂·n̂ = lz (n̂·r̂) + lx sin α⊕ (n̂ = (sin α⊕, 0, n̂·r̂)).
+// Pass C: Σ wm f_n, Σ wm f_l l̂ with l̂·n̂ = lz (n̂·r̂) + lx sin α⊕ (n̂ = (sin α⊕, 0, n̂·r̂)). The lit
+// face's coefficients are read before the loop and blended by a 0/1 factor: GCC keeps a loop
+// that selects between struct members scalar.
 SAILFORCE_SIMD_CLONES void accumulate_response(const FacePair& faces, double ndr, double s, const NodeBatch& b,
                                                NodeSums& sum) {
   const radiation::FaceResponse& f = faces.front;
   const radiation::FaceResponse& k = faces.back;
+  const double qf = f.specular_normal - f.transversal, qk = k.specular_normal - k.transversal;
+  const double df = f.diffuse_normal, dk = k.diffuse_normal, ef = f.emission, ek = k.emission;
+  const double tf = f.transversal, tk = k.transversal;
   const int n = b.n;
+  const double *__restrict lx = b.lx, *__restrict ly = b.ly, *__restrict lz = b.lz, *__restrict wm = b.wm;
   double s_normal = 0.0, s_x = 0.0, s_y = 0.0, s_z = 0.0;
 #pragma omp simd reduction(+ : s_normal, s_x, s_y, s_z)
   for (int i = 0; i < n; ++i) {
-    const double u = b.lz[i] * ndr + b.lx[i] * s;
-    const bool lit_front = u > 0.0;
-    const double quad = lit_front ? f.specular_normal - f.transversal : k.specular_normal - k.transversal;
-    const double diff = lit_front ? f.diffuse_normal : k.diffuse_normal;
-    const double emis = lit_front ? f.emission : k.emission;
-    const double trans = lit_front ? f.transversal : k.transversal;
+    const double u = lz[i] * ndr + lx[i] * s;
+    const double front = u > 0.0 ? 1.0 : 0.0;
+    const double quad = qk + front * (qf - qk), diff = dk + front * (df - dk);
+    const double emis = ek + front * (ef - ek), trans = tk + front * (tf - tk);
     const double au = std::abs(u);
     const double fn = quad * u * au + diff * u + emis * au;
-    const double fl = trans * au * b.wm[i];
-    s_normal += b.wm[i] * fn;
-    s_x += fl * b.lx[i];
-    s_y += fl * b.ly[i];
-    s_z += fl * b.lz[i];
+    const double fl = trans * au * wm[i];
+    s_normal += wm[i] * fn;
+    s_x += fl * lx[i];
+    s_y += fl * ly[i];
+    s_z += fl * lz[i];
   }
   sum.normal += s_normal;
   sum.photon_x += s_x;
