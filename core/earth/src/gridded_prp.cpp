@@ -103,32 +103,79 @@ SAILFORCE_SIMD_CLONES void ring_nodes(const RingGeometry& g, int n, const double
   b.n = at + n;
 }
 
-// Nodes of one cut arc: ψ = ψ_mid + arc (t − 1/2), by the angle sum from the mid-point's cos/sin.
-SAILFORCE_SIMD_CLONES void arc_nodes(const RingGeometry& g, double cm, double sm, double arc,
-                                     const double* __restrict t, const double* __restrict wt, int n, NodeBatch& b) {
-  const int at = b.n;
-  double* __restrict px = b.px + at;
-  double* __restrict py = b.py + at;
-  double* __restrict pz = b.pz + at;
-  double* __restrict lx = b.lx + at;
-  double* __restrict ly = b.ly + at;
-  double* __restrict lz = b.lz + at;
-  double* __restrict w = b.w + at;
-  const double rho = g.rho, lz0 = g.lz, dw = g.d_omega * arc;
+// Node pairs of a ring's cut arcs waiting for their cos and sin: ψ = ψ_mid ± δ of their arc,
+// weight w (with dΩ/dψ) each. The Gauss rules are symmetric about t = 1/2 (gauss.hpp mirrors
+// nodes and weights), so a node and its mirror share one sincos; all the pairs of a ring go
+// through one loop (an arc alone has 3–16 pairs, too few for 4-wide vectors).
+struct ArcPairs {
+  alignas(64) double delta[kBatch / 2], cm[kBatch / 2], sm[kBatch / 2], w[kBatch / 2];
+  int n = 0;
+};
+
+// The elements of the pending pairs into the batch at b.n (2 a.n ≤ kBatch − b.n): the nodes
+// ψ_mid + δ first, then their mirrors.
+SAILFORCE_SIMD_CLONES void arc_node_pairs(const RingGeometry& g, const ArcPairs& a, NodeBatch& b) {
+  const int at = b.n, n = a.n;
+  double *__restrict px = b.px + at, *__restrict qx = b.px + at + n;
+  double *__restrict py = b.py + at, *__restrict qy = b.py + at + n;
+  double *__restrict pz = b.pz + at, *__restrict qz = b.pz + at + n;
+  double *__restrict lx = b.lx + at, *__restrict mx = b.lx + at + n;
+  double *__restrict ly = b.ly + at, *__restrict my = b.ly + at + n;
+  double *__restrict lz = b.lz + at, *__restrict mz = b.lz + at + n;
+  double *__restrict w = b.w + at, *__restrict v = b.w + at + n;
+  const double rho = g.rho, lz0 = g.lz;
+  const double x0 = g.xs[0], x1 = g.xs[1], x2 = g.xs[2], y0 = g.ys[0], y1 = g.ys[1], y2 = g.ys[2];
+  const double z0 = g.zc[0], z1 = g.zc[1], z2 = g.zc[2];
 #pragma omp simd
   for (int j = 0; j < n; ++j) {
     double sd, cd;
-    fast_sincos(arc * (t[j] - 0.5), sd, cd);
-    const double cp = cm * cd - sm * sd, sp = sm * cd + cm * sd;
-    px[j] = cp * g.xs[0] + sp * g.ys[0] + g.zc[0];
-    py[j] = cp * g.xs[1] + sp * g.ys[1] + g.zc[1];
-    pz[j] = cp * g.xs[2] + sp * g.ys[2] + g.zc[2];
+    fast_sincos(a.delta[j], sd, cd);
+    const double cc = a.cm[j] * cd, ss = a.sm[j] * sd, sc = a.sm[j] * cd, cs = a.cm[j] * sd;
+    const double cp = cc - ss, sp = sc + cs;  // ψ_mid + δ
+    const double cq = cc + ss, sq = sc - cs;  // ψ_mid − δ
+    px[j] = cp * x0 + sp * y0 + z0;
+    py[j] = cp * x1 + sp * y1 + z1;
+    pz[j] = cp * x2 + sp * y2 + z2;
+    qx[j] = cq * x0 + sq * y0 + z0;
+    qy[j] = cq * x1 + sq * y1 + z1;
+    qz[j] = cq * x2 + sq * y2 + z2;
     lx[j] = -rho * cp;
     ly[j] = -rho * sp;
+    mx[j] = -rho * cq;
+    my[j] = -rho * sq;
     lz[j] = lz0;
-    w[j] = dw * wt[j];
+    mz[j] = lz0;
+    w[j] = a.w[j];
+    v[j] = a.w[j];
   }
-  b.n = at + n;
+  b.n = at + 2 * n;
+}
+
+// Pairs for the nodes t[0 … n) of one arc (the lower half) into p (n ≤ kBatch / 2 − p.n).
+void add_pairs(double arc, double cm, double sm, double dw, const double* __restrict t, const double* __restrict wt,
+               int n, ArcPairs& p) {
+  double *__restrict delta = p.delta + p.n, *__restrict c = p.cm + p.n, *__restrict s = p.sm + p.n,
+                     *__restrict w = p.w + p.n;
+#pragma omp simd
+  for (int i = 0; i < n; ++i) {
+    delta[i] = arc * (t[i] - 0.5);
+    c[i] = cm;
+    s[i] = sm;
+    w[i] = dw * wt[i];
+  }
+  p.n += n;
+}
+
+// One node at (cos ψ, sin ψ) with weight wt into the batch (the middle node of an odd rule).
+void one_node(const RingGeometry& g, double cp, double sp, double wt, NodeBatch& b) {
+  const int i = b.n++;
+  b.px[i] = cp * g.xs[0] + sp * g.ys[0] + g.zc[0];
+  b.py[i] = cp * g.xs[1] + sp * g.ys[1] + g.zc[1];
+  b.pz[i] = cp * g.xs[2] + sp * g.ys[2] + g.zc[2];
+  b.lx[i] = -g.rho * cp;
+  b.ly[i] = -g.rho * sp;
+  b.lz[i] = g.lz;
+  b.w[i] = wt;
 }
 
 // Pass A.
@@ -473,6 +520,15 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
     return kBatch - batch.n;
   };
 
+  // Room in the batch for k more nodes besides the pending pairs (geom: their ring's).
+  ArcPairs pending;
+  const auto make_room_for = [&](const RingGeometry& geom, int k) {
+    if (batch.n + 2 * pending.n + k <= kBatch) return;
+    arc_node_pairs(geom, pending, batch);
+    pending.n = 0;
+    flush();
+  };
+
   // One ring j of the set-up batch: its cuts in ψ, then its nodes into the batch. A dark ring's
   // albedo needs no test: its elements all have cos ζ ≤ 0.
   const auto ring = [&](int j) {
@@ -482,6 +538,7 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
     const Eigen::Vector3d Xs = sb * X, Ys = sb * Y, Zc = cb * Z;
     const RingGeometry geom{{Xs.x(), Xs.y(), Xs.z()}, {Ys.x(), Ys.y(), Ys.z()}, {Zc.x(), Zc.y(), Zc.z()},
                             se,           ce,           rings.d_omega[j]};
+    const auto make_room = [&](int k) { make_room_for(geom, k); };
 
     // Cuts in ψ: sail plane at ±ψ0, terminator at ψ_sun ± ψ_t, each with its cos and sin (known
     // algebraically: the arcs' mid-points follow without trigonometry).
@@ -535,13 +592,25 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
         ch = 0.5 * sin_arc / sh;
       }
       const double cm = p0.c * ch - p0.s * sh, sm = p0.s * ch + p0.c * sh;
-      const int n_arc = static_cast<int>(rule_p.t.size());
-      for (int j0 = 0; j0 < n_arc;) {
-        const int take = std::min(room(), n_arc - j0);
-        arc_nodes(geom, cm, sm, arc, rule_p.t.data() + j0, rule_p.w.data() + j0, take, batch);
-        j0 += take;
+      const int n_arc = static_cast<int>(rule_p.t.size()), half = n_arc / 2;
+      const double dw = geom.d_omega * arc;
+      for (int i0 = 0; i0 < half;) {  // the nodes i and their mirrors n_arc − 1 − i
+        int free_pairs = (kBatch - batch.n) / 2 - pending.n;
+        if (free_pairs <= 0) {
+          make_room(2);
+          free_pairs = kBatch / 2;
+        }
+        const int take = std::min(free_pairs, half - i0);
+        add_pairs(arc, cm, sm, dw, rule_p.t.data() + i0, rule_p.w.data() + i0, take, pending);
+        i0 += take;
+      }
+      if (n_arc % 2 == 1) {  // the middle node, t = 1/2: ψ = ψ_mid
+        make_room(1);
+        one_node(geom, cm, sm, dw * rule_p.w[half], batch);
       }
     }
+    arc_node_pairs(geom, pending, batch);
+    pending.n = 0;
   };
 
   // The rings in order, segment by segment, set up kRingBatch at a time.
