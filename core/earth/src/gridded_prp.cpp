@@ -387,8 +387,7 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
     return detail::gridded_prp_cells(r_gcrf_m, n_hat_gcrf, response, a_c_mps2, exitance, quadrature, R);
   GriddedPrp out;
   const double H = R / r;
-  const double k = std::sqrt((r - R) * (r + R)) / r;  // cos φ, factored for H → 1
-  const double gamma_m = std::atan2(k, H);
+  const double k = std::sqrt((r - R) * (r + R)) / r;  // cos φ = sin γm, factored for H → 1
   out.h_ratio = H;
 
   // Cap frame: ẑ = r̂, x̂ along the in-plane part of n̂ itself (not of n̂_out), so the node layout
@@ -415,15 +414,15 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
   }
   const Eigen::Vector3d ey = ez.cross(ex);
 
-  // Sources. The albedo part is skipped when the whole cap is dark (Ψ ≥ π/2 + γm).
+  // Sources. The albedo part is skipped when the whole cap is dark (Ψ ≥ π/2 + γm, i.e.
+  // cos Ψ ≤ −sin γm; Ψ is the Sun angle from r̂, cos Ψ = uz/|û|, sin Ψ = sin_psi_sun/|û|).
   const Eigen::Vector3d& sun = exitance.sun_hat_gcrf;
   const double ux = sun.dot(ex), uy = sun.dot(ey), uz = sun.dot(ez);
   const double sin_psi_sun = std::sqrt(ux * ux + uy * uy);
-  const double psi_sun_rad = std::atan2(uy, ux);             // azimuth of the Sun
-  const double sun_angle_rad = std::atan2(sin_psi_sun, uz);  // Ψ
+  const double psi_sun_rad = std::atan2(uy, ux);  // azimuth of the Sun
+  const double u_norm = std::sqrt(sin_psi_sun * sin_psi_sun + uz * uz);
   const bool infrared_on = exitance.olr != nullptr;
-  const bool albedo_on =
-      exitance.albedo != nullptr && exitance.solar_flux_wpm2 > 0.0 && sun_angle_rad < kHalfPi + gamma_m;
+  const bool albedo_on = exitance.albedo != nullptr && exitance.solar_flux_wpm2 > 0.0 && uz > -k * u_norm;
   const MapLookup olr = infrared_on ? MapLookup(*exitance.olr, exitance.olr_blend) : MapLookup();
   const MapLookup albedo = albedo_on ? MapLookup(*exitance.albedo, exitance.albedo_blend) : MapLookup();
   const double e_sun = exitance.solar_flux_wpm2;
@@ -458,10 +457,13 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
     const double eta_a = std::atan2(c, s);
     if (eta_a > 0.0 && eta_a < phi) eta_cut[n_cut++] = eta_a;
   }
+  // sin β_t = |cos Ψ|, cos β_t = sin Ψ; β_t < γm ⇔ sin β_t < sin γm. A terminator through the
+  // sub-sail point (cos Ψ at rounding level) cuts nothing: η_t ≤ 1e-12 rad would only add an empty
+  // segment of rings.
   if (albedo_on) {
-    const double beta_t = std::abs(kHalfPi - sun_angle_rad);
-    const double eta_t = std::atan2(H * std::sin(beta_t), 1.0 - H * std::cos(beta_t));
-    if (beta_t < gamma_m && eta_t > 0.0 && eta_t < phi) eta_cut[n_cut++] = eta_t;
+    const double sin_bt = std::abs(uz) / u_norm, cos_bt = sin_psi_sun / u_norm;
+    const double eta_t = std::atan2(H * sin_bt, 1.0 - H * cos_bt);
+    if (sin_bt < k && eta_t > 1e-12 && eta_t < phi) eta_cut[n_cut++] = eta_t;
   }
   sort_small(eta_cut, 1, n_cut);
   eta_cut[n_cut] = phi;
