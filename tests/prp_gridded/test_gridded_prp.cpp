@@ -337,6 +337,34 @@ TEST(GriddedPrp, InterleavedMapsGiveTheSameSumAsTheMapsApart) {
                std::invalid_argument);
 }
 
+// The terminator through the sub-sail point (Sun angle Ψ = 90°, cos Ψ at rounding level) cuts
+// no ring segment: the albedo sum is continuous with the Sun angles just off 90°, where the cut
+// η_t (≈ H |cos Ψ|/(1 − H)) is a tiny real segment, and equals the brute-force sphere sum.
+TEST(GriddedPrp, TerminatorThroughTheSubSailPointCutsNoSegment) {
+  Fixture f;
+  const earth::EarthMap alb = make_map("albedo", 2, 4, 1, [](int, double, double) { return 0.3; });
+  const earth::PairedMonthMap palb(alb, earth::SpatialInterpolation::kBilinear);
+  const earth::GriddedQuadrature q({8, 16});
+  const Vector3d rh = unit_at(20, 50), x = rh.unitOrthogonal(), y = rh.cross(x);
+  earth::GriddedExitance ex;
+  ex.albedo = &palb;
+  for (double pca_deg : {0.0, 70.0, 100.0}) {
+    const Vector3d n = std::cos(pca_deg * kDegToRad) * rh + std::sin(pca_deg * kDegToRad) * y;
+    const auto at = [&](double d_psi) {
+      ex.sun_hat_gcrf = (std::cos(kPi / 2 + d_psi) * rh + std::sin(kPi / 2 + d_psi) * x).normalized();
+      return earth::gridded_prp(kR715 * rh, n, f.response, kAc, ex, q);
+    };
+    const earth::GriddedPrp mid = at(0.0), plane_only = at(0.3);  // Ψ = 90° + 17°: η_t well inside
+    EXPECT_EQ(mid.beta_segments, plane_only.beta_segments - 1) << pca_deg;
+    for (double d : {-1e-9, 1e-9})
+      EXPECT_LT(rel(at(d).acceleration_mps2, mid.acceleration_mps2), 1e-6) << pca_deg << " " << d;
+    const Vector3d b = brute_force(f.sail, kR715 * rh, n, Matrix3d::Identity(), 0.05, [&](const Vector3d& p) {
+      return 0.3 * kSolarFlux1Au_wpm2 * std::max(0.0, p.dot(x));
+    });
+    EXPECT_LT(rel(mid.acceleration_mps2, b), 2e-3) << pca_deg;
+  }
+}
+
 TEST(GriddedPrp, RejectsPositionInsideTheEarthAndBadResolutions) {
   Fixture f;
   const earth::GriddedQuadrature q(earth::GriddedResolution{});

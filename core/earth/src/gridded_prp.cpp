@@ -46,10 +46,10 @@ struct NodeSums {
 // x86-64-v3 (AVX2 + FMA) and the loader picks that clone on CPUs that have it (ifunc); other
 // builds use the baseline ISA.
 struct NodeBatch {
-  alignas(64) double px[kBatch];     // element P̂ (ITRF)
+  alignas(64) double px[kBatch];  // element P̂ (ITRF)
   alignas(64) double py[kBatch];
   alignas(64) double pz[kBatch];
-  alignas(64) double lx[kBatch];     // line of sight l̂ (cap frame: x̂ along n̂'s in-plane part, ẑ = r̂)
+  alignas(64) double lx[kBatch];  // line of sight l̂ (cap frame: x̂ along n̂'s in-plane part, ẑ = r̂)
   alignas(64) double ly[kBatch];
   alignas(64) double lz[kBatch];
   alignas(64) double w[kBatch];      // ψ weight × dΩ/dψ of the node's ring
@@ -116,13 +116,13 @@ struct ArcPairs {
 // ψ_mid + δ first, then their mirrors.
 SAILFORCE_SIMD_CLONES void arc_node_pairs(const RingGeometry& g, const ArcPairs& a, NodeBatch& b) {
   const int at = b.n, n = a.n;
-  double *__restrict px = b.px + at, *__restrict qx = b.px + at + n;
-  double *__restrict py = b.py + at, *__restrict qy = b.py + at + n;
-  double *__restrict pz = b.pz + at, *__restrict qz = b.pz + at + n;
-  double *__restrict lx = b.lx + at, *__restrict mx = b.lx + at + n;
-  double *__restrict ly = b.ly + at, *__restrict my = b.ly + at + n;
-  double *__restrict lz = b.lz + at, *__restrict mz = b.lz + at + n;
-  double *__restrict w = b.w + at, *__restrict v = b.w + at + n;
+  double* __restrict px = b.px + at, * __restrict qx = b.px + at + n;
+  double* __restrict py = b.py + at, * __restrict qy = b.py + at + n;
+  double* __restrict pz = b.pz + at, * __restrict qz = b.pz + at + n;
+  double* __restrict lx = b.lx + at, * __restrict mx = b.lx + at + n;
+  double* __restrict ly = b.ly + at, * __restrict my = b.ly + at + n;
+  double* __restrict lz = b.lz + at, * __restrict mz = b.lz + at + n;
+  double* __restrict w = b.w + at, * __restrict v = b.w + at + n;
   const double rho = g.rho, lz0 = g.lz;
   const double x0 = g.xs[0], x1 = g.xs[1], x2 = g.xs[2], y0 = g.ys[0], y1 = g.ys[1], y2 = g.ys[2];
   const double z0 = g.zc[0], z1 = g.zc[1], z2 = g.zc[2];
@@ -154,8 +154,7 @@ SAILFORCE_SIMD_CLONES void arc_node_pairs(const RingGeometry& g, const ArcPairs&
 // Pairs for the nodes t[0 … n) of one arc (the lower half) into p (n ≤ kBatch / 2 − p.n).
 void add_pairs(double arc, double cm, double sm, double dw, const double* __restrict t, const double* __restrict wt,
                int n, ArcPairs& p) {
-  double *__restrict delta = p.delta + p.n, *__restrict c = p.cm + p.n, *__restrict s = p.sm + p.n,
-                     *__restrict w = p.w + p.n;
+  double* __restrict delta = p.delta + p.n, * __restrict c = p.cm + p.n, * __restrict s = p.sm + p.n, * __restrict w = p.w + p.n;
 #pragma omp simd
   for (int i = 0; i < n; ++i) {
     delta[i] = arc * (t[i] - 0.5);
@@ -248,8 +247,7 @@ SAILFORCE_SIMD_CLONES void bilinear_values2(const MapLookup& m1, const MapLookup
 
 // w·M per node, and the irradiance sums; the albedo part only where the element is lit, cos ζ =
 // P̂·û (m_ir and m_alb hold zeros for a source that is off).
-SAILFORCE_SIMD_CLONES void weigh_exitance(double e_sun, double ux, double uy, double uz, NodeBatch& b,
-                                          NodeSums& sum) {
+SAILFORCE_SIMD_CLONES void weigh_exitance(double e_sun, double ux, double uy, double uz, NodeBatch& b, NodeSums& sum) {
   const int n = b.n;
   double s_ir = 0.0, s_alb = 0.0;
 #pragma omp simd reduction(+ : s_ir, s_alb)
@@ -277,7 +275,7 @@ SAILFORCE_SIMD_CLONES void accumulate_response(const FacePair& faces, double ndr
   const double df = f.diffuse_normal, dk = k.diffuse_normal, ef = f.emission, ek = k.emission;
   const double tf = f.transversal, tk = k.transversal;
   const int n = b.n;
-  const double *__restrict lx = b.lx, *__restrict ly = b.ly, *__restrict lz = b.lz, *__restrict wm = b.wm;
+  const double* __restrict lx = b.lx, * __restrict ly = b.ly, * __restrict lz = b.lz, * __restrict wm = b.wm;
   double s_normal = 0.0, s_x = 0.0, s_y = 0.0, s_z = 0.0;
 #pragma omp simd reduction(+ : s_normal, s_x, s_y, s_z)
   for (int i = 0; i < n; ++i) {
@@ -538,8 +536,8 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
     if (!infrared_on && rings.dark[j] != 0.0) return;  // nothing radiates on this ring
     const double se = rings.se[j], ce = rings.ce[j], sb = rings.sb[j], cb = rings.cb[j];
     const Eigen::Vector3d Xs = sb * X, Ys = sb * Y, Zc = cb * Z;
-    const RingGeometry geom{{Xs.x(), Xs.y(), Xs.z()}, {Ys.x(), Ys.y(), Ys.z()}, {Zc.x(), Zc.y(), Zc.z()},
-                            se,           ce,           rings.d_omega[j]};
+    const RingGeometry geom{{Xs.x(), Xs.y(), Xs.z()}, {Ys.x(), Ys.y(), Ys.z()}, {Zc.x(), Zc.y(), Zc.z()}, se, ce,
+                            rings.d_omega[j]};
     const auto make_room = [&](int k) { make_room_for(geom, k); };
 
     // Cuts in ψ: sail plane at ±ψ0, terminator at ψ_sun ± ψ_t, each with its cos and sin (known
@@ -639,8 +637,7 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
   flush();
   // Σ M F ΔΩ/(π c σ), 1/(cσ) = a_c/(2 S_sun).
   const double scale = a_c_mps2 / (2.0 * kSolarFlux1Au_wpm2 * kPi);
-  out.acceleration_mps2 =
-      scale * (sums.normal * n + sums.photon_x * ex + sums.photon_y * ey + sums.photon_z * ez);
+  out.acceleration_mps2 = scale * (sums.normal * n + sums.photon_x * ex + sums.photon_y * ey + sums.photon_z * ez);
   out.irradiance_albedo_wpm2 = sums.albedo / kPi;
   out.irradiance_infrared_wpm2 = sums.infrared / kPi;
   return out;
