@@ -365,6 +365,39 @@ TEST(GriddedPrp, TerminatorThroughTheSubSailPointCutsNoSegment) {
   }
 }
 
+// Nothing radiates, nothing is evaluated: an albedo-only exitance under a wholly dark cap (Sun
+// angle beyond 90° + γm) and no maps at all give a zero acceleration from zero elements; an albedo
+// cap half lit evaluates only its lit part's rings (fewer elements than the OLR over the cap).
+TEST(GriddedPrp, NoSourceOnTheCapEvaluatesNoElement) {
+  Fixture f;
+  const earth::EarthMap alb = make_map("albedo", 2, 4, 1, [](int, double, double) { return 0.3; });
+  const earth::EarthMap olr = make_map("olr", 2, 4, 1, [](int, double, double) { return 240.0; });
+  const earth::PairedMonthMap palb(alb, earth::SpatialInterpolation::kBilinear),
+      polr(olr, earth::SpatialInterpolation::kBilinear);
+  const earth::GriddedQuadrature q({8, 16});
+  const Vector3d rh = unit_at(-10, 120), x = rh.unitOrthogonal();
+  const Vector3d n = std::cos(0.4) * rh + std::sin(0.4) * x;
+  earth::GriddedExitance ex;
+  ex.albedo = &palb;
+  for (double psi_deg : {120.0, 150.0, 180.0}) {  // γm = 25.9° at 715 km: all dark
+    ex.sun_hat_gcrf = std::cos(psi_deg * kDegToRad) * rh + std::sin(psi_deg * kDegToRad) * x;
+    const earth::GriddedPrp p = earth::gridded_prp(kR715 * rh, n, f.response, kAc, ex, q);
+    EXPECT_EQ(p.elements, 0) << psi_deg;
+    EXPECT_EQ(p.acceleration_mps2, Vector3d::Zero()) << psi_deg;
+  }
+  earth::GriddedExitance none;
+  const earth::GriddedPrp p0 = earth::gridded_prp(kR715 * rh, n, f.response, kAc, none, q);
+  EXPECT_EQ(p0.elements, 0);
+  EXPECT_EQ(p0.acceleration_mps2, Vector3d::Zero());
+  ex.sun_hat_gcrf = std::cos(100 * kDegToRad) * rh + std::sin(100 * kDegToRad) * x;
+  const earth::GriddedPrp part = earth::gridded_prp(kR715 * rh, n, f.response, kAc, ex, q);
+  ex.albedo = nullptr;
+  ex.olr = &polr;
+  const earth::GriddedPrp whole = earth::gridded_prp(kR715 * rh, n, f.response, kAc, ex, q);
+  EXPECT_GT(part.elements, 0);
+  EXPECT_LT(part.elements, whole.elements);
+}
+
 TEST(GriddedPrp, RejectsPositionInsideTheEarthAndBadResolutions) {
   Fixture f;
   const earth::GriddedQuadrature q(earth::GriddedResolution{});

@@ -533,7 +533,7 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
   // albedo needs no test: its elements all have cos ζ ≤ 0.
   const auto ring = [&](int j) {
     if (rings.seen[j] == 0.0) return;
-    if (!infrared_on && rings.dark[j] != 0.0) return;  // nothing radiates on this ring
+    if (!infrared_on && (!albedo_on || rings.dark[j] != 0.0)) return;  // nothing radiates on this ring
     const double se = rings.se[j], ce = rings.ce[j], sb = rings.sb[j], cb = rings.cb[j];
     const Eigen::Vector3d Xs = sb * X, Ys = sb * Y, Zc = cb * Z;
     const RingGeometry geom{{Xs.x(), Xs.y(), Xs.z()}, {Ys.x(), Ys.y(), Ys.z()}, {Zc.x(), Zc.y(), Zc.z()}, se, ce,
