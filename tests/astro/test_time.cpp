@@ -142,6 +142,21 @@ TEST(UtcToTt, BadStringsAreRejectedWithTheReason) {
   expect_rejected("2101-01-01", "2100");
 }
 
+// The range's first and last instants convert back (TT seconds near ±1.3e9 s round the round
+// trip a fraction of a microsecond outside the range) and give their TT − UTC; an instant
+// clearly outside stays refused.
+TEST(TtToUtc, TheRangesEndsConvertBack) {
+  const double first = sa::utc_iso_to_tt_seconds_j2000("1960-01-01T00:00:00");
+  EXPECT_EQ(sa::tt_seconds_to_utc_iso(first, 3), "1960-01-01T00:00:00.000Z");
+  // TAI − UTC on 1960-01-01 (MJD 36934): 1.4178180 s + (MJD − 37300) × 0.0012960 s (eraDat's table).
+  EXPECT_NEAR(sa::tt_minus_utc_s(first), 32.184 + 1.4178180 + (36934 - 37300) * 0.0012960, 1e-9);
+  const double last = sa::utc_iso_to_tt_seconds_j2000("2100-12-31T23:59:59.9999999");
+  EXPECT_NO_THROW((void)sa::tt_minus_utc_s(last));
+  EXPECT_EQ(sa::tt_minus_utc_s(last), sa::tt_minus_utc_s(last - 1.0));  // no jump at the end
+  EXPECT_THROW((void)sa::tt_minus_utc_s(first - 1e-3), std::out_of_range);
+  EXPECT_THROW((void)sa::tt_minus_utc_s(last + 1e-3), std::out_of_range);
+}
+
 TEST(UtcToTt, ValidityRangeEndsAreAccepted) {
   EXPECT_NO_THROW((void)sa::utc_iso_to_tt_seconds_j2000("1960-01-01"));
   EXPECT_NO_THROW((void)sa::utc_iso_to_tt_seconds_j2000("2100-12-31T23:59:59.9"));

@@ -270,6 +270,23 @@ TEST_F(ScenarioErrors, BadEpochString) {
   }
 }
 
+// The supported UTC range's first instant loads (it once came back from its own TT a rounding
+// error before 1960 and escaped the parser as std::out_of_range, found by fuzz_scenario); a
+// second outside either end is a configuration error at the key.
+TEST_F(ScenarioErrors, EpochAtTheEndsOfTheUtcRange) {
+  for (const std::string v : {"1960-01-01", "1960-01-01T00:00:00", "1960-01-01T00:00:00.000001"}) {
+    Toml t;
+    t.epoch = "[epoch]\nutc = \"" + v + "\"\n";
+    EXPECT_NO_THROW((void)load_scenario(write(t.text()))) << v;
+  }
+  for (const std::string v : {"1959-12-31T23:59:59", "2101-01-01T00:00:00"}) {
+    Toml t;
+    t.epoch = "[epoch]\nutc = \"" + v + "\"\n";
+    const std::string msg = load_error(t.text());
+    EXPECT_STARTS_WITH(msg, at("utc = \"" + v + "\"") + "epoch: \"utc\" = \"" + v + "\": ");
+  }
+}
+
 TEST_F(ScenarioErrors, UnknownAttitudeLawListsValidNames) {
   Toml t;
   t.attitude = "[attitude]\nlaw = \"sun-pointin\"\n";

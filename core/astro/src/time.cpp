@@ -19,6 +19,12 @@ namespace {
 
 constexpr int kFirstYear = 1960;  // UTC starts here (eraDat Note 1)
 constexpr int kLastYear = 2100;   // policy: beyond, leap seconds are pure guesswork
+// The range's ends as UTC Julian dates (1960-01-01T00:00 and 2101-01-01T00:00), and how far a
+// TT → UTC conversion of an instant the UTC → TT conversion accepted may land outside them by
+// rounding (TT seconds near ±1.3e9 s carry 2.4e-7 s per ulp): 1e-5 s.
+constexpr double kFirstUtcJd = 2436934.5;
+constexpr double kEndUtcJd = 2488434.5;
+constexpr double kRangeEdgeDays = 1e-5 / 86400.0;
 
 // ERFA (>= 2.0) fills its leap-second table lazily on the first eraDat call; force that
 // first call under C++'s thread-safe static initialisation so concurrent first uses cannot race.
@@ -142,6 +148,14 @@ UtcJd tt_seconds_to_utc_jd(double tt_s, const char* caller) {
   eraTttai(tt.jd1, tt.jd2, &tai1, &tai2);
   UtcJd utc{0.0, 0.0};
   const int status = eraTaiutc(tai1, tai2, &utc.utc1, &utc.utc2);
+  // The ends of the range themselves (the first instant of 1960, the last of 2100) come back a
+  // rounding error outside it: pinned to the end, so that what the UTC → TT conversion accepted
+  // converts back.
+  if (status >= 0) {
+    const double below_first = kFirstUtcJd - utc.utc1 - utc.utc2, above_end = utc.utc1 - kEndUtcJd + utc.utc2;
+    if (below_first > 0.0 && below_first <= kRangeEdgeDays) utc = {kFirstUtcJd, 0.0};
+    if (above_end >= 0.0 && above_end <= kRangeEdgeDays) utc = {kEndUtcJd, -kRangeEdgeDays};
+  }
   int iy = 0;
   int im = 0;
   int id = 0;

@@ -50,10 +50,10 @@ void parse_epoch(Scenario& sc, const ConfigView& epoch) {
   sc.epoch_utc = epoch.text("utc");
   try {
     sc.t0_tt_s = astro::utc_iso_to_tt_seconds_j2000(sc.epoch_utc);
+    sc.tt_minus_utc_s = astro::tt_minus_utc_s(sc.t0_tt_s);
   } catch (const std::exception& e) {
     epoch.fail("utc", e.what());
   }
-  sc.tt_minus_utc_s = astro::tt_minus_utc_s(sc.t0_tt_s);
 }
 
 void parse_orbit(Scenario& sc, const ConfigView& orbit) {
@@ -249,8 +249,9 @@ void parse_dependent_step(Scenario& sc, const ConfigView& out) {
   const ConfigNode* array = table.node()->find(key);
   SourcePosition pos = item.position();
   if (pos.file.empty() || pos.line <= 0) pos = array->position().file.empty() ? table.position() : array->position();
-  std::string msg =
-      pos.file.empty() ? std::string() : pos.file + (pos.line > 0 ? ":" + std::to_string(pos.line) : "") + ": ";
+  std::string msg = pos.file.empty() ? std::string()
+                    : pos.line > 0   ? fmt::format("{}:{}: ", pos.file, pos.line)
+                                     : pos.file + ": ";
   if (!table.path().empty()) msg += table.path() + ": ";
   msg += fmt::format("\"{}\"[{}] = {}: {}", key, i, io::clip_for_message(item.to_display()), rule);
   throw ConfigError(msg);
