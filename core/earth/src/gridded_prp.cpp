@@ -68,6 +68,15 @@ struct RingGeometry {
   double rho, lz, d_omega;
 };
 
+// The element and line of sight of a ring's node at (cos ψ, sin ψ).
+struct NodeAt {
+  double px, py, pz, lx, ly;
+};
+inline NodeAt node_at(const RingGeometry& g, double cp, double sp) {
+  return {cp * g.xs[0] + sp * g.ys[0] + g.zc[0], cp * g.xs[1] + sp * g.ys[1] + g.zc[1],
+          cp * g.xs[2] + sp * g.ys[2] + g.zc[2], -g.rho * cp, -g.rho * sp};
+}
+
 // A cut of a ring in ψ with its cos and sin.
 struct PsiCut {
   double psi, c, s;
@@ -89,14 +98,15 @@ SAILFORCE_SIMD_CLONES void ring_nodes(const RingGeometry& g, int n, const double
   double* __restrict ly = b.ly + at;
   double* __restrict lz = b.lz + at;
   double* __restrict w = b.w + at;
-  const double rho = g.rho, lz0 = g.lz, dw = g.d_omega;
+  const double lz0 = g.lz, dw = g.d_omega;
 #pragma omp simd
   for (int i = 0; i < n; ++i) {
-    px[i] = cp[i] * g.xs[0] + sp[i] * g.ys[0] + g.zc[0];
-    py[i] = cp[i] * g.xs[1] + sp[i] * g.ys[1] + g.zc[1];
-    pz[i] = cp[i] * g.xs[2] + sp[i] * g.ys[2] + g.zc[2];
-    lx[i] = -rho * cp[i];
-    ly[i] = -rho * sp[i];
+    const NodeAt e = node_at(g, cp[i], sp[i]);
+    px[i] = e.px;
+    py[i] = e.py;
+    pz[i] = e.pz;
+    lx[i] = e.lx;
+    ly[i] = e.ly;
     lz[i] = lz0;
     w[i] = dw * wt[i];
   }
@@ -123,26 +133,25 @@ SAILFORCE_SIMD_CLONES void arc_node_pairs(const RingGeometry& g, const ArcPairs&
   double* __restrict ly = b.ly + at, * __restrict my = b.ly + at + n;
   double* __restrict lz = b.lz + at, * __restrict mz = b.lz + at + n;
   double* __restrict w = b.w + at, * __restrict v = b.w + at + n;
-  const double rho = g.rho, lz0 = g.lz;
-  const double x0 = g.xs[0], x1 = g.xs[1], x2 = g.xs[2], y0 = g.ys[0], y1 = g.ys[1], y2 = g.ys[2];
-  const double z0 = g.zc[0], z1 = g.zc[1], z2 = g.zc[2];
+  const RingGeometry gl = g;  // a local copy: the batch's stores cannot alias it
+  const double lz0 = g.lz;
 #pragma omp simd
   for (int j = 0; j < n; ++j) {
     double sd, cd;
     fast_sincos(a.delta[j], sd, cd);
     const double cc = a.cm[j] * cd, ss = a.sm[j] * sd, sc = a.sm[j] * cd, cs = a.cm[j] * sd;
-    const double cp = cc - ss, sp = sc + cs;  // ψ_mid + δ
-    const double cq = cc + ss, sq = sc - cs;  // ψ_mid − δ
-    px[j] = cp * x0 + sp * y0 + z0;
-    py[j] = cp * x1 + sp * y1 + z1;
-    pz[j] = cp * x2 + sp * y2 + z2;
-    qx[j] = cq * x0 + sq * y0 + z0;
-    qy[j] = cq * x1 + sq * y1 + z1;
-    qz[j] = cq * x2 + sq * y2 + z2;
-    lx[j] = -rho * cp;
-    ly[j] = -rho * sp;
-    mx[j] = -rho * cq;
-    my[j] = -rho * sq;
+    const NodeAt e = node_at(gl, cc - ss, sc + cs);  // ψ_mid + δ
+    const NodeAt f = node_at(gl, cc + ss, sc - cs);  // ψ_mid − δ
+    px[j] = e.px;
+    py[j] = e.py;
+    pz[j] = e.pz;
+    qx[j] = f.px;
+    qy[j] = f.py;
+    qz[j] = f.pz;
+    lx[j] = e.lx;
+    ly[j] = e.ly;
+    mx[j] = f.lx;
+    my[j] = f.ly;
     lz[j] = lz0;
     mz[j] = lz0;
     w[j] = a.w[j];
@@ -163,18 +172,6 @@ void add_pairs(double arc, double cm, double sm, double dw, const double* __rest
     w[i] = dw * wt[i];
   }
   p.n += n;
-}
-
-// One node at (cos ψ, sin ψ) with weight wt into the batch (the middle node of an odd rule).
-void one_node(const RingGeometry& g, double cp, double sp, double wt, NodeBatch& b) {
-  const int i = b.n++;
-  b.px[i] = cp * g.xs[0] + sp * g.ys[0] + g.zc[0];
-  b.py[i] = cp * g.xs[1] + sp * g.ys[1] + g.zc[1];
-  b.pz[i] = cp * g.xs[2] + sp * g.ys[2] + g.zc[2];
-  b.lx[i] = -g.rho * cp;
-  b.ly[i] = -g.rho * sp;
-  b.lz[i] = g.lz;
-  b.w[i] = wt;
 }
 
 // Pass A.
@@ -514,17 +511,11 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
     out.elements += n;
     batch.n = 0;
   };
-  // Room for at least one more node in the batch.
-  const auto room = [&]() {
-    if (batch.n == kBatch) flush();
-    return kBatch - batch.n;
-  };
-
   // Room in the batch for k more nodes besides the pending pairs (geom: their ring's).
   ArcPairs pending;
   const auto make_room_for = [&](const RingGeometry& geom, int k) {
     if (batch.n + 2 * pending.n + k <= kBatch) return;
-    arc_node_pairs(geom, pending, batch);
+    if (pending.n > 0) arc_node_pairs(geom, pending, batch);
     pending.n = 0;
     flush();
   };
@@ -564,7 +555,8 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
       const double* cs = quadrature.ring_cos().data();
       const double* sn = quadrature.ring_sin().data();
       for (int j0 = 0; j0 < res.n_psi;) {
-        const int take = std::min(room(), res.n_psi - j0);
+        make_room(1);
+        const int take = std::min(kBatch - batch.n, res.n_psi - j0);
         ring_nodes(geom, take, cs + j0, sn + j0, trapezoid_w, batch);
         j0 += take;
       }
@@ -606,7 +598,8 @@ GriddedPrp gridded_prp(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vector3d& n
       }
       if (n_arc % 2 == 1) {  // the middle node, t = 1/2: ψ = ψ_mid
         make_room(1);
-        one_node(geom, cm, sm, dw * rule_p.w[half], batch);
+        const double w_mid = arc * rule_p.w[half];  // ring_nodes applies dΩ/dψ
+        ring_nodes(geom, 1, &cm, &sm, &w_mid, batch);
       }
     }
     arc_node_pairs(geom, pending, batch);
