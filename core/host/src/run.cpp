@@ -165,6 +165,7 @@ RunInfo make_run_info(const Scenario& sc, const ComposedModels& models) {
   info.epoch_utc = sc.epoch_utc;
   info.t0_tt_s = sc.t0_tt_s;
   info.duration_requested_s = sc.propagation.duration_s;
+  info.output_step_s = sc.propagation.output_step_s;
   info.integrator = {std::string(to_string(sc.propagation.integrator)), sc.propagation.rel_tol, sc.propagation.abs_tol,
                      sc.propagation.shadow_events, sc.propagation.switch_events};
   info.attitude_law = models.law->name();

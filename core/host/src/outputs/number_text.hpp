@@ -5,6 +5,7 @@
 // ≈ 1 000 instructions per value; the rows' values (km, km/s, degrees, seconds) have at most
 // ≈ 13 significant digits at their decimals, which one multiplication and an integer print
 // give exactly except next to a rounding tie (append_fixed).
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
@@ -13,6 +14,18 @@
 #include <string>
 
 namespace sailforce::host::detail {
+
+/// Reserves, after a writer's first row (`row_bytes` long), room for the rest of the rows the run
+/// will give (span / output step) with 1/16 slack, so that a run's file text grows in one buffer
+/// instead of being copied at every doubling (each copy touching fresh pages). At most 256 MB is
+/// reserved ahead (longer runs grow as before); reserved pages that are never written cost no memory.
+inline void reserve_rows(std::string& text, double duration_s, double output_step_s, std::size_t row_bytes) {
+  if (!(output_step_s > 0.0) || !(duration_s > 0.0) || row_bytes == 0) return;
+  constexpr double kMaxAhead_bytes = 256.0 * 1024 * 1024;
+  const double rows = std::floor(duration_s / output_step_s) + 2.0;
+  const double ahead = std::min(kMaxAhead_bytes, rows * static_cast<double>(row_bytes + row_bytes / 16));
+  text.reserve(text.size() + static_cast<std::size_t>(ahead));
+}
 
 /// `value` with `digits` decimals appended to `out` through std::to_chars: exact for any double.
 inline void append_fixed_exact(std::string& out, double value, int digits) {

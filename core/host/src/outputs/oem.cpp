@@ -49,7 +49,7 @@ class OemWriter final : public RunWriter {
     lines_ += detail::state_km_text(x);
     std::replace(lines_.begin() + static_cast<std::ptrdiff_t>(at), lines_.end(), ',', ' ');
     lines_ += '\n';
-    ++samples_;
+    if (++samples_ == 1) detail::reserve_rows(lines_, info_.duration_requested_s, info_.output_step_s, lines_.size());
   }
   std::string end(const RunResult& r) override {
     std::string oem;
@@ -68,8 +68,10 @@ class OemWriter final : public RunWriter {
     oem += "INTERPOLATION_DEGREE = " + std::to_string(oem_hermite_degree(samples_)) + "\n";
     oem += "META_STOP\n\n";
     oem += "COMMENT position km, velocity km/s; propagated by sailprop (scenario " + info_.scenario + ")\n";
-    oem += lines_;
-    return oem;
+    // The header goes in front of the rows in their own buffer (reserved for it), not the rows
+    // copied behind a new header.
+    lines_.insert(0, oem);
+    return std::move(lines_);
   }
 
  private:

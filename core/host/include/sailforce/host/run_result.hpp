@@ -59,6 +59,7 @@ struct RunInfo {
   std::string epoch_utc;  ///< as written in the scenario
   double t0_tt_s = 0.0;   ///< TT seconds since J2000 of t = 0
   double duration_requested_s = 0.0;
+  double output_step_s = 0.0;  ///< [propagation] output_step_s (0: not set)
   struct Integrator {
     std::string name;
     double rel_tol = 0.0, abs_tol_si = 0.0;
