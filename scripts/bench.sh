@@ -47,7 +47,10 @@ import json, pathlib, statistics, sys
 d = pathlib.Path(sys.argv[1])
 def medians(path):
     runs = {}
-    for b in json.loads(path.read_text())["benchmarks"]:
+    text = path.read_text()
+    if not text.strip():  # a program with no benchmark matching the filter prints nothing
+        return runs
+    for b in json.loads(text)["benchmarks"]:
         if b.get("run_type") == "aggregate":
             continue
         scale = {"ns": 1.0, "us": 1e3, "ms": 1e6, "s": 1e9}[b["time_unit"]]
