@@ -121,7 +121,9 @@ TEST(SweepInjection, LabelsOutsideTheSafeSetAreRefusedWithFileLineAndLabel) {
     const std::string e = load_error(f);
     EXPECT_NE(e.find(f.string() + ":"), std::string::npos) << label << ": " << e;
     EXPECT_NE(e.find("[A-Za-z0-9._-]+"), std::string::npos) << label << ": " << e;
-    if (label.find('\\') == std::string::npos) EXPECT_NE(e.find("\"" + label + "\""), std::string::npos) << e;
+    if (label.find('\\') == std::string::npos) {
+      EXPECT_NE(e.find("\"" + label + "\""), std::string::npos) << e;
+    }
   }
   // Through sailprop: refused (exit 2), nothing executed, no folder.
   SweepText s;
