@@ -36,7 +36,7 @@ SAILFORCE_SIMD_CLONES void lon_sincos(int n, double lon0, double dlon, const dou
 }
 
 // Map values of the nodes j0 … j0 + count − 1 (wrapped) along a line, in contiguous runs.
-void node_values(const LineSource& src, long j0, int count, long nlon, double* __restrict out) {
+SAILFORCE_SIMD_CLONES void node_values(const LineSource& src, long j0, int count, long nlon, double* __restrict out) {
   long j = ((j0 % nlon) + nlon) % nlon;
   int done = 0;
   while (done < count) {
@@ -123,7 +123,12 @@ void integrate_cell_line(const CellFrame& f, const CellGrid& g, const CellCircle
   const double inv_d = 1.0 / g.dlon_rad;
   const auto x_of = [&](double lam) { return (lam - g.lon0_rad) * inv_d; };  // column units
   const long nlon = g.nlon;
-  const auto wrap = [nlon](long j) { return ((j % nlon) + nlon) % nlon; };
+  // Indices here lie within a turn or two of [0, nlon): subtractions, not an integer division.
+  const auto wrap = [nlon](long j) {
+    while (j < 0) j += nlon;
+    while (j >= nlon) j -= nlon;
+    return j;
+  };
 
   // Visible part of the line: P̂·r̂ > H, i.e. cos(λ − λr) > q.
   double q, lam[2];
@@ -153,19 +158,17 @@ void integrate_cell_line(const CellFrame& f, const CellGrid& g, const CellCircle
 
   // Nodes whose support (the two neighbouring cells) a kink crosses; compared modulo nlon on a
   // full circle. In the all-Gauss mode every node is such a node.
+  // Kept sorted and unique (a full circle's indices wrapped into [0, nlon)), so that the cells
+  // the band's nodes share are neighbours in the task list below.
   std::array<long, kMaxBand> band{};
   int n_band = 0;
   const auto same = [&](long a, long b) { return partial ? a == b : wrap(a) == wrap(b); };
-  const auto in_band = [&](long j) {
-    if (!g.stencil) return true;
-    for (int k = 0; k < n_band; ++k)
-      if (same(band[k], j)) return true;
-    return false;
-  };
-  if (g.stencil)
+  if (g.stencil) {
     for (int k = 0; k < nb; ++k)
-      for (long o = -1; o <= 2; ++o)
-        if (!in_band(floor_l(brk[k]) + o)) band[n_band++] = floor_l(brk[k]) + o;
+      for (long o = -1; o <= 2; ++o) band[n_band++] = partial ? floor_l(brk[k]) + o : wrap(floor_l(brk[k]) + o);
+    std::sort(band.begin(), band.begin() + n_band);
+    n_band = static_cast<int>(std::unique(band.begin(), band.begin() + n_band) - band.begin());
+  }
   const bool ir_on = ir.row0 != nullptr, alb_on = alb.row0 != nullptr;
   const auto value = [&](long j, double& vi, double& va) {
     const long jm = wrap(j);
@@ -196,9 +199,17 @@ void integrate_cell_line(const CellFrame& f, const CellGrid& g, const CellCircle
   std::array<Task, 2 * kMaxBand> tasks;
   int n_tasks = 0;
   const auto task = [&](long c, bool right, double vi, double va) {
-    int m = 0;
-    while (m < n_tasks && !same(tasks[m].c, c)) ++m;
-    if (m == n_tasks) tasks[n_tasks++] = {c, 0.0, 0.0, 0.0, 0.0};
+    // Nodes in ascending order ask for cells j − 1 and j: a cell asked for again is the last
+    // task, or on a full circle the first (cell −1 ≡ nlon − 1).
+    int m = -1;
+    if (n_tasks > 0 && same(tasks[n_tasks - 1].c, c)) {
+      m = n_tasks - 1;
+    } else if (n_tasks > 1 && !partial && same(tasks[0].c, c)) {
+      m = 0;
+    } else {
+      m = n_tasks;
+      tasks[n_tasks++] = {c, 0.0, 0.0, 0.0, 0.0};
+    }
     (right ? tasks[m].v1i : tasks[m].v0i) = vi;
     (right ? tasks[m].v1a : tasks[m].v0a) = va;
   };
