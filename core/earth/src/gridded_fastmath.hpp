@@ -14,7 +14,7 @@
 // loader picks that clone on CPUs that have it (ifunc), other builds use the baseline ISA.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
     !defined(SAILFORCE_NO_SIMD_CLONES)
-#define SAILFORCE_SIMD_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#define SAILFORCE_SIMD_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
 #define SAILFORCE_SIMD_CLONES
 #endif
