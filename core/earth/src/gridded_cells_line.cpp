@@ -10,6 +10,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 
 namespace sailforce::earth::detail {
 namespace {
@@ -164,10 +165,20 @@ void integrate_cell_line(const CellFrame& f, const CellGrid& g, const CellCircle
   int n_band = 0;
   const auto same = [&](long a, long b) { return partial ? a == b : wrap(a) == wrap(b); };
   if (g.stencil) {
+    std::array<double, kMaxBreaks> kinks = brk;
+    sort_small(kinks, 0, nb);
     for (int k = 0; k < nb; ++k)
-      for (long o = -1; o <= 2; ++o) band[n_band++] = partial ? floor_l(brk[k]) + o : wrap(floor_l(brk[k]) + o);
-    std::sort(band.begin(), band.begin() + n_band);
-    n_band = static_cast<int>(std::unique(band.begin(), band.begin() + n_band) - band.begin());
+      for (long o = -1; o <= 2; ++o) {
+        // Insertion: the runs come in order, so a node moves back only past an overlapping run
+        // (or, on a full circle, past the wrap).
+        const long j = partial ? floor_l(kinks[k]) + o : wrap(floor_l(kinks[k]) + o);
+        int m = n_band;
+        while (m > 0 && band[m - 1] > j) --m;
+        if (m > 0 && band[m - 1] == j) continue;
+        for (int t = n_band; t > m; --t) band[t] = band[t - 1];
+        band[m] = j;
+        ++n_band;
+      }
   }
   const bool ir_on = ir.row0 != nullptr, alb_on = alb.row0 != nullptr;
   const auto value = [&](long j, double& vi, double& va) {
@@ -182,16 +193,14 @@ void integrate_cell_line(const CellFrame& f, const CellGrid& g, const CellCircle
   const double w_node = w_line * g.dlon_rad;
   const long j_lo = partial ? static_cast<long>(std::ceil(xa)) : 0;
   const long n_nodes = partial ? floor_l(xb) - j_lo + 1 : nlon;
+  // A band node's stencil share, w_node × its values, comes off the nodes k − 2 … k + 2 (k: the
+  // node's index in the batches' numbering; on a full circle taken modulo nlon).
   struct Edit {
     long k;
     double wi, wa;
   };
-  std::array<Edit, 5 * kMaxBand> edits;
+  std::array<Edit, kMaxBand> edits;
   int n_edits = 0;
-  const auto edit = [&](long j, double w, double vi, double va) {
-    const long k = partial ? j - j_lo : wrap(j);
-    if (k >= 0 && k < n_nodes) edits[n_edits++] = {k, w * vi, w * va};
-  };
   struct Task {
     long c;
     double v0i, v0a, v1i, v1a;  // shares of the cell's left and right corner
@@ -217,7 +226,7 @@ void integrate_cell_line(const CellFrame& f, const CellGrid& g, const CellCircle
     const long j = band[e];
     double vi, va;
     value(j, vi, va);
-    for (long o = -2; o <= 2; ++o) edit(j + o, -w_node * s6[o < 0 ? -o : o], vi, va);
+    edits[n_edits++] = {partial ? j - j_lo : j, w_node * vi, w_node * va};
     if (g.tent) {
       task(j - 1, true, vi, va);
       task(j, false, vi, va);
@@ -257,11 +266,25 @@ void integrate_cell_line(const CellFrame& f, const CellGrid& g, const CellCircle
                      : 0.0;
         }
       }
-      for (int e = 0; e < n_edits; ++e)
-        if (edits[e].k >= k0 && edits[e].k < k0 + n) {
-          pb.wir[edits[e].k - k0] += edits[e].wi;
-          pb.walb[edits[e].k - k0] += edits[e].wa;
+      for (int e = 0; e < n_edits; ++e) {
+        const Edit& d = edits[e];
+        if (partial) {  // the batch's part of k − 2 … k + 2, no wrap
+          const long lo = std::max(d.k - 2, k0), hi = std::min(d.k + 2, k0 + n - 1);
+          for (long k = lo; k <= hi; ++k) {
+            const double c = s6[std::labs(k - d.k)];
+            pb.wir[k - k0] -= c * d.wi;
+            pb.walb[k - k0] -= c * d.wa;
+          }
+          continue;
         }
+        for (long o = -2; o <= 2; ++o) {
+          const long k = wrap(d.k + o);
+          if (k < k0 || k >= k0 + n) continue;
+          const double c = s6[o < 0 ? -o : o];
+          pb.wir[k - k0] -= c * d.wi;
+          pb.walb[k - k0] -= c * d.wa;
+        }
+      }
       // cos λ, sin λ straight from the column table unless the chunk wraps.
       const long jm0 = wrap(j_lo + k0);
       const double *cl = g.col_cos + jm0, *sl = g.col_sin + jm0;
