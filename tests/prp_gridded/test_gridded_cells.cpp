@@ -87,6 +87,49 @@ TEST(GriddedCells, UniformEarthReproducesEq18) {
   RecordProperty("worst_300_5000km", std::to_string(worst_any));
 }
 
+// (a′) The same uniform Earth with the kinks on the map's seam: over the pole the latitude lines
+// are full circles, and the sail plane's trace crosses them next to the first and last columns
+// (lon0 = −179.5°, the seam at ±180°), where a line's band nodes wrap round (−1 ≡ nlon − 1).
+// Stepping the sail's longitude by a fifth of a cell walks the kinks through the columns on both
+// sides of the seam; each step must reproduce Eq. 18 as the random geometries do, and the same
+// geometry turned 90° in longitude (no seam near the kinks).
+TEST(GriddedCells, KinksAcrossTheMapSeamReproduceEq18) {
+  const earth::EarthMap olr = make_map("olr", 180, 360, 1, [](int, double, double) { return 237.5; });
+  const earth::PairedMonthMap polr(olr, earth::SpatialInterpolation::kBilinear);
+  earth::GriddedExitance ex;
+  ex.olr = &polr;
+  const radiation::SailResponse resp = radiation::sail_response(radiation::optical_preset("acs3"));
+  const Eigen::AngleAxisd quarter(kPi / 2, Vector3d::UnitZ());
+  for (double lat : {86.0, 89.0})
+    for (double tilt : {35.0, 60.0})
+      for (int step = -5; step <= 5; ++step) {
+        const double lon = 180.0 + 0.2 * step;
+        const Vector3d r = kR715 * unit_at(lat, lon), n = unit_at(lat - tilt, lon + 90.0);
+        const Vector3d a = earth::gridded_prp(r, n, resp, kAc, ex, cells()).acceleration_mps2;
+        const Vector3d b = radiation::spherical_prp(r, n, resp, 237.5, kAc).acceleration_mps2;
+        const Vector3d a90 =
+            quarter.inverse() * earth::gridded_prp(quarter * r, quarter * n, resp, kAc, ex, cells()).acceleration_mps2;
+        EXPECT_LT((a - b).norm(), 2e-5 * b.norm()) << "lat " << lat << " tilt " << tilt << " lon " << lon;
+        EXPECT_LT((a - a90).norm(), 2e-5 * b.norm()) << "lat " << lat << " tilt " << tilt << " lon " << lon;
+      }
+  // Two kinks of one full-circle line on either side of the seam, from the two ends of the
+  // longitude range: the sail plane's trace, whose axis is at +180°, and the albedo terminator,
+  // whose axis is at −90° + δ (its crossings at −180° + δ and δ); their band nodes overlap across
+  // the seam (node −1 is node 359). Against every cell by Gauss pieces (no stencil, no band).
+  const earth::EarthMap alb = make_map("albedo", 180, 360, 1, [](int, double, double) { return 0.3; });
+  const earth::PairedMonthMap palb(alb, earth::SpatialInterpolation::kBilinear);
+  ex.albedo = &palb;
+  const earth::GriddedQuadrature all_gauss({16, 32}, earth::GriddedScheme::kCells, {4, 4, 6, false});
+  for (double delta : {-1.3, -0.7, -0.2, 0.2, 0.7, 1.3})
+    for (double lat_n : {-20.0, 0.0, 25.0}) {
+      ex.sun_hat_gcrf = unit_at(0.0, -90.0 + delta);
+      const Vector3d r = kR715 * unit_at(89.0, 180.0), n = unit_at(lat_n, 180.0);
+      const Vector3d a = earth::gridded_prp(r, n, resp, kAc, ex, cells()).acceleration_mps2;
+      const Vector3d c = earth::gridded_prp(r, n, resp, kAc, ex, all_gauss).acceleration_mps2;
+      EXPECT_LT((a - c).norm(), 2e-5 * c.norm()) << "δ " << delta << ", normal's latitude " << lat_n;
+    }
+}
+
 // (b) The accuracy program's hard geometries on the shipped January maps: the default against a
 // converged evaluation (every cell by 6-node Gauss pieces, 4 × 4 Gauss latitudes per row band),
 // which a coarser all-Gauss rule (3 × 2, 4 nodes) reproduces to 1e-7, and which the ring
