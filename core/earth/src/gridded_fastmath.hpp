@@ -10,8 +10,9 @@
 #include <cstddef>
 #include <utility>
 
-// The vector passes are also compiled for x86-64-v3 (AVX2 + FMA) on x86-64 GCC builds; the
-// loader picks that clone on CPUs that have it (ifunc), other builds use the baseline ISA.
+// The vector passes are also compiled for x86-64-v3 (AVX2 + FMA) and x86-64-v4 (AVX-512) on
+// x86-64 GCC builds; the loader picks the widest clone the CPU has (ifunc), other builds use the
+// baseline ISA.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
     !defined(SAILFORCE_NO_SIMD_CLONES)
 #define SAILFORCE_SIMD_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
