@@ -32,6 +32,24 @@ const earth::GriddedQuadrature& cells() {
   return q;
 }
 
+// A uniform 1° OLR map (237.5 W/m²), the only source, and the ACS3 sail's response.
+struct UniformEarth {
+  earth::EarthMap olr = make_map("olr", 180, 360, 1, [](int, double, double) { return 237.5; });
+  earth::PairedMonthMap polr{olr, earth::SpatialInterpolation::kBilinear};
+  earth::GriddedExitance ex = exitance(polr);
+  radiation::SailResponse resp = radiation::sail_response(radiation::optical_preset("acs3"));
+  UniformEarth() = default;
+  UniformEarth(const UniformEarth&) = delete;  // ex points into this object
+  UniformEarth& operator=(const UniformEarth&) = delete;
+
+ private:
+  static earth::GriddedExitance exitance(const earth::PairedMonthMap& m) {
+    earth::GriddedExitance e;
+    e.olr = &m;
+    return e;
+  }
+};
+
 // (a) A uniform 1° OLR map: Eq. 18 with S = OLR at random positions and attitudes (both faces
 // in), across the edge-on boundary α⊕ + φ = π/2, over the poles and with the cap's edge near a
 // pole, at 715 km (the paper's altitude) to 2e-5 (measured worst 8e-6; 1.4e-4 with lat_order
@@ -41,11 +59,9 @@ const earth::GriddedQuadrature& cells() {
 // the faces nearly cancel. The ring scheme meets 1e-6 here (test_gridded_prp.cpp); the cell scheme is the one that is
 // right on the real maps.
 TEST(GriddedCells, UniformEarthReproducesEq18) {
-  const earth::EarthMap olr = make_map("olr", 180, 360, 1, [](int, double, double) { return 237.5; });
-  const earth::PairedMonthMap polr(olr, earth::SpatialInterpolation::kBilinear);
-  earth::GriddedExitance ex;
-  ex.olr = &polr;
-  const radiation::SailResponse resp = radiation::sail_response(radiation::optical_preset("acs3"));
+  const UniformEarth uniform;
+  const earth::GriddedExitance& ex = uniform.ex;
+  const radiation::SailResponse& resp = uniform.resp;
   std::mt19937_64 rng(11);
   std::normal_distribution<double> g;
   std::uniform_real_distribution<double> alt(300e3, 5000e3);
@@ -94,11 +110,9 @@ TEST(GriddedCells, UniformEarthReproducesEq18) {
 // sides of the seam; each step must reproduce Eq. 18 as the random geometries do, and the same
 // geometry turned 90° in longitude (no seam near the kinks).
 TEST(GriddedCells, KinksAcrossTheMapSeamReproduceEq18) {
-  const earth::EarthMap olr = make_map("olr", 180, 360, 1, [](int, double, double) { return 237.5; });
-  const earth::PairedMonthMap polr(olr, earth::SpatialInterpolation::kBilinear);
-  earth::GriddedExitance ex;
-  ex.olr = &polr;
-  const radiation::SailResponse resp = radiation::sail_response(radiation::optical_preset("acs3"));
+  const UniformEarth uniform;
+  earth::GriddedExitance ex = uniform.ex;  // the albedo below joins it
+  const radiation::SailResponse& resp = uniform.resp;
   const Eigen::AngleAxisd quarter(kPi / 2, Vector3d::UnitZ());
   for (double lat : {86.0, 89.0})
     for (double tilt : {35.0, 60.0})
