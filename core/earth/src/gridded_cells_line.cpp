@@ -157,10 +157,9 @@ void integrate_cell_line(const CellFrame& f, const CellGrid& g, const CellCircle
   add_cuts(plane);
   if (alb.row0) add_cuts(terminator);
 
-  // Nodes whose support (the two neighbouring cells) a kink crosses; compared modulo nlon on a
-  // full circle. In the all-Gauss mode every node is such a node.
-  // Kept sorted and unique (a full circle's indices wrapped into [0, nlon)), so that the cells
-  // the band's nodes share are neighbours in the task list below.
+  // The band: the nodes whose stencil a kink reaches (the four around it), sorted and unique (a
+  // full circle's indices wrapped into [0, nlon)), so that the cells two band nodes share are
+  // neighbours in the task list below. The all-Gauss mode (no stencil) needs no band.
   std::array<long, kMaxBand> band{};
   int n_band = 0;
   const auto same = [&](long a, long b) { return partial ? a == b : wrap(a) == wrap(b); };
