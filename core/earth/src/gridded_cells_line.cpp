@@ -164,13 +164,12 @@ void integrate_cell_line(const CellFrame& f, const CellGrid& g, const CellCircle
   int n_band = 0;
   const auto same = [&](long a, long b) { return partial ? a == b : wrap(a) == wrap(b); };
   if (g.stencil) {
-    std::array<double, kMaxBreaks> kinks = brk;
-    sort_small(kinks, 0, nb);
+    sort_small(brk, 0, nb);  // the pieces below take the kinks in any order
     for (int k = 0; k < nb; ++k)
       for (long o = -1; o <= 2; ++o) {
         // Insertion: the runs come in order, so a node moves back only past an overlapping run
         // (or, on a full circle, past the wrap).
-        const long j = partial ? floor_l(kinks[k]) + o : wrap(floor_l(kinks[k]) + o);
+        const long j = partial ? floor_l(brk[k]) + o : wrap(floor_l(brk[k]) + o);
         int m = n_band;
         while (m > 0 && band[m - 1] > j) --m;
         if (m > 0 && band[m - 1] == j) continue;
