@@ -159,7 +159,7 @@ BENCHMARK(BM_GriddedAlongOrbit)
     ->Args({24, 48})
     ->Args({32, 64});
 
-// The cell scheme (GriddedScheme::kCells, the default of prp.gridded) along the same orbit;
+// The cell scheme (GriddedScheme::kCells, prp.gridded's quadrature = "cells") along the same orbit;
 // Arg: Gauss latitudes per row band.
 void BM_GriddedCellsAlongOrbit(benchmark::State& state) {
   const Maps& m = maps();
