@@ -192,12 +192,13 @@ void integrate_cell_line(const CellFrame& f, const CellGrid& g, const CellCircle
   const long j_lo = partial ? static_cast<long>(std::ceil(xa)) : 0;
   const long n_nodes = partial ? floor_l(xb) - j_lo + 1 : nlon;
   // A band node's stencil share, w_node × its values, comes off the nodes k − 2 … k + 2 (k: the
-  // node's index in the batches' numbering; on a full circle taken modulo nlon).
+  // node's index in the batches' numbering). On a full circle a band node within two of the seam
+  // reaches across it too: its edit is repeated a turn away (below), so that no edit wraps.
   struct Edit {
     long k;
     double wi, wa;
   };
-  std::array<Edit, kMaxBand> edits;
+  std::array<Edit, kMaxBand + 8> edits;  // + the copies: ≤ 8 (≤ 4 seam nodes, or ≤ 4 columns)
   int n_edits = 0;
   struct Task {
     long c;
@@ -238,50 +239,40 @@ void integrate_cell_line(const CellFrame& f, const CellGrid& g, const CellCircle
     pb.n = 0;
   };
   if (g.stencil) {
-    alignas(64) double bi[kBatch + 4], ba[kBatch + 4];
+    if (!partial) {  // copies a turn or two away (two only on maps of one or two columns)
+      for (int e = 0, n0 = n_edits; e < n0; ++e)
+        for (const long turn : {-2, -1, 1, 2}) {
+          const Edit d = edits[e];
+          const long k = d.k + turn * nlon;
+          if (k + 2 >= 0 && k - 2 < nlon) edits[n_edits++] = {k, d.wi, d.wa};
+        }
+    }
+    // The batch's weights with kPad slots each side: an edit whose node lies within two of the
+    // batch writes its five neighbours unchecked, the slots outside the batch taking the excess.
+    constexpr int kPad = 8;  // ≥ 4, and a multiple of 8 keeps wi, wa 64-byte aligned
+    alignas(64) double wi_pad[kBatch + 2 * kPad], wa_pad[kBatch + 2 * kPad];
+    double* const wi = wi_pad + kPad;
+    double* const wa = wa_pad + kPad;
+    alignas(64) double bi[kBatch], ba[kBatch];
     for (long k0 = 0; k0 < n_nodes; k0 += kBatch) {
       const int n = static_cast<int>(std::min<long>(kBatch, n_nodes - k0));
-      if (ir.filtered0 || alb.filtered0) {  // weights filtered in longitude beforehand
-        if (ir_on)
-          node_values({ir.filtered0, ir.filtered1, nullptr, nullptr, ir.w_month, ir.s_row}, j_lo + k0, n, nlon, bi);
-        if (alb_on)
-          node_values({alb.filtered0, alb.filtered1, nullptr, nullptr, alb.w_month, alb.s_row}, j_lo + k0, n, nlon, ba);
+      if (ir_on)
+        node_values({ir.filtered0, ir.filtered1, nullptr, nullptr, ir.w_month, ir.s_row}, j_lo + k0, n, nlon, bi);
+      if (alb_on)
+        node_values({alb.filtered0, alb.filtered1, nullptr, nullptr, alb.w_month, alb.s_row}, j_lo + k0, n, nlon, ba);
 #pragma omp simd
-        for (int i = 0; i < n; ++i) {
-          pb.wir[i] = ir_on ? w_node * bi[i] : 0.0;
-          pb.walb[i] = alb_on ? w_node * ba[i] : 0.0;
-        }
-      } else {
-        if (ir_on) node_values(ir, j_lo + k0 - 2, n + 4, nlon, bi);
-        if (alb_on) node_values(alb, j_lo + k0 - 2, n + 4, nlon, ba);
-#pragma omp simd
-        for (int i = 0; i < n; ++i) {
-          pb.wir[i] = ir_on
-                          ? w_node * (s6[0] * bi[i + 2] + s6[1] * (bi[i + 1] + bi[i + 3]) + s6[2] * (bi[i] + bi[i + 4]))
-                          : 0.0;
-          pb.walb[i] =
-              alb_on ? w_node * (s6[0] * ba[i + 2] + s6[1] * (ba[i + 1] + ba[i + 3]) + s6[2] * (ba[i] + ba[i + 4]))
-                     : 0.0;
-        }
+      for (int i = 0; i < n; ++i) {
+        wi[i] = ir_on ? w_node * bi[i] : 0.0;
+        wa[i] = alb_on ? w_node * ba[i] : 0.0;
       }
       for (int e = 0; e < n_edits; ++e) {
         const Edit& d = edits[e];
-        if (partial) {  // the batch's part of k − 2 … k + 2, no wrap
-          const long lo = std::max(d.k - 2, k0), hi = std::min(d.k + 2, k0 + n - 1);
-          for (long k = lo; k <= hi; ++k) {
-            const double c = s6[std::labs(k - d.k)];
-            pb.wir[k - k0] -= c * d.wi;
-            pb.walb[k - k0] -= c * d.wa;
-          }
-          continue;
-        }
-        for (long o = -2; o <= 2; ++o) {
-          const long k = wrap(d.k + o);
-          if (k < k0 || k >= k0 + n) continue;
-          const double c = s6[o < 0 ? -o : o];
-          pb.wir[k - k0] -= c * d.wi;
-          pb.walb[k - k0] -= c * d.wa;
-        }
+        const long p = d.k - k0;
+        if (p < -2 || p > n + 1) continue;
+        double* const a = wi + p;
+        double* const b = wa + p;
+        a[-2] -= s6[2] * d.wi, a[-1] -= s6[1] * d.wi, a[0] -= s6[0] * d.wi, a[1] -= s6[1] * d.wi, a[2] -= s6[2] * d.wi;
+        b[-2] -= s6[2] * d.wa, b[-1] -= s6[1] * d.wa, b[0] -= s6[0] * d.wa, b[1] -= s6[1] * d.wa, b[2] -= s6[2] * d.wa;
       }
       // cos λ, sin λ straight from the column table unless the chunk wraps.
       const long jm0 = wrap(j_lo + k0);
@@ -295,7 +286,7 @@ void integrate_cell_line(const CellFrame& f, const CellGrid& g, const CellCircle
         cl = pb.cl;
         sl = pb.sl;
       }
-      kernel_sum(f, cphi, sphi, n, cl, sl, pb.wir, pb.walb, out);
+      kernel_sum(f, cphi, sphi, n, cl, sl, wi, wa, out);
     }
   }
   pb.from_x = true;

@@ -47,8 +47,8 @@ inline double crossing_cos(const CellCircle& c, double cphi, double sphi) {
 }
 
 // One map on one latitude line: rows row0, row1 (float month pairs), blended by w_month in
-// time and s_row in latitude; both null: the source is off. filtered0/1, if set, are the same
-// rows filtered in longitude (PairedMonthMap::lon_filtered_pair_data), the node weights.
+// time and s_row in latitude; both null: the source is off. filtered0/1 are the same rows
+// filtered in longitude (PairedMonthMap::lon_filtered_pair_data), the node weights.
 struct LineSource {
   const float* row0 = nullptr;
   const float* row1 = nullptr;
