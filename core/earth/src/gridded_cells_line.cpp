@@ -7,6 +7,8 @@
 
 #include "gridded_fastmath.hpp"
 
+#include <sailforce/earth/gridded_prp.hpp>
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -16,6 +18,7 @@ namespace sailforce::earth::detail {
 namespace {
 
 constexpr int kBatch = 64;
+static_assert(kBatch <= PairedMonthMap::kColumnTail, "a batch reads on into the column tables' tail");
 constexpr int kMaxBreaks = 6;             // 2 horizon, 2 sail plane, 2 terminator
 constexpr int kMaxBand = 4 * kMaxBreaks;  // the nodes whose 5-node stencil a kink crosses
 
@@ -36,8 +39,10 @@ SAILFORCE_SIMD_CLONES void lon_sincos(int n, double lon0, double dlon, const dou
   for (int i = 0; i < n; ++i) fast_sincos(wrap_pi(lon0 + x[i] * dlon), sl[i], cl[i]);
 }
 
-// Map values of the nodes j0 … j0 + count − 1 (wrapped) along a line, in contiguous runs.
-SAILFORCE_SIMD_CLONES void node_values(const LineSource& src, long j0, int count, long nlon, double* __restrict out) {
+// Map values of the nodes j0 … j0 + count − 1 (wrapped) along a line times scale, in contiguous
+// runs.
+SAILFORCE_SIMD_CLONES void node_values(const LineSource& src, long j0, int count, long nlon, double scale,
+                                       double* __restrict out) {
   long j = ((j0 % nlon) + nlon) % nlon;
   int done = 0;
   while (done < count) {
@@ -48,7 +53,7 @@ SAILFORCE_SIMD_CLONES void node_values(const LineSource& src, long j0, int count
 #pragma omp simd
     for (int i = 0; i < run; ++i) {
       const double va = a[2 * i] + w * (a[2 * i + 1] - a[2 * i]), vb = b[2 * i] + w * (b[2 * i + 1] - b[2 * i]);
-      out[done + i] = va + s * (vb - va);
+      out[done + i] = scale * (va + s * (vb - va));
     }
     done += run;
     j = 0;
@@ -253,18 +258,18 @@ void integrate_cell_line(const CellFrame& f, const CellGrid& g, const CellCircle
     alignas(64) double wi_pad[kBatch + 2 * kPad], wa_pad[kBatch + 2 * kPad];
     double* const wi = wi_pad + kPad;
     double* const wa = wa_pad + kPad;
-    alignas(64) double bi[kBatch], ba[kBatch];
+    if (!ir_on) std::fill_n(wi, kBatch, 0.0);
+    if (!alb_on) std::fill_n(wa, kBatch, 0.0);
     for (long k0 = 0; k0 < n_nodes; k0 += kBatch) {
       const int n = static_cast<int>(std::min<long>(kBatch, n_nodes - k0));
+      // The weights: the filtered rows' values × w_node (a source that is off keeps its zeros; an
+      // edit's excess past the batch lands in the pads).
       if (ir_on)
-        node_values({ir.filtered0, ir.filtered1, nullptr, nullptr, ir.w_month, ir.s_row}, j_lo + k0, n, nlon, bi);
+        node_values({ir.filtered0, ir.filtered1, nullptr, nullptr, ir.w_month, ir.s_row}, j_lo + k0, n, nlon, w_node,
+                    wi);
       if (alb_on)
-        node_values({alb.filtered0, alb.filtered1, nullptr, nullptr, alb.w_month, alb.s_row}, j_lo + k0, n, nlon, ba);
-#pragma omp simd
-      for (int i = 0; i < n; ++i) {
-        wi[i] = ir_on ? w_node * bi[i] : 0.0;
-        wa[i] = alb_on ? w_node * ba[i] : 0.0;
-      }
+        node_values({alb.filtered0, alb.filtered1, nullptr, nullptr, alb.w_month, alb.s_row}, j_lo + k0, n, nlon,
+                    w_node, wa);
       for (int e = 0; e < n_edits; ++e) {
         const Edit& d = edits[e];
         const long p = d.k - k0;
@@ -274,19 +279,9 @@ void integrate_cell_line(const CellFrame& f, const CellGrid& g, const CellCircle
         a[-2] -= s6[2] * d.wi, a[-1] -= s6[1] * d.wi, a[0] -= s6[0] * d.wi, a[1] -= s6[1] * d.wi, a[2] -= s6[2] * d.wi;
         b[-2] -= s6[2] * d.wa, b[-1] -= s6[1] * d.wa, b[0] -= s6[0] * d.wa, b[1] -= s6[1] * d.wa, b[2] -= s6[2] * d.wa;
       }
-      // cos λ, sin λ straight from the column table unless the chunk wraps.
+      // cos λ, sin λ straight from the column table (its tail repeats the first columns).
       const long jm0 = wrap(j_lo + k0);
-      const double *cl = g.col_cos + jm0, *sl = g.col_sin + jm0;
-      if (jm0 + n > nlon) {
-        for (int i = 0; i < n; ++i) {
-          const long jm = jm0 + i < nlon ? jm0 + i : jm0 + i - nlon;
-          pb.cl[i] = g.col_cos[jm];
-          pb.sl[i] = g.col_sin[jm];
-        }
-        cl = pb.cl;
-        sl = pb.sl;
-      }
-      kernel_sum(f, cphi, sphi, n, cl, sl, wi, wa, out);
+      kernel_sum(f, cphi, sphi, n, g.col_cos + jm0, g.col_sin + jm0, wi, wa, out);
     }
   }
   pb.from_x = true;

@@ -53,10 +53,10 @@ PairedMonthMap::PairedMonthMap(const EarthMap& map, SpatialInterpolation space, 
       out[2 * k + 1] = static_cast<float>(v1[k]);
     }
   }
-  col_cos_.resize(nlon_);
-  col_sin_.resize(nlon_);
-  for (int j = 0; j < nlon_; ++j) {
-    const double lon = (lon0_deg_ + j * map.header().dlon_deg) * kDegToRad;
+  col_cos_.resize(nlon_ + kColumnTail);
+  col_sin_.resize(nlon_ + kColumnTail);
+  for (int j = 0; j < nlon_ + kColumnTail; ++j) {
+    const double lon = (lon0_deg_ + (j % nlon_) * map.header().dlon_deg) * kDegToRad;
     col_cos_[j] = std::cos(lon);
     col_sin_[j] = std::sin(lon);
   }
