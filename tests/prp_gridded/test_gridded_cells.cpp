@@ -16,6 +16,7 @@
 #include <array>
 #include <cmath>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -206,6 +207,53 @@ TEST(GriddedCells, AccuracyProgramWithin1e4OfConverged) {
   RecordProperty("worst", std::to_string(worst));
   RecordProperty("worst_half", std::to_string(worst_half));
   RecordProperty("worst_rings", std::to_string(worst_rings));
+}
+
+// (b′) The horizon end correction (GriddedCellRule::horizon_ends) against the Gauss pieces it
+// replaces, on maps whose every cell is random (OLR 150–300 W/m², albedo 0–0.7: the bilinear
+// kinks at full contrast right at the horizon), at random positions, attitudes and Sun
+// directions from 300 to 5000 km (caps of 17° to 70°): the two treatments of the same crossings
+// agree to 3e-7 of |a| (measured 6e-8), the corrected one is within 1e-4 of every cell by Gauss pieces (as
+// the uniform Earth's from 300 km: the scheme's own error grows as the altitude falls towards
+// the cell size), and the correction takes fewer kernel evaluations (it is in use).
+TEST(GriddedCells, HorizonEndCorrectionAgreesWithGaussPiecesAtTheHorizon) {
+  std::mt19937_64 rng(23);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const earth::EarthMap olr = make_map("olr", 180, 360, 1, [&](int, double, double) { return 150 + 150 * u(rng); });
+  const earth::EarthMap alb = make_map("albedo", 180, 360, 1, [&](int, double, double) { return 0.7 * u(rng); });
+  const earth::PairedMonthMap polr(olr, earth::SpatialInterpolation::kBilinear),
+      palb(alb, earth::SpatialInterpolation::kBilinear);
+  earth::GriddedCellRule gauss_ends;
+  gauss_ends.horizon_ends = false;
+  const earth::GriddedQuadrature pieces({16, 32}, earth::GriddedScheme::kCells, gauss_ends);
+  const earth::GriddedQuadrature all_gauss({16, 32}, earth::GriddedScheme::kCells, {3, 2, 4, false});
+  const radiation::SailResponse resp = radiation::sail_response(radiation::optical_preset("acs3"));
+  earth::GriddedExitance ex;
+  ex.olr = &polr;
+  ex.albedo = &palb;
+  std::normal_distribution<double> nd;
+  const auto draw = [&]() { return random_unit(rng, nd); };
+  double worst_pair = 0.0, worst_ref = 0.0;
+  long elements_on = 0, elements_off = 0;
+  for (int i = 0; i < 24; ++i) {
+    const double altitude_m = 300e3 * std::pow(5000.0 / 300.0, u(rng));
+    const Vector3d r = (kEarthRadius_m + altitude_m) * draw(), n = draw();
+    ex.sun_hat_gcrf = draw();
+    const earth::GriddedPrp on = earth::gridded_prp(r, n, resp, kAc, ex, cells());
+    const earth::GriddedPrp off = earth::gridded_prp(r, n, resp, kAc, ex, pieces);
+    const Vector3d ref = earth::gridded_prp(r, n, resp, kAc, ex, all_gauss).acceleration_mps2;
+    const double pair = rel(on.acceleration_mps2, off.acceleration_mps2), e = rel(on.acceleration_mps2, ref);
+    worst_pair = std::max(worst_pair, pair);
+    worst_ref = std::max(worst_ref, e);
+    EXPECT_LT(pair, 3e-7) << "geometry " << i << " at " << altitude_m / 1e3 << " km";
+    EXPECT_LT(e, 1e-4) << "geometry " << i << " at " << altitude_m / 1e3 << " km";
+    elements_on += on.elements;
+    elements_off += off.elements;
+  }
+  EXPECT_LT(elements_on, elements_off);
+  std::ostringstream os;
+  os << std::scientific << worst_pair << " " << worst_ref;
+  RecordProperty("worst_pair_ref", os.str());
 }
 
 // (c) The cell-mean Earth: each 1° cell a uniform emitter (a rough random field, OLR and albedo,

@@ -12,7 +12,9 @@
 //    centres (or constant per cell) and every crossing of a kink curve is known in closed form
 //    (cos(λ − λa) = q), so ∫ B K dλ is a node sum with the 6th-order stencil of the node's hat
 //    (or cell) function against a quintic K, except for the four nodes around each kink, whose
-//    supports are integrated by Gauss pieces split at the kinks (gridded_cells_line.cpp).
+//    supports are integrated by Gauss pieces split at the kinks, or, at a horizon crossing clear
+//    of the other kinks on a bilinear map, whose stencil error is corrected from three kernel
+//    values inside (the kernel vanishes linearly there; gridded_cells_line.cpp).
 // Cost: one kernel evaluation per map node in the cap per Gauss latitude, plus ≈ 12 per kink
 // crossing; no algebraic tail from the map's kinks (gridded_accuracy prints the refinement
 // study).
@@ -136,9 +138,17 @@ void cells_pass(const CellFrame& f, const CellCircle& horizon, const CellCircle&
   const GriddedCellRule& rule = quad.cell_rule();
   const GriddedQuadrature::Rule& lat_rule = quad.cell_lat_rule();
   const GriddedQuadrature::Rule& piece = quad.cell_piece_rule();
-  CellGrid g{
-      m.lon0 * kDegToRad,     kDegToRad / m.inv_dlon, m.nlon,         m.bilinear,     rule.stencil,
-      pm.column_cos().data(), pm.column_sin().data(), piece.t.data(), piece.w.data(), static_cast<int>(piece.t.size())};
+  CellGrid g{m.lon0 * kDegToRad,
+             kDegToRad / m.inv_dlon,
+             m.nlon,
+             m.bilinear,
+             rule.stencil,
+             rule.horizon_ends && m.bilinear && rule.stencil,
+             pm.column_cos().data(),
+             pm.column_sin().data(),
+             piece.t.data(),
+             piece.w.data(),
+             static_cast<int>(piece.t.size())};
   const double lat0 = m.lat0 * kDegToRad, dlat = kDegToRad / m.inv_dlat;
   const int nlat = m.nlat;
   LineSource si, sa;

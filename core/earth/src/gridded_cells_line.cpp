@@ -2,12 +2,15 @@
 // (piecewise linear between column centres, or constant per cell) and K the smooth kernel
 // M-weight × dΩ/dA × F(l̂), kinked only where the line crosses the horizon, the sail plane or the
 // terminator. Uncut nodes take a 6th-order node stencil (exact for B against a quintic K); the
-// nodes whose stencil a kink reaches are replaced by Gauss pieces split at the kinks.
+// nodes whose stencil a kink reaches are replaced by Gauss pieces split at the kinks, except at a
+// horizon crossing clear of the other kinks, where the stencil's error is corrected instead.
 #include "gridded_cells_line.hpp"
 
 #include "gridded_fastmath.hpp"
 
 #include <sailforce/earth/gridded_prp.hpp>
+
+#include <Eigen/Dense>
 
 #include <algorithm>
 #include <array>
@@ -118,6 +121,93 @@ int crossings(const CellCircle& c, double cphi, double sphi, double& q, double o
 
 inline long floor_l(double x) { return static_cast<long>(std::floor(x)); }
 
+// The horizon end correction. Along a line, with x in columns and the visible side x > xh (the
+// other end mirrored), the kernel is K(x) = Kₑ(x)·[x > xh] with Kₑ smooth and Kₑ(xh) = 0 (dΩ/dA
+// carries the factor P·r − R). The stencil sum Σ_m W_m K_m = Σ_j B_j Σ_o s_o K_{j+o} errs
+// against Σ_j B_j ∫ hat_j K only at the nodes j whose stencil or hat reaches xh, the four
+// j = c − 1 … c + 2 (c = ⌊xh⌋), by e_j = ∫ hat_j K − Σ_o s_o K_{j+o} (per column). With
+// Kₑ = a₁t + a₂t² + a₃t³ (t = x − xh) and the a_k from K at t = τ_i, the correction
+// Σ_j B_j e_j = Σ_i K(xh + τ_i) Σ_j B_j c_ji, where c_ji = Σ_k e_j(t^k) V⁻¹_ki, V_ik = τ_i^k.
+constexpr int kEndTerms = 3;
+constexpr std::array<double, kEndTerms> kEndTau{0.5, 1.0, 1.5};
+
+// c[d][i] for the node c − 1 + d, d = 0 … 3, at θ = xh − c ∈ [0, 1), straight from the integrals.
+void horizon_end_weights_direct(double theta, double c[4][kEndTerms]) {
+  const std::array<double, 3>& s6 = kTentStencil6;
+  Eigen::Matrix<double, kEndTerms, kEndTerms> v;
+  for (int i = 0; i < kEndTerms; ++i)
+    for (int k = 0; k < kEndTerms; ++k) v(i, k) = std::pow(kEndTau[i], k + 1);
+  const Eigen::Matrix<double, kEndTerms, kEndTerms> v_inv = v.inverse();
+  // 3-point Gauss–Legendre on [0, 1]: exact for the hat times t^k up to k = 4.
+  constexpr double g5 = 0.3872983346207417;  // √(3/5)/2
+  constexpr std::array<double, 3> gt{0.5 - g5, 0.5, 0.5 + g5}, gw{5.0 / 18, 8.0 / 18, 5.0 / 18};
+  for (int d = 0; d < 4; ++d) {
+    const double p = d - 1.0;  // the node, relative to c
+    std::array<double, kEndTerms> e{};
+    // ∫ hat(x − p) t^k over x > θ: the hat's two linear pieces, each clipped at θ.
+    for (const double side : {-1.0, 1.0}) {
+      double lo = side < 0 ? p - 1.0 : p, hi = side < 0 ? p : p + 1.0;
+      lo = std::max(lo, theta);
+      if (!(hi > lo)) continue;
+      for (int q = 0; q < 3; ++q) {
+        const double x = lo + (hi - lo) * gt[q], t = x - theta;
+        const double w = (hi - lo) * gw[q] * (1.0 - std::abs(x - p));
+        double tk = t;
+        for (int k = 0; k < kEndTerms; ++k, tk *= t) e[k] += w * tk;
+      }
+    }
+    for (int o = -2; o <= 2; ++o) {  // − Σ_o s_o t^k over the stencil's nodes inside
+      const double t = p + o - theta;
+      if (!(t > 0.0)) continue;
+      const double s = s6[o < 0 ? -o : o];
+      double tk = t;
+      for (int k = 0; k < kEndTerms; ++k, tk *= t) e[k] -= s * tk;
+    }
+    for (int i = 0; i < kEndTerms; ++i) {
+      c[d][i] = 0.0;
+      for (int k = 0; k < kEndTerms; ++k) c[d][i] += e[k] * v_inv(k, i);
+    }
+  }
+}
+
+// On [0, 1) each c[d][i](θ) is a polynomial of degree ≤ kEndTerms + 2 (the clipped hat
+// integrals; the stencil's nodes inside do not change): its coefficients, interpolated once.
+struct HorizonEndTable {
+  static constexpr int kCoef = kEndTerms + 3;
+  std::array<std::array<std::array<double, kCoef>, kEndTerms>, 4> poly{};  // [d][i][power]
+  HorizonEndTable() {
+    Eigen::Matrix<double, kCoef, kCoef> v;
+    Eigen::Matrix<double, kCoef, 4 * kEndTerms> rhs;
+    for (int q = 0; q < kCoef; ++q) {
+      const double th = (q + 0.5) / kCoef;
+      for (int k = 0; k < kCoef; ++k) v(q, k) = std::pow(th, k);
+      double c[4][kEndTerms];
+      horizon_end_weights_direct(th, c);
+      for (int d = 0; d < 4; ++d)
+        for (int i = 0; i < kEndTerms; ++i) rhs(q, kEndTerms * d + i) = c[d][i];
+    }
+    const Eigen::Matrix<double, kCoef, 4 * kEndTerms> coef = v.fullPivLu().solve(rhs);
+    for (int d = 0; d < 4; ++d)
+      for (int i = 0; i < kEndTerms; ++i)
+        for (int k = 0; k < kCoef; ++k) poly[d][i][k] = coef(k, kEndTerms * d + i);
+  }
+  void weights(double theta, double c[4][kEndTerms]) const {
+    for (int d = 0; d < 4; ++d)
+      for (int i = 0; i < kEndTerms; ++i) {
+        const std::array<double, kCoef>& a = poly[d][i];
+        double y = a[kCoef - 1];
+        for (int k = kCoef - 2; k >= 0; --k) y = a[k] + theta * y;
+        c[d][i] = y;
+      }
+  }
+};
+
+// The correction is for bilinear maps (hats, kTentStencil6).
+void horizon_end_weights(double theta, double c[4][kEndTerms]) {
+  static const HorizonEndTable table;
+  table.weights(theta, c);
+}
+
 }  // namespace
 
 void integrate_cell_line(const CellFrame& f, const CellGrid& g, const CellCircle& horizon, const CellCircle& plane,
@@ -161,6 +251,15 @@ void integrate_cell_line(const CellFrame& f, const CellGrid& g, const CellCircle
   };
   add_cuts(plane);
   if (alb.row0) add_cuts(terminator);
+  // Horizon crossings clear of every other kink take the end correction (horizon_end_weights)
+  // instead of band nodes: brk[0] = xa and brk[1] = xb here, the other kinks lie between.
+  bool end_fix[2] = {false, false};
+  if (partial && g.horizon_ends && xb - xa > 2.0 * kHorizonEndClearance) {
+    for (int h = 0; h < 2; ++h) {
+      end_fix[h] = true;
+      for (int k = 2; k < nb; ++k) end_fix[h] = end_fix[h] && std::abs(brk[k] - brk[h]) > kHorizonEndClearance;
+    }
+  }
 
   // The band: the nodes whose stencil a kink reaches (the four around it), sorted and unique (a
   // full circle's indices wrapped into [0, nlon)), so that the cells two band nodes share are
@@ -169,8 +268,8 @@ void integrate_cell_line(const CellFrame& f, const CellGrid& g, const CellCircle
   int n_band = 0;
   const auto same = [&](long a, long b) { return partial ? a == b : wrap(a) == wrap(b); };
   if (g.stencil) {
-    sort_small(brk, 0, nb);  // the pieces below take the kinks in any order
-    for (int k = 0; k < nb; ++k)
+    sort_small(brk, 0, nb);  // the pieces below take the kinks in any order; xa, xb stay at the ends
+    for (int k = end_fix[0] ? 1 : 0; k < (end_fix[1] ? nb - 1 : nb); ++k)
       for (long o = -1; o <= 2; ++o) {
         // Insertion: the runs come in order, so a node moves back only past an overlapping run
         // (or, on a full circle, past the wrap).
@@ -285,6 +384,30 @@ void integrate_cell_line(const CellFrame& f, const CellGrid& g, const CellCircle
     }
   }
   pb.from_x = true;
+
+  // The end corrections: three points inside each corrected horizon crossing, weighted by the
+  // four nodes' map values (the other end mirrored: x → −x keeps the hats and the stencil).
+  for (int h = 0; h < 2; ++h) {
+    if (!end_fix[h]) continue;
+    const double sgn = h == 0 ? 1.0 : -1.0, xh = h == 0 ? xa : xb, uh = sgn * xh, cu = std::floor(uh);
+    double c[4][kEndTerms];
+    horizon_end_weights(uh - cu, c);
+    std::array<double, kEndTerms> wi{}, wa{};
+    for (int d = 0; d < 4; ++d) {
+      double vi, va;
+      value(static_cast<long>(sgn * (cu + d - 1.0)), vi, va);
+      for (int i = 0; i < kEndTerms; ++i) {
+        wi[i] += vi * c[d][i];
+        wa[i] += va * c[d][i];
+      }
+    }
+    for (int i = 0; i < kEndTerms; ++i) {
+      pb.x[pb.n] = xh + sgn * kEndTau[i];
+      pb.wir[pb.n] = w_node * wi[i];
+      pb.walb[pb.n] = w_node * wa[i];
+      if (++pb.n == kBatch) flush();
+    }
+  }
 
   // Gauss pieces, split at the kinks and at the visible ends.
   std::array<double, kMaxBreaks> inside{};

@@ -69,6 +69,7 @@ struct CellGrid {
   int nlon;
   bool tent;  // bilinear (the node's hat function) or cell mean (the cell's box)
   bool stencil;
+  bool horizon_ends;                // GriddedCellRule::horizon_ends (bilinear maps only)
   const double *col_cos, *col_sin;  // nlon + PairedMonthMap::kColumnTail entries
   const double *piece_t, *piece_w;
   int piece_n;

@@ -145,7 +145,13 @@ struct GriddedCellRule {
   /// latitude inside the cap at a shallow angle: arc along the line per arc across above this
   /// (finite, ≥ 0; 0: no such bands).
   double shallow_slope = 2.0;
+  /// Bilinear maps with the stencil: where a latitude line crosses the horizon with no other
+  /// kink within kHorizonEndClearance columns, the stencil's error over the four nodes around
+  /// the crossing is corrected from three kernel values inside (the kernel vanishes linearly at
+  /// the horizon) instead of integrating those nodes' cells by Gauss pieces.
+  bool horizon_ends = true;
 };
+inline constexpr double kHorizonEndClearance = 5.0;
 
 /// Node counts of the quadrature. n_beta Gauss nodes across the cap (in η) and n_psi
 /// azimuth nodes per full ring; when the cap or a ring is cut (file comment) the nodes are shared
