@@ -591,6 +591,32 @@ TEST(SweepJobs, WorkersAreBoundedByCasesAndMachineAndJobsBelowOneRefused) {
 // ---------------------------------------------------------------------------------------------
 // 10. Start dates
 
+// The order the cases run in: grid point by grid point, each point's labels together with the
+// reference first (wherever it is listed), so that a sweep's rate and ETA are the whole grid's
+// from the start; the results do not depend on it.
+TEST(SweepOrder, CasesRunGridPointByGridPointReferenceFirst) {
+  const fs::path dir = fresh_dir("order");
+  SweepText s;
+  s.ltans = "[6.0, 12.0, 18.0]";
+  s.models =
+      "[models.none]\n[models.z]\nmodel = \"prp.spherical.ideal\"\n[models.b]\nmodel = \"prp.spherical.ideal\"\n";
+  s.reference = "z";
+  const host::SweepSpec spec = host::load_sweep(write(dir / "s.toml", s.text()));
+  const host::SweepPlan plan = host::prepare_sweep_dir(spec, dir / "out", false);
+  ASSERT_EQ(plan.todo.size(), 9u);
+  std::vector<std::string> labels = {"z"};  // the reference, then the others in the sweep's order
+  for (const auto& m : spec.models)
+    if (m.label != "z") labels.push_back(m.label);
+  ASSERT_EQ(labels.size(), 3u);
+  ASSERT_NE(spec.models.front().label, "z");  // the reference is not first of its own accord
+  for (std::size_t p = 0; p < plan.todo.size(); ++p) {
+    const host::SweepCase& c = plan.cases[plan.todo[p]];
+    EXPECT_EQ(c.model, labels[p % 3]) << "position " << p << ": " << c.id;
+    EXPECT_EQ(c.ltan_h, 6.0 * (1 + p / 3)) << "position " << p << ": " << c.id;
+  }
+  fs::remove_all(dir);
+}
+
 TEST(SweepDates, BadStartDatesNameFileLineKeyAndValue) {
   const fs::path dir = fresh_dir("dates");
   const std::vector<std::string> bad = {

@@ -10,6 +10,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -17,6 +18,7 @@
 #include <set>
 #include <sstream>
 #include <unordered_map>
+#include <utility>
 
 namespace sailforce::host {
 namespace fs = std::filesystem;
@@ -169,9 +171,16 @@ SweepPlan prepare_sweep_dir(const SweepSpec& spec, const fs::path& dir, bool res
   }
   for (std::size_t i = 0; i < plan.cases.size(); ++i)
     if (!log.results[i]) plan.todo.push_back(i);
-  // Expensive models first (the reference is usually the gridded model): better load balance.
-  std::stable_partition(plan.todo.begin(), plan.todo.end(),
-                        [&](std::size_t i) { return plan.cases[i].model == spec.reference; });
+  // Grid point by grid point (expand_cases is label-major: case i is grid point i % per_label of
+  // label i / per_label), each point's labels together, the reference first (usually the
+  // gridded model, the dearest): the rate of the first minutes, and so the ETA, is the whole
+  // grid's, and a worker's last case is at most one reference case.
+  const std::size_t per_label = plan.cases.size() / std::max<std::size_t>(1, spec.models.size());
+  const auto key = [&](std::size_t i) {
+    const std::size_t label = plan.cases[i].model == spec.reference ? 0 : 1 + i / per_label;
+    return std::pair<std::size_t, std::size_t>(i % per_label, label);
+  };
+  std::sort(plan.todo.begin(), plan.todo.end(), [&](std::size_t a, std::size_t b) { return key(a) < key(b); });
   return plan;
 }
 

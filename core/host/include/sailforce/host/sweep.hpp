@@ -141,7 +141,7 @@ struct SweepPlan {
   std::vector<SweepCase> cases;       ///< expand_cases(spec): the index space every rank shares
   std::size_t done_before = 0;        ///< distinct cases of the grid already in cases.jsonl
   std::size_t foreign_lines = 0;      ///< lines of cases.jsonl not in the grid (kept, ignored)
-  std::vector<std::size_t> todo;      ///< indices into `cases` not yet done, reference model first
+  std::vector<std::size_t> todo;      ///< indices into `cases` not yet done: grid point by grid point, reference first
   std::shared_ptr<io::DirLock> lock;  ///< held on DIR for the life of the sweep
 };
 
