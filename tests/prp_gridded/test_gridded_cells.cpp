@@ -18,6 +18,7 @@
 #include <random>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "gridded_test_support.hpp"
@@ -50,6 +51,18 @@ struct UniformEarth {
     return e;
   }
 };
+
+// OLR 150–300 W/m² and albedo 0–0.7, every 1° cell drawn from rng: the maps' kinks (bilinear)
+// or steps (cell means) at full contrast.
+struct RandomMaps {
+  earth::EarthMap olr, alb;
+};
+RandomMaps random_maps(std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  earth::EarthMap olr = make_map("olr", 180, 360, 1, [&](int, double, double) { return 150 + 150 * u(rng); });
+  earth::EarthMap alb = make_map("albedo", 180, 360, 1, [&](int, double, double) { return 0.7 * u(rng); });
+  return {std::move(olr), std::move(alb)};
+}
 
 // (a) A uniform 1° OLR map: Eq. 18 with S = OLR at random positions and attitudes (both faces
 // in), across the edge-on boundary α⊕ + φ = π/2, over the poles and with the cap's edge near a
@@ -213,16 +226,15 @@ TEST(GriddedCells, AccuracyProgramWithin1e4OfConverged) {
 // replaces, on maps whose every cell is random (OLR 150–300 W/m², albedo 0–0.7: the bilinear
 // kinks at full contrast right at the horizon), at random positions, attitudes and Sun
 // directions from 300 to 5000 km (caps of 17° to 70°): the two treatments of the same crossings
-// agree to 3e-7 of |a| (measured 6e-8), the corrected one is within 1e-4 of every cell by Gauss pieces (as
-// the uniform Earth's from 300 km: the scheme's own error grows as the altitude falls towards
-// the cell size), and the correction takes fewer kernel evaluations (it is in use).
+// agree to 3e-7 of |a| (measured 6e-8), the corrected one is within 1e-4 of every cell by Gauss
+// pieces (as the uniform Earth's from 300 km: the scheme's own error grows as the altitude falls
+// towards the cell size), and the correction takes fewer kernel evaluations (it is in use).
 TEST(GriddedCells, HorizonEndCorrectionAgreesWithGaussPiecesAtTheHorizon) {
   std::mt19937_64 rng(23);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  const earth::EarthMap olr = make_map("olr", 180, 360, 1, [&](int, double, double) { return 150 + 150 * u(rng); });
-  const earth::EarthMap alb = make_map("albedo", 180, 360, 1, [&](int, double, double) { return 0.7 * u(rng); });
-  const earth::PairedMonthMap polr(olr, earth::SpatialInterpolation::kBilinear),
-      palb(alb, earth::SpatialInterpolation::kBilinear);
+  const RandomMaps maps = random_maps(rng);
+  const earth::PairedMonthMap polr(maps.olr, earth::SpatialInterpolation::kBilinear),
+      palb(maps.alb, earth::SpatialInterpolation::kBilinear);
   earth::GriddedCellRule gauss_ends;
   gauss_ends.horizon_ends = false;
   const earth::GriddedQuadrature pieces({16, 32}, earth::GriddedScheme::kCells, gauss_ends);
@@ -261,9 +273,8 @@ TEST(GriddedCells, HorizonEndCorrectionAgreesWithGaussPiecesAtTheHorizon) {
 // cell edge, with the map values from EarthMap::value_at (nearest cell).
 TEST(GriddedCells, CellMeanEarthMatchesElementSum) {
   std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  const earth::EarthMap olr = make_map("olr", 180, 360, 1, [&](int, double, double) { return 150 + 150 * u(rng); });
-  const earth::EarthMap alb = make_map("albedo", 180, 360, 1, [&](int, double, double) { return 0.7 * u(rng); });
+  const RandomMaps maps = random_maps(rng);
+  const earth::EarthMap &olr = maps.olr, &alb = maps.alb;
   const earth::PairedMonthMap polr(olr, earth::SpatialInterpolation::kNearest),
       palb(alb, earth::SpatialInterpolation::kNearest);
   const radiation::OpticalSail sail = radiation::optical_preset("acs3");
