@@ -39,7 +39,7 @@ GravitySettings parse_gravity_settings(const ConfigView& cfg) {
     }
   }
   for (int n = 3; n <= 6; ++n) {
-    const std::string key = "j" + std::to_string(n);
+    const std::string key = std::string("j").append(std::to_string(n));
     if (cfg.has(key)) s.j[n] = cfg.number(key);
   }
   for (int n = 2; n <= 6; ++n)

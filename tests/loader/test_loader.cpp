@@ -226,7 +226,9 @@ TEST(Loader, ModelKeepsItsLibraryMappedAfterTheRegistryIsGone) {
   EXPECT_EQ(model->acceleration_gcrf_mps2(sailforce::EvalContext{}).z(), 1.0);
   model.reset();
   // bad_registry() (a static) holds the same file when other tests ran in this process.
-  if (!g_bad_registry_created) EXPECT_FALSE(is_mapped());
+  if (!g_bad_registry_created) {
+    EXPECT_FALSE(is_mapped());
+  }
 }
 
 // --- Attitude laws: the descriptor's second table ------------------------------------------------

@@ -28,16 +28,16 @@ namespace sailforce::test {
 struct RunOptions {
   std::filesystem::path cwd;  ///< empty: the test's working folder
   /// Changes to the test's environment: {name, value} sets, {name, nullopt} removes.
-  std::vector<std::pair<std::string, std::optional<std::string>>> env;
-  std::optional<std::string> stdin_text;  ///< nullopt: standard input from /dev/null
-  double timeout_s = 300.0;               ///< then SIGKILL, and timed_out is set
+  std::vector<std::pair<std::string, std::optional<std::string>>> env{};
+  std::optional<std::string> stdin_text{};  ///< nullopt: standard input from /dev/null
+  double timeout_s = 300.0;                 ///< then SIGKILL, and timed_out is set
   /// Sends `signal` `delay_s` after stderr first contains `when_stderr_has`.
   struct Interrupt {
     std::string when_stderr_has;
     int signal = SIGTERM;
     double delay_s = 0.0;
   };
-  std::optional<Interrupt> interrupt;
+  std::optional<Interrupt> interrupt{};
 };
 
 struct ProgramResult {

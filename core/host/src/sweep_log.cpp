@@ -122,7 +122,8 @@ std::string spec_fingerprint(const SweepSpec& spec) {
   // (one swapped for a FIFO since then must not hang the sweep).
   const std::string text = io::read_regular_file(spec.file, io::kMaxTextFileBytes, "sweep") +
                            io::read_regular_file(spec.base_scenario, io::kMaxTextFileBytes, "base scenario");
-  s += "|" + std::to_string(std::hash<std::string>{}(text));
+  s += '|';  // not "|" + std::to_string(…): GCC 12 warns falsely (-Wrestrict) on that operator+
+  s += std::to_string(std::hash<std::string>{}(text));
   return s;
 }
 

@@ -37,7 +37,10 @@ class Converter {
     if (const auto* t = n.as_table()) {
       ConfigNode out = ConfigNode::table(pos);
       for (const auto& [k, v] : *t) {
-        path_.push_back((path_.empty() ? "" : ".") + std::string(k.str()));
+        // Appended, not "." + std::string(…): GCC 12 warns falsely (-Wrestrict) on that operator+.
+        std::string segment = path_.empty() ? "" : ".";
+        segment += k.str();
+        path_.push_back(std::move(segment));
         out.set(std::string(k.str()), convert(v, depth + 1));
         path_.pop_back();
       }
@@ -46,7 +49,10 @@ class Converter {
     if (const auto* a = n.as_array()) {
       ConfigNode out = ConfigNode::array(pos);
       for (std::size_t i = 0; i < a->size(); ++i) {
-        path_.push_back("[" + std::to_string(i) + "]");
+        std::string segment = "[";
+        segment += std::to_string(i);
+        segment += ']';
+        path_.push_back(std::move(segment));
         out.push_back(convert((*a)[i], depth + 1));
         path_.pop_back();
       }

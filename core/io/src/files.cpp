@@ -99,7 +99,10 @@ std::string read_regular_file(const fs::path& path, std::size_t max_bytes, std::
 
 void write_file_atomic(const fs::path& file, std::string_view bytes) {
   const fs::path dir = file.has_parent_path() ? file.parent_path() : fs::path(".");
-  std::string templ = (dir / ("." + file.filename().string() + ".XXXXXX")).string();
+  std::string hidden = ".";  // appended: GCC 12 warns falsely (-Wrestrict) on "." + string&&
+  hidden += file.filename().string();
+  hidden += ".XXXXXX";
+  std::string templ = (dir / hidden).string();
   // mkstemp creates the file with O_CREAT|O_EXCL: a link planted under any name
   // cannot be followed, and two writers never share a temporary.
   const int fd = ::mkostemp(templ.data(), O_CLOEXEC);

@@ -14,8 +14,9 @@ std::string byte_hex(unsigned char c) {
 
 std::optional<std::string> file_component_problem(std::string_view name) {
   if (name.empty()) return "it is empty";
-  if (name.size() > 200) return "it is longer than 200 bytes (" + std::to_string(name.size()) + ")";
-  if (name == "." || name == "..") return "\"" + std::string(name) + "\" names a folder, not a new file";
+  // std::string(…).append: GCC 12 warns falsely (-Wrestrict) on "literal" + std::string&&.
+  if (name.size() > 200) return std::string("it is longer than 200 bytes (").append(std::to_string(name.size())) + ")";
+  if (name == "." || name == "..") return std::string("\"").append(name) + "\" names a folder, not a new file";
   for (unsigned char c : name) {
     if (c == '/' || c == '\\') return "it contains a path separator ('" + std::string(1, char(c)) + "')";
     if (is_control(c)) return "it contains a control character (" + byte_hex(c) + ")";

@@ -25,7 +25,7 @@ struct SpawnSpec {
   int stdout_fd = -1;
   int stderr_fd = -1;
   /// "NAME=value" entries; nullopt: this process's environment.
-  std::optional<std::vector<std::string>> env;
+  std::optional<std::vector<std::string>> env{};
 };
 
 /// Starts argv[0] (looked up on $PATH of this process) with arguments argv[1..]
