@@ -6,6 +6,7 @@
 // horizon crossing clear of the other kinks, where the stencil's error is corrected instead.
 #include "gridded_cells_line.hpp"
 
+#include "gauss.hpp"
 #include "gridded_fastmath.hpp"
 
 #include <sailforce/earth/gridded_prp.hpp>
@@ -15,7 +16,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdlib>
 
 namespace sailforce::earth::detail {
 namespace {
@@ -138,9 +138,7 @@ void horizon_end_weights_direct(double theta, double c[4][kEndTerms]) {
   for (int i = 0; i < kEndTerms; ++i)
     for (int k = 0; k < kEndTerms; ++k) v(i, k) = std::pow(kEndTau[i], k + 1);
   const Eigen::Matrix<double, kEndTerms, kEndTerms> v_inv = v.inverse();
-  // 3-point Gauss–Legendre on [0, 1]: exact for the hat times t^k up to k = 4.
-  constexpr double g5 = 0.3872983346207417;  // √(3/5)/2
-  constexpr std::array<double, 3> gt{0.5 - g5, 0.5, 0.5 + g5}, gw{5.0 / 18, 8.0 / 18, 5.0 / 18};
+  const GaussRule<3> gauss;  // on [−1, 1]; exact for the hat times t^k up to k = 4
   for (int d = 0; d < 4; ++d) {
     const double p = d - 1.0;  // the node, relative to c
     std::array<double, kEndTerms> e{};
@@ -150,8 +148,8 @@ void horizon_end_weights_direct(double theta, double c[4][kEndTerms]) {
       lo = std::max(lo, theta);
       if (!(hi > lo)) continue;
       for (int q = 0; q < 3; ++q) {
-        const double x = lo + (hi - lo) * gt[q], t = x - theta;
-        const double w = (hi - lo) * gw[q] * (1.0 - std::abs(x - p));
+        const double x = lo + 0.5 * (hi - lo) * (1.0 + gauss.x[q]), t = x - theta;
+        const double w = 0.5 * (hi - lo) * gauss.w[q] * (1.0 - std::abs(x - p));
         double tk = t;
         for (int k = 0; k < kEndTerms; ++k, tk *= t) e[k] += w * tk;
       }
