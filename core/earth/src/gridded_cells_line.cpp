@@ -208,9 +208,12 @@ void horizon_end_weights(double theta, double c[4][kEndTerms]) {
 
 }  // namespace
 
-void integrate_cell_line(const CellFrame& f, const CellGrid& g, const CellCircle& horizon, const CellCircle& plane,
-                         const CellCircle& terminator, double phi_rad, double w_line, const LineSource& ir,
-                         const LineSource& alb, CellSums& out) {
+// Cloned like the vector passes: the line's own bookkeeping (crossings, band, edits, pieces) is
+// scalar, but with AVX's three-operand forms and FMA it costs ≈ 8 % less of an evaluation.
+SAILFORCE_SIMD_CLONES void integrate_cell_line(const CellFrame& f, const CellGrid& g, const CellCircle& horizon,
+                                               const CellCircle& plane, const CellCircle& terminator, double phi_rad,
+                                               double w_line, const LineSource& ir, const LineSource& alb,
+                                               CellSums& out) {
   double cphi, sphi;
   fast_sincos(phi_rad, sphi, cphi);
   cphi = std::max(0.0, cphi);
