@@ -181,6 +181,37 @@ void BM_GriddedCellsAlongOrbit(benchmark::State& state) {
 }
 BENCHMARK(BM_GriddedCellsAlongOrbit)->ArgName("lat_order")->Arg(2);
 
+// The same over the orbit's states whose sail latitude lies in [10 k, 10 k + 10)° (k: the Arg):
+// how the cells' cost splits between the elements (more towards the poles, where a line crosses
+// more columns) and the per-line and per-kink work (about the same everywhere).
+void BM_GriddedCellsLatitudeBand(benchmark::State& state) {
+  const Maps& m = maps();
+  const OrbitInputs& in = orbit_inputs();
+  const double lo_deg = 10.0 * static_cast<double>(state.range(0)), hi_deg = lo_deg + 10.0;
+  std::vector<std::size_t> picked;
+  for (std::size_t k = 0; k < in.r_m.size(); ++k) {
+    const double lat_deg = std::abs(std::asin(in.r_m[k].normalized().z())) / kDegToRad;
+    if (lat_deg >= lo_deg && lat_deg < hi_deg) picked.push_back(k);
+  }
+  if (picked.empty()) {
+    state.SkipWithError("no orbit state in this latitude band");
+    return;
+  }
+  const earth::GriddedQuadrature q({16, 32}, earth::GriddedScheme::kCells, earth::GriddedCellRule{});
+  earth::GriddedExitance ex = shipped_exitance(m);
+  ex.sun_hat_gcrf = in.sun_hat;
+  std::size_t i = 0;
+  long elements = 0;
+  for (auto _ : state) {
+    const std::size_t k = picked[i++ % picked.size()];
+    const earth::GriddedPrp p = earth::gridded_prp(in.r_m[k], in.n_hat[k], kAcs3, 4.5e-5, ex, q);
+    elements += p.elements;
+    benchmark::DoNotOptimize(p.acceleration_mps2);
+  }
+  state.counters["elements"] = benchmark::Counter(static_cast<double>(elements) / state.iterations());
+}
+BENCHMARK(BM_GriddedCellsLatitudeBand)->ArgName("lat_band_10deg")->DenseRange(0, 7);
+
 // Eq. 18 alone (the flux given).
 void BM_SphericalOptical(benchmark::State& state) {
   const Inputs& in = inputs();
