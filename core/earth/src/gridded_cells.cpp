@@ -193,10 +193,14 @@ void cells_pass(const CellFrame& f, const CellCircle& horizon, const CellCircle&
         for (std::size_t t = 0; t < lr.t.size(); ++t) {
           const double phi = a + len * lr.t[t];
           const double s_row = r1 == r0 ? 0.0 : (phi - row_lat) / dlat;
-          const double w_line = len * lr.w[t] * std::cos(phi);
+          // One sincos per line, for its weight and its points (fast_sincos: 1e-14, see its test).
+          double sphi, cphi;
+          fast_sincos(phi, sphi, cphi);
+          cphi = std::max(0.0, cphi);
+          const double w_line = len * lr.w[t] * cphi;
           if (olr) si = line_source(*olr_map, *olr, r0, r1, s_row);
           if (alb) sa = line_source(*alb_map, *alb, r0, r1, s_row);
-          integrate_cell_line(f, g, horizon, plane, term, phi, w_line, si, sa, sums);
+          integrate_cell_line(f, g, horizon, plane, term, cphi, sphi, w_line, si, sa, sums);
         }
       }
   }

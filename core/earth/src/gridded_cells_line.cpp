@@ -46,7 +46,10 @@ SAILFORCE_SIMD_CLONES void lon_sincos(int n, double lon0, double dlon, const dou
 // runs.
 SAILFORCE_SIMD_CLONES void node_values(const LineSource& src, long j0, int count, long nlon, double scale,
                                        double* __restrict out) {
-  long j = ((j0 % nlon) + nlon) % nlon;
+  // j0 lies within a turn or two of [0, nlon): subtractions, not two integer divisions per call.
+  long j = j0;
+  while (j < 0) j += nlon;
+  while (j >= nlon) j -= nlon;
   int done = 0;
   while (done < count) {
     const int run = static_cast<int>(std::min<long>(count - done, nlon - j));
@@ -211,12 +214,9 @@ void horizon_end_weights(double theta, double c[4][kEndTerms]) {
 // Cloned like the vector passes: the line's own bookkeeping (crossings, band, edits, pieces) is
 // scalar, but with AVX's three-operand forms and FMA it costs ≈ 8 % less of an evaluation.
 SAILFORCE_SIMD_CLONES void integrate_cell_line(const CellFrame& f, const CellGrid& g, const CellCircle& horizon,
-                                               const CellCircle& plane, const CellCircle& terminator, double phi_rad,
-                                               double w_line, const LineSource& ir, const LineSource& alb,
+                                               const CellCircle& plane, const CellCircle& terminator, double cphi,
+                                               double sphi, double w_line, const LineSource& ir, const LineSource& alb,
                                                CellSums& out) {
-  double cphi, sphi;
-  fast_sincos(phi_rad, sphi, cphi);
-  cphi = std::max(0.0, cphi);
   const double inv_d = 1.0 / g.dlon_rad;
   const auto x_of = [&](double lam) { return (lam - g.lon0_rad) * inv_d; };  // column units
   const long nlon = g.nlon;

@@ -75,9 +75,10 @@ struct CellGrid {
   int piece_n;
 };
 
-// Adds ∫ M F dΩ along the latitude phi_rad (line weight w_line: Gauss weight × dφ × cos φ).
+// Adds ∫ M F dΩ along the latitude φ given by cphi = cos φ ≥ 0 and sphi = sin φ (line weight
+// w_line: Gauss weight × dφ × cos φ).
 void integrate_cell_line(const CellFrame& f, const CellGrid& g, const CellCircle& horizon, const CellCircle& plane,
-                         const CellCircle& terminator, double phi_rad, double w_line, const LineSource& ir,
+                         const CellCircle& terminator, double cphi, double sphi, double w_line, const LineSource& ir,
                          const LineSource& alb, CellSums& out);
 
 }  // namespace sailforce::earth::detail
