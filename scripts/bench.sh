@@ -8,6 +8,10 @@
 #   BENCH_SCALAR=1 scripts/bench.sh  also the scalar path: bench_gridded built again without the
 #                                    x86-64-v3 clones and the AVX2 kernel (-DSAILFORCE_NO_SIMD_CLONES,
 #                                    what a CPU without AVX2 runs), in build-bench-scalar/
+#   BENCH_AVX2=1 scripts/bench.sh    also the AVX2 path: bench_gridded built without the x86-64-v4
+#                                    clones (-DSAILFORCE_NO_AVX512_CLONES), what a CPU with AVX2 but
+#                                    not AVX-512 runs, in build-bench-avx2/ (on such a CPU the same as
+#                                    the first)
 # Then the default job against the two-body baseline (below) and the peak memory of a
 # gridded-model propagation (GNU time, max resident set size).
 set -euo pipefail
@@ -25,6 +29,12 @@ if [[ "${BENCH_SCALAR:-0}" == 1 ]]; then
     -DSAILFORCE_BUILD_TESTS=OFF -DCMAKE_CXX_FLAGS=-DSAILFORCE_NO_SIMD_CLONES >/dev/null
   cmake --build "$SCALAR_DIR" --target bench_gridded >/dev/null
 fi
+AVX2_DIR="${BUILD_DIR}-avx2"
+if [[ "${BENCH_AVX2:-0}" == 1 ]]; then
+  cmake -S . -B "$AVX2_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSAILFORCE_BUILD_BENCHMARKS=ON \
+    -DSAILFORCE_BUILD_TESTS=OFF -DCMAKE_CXX_FLAGS=-DSAILFORCE_NO_AVX512_CLONES >/dev/null
+  cmake --build "$AVX2_DIR" --target bench_gridded >/dev/null
+fi
 
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
@@ -38,6 +48,10 @@ done
 if [[ "${BENCH_SCALAR:-0}" == 1 ]]; then
   "$SCALAR_DIR/bin/bench_gridded" --benchmark_filter="$FILTER" --benchmark_repetitions="$REPS" \
     --benchmark_format=json >"$out/bench_gridded_scalar.json" 2>/dev/null
+fi
+if [[ "${BENCH_AVX2:-0}" == 1 ]]; then
+  "$AVX2_DIR/bin/bench_gridded" --benchmark_filter="$FILTER" --benchmark_repetitions="$REPS" \
+    --benchmark_format=json >"$out/bench_gridded_avx2.json" 2>/dev/null
 fi
 "$BUILD_DIR/bin/bench_radiation" --benchmark_filter='^BM_Srp$' --benchmark_repetitions="$REPS" \
   --benchmark_format=json >"$out/base1.json" 2>/dev/null
