@@ -20,7 +20,9 @@
 namespace sailforce::earth::detail {
 namespace {
 
-constexpr int kBatch = 64;
+// 128: most lines' stencil nodes (≈ 80 along an orbit at 715 km) and their Gauss pieces fit one
+// batch each; every kernel_sum call ends in a reduction of seven sums (64 took 4–7 % longer).
+constexpr int kBatch = 128;
 static_assert(kBatch <= PairedMonthMap::kColumnTail, "a batch reads on into the column tables' tail");
 constexpr int kMaxBreaks = 6;             // 2 horizon, 2 sail plane, 2 terminator
 constexpr int kMaxBand = 4 * kMaxBreaks;  // the nodes whose 5-node stencil a kink crosses

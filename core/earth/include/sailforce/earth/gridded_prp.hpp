@@ -71,7 +71,7 @@ class PairedMonthMap {
   /// cos and sin of the column centres' longitudes (the cell quadrature's node table): nlon()
   /// + kColumnTail entries, the columns again from the first past the last, so that a run of up
   /// to kColumnTail nodes from any column reads on without wrapping.
-  static constexpr int kColumnTail = 64;
+  static constexpr int kColumnTail = 128;
   const std::vector<double>& column_cos() const { return col_cos_; }
   const std::vector<double>& column_sin() const { return col_sin_; }
   /// The cell scheme's node weights, as month pairs like pair_data(): each row filtered in
