@@ -30,6 +30,7 @@
 #include <array>
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 namespace sailforce::earth::detail {
 namespace {
@@ -152,6 +153,18 @@ void cells_pass(const CellFrame& f, const CellCircle& horizon, const CellCircle&
   const double lat0 = m.lat0 * kDegToRad, dlat = kDegToRad / m.inv_dlat;
   const int nlat = m.nlat;
   LineSource si, sa;
+  // The pass's lines, gathered first (per thread, as sweeps evaluate side by side; kept between
+  // evaluations, so that they allocate only while they grow).
+  struct PassLine {
+    double w_line, s_row;
+    int r0, r1;
+  };
+  thread_local std::vector<PassLine> lines;
+  thread_local std::vector<double> line_cphi, line_sphi;
+  thread_local std::vector<LineCrossings> cross;
+  lines.clear();
+  line_cphi.clear();
+  line_sphi.clear();
   // Row bands: bilinear, band k = [lat_k, lat_k+1] for k = −1 … nlat − 1 (the outer ones reach
   // the poles, where the map is the outer row's); cell means, band k = the row's cell; each split
   // at the special latitudes (a kink curve tangent to a latitude line makes the along-line
@@ -192,17 +205,27 @@ void cells_pass(const CellFrame& f, const CellCircle& horizon, const CellCircle&
         const double len = (cut[p + 1] - cut[p]) / rule.lat_split, a = cut[p] + sub * len;
         for (std::size_t t = 0; t < lr.t.size(); ++t) {
           const double phi = a + len * lr.t[t];
-          const double s_row = r1 == r0 ? 0.0 : (phi - row_lat) / dlat;
           // One sincos per line, for its weight and its points (fast_sincos: 1e-14, see its test).
           double sphi, cphi;
           fast_sincos(phi, sphi, cphi);
           cphi = std::max(0.0, cphi);
-          const double w_line = len * lr.w[t] * cphi;
-          if (olr) si = line_source(*olr_map, *olr, r0, r1, s_row);
-          if (alb) sa = line_source(*alb_map, *alb, r0, r1, s_row);
-          integrate_cell_line(f, g, horizon, plane, term, cphi, sphi, w_line, si, sa, sums);
+          lines.push_back({len * lr.w[t] * cphi, r1 == r0 ? 0.0 : (phi - row_lat) / dlat, r0, r1});
+          line_cphi.push_back(cphi);
+          line_sphi.push_back(sphi);
         }
       }
+  }
+  // Then the lines' crossings in one vector pass, and the lines in the order they were gathered.
+  const int n_lines = static_cast<int>(lines.size());
+  cross.resize(lines.size());
+  line_crossings({&horizon, &plane, &term}, n_lines, line_cphi.data(), line_sphi.data(), cross.data());
+  for (int i = 0; i < n_lines; ++i) {
+    const PassLine& l = lines[static_cast<std::size_t>(i)];
+    if (olr) si = line_source(*olr_map, *olr, l.r0, l.r1, l.s_row);
+    if (alb) sa = line_source(*alb_map, *alb, l.r0, l.r1, l.s_row);
+    integrate_cell_line(f, g, horizon, plane, term, cross[static_cast<std::size_t>(i)],
+                        line_cphi[static_cast<std::size_t>(i)], line_sphi[static_cast<std::size_t>(i)], l.w_line, si,
+                        sa, sums);
   }
 }
 

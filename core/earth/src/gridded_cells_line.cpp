@@ -114,16 +114,6 @@ SAILFORCE_SIMD_CLONES void kernel_sum(const CellFrame& f, double cphi, double sp
   s.points += n;
 }
 
-// Longitudes where the line meets a circle: cos(λ − λa) = q; returns how many (0 or 2).
-int crossings(const CellCircle& c, double cphi, double sphi, double& q, double out[2]) {
-  q = crossing_cos(c, cphi, sphi);
-  if (!(std::abs(q) < 1.0)) return 0;
-  const double d = fast_acos(q);
-  out[0] = c.lam - d;
-  out[1] = c.lam + d;
-  return 2;
-}
-
 inline long floor_l(double x) { return static_cast<long>(std::floor(x)); }
 
 // The horizon end correction. Along a line, with x in columns and the visible side x > xh (the
@@ -213,12 +203,31 @@ void horizon_end_weights(double theta, double c[4][kEndTerms]) {
 
 }  // namespace
 
+// crossing_cos() and fast_acos() for every line of a pass at once: ≈ 150 lines × 3 circles per
+// evaluation, each a division, a square root and an arctangent polynomial, which one line at a
+// time ran as scalar code.
+SAILFORCE_SIMD_CLONES void line_crossings(const std::array<const CellCircle*, 3>& circles, int n,
+                                          const double* __restrict cphi, const double* __restrict sphi,
+                                          LineCrossings* __restrict out) {
+  for (int k = 0; k < 3; ++k) {
+    const double cc = circles[k]->c, az = circles[k]->az, rho = circles[k]->rho;
+#pragma omp simd
+    for (int i = 0; i < n; ++i) {
+      // crossing_cos(), branch-free: the two sides' ±2 where the line is on the circle's axis.
+      const double den = cphi[i] * rho, num = cc - sphi[i] * az;
+      const double q = den > 1e-15 ? num / den : (num > 0.0 ? 2.0 : -2.0);
+      out[i].q[k] = q;
+      out[i].d[k] = fast_acos(q);
+    }
+  }
+}
+
 // Cloned like the vector passes: the line's own bookkeeping (crossings, band, edits, pieces) is
 // scalar, but with AVX's three-operand forms and FMA it costs ≈ 8 % less of an evaluation.
 SAILFORCE_SIMD_CLONES void integrate_cell_line(const CellFrame& f, const CellGrid& g, const CellCircle& horizon,
-                                               const CellCircle& plane, const CellCircle& terminator, double cphi,
-                                               double sphi, double w_line, const LineSource& ir, const LineSource& alb,
-                                               CellSums& out) {
+                                               const CellCircle& plane, const CellCircle& terminator,
+                                               const LineCrossings& cross, double cphi, double sphi, double w_line,
+                                               const LineSource& ir, const LineSource& alb, CellSums& out) {
   const double inv_d = 1.0 / g.dlon_rad;
   const auto x_of = [&](double lam) { return (lam - g.lon0_rad) * inv_d; };  // column units
   const long nlon = g.nlon;
@@ -230,20 +239,20 @@ SAILFORCE_SIMD_CLONES void integrate_cell_line(const CellFrame& f, const CellGri
   };
 
   // Visible part of the line: P̂·r̂ > H, i.e. cos(λ − λr) > q.
-  double q, lam[2];
-  const bool partial = crossings(horizon, cphi, sphi, q, lam) == 2;
+  const double q = cross.q[0];
+  const bool partial = std::abs(q) < 1.0;
   if (!partial && q >= 1.0) return;  // the whole line is behind the horizon
-  const double xa = partial ? x_of(lam[0]) : 0.0, xb = partial ? x_of(lam[1]) : static_cast<double>(nlon);
+  const double xa = partial ? x_of(horizon.lam - cross.d[0]) : 0.0,
+               xb = partial ? x_of(horizon.lam + cross.d[0]) : static_cast<double>(nlon);
   std::array<double, kMaxBreaks> brk{};
   int nb = 0;
   if (partial) {
     brk[nb++] = xa;
     brk[nb++] = xb;
   }
-  const auto add_cuts = [&](const CellCircle& c) {
-    double qq, l2[2];
-    if (!c.on || crossings(c, cphi, sphi, qq, l2) != 2) return;
-    for (double lm : l2) {
+  const auto add_cuts = [&](const CellCircle& c, int k) {
+    if (!c.on || !(std::abs(cross.q[k]) < 1.0)) return;
+    for (const double lm : {c.lam - cross.d[k], c.lam + cross.d[k]}) {
       double x = x_of(lm);
       if (partial) {
         x -= nlon * std::floor((x - xa) / nlon);  // into [xa, xa + nlon)
@@ -252,8 +261,8 @@ SAILFORCE_SIMD_CLONES void integrate_cell_line(const CellFrame& f, const CellGri
       brk[nb++] = x;
     }
   };
-  add_cuts(plane);
-  if (alb.row0) add_cuts(terminator);
+  add_cuts(plane, 1);
+  if (alb.row0) add_cuts(terminator, 2);
   // Horizon crossings clear of every other kink take the end correction (horizon_end_weights)
   // instead of band nodes: brk[0] = xa and brk[1] = xb here, the other kinks lie between.
   bool end_fix[2] = {false, false};

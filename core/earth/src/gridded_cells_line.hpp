@@ -46,6 +46,15 @@ inline double crossing_cos(const CellCircle& c, double cphi, double sphi) {
   return (c.c - sphi * c.az) / den;
 }
 
+// Where latitude lines meet the horizon, the sail plane's trace and the terminator (in that
+// order): q = crossing_cos() and d = acos q, the crossings at λa ± d when |q| < 1 (d unread
+// otherwise). line_crossings() fills them for a whole pass's lines in one vector loop.
+struct LineCrossings {
+  std::array<double, 3> q, d;
+};
+void line_crossings(const std::array<const CellCircle*, 3>& circles, int n, const double* cphi, const double* sphi,
+                    LineCrossings* out);
+
 // One map on one latitude line: rows row0, row1 (float month pairs), blended by w_month in
 // time and s_row in latitude; both null: the source is off. filtered0/1 are the same rows
 // filtered in longitude (PairedMonthMap::lon_filtered_pair_data), the node weights.
@@ -76,9 +85,9 @@ struct CellGrid {
 };
 
 // Adds ∫ M F dΩ along the latitude φ given by cphi = cos φ ≥ 0 and sphi = sin φ (line weight
-// w_line: Gauss weight × dφ × cos φ).
+// w_line: Gauss weight × dφ × cos φ), whose crossings with the three circles are `cross`.
 void integrate_cell_line(const CellFrame& f, const CellGrid& g, const CellCircle& horizon, const CellCircle& plane,
-                         const CellCircle& terminator, double cphi, double sphi, double w_line, const LineSource& ir,
-                         const LineSource& alb, CellSums& out);
+                         const CellCircle& terminator, const LineCrossings& cross, double cphi, double sphi,
+                         double w_line, const LineSource& ir, const LineSource& alb, CellSums& out);
 
 }  // namespace sailforce::earth::detail
