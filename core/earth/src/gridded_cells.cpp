@@ -161,7 +161,7 @@ void cells_pass(const CellFrame& f, const CellCircle& horizon, const CellCircle&
   };
   thread_local std::vector<PassLine> lines;
   thread_local std::vector<double> line_cphi, line_sphi;
-  thread_local std::vector<LineCrossings> cross;
+  thread_local std::vector<double> cross_q, cross_d;  // [circle k][line i] at k·n + i
   lines.clear();
   line_cphi.clear();
   line_sphi.clear();
@@ -217,15 +217,19 @@ void cells_pass(const CellFrame& f, const CellCircle& horizon, const CellCircle&
   }
   // Then the lines' crossings in one vector pass, and the lines in the order they were gathered.
   const int n_lines = static_cast<int>(lines.size());
-  cross.resize(lines.size());
-  line_crossings({&horizon, &plane, &term}, n_lines, line_cphi.data(), line_sphi.data(), cross.data());
+  cross_q.resize(3 * lines.size());
+  cross_d.resize(3 * lines.size());
+  double* const q = cross_q.data();
+  double* const d = cross_d.data();
+  line_crossings({&horizon, &plane, &term}, n_lines, line_cphi.data(), line_sphi.data(),
+                 {q, q + n_lines, q + 2 * n_lines}, {d, d + n_lines, d + 2 * n_lines});
   for (int i = 0; i < n_lines; ++i) {
     const PassLine& l = lines[static_cast<std::size_t>(i)];
     if (olr) si = line_source(*olr_map, *olr, l.r0, l.r1, l.s_row);
     if (alb) sa = line_source(*alb_map, *alb, l.r0, l.r1, l.s_row);
-    integrate_cell_line(f, g, horizon, plane, term, cross[static_cast<std::size_t>(i)],
-                        line_cphi[static_cast<std::size_t>(i)], line_sphi[static_cast<std::size_t>(i)], l.w_line, si,
-                        sa, sums);
+    const LineCrossings cross{{q[i], q[n_lines + i], q[2 * n_lines + i]}, {d[i], d[n_lines + i], d[2 * n_lines + i]}};
+    integrate_cell_line(f, g, horizon, plane, term, cross, line_cphi[static_cast<std::size_t>(i)],
+                        line_sphi[static_cast<std::size_t>(i)], l.w_line, si, sa, sums);
   }
 }
 

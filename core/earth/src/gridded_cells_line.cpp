@@ -208,16 +208,21 @@ void horizon_end_weights(double theta, double c[4][kEndTerms]) {
 // time ran as scalar code.
 SAILFORCE_SIMD_CLONES void line_crossings(const std::array<const CellCircle*, 3>& circles, int n,
                                           const double* __restrict cphi, const double* __restrict sphi,
-                                          LineCrossings* __restrict out) {
+                                          const std::array<double*, 3>& q_out, const std::array<double*, 3>& d_out) {
   for (int k = 0; k < 3; ++k) {
     const double cc = circles[k]->c, az = circles[k]->az, rho = circles[k]->rho;
+    double* __restrict q_k = q_out[k];
+    double* __restrict d_k = d_out[k];
 #pragma omp simd
     for (int i = 0; i < n; ++i) {
-      // crossing_cos(), branch-free: the two sides' ±2 where the line is on the circle's axis.
+      // crossing_cos() without branches (a division under a condition keeps the loop scalar): the
+      // two sides' ±2 where the line is on the circle's axis.
       const double den = cphi[i] * rho, num = cc - sphi[i] * az;
-      const double q = den > 1e-15 ? num / den : (num > 0.0 ? 2.0 : -2.0);
-      out[i].q[k] = q;
-      out[i].d[k] = fast_acos(q);
+      const bool on_axis = !(den > 1e-15);
+      const double ratio = num / (on_axis ? 1.0 : den);
+      const double q = on_axis ? (num > 0.0 ? 2.0 : -2.0) : ratio;
+      q_k[i] = q;
+      d_k[i] = fast_acos(q);
     }
   }
 }

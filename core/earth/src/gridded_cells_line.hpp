@@ -52,8 +52,9 @@ inline double crossing_cos(const CellCircle& c, double cphi, double sphi) {
 struct LineCrossings {
   std::array<double, 3> q, d;
 };
+// For n lines: q[k][i], d[k][i] of circle k and line i (arrays of n each).
 void line_crossings(const std::array<const CellCircle*, 3>& circles, int n, const double* cphi, const double* sphi,
-                    LineCrossings* out);
+                    const std::array<double*, 3>& q, const std::array<double*, 3>& d);
 
 // One map on one latitude line: rows row0, row1 (float month pairs), blended by w_month in
 // time and s_row in latitude; both null: the source is off. filtered0/1 are the same rows
