@@ -162,6 +162,7 @@ void cells_pass(const CellFrame& f, const CellCircle& horizon, const CellCircle&
   thread_local std::vector<PassLine> lines;
   thread_local std::vector<double> line_cphi, line_sphi;
   thread_local std::vector<double> cross_q, cross_d;  // [circle k][line i] at k·n + i
+  thread_local std::vector<double> end_c;             // [weight m][line i] at m·n + i
   lines.clear();
   line_cphi.clear();
   line_sphi.clear();
@@ -223,11 +224,18 @@ void cells_pass(const CellFrame& f, const CellCircle& horizon, const CellCircle&
   double* const d = cross_d.data();
   line_crossings({&horizon, &plane, &term}, n_lines, line_cphi.data(), line_sphi.data(),
                  {q, q + n_lines, q + 2 * n_lines}, {d, d + n_lines, d + 2 * n_lines});
+  if (g.horizon_ends) {
+    end_c.resize(24 * lines.size());
+    horizon_end_weights_lines(g, horizon.lam, n_lines, d, end_c.data());
+  }
   for (int i = 0; i < n_lines; ++i) {
     const PassLine& l = lines[static_cast<std::size_t>(i)];
     if (olr) si = line_source(*olr_map, *olr, l.r0, l.r1, l.s_row);
     if (alb) sa = line_source(*alb_map, *alb, l.r0, l.r1, l.s_row);
-    const LineCrossings cross{{q[i], q[n_lines + i], q[2 * n_lines + i]}, {d[i], d[n_lines + i], d[2 * n_lines + i]}};
+    const LineCrossings cross{{q[i], q[n_lines + i], q[2 * n_lines + i]},
+                              {d[i], d[n_lines + i], d[2 * n_lines + i]},
+                              g.horizon_ends ? end_c.data() + i : nullptr,
+                              n_lines};
     integrate_cell_line(f, g, horizon, plane, term, cross, line_cphi[static_cast<std::size_t>(i)],
                         line_sphi[static_cast<std::size_t>(i)], l.w_line, si, sa, sums);
   }

@@ -196,12 +196,36 @@ struct HorizonEndTable {
 };
 
 // The correction is for bilinear maps (hats, kTentStencil6).
-void horizon_end_weights(double theta, double c[4][kEndTerms]) {
+const HorizonEndTable& horizon_end_table() {
   static const HorizonEndTable table;
-  table.weights(theta, c);
+  return table;
 }
 
 }  // namespace
+
+// The weights of every line's two ends in one vector pass (≈ 300 ends per evaluation, twelve
+// degree-5 polynomials each), from the crossings' column coordinates as the line computes them.
+SAILFORCE_SIMD_CLONES void horizon_end_weights_lines(const CellGrid& g, double lam_h, int n,
+                                                     const double* __restrict d_h, double* __restrict out) {
+  const HorizonEndTable& table = horizon_end_table();
+  const double inv_d = 1.0 / g.dlon_rad, lon0 = g.lon0_rad;
+  constexpr int kCoef = HorizonEndTable::kCoef;
+  for (int h = 0; h < 2; ++h)
+    for (int d = 0; d < 4; ++d)
+      for (int k = 0; k < kEndTerms; ++k) {
+        const std::array<double, kCoef>& a = table.poly[d][k];
+        double* __restrict o = out + static_cast<long>(12 * h + kEndTerms * d + k) * n;
+#pragma omp simd
+        for (int i = 0; i < n; ++i) {
+          // θ = uh − ⌊uh⌋, uh = ±xh (the east end mirrored), xh = x_of(λh ∓ d) as in the line.
+          const double xh = ((h == 0 ? lam_h - d_h[i] : lam_h + d_h[i]) - lon0) * inv_d;
+          const double uh = h == 0 ? xh : -xh, theta = uh - std::floor(uh);
+          double y = a[kCoef - 1];
+          for (int m = kCoef - 2; m >= 0; --m) y = a[m] + theta * y;
+          o[i] = y;
+        }
+      }
+}
 
 // crossing_cos() and fast_acos() for every line of a pass at once: ≈ 150 lines × 3 circles per
 // evaluation, each a division, a square root and an arctangent polynomial, which one line at a
@@ -271,7 +295,7 @@ SAILFORCE_SIMD_CLONES void integrate_cell_line(const CellFrame& f, const CellGri
   // Horizon crossings clear of every other kink take the end correction (horizon_end_weights)
   // instead of band nodes: brk[0] = xa and brk[1] = xb here, the other kinks lie between.
   bool end_fix[2] = {false, false};
-  if (partial && g.horizon_ends && xb - xa > 2.0 * kHorizonEndClearance) {
+  if (partial && g.horizon_ends && cross.end_c != nullptr && xb - xa > 2.0 * kHorizonEndClearance) {
     for (int h = 0; h < 2; ++h) {
       end_fix[h] = true;
       for (int k = 2; k < nb; ++k) end_fix[h] = end_fix[h] && std::abs(brk[k] - brk[h]) > kHorizonEndClearance;
@@ -407,15 +431,15 @@ SAILFORCE_SIMD_CLONES void integrate_cell_line(const CellFrame& f, const CellGri
   for (int h = 0; h < 2; ++h) {
     if (!end_fix[h]) continue;
     const double sgn = h == 0 ? 1.0 : -1.0, xh = h == 0 ? xa : xb, uh = sgn * xh, cu = std::floor(uh);
-    double c[4][kEndTerms];
-    horizon_end_weights(uh - cu, c);
+    const double* const c = cross.end_c + 12 * h * cross.end_stride;  // c[d][i] at (3 d + i)·stride
     std::array<double, kEndTerms> wi{}, wa{};
     for (int d = 0; d < 4; ++d) {
       double vi, va;
       value(static_cast<long>(sgn * (cu + d - 1.0)), vi, va);
       for (int i = 0; i < kEndTerms; ++i) {
-        wi[i] += vi * c[d][i];
-        wa[i] += va * c[d][i];
+        const double w = c[(kEndTerms * d + i) * cross.end_stride];
+        wi[i] += vi * w;
+        wa[i] += va * w;
       }
     }
     for (int i = 0; i < kEndTerms; ++i) {

@@ -51,6 +51,10 @@ inline double crossing_cos(const CellCircle& c, double cphi, double sphi) {
 // otherwise). line_crossings() fills them for a whole pass's lines in one vector loop.
 struct LineCrossings {
   std::array<double, 3> q, d;
+  // The horizon end correction's weights c[d][i] of the line's west (h = 0) and east (h = 1)
+  // crossing at end_c[(12 h + 3 d + i)·end_stride] (horizon_end_weights_lines), or null.
+  const double* end_c = nullptr;
+  long end_stride = 0;
 };
 // For n lines: q[k][i], d[k][i] of circle k and line i (arrays of n each).
 void line_crossings(const std::array<const CellCircle*, 3>& circles, int n, const double* cphi, const double* sphi,
@@ -84,6 +88,10 @@ struct CellGrid {
   const double *piece_t, *piece_w;
   int piece_n;
 };
+
+// The end correction's 24 weights of n lines whose horizon crossings are at λh ∓ d_h[i] (as
+// integrate_cell_line places them), into out[m·n + i], m = 12 h + 3 d + i.
+void horizon_end_weights_lines(const CellGrid& g, double lam_h, int n, const double* d_h, double* out);
 
 // Adds ∫ M F dΩ along the latitude φ given by cphi = cos φ ≥ 0 and sphi = sin φ (line weight
 // w_line: Gauss weight × dφ × cos φ), whose crossings with the three circles are `cross`.
