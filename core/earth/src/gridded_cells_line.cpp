@@ -383,47 +383,6 @@ SAILFORCE_SIMD_CLONES void integrate_cell_line(const CellFrame& f, const CellGri
     if (pb.n > 0) kernel_sum(f, cphi, sphi, pb.n, pb.cl, pb.sl, pb.wir, pb.walb, out);
     pb.n = 0;
   };
-  if (g.stencil) {
-    if (!partial) {  // copies a turn or two away (two only on maps of one or two columns)
-      for (int e = 0, n0 = n_edits; e < n0; ++e)
-        for (const long turn : {-2, -1, 1, 2}) {
-          const Edit d = edits[e];
-          const long k = d.k + turn * nlon;
-          if (k + 2 >= 0 && k - 2 < nlon) edits[n_edits++] = {k, d.wi, d.wa};
-        }
-    }
-    // The batch's weights with kPad slots each side: an edit whose node lies within two of the
-    // batch writes its five neighbours unchecked, the slots outside the batch taking the excess.
-    constexpr int kPad = 8;  // ≥ 4, and a multiple of 8 keeps wi, wa 64-byte aligned
-    alignas(64) double wi_pad[kBatch + 2 * kPad], wa_pad[kBatch + 2 * kPad];
-    double* const wi = wi_pad + kPad;
-    double* const wa = wa_pad + kPad;
-    if (!ir_on) std::fill_n(wi, kBatch, 0.0);
-    if (!alb_on) std::fill_n(wa, kBatch, 0.0);
-    for (long k0 = 0; k0 < n_nodes; k0 += kBatch) {
-      const int n = static_cast<int>(std::min<long>(kBatch, n_nodes - k0));
-      // The weights: the filtered rows' values × w_node (a source that is off keeps its zeros; an
-      // edit's excess past the batch lands in the pads).
-      if (ir_on)
-        node_values({ir.filtered0, ir.filtered1, nullptr, nullptr, ir.w_month, ir.s_row}, j_lo + k0, n, nlon, w_node,
-                    wi);
-      if (alb_on)
-        node_values({alb.filtered0, alb.filtered1, nullptr, nullptr, alb.w_month, alb.s_row}, j_lo + k0, n, nlon,
-                    w_node, wa);
-      for (int e = 0; e < n_edits; ++e) {
-        const Edit& d = edits[e];
-        const long p = d.k - k0;
-        if (p < -2 || p > n + 1) continue;
-        double* const a = wi + p;
-        double* const b = wa + p;
-        a[-2] -= s6[2] * d.wi, a[-1] -= s6[1] * d.wi, a[0] -= s6[0] * d.wi, a[1] -= s6[1] * d.wi, a[2] -= s6[2] * d.wi;
-        b[-2] -= s6[2] * d.wa, b[-1] -= s6[1] * d.wa, b[0] -= s6[0] * d.wa, b[1] -= s6[1] * d.wa, b[2] -= s6[2] * d.wa;
-      }
-      // cos λ, sin λ straight from the column table (its tail repeats the first columns).
-      const long jm0 = wrap(j_lo + k0);
-      kernel_sum(f, cphi, sphi, n, g.col_cos + jm0, g.col_sin + jm0, wi, wa, out);
-    }
-  }
   pb.from_x = true;
 
   // The end corrections: three points inside each corrected horizon crossing, weighted by the
@@ -511,6 +470,64 @@ SAILFORCE_SIMD_CLONES void integrate_cell_line(const CellFrame& f, const CellGri
       for (long j = j0; j <= j1; ++j) do_box(j);
     } else {
       for (int k = 0; k < n_band; ++k) do_box(band[k]);
+    }
+  }
+
+  // The stencil nodes, in batches; the last one with the Gauss points gathered above.
+  if (g.stencil) {
+    if (!partial) {  // copies a turn or two away (two only on maps of one or two columns)
+      for (int e = 0, n0 = n_edits; e < n0; ++e)
+        for (const long turn : {-2, -1, 1, 2}) {
+          const Edit d = edits[e];
+          const long k = d.k + turn * nlon;
+          if (k + 2 >= 0 && k - 2 < nlon) edits[n_edits++] = {k, d.wi, d.wa};
+        }
+    }
+    // The batch's weights with kPad slots each side: an edit whose node lies within two of the
+    // batch writes its five neighbours unchecked, the slots outside the batch taking the excess.
+    constexpr int kPad = 8;  // ≥ 4, and a multiple of 8 keeps wi, wa 64-byte aligned
+    alignas(64) double wi_pad[kBatch + 2 * kPad], wa_pad[kBatch + 2 * kPad];
+    double* const wi = wi_pad + kPad;
+    double* const wa = wa_pad + kPad;
+    if (!ir_on) std::fill_n(wi, kBatch, 0.0);
+    if (!alb_on) std::fill_n(wa, kBatch, 0.0);
+    for (long k0 = 0; k0 < n_nodes; k0 += kBatch) {
+      const int n = static_cast<int>(std::min<long>(kBatch, n_nodes - k0));
+      // The weights: the filtered rows' values × w_node (a source that is off keeps its zeros; an
+      // edit's excess past the batch lands in the pads).
+      if (ir_on)
+        node_values({ir.filtered0, ir.filtered1, nullptr, nullptr, ir.w_month, ir.s_row}, j_lo + k0, n, nlon, w_node,
+                    wi);
+      if (alb_on)
+        node_values({alb.filtered0, alb.filtered1, nullptr, nullptr, alb.w_month, alb.s_row}, j_lo + k0, n, nlon,
+                    w_node, wa);
+      for (int e = 0; e < n_edits; ++e) {
+        const Edit& d = edits[e];
+        const long p = d.k - k0;
+        if (p < -2 || p > n + 1) continue;
+        double* const a = wi + p;
+        double* const b = wa + p;
+        a[-2] -= s6[2] * d.wi, a[-1] -= s6[1] * d.wi, a[0] -= s6[0] * d.wi, a[1] -= s6[1] * d.wi, a[2] -= s6[2] * d.wi;
+        b[-2] -= s6[2] * d.wa, b[-1] -= s6[1] * d.wa, b[0] -= s6[0] * d.wa, b[1] -= s6[1] * d.wa, b[2] -= s6[2] * d.wa;
+      }
+      // cos λ, sin λ straight from the column table (its tail repeats the first columns).
+      const long jm0 = wrap(j_lo + k0);
+      if (k0 + n == n_nodes && pb.n > 0 && n + pb.n <= kBatch) {
+        // The last batch takes the line's Gauss points too: one kernel call (and one reduction
+        // of its seven sums) fewer per line. The points overwrite the pads' excess, unused here.
+        lon_sincos(pb.n, g.lon0_rad, g.dlon_rad, pb.x, pb.cl, pb.sl);
+        alignas(64) double cl[kBatch], sl[kBatch];
+        std::copy_n(g.col_cos + jm0, n, cl);
+        std::copy_n(g.col_sin + jm0, n, sl);
+        std::copy_n(pb.cl, pb.n, cl + n);
+        std::copy_n(pb.sl, pb.n, sl + n);
+        std::copy_n(pb.wir, pb.n, wi + n);
+        std::copy_n(pb.walb, pb.n, wa + n);
+        kernel_sum(f, cphi, sphi, n + pb.n, cl, sl, wi, wa, out);
+        pb.n = 0;
+      } else {
+        kernel_sum(f, cphi, sphi, n, g.col_cos + jm0, g.col_sin + jm0, wi, wa, out);
+      }
     }
   }
   flush();
