@@ -159,33 +159,38 @@ BENCHMARK(BM_GriddedAlongOrbit)
     ->Args({24, 48})
     ->Args({32, 64});
 
-// The cell scheme (GriddedScheme::kCells, prp.gridded's quadrature = "cells") along the same orbit;
-// Arg: Gauss latitudes per row band.
-void BM_GriddedCellsAlongOrbit(benchmark::State& state) {
-  const Maps& m = maps();
+// The cell scheme (GriddedScheme::kCells, prp.gridded's quadrature = "cells") over the given
+// states of the orbit, in turn.
+void cells_over(benchmark::State& state, const earth::GriddedCellRule& rule, const std::vector<std::size_t>& states) {
   const OrbitInputs& in = orbit_inputs();
-  earth::GriddedCellRule rule;
-  rule.lat_order = static_cast<int>(state.range(0));
   const earth::GriddedQuadrature q({16, 32}, earth::GriddedScheme::kCells, rule);
-  earth::GriddedExitance ex = shipped_exitance(m);
+  earth::GriddedExitance ex = shipped_exitance(maps());
   ex.sun_hat_gcrf = in.sun_hat;
   std::size_t i = 0;
   long elements = 0;
   for (auto _ : state) {
-    const std::size_t k = i++ & (kOrbitCases - 1);
+    const std::size_t k = states[i++ % states.size()];
     const earth::GriddedPrp p = earth::gridded_prp(in.r_m[k], in.n_hat[k], kAcs3, 4.5e-5, ex, q);
     elements += p.elements;
     benchmark::DoNotOptimize(p.acceleration_mps2);
   }
   state.counters["elements"] = benchmark::Counter(static_cast<double>(elements) / state.iterations());
 }
+
+// All states along the orbit; Arg: Gauss latitudes per row band.
+void BM_GriddedCellsAlongOrbit(benchmark::State& state) {
+  earth::GriddedCellRule rule;
+  rule.lat_order = static_cast<int>(state.range(0));
+  std::vector<std::size_t> all(kOrbitCases);
+  for (std::size_t k = 0; k < kOrbitCases; ++k) all[k] = k;
+  cells_over(state, rule, all);
+}
 BENCHMARK(BM_GriddedCellsAlongOrbit)->ArgName("lat_order")->Arg(2);
 
-// The same over the orbit's states whose sail latitude lies in [10 k, 10 k + 10)° (k: the Arg):
-// how the cells' cost splits between the elements (more towards the poles, where a line crosses
-// more columns) and the per-line and per-kink work (about the same everywhere).
+// The states whose sail latitude lies in [10 k, 10 k + 10)° (k: the Arg): how the cells' cost
+// splits between the elements (more towards the poles, where a line crosses more columns) and the
+// per-line and per-kink work (about the same everywhere).
 void BM_GriddedCellsLatitudeBand(benchmark::State& state) {
-  const Maps& m = maps();
   const OrbitInputs& in = orbit_inputs();
   const double lo_deg = 10.0 * static_cast<double>(state.range(0)), hi_deg = lo_deg + 10.0;
   std::vector<std::size_t> picked;
@@ -197,18 +202,7 @@ void BM_GriddedCellsLatitudeBand(benchmark::State& state) {
     state.SkipWithError("no orbit state in this latitude band");
     return;
   }
-  const earth::GriddedQuadrature q({16, 32}, earth::GriddedScheme::kCells, earth::GriddedCellRule{});
-  earth::GriddedExitance ex = shipped_exitance(m);
-  ex.sun_hat_gcrf = in.sun_hat;
-  std::size_t i = 0;
-  long elements = 0;
-  for (auto _ : state) {
-    const std::size_t k = picked[i++ % picked.size()];
-    const earth::GriddedPrp p = earth::gridded_prp(in.r_m[k], in.n_hat[k], kAcs3, 4.5e-5, ex, q);
-    elements += p.elements;
-    benchmark::DoNotOptimize(p.acceleration_mps2);
-  }
-  state.counters["elements"] = benchmark::Counter(static_cast<double>(elements) / state.iterations());
+  cells_over(state, earth::GriddedCellRule{}, picked);
 }
 BENCHMARK(BM_GriddedCellsLatitudeBand)->ArgName("lat_band_10deg")->DenseRange(0, 7);
 

@@ -23,18 +23,17 @@ BUILD_DIR="${BENCH_BUILD_DIR:-build-bench}"
 source scripts/lib/apt.sh
 ensure_packages bench python3 time
 BUILD_DIR="$BUILD_DIR" CMAKE_ARGS="-DSAILFORCE_BUILD_BENCHMARKS=ON -DSAILFORCE_BUILD_TESTS=OFF" bash scripts/setup.sh
-SCALAR_DIR="${BUILD_DIR}-scalar"
-if [[ "${BENCH_SCALAR:-0}" == 1 ]]; then
-  cmake -S . -B "$SCALAR_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSAILFORCE_BUILD_BENCHMARKS=ON \
-    -DSAILFORCE_BUILD_TESTS=OFF -DCMAKE_CXX_FLAGS=-DSAILFORCE_NO_SIMD_CLONES >/dev/null
-  cmake --build "$SCALAR_DIR" --target bench_gridded >/dev/null
-fi
-AVX2_DIR="${BUILD_DIR}-avx2"
-if [[ "${BENCH_AVX2:-0}" == 1 ]]; then
-  cmake -S . -B "$AVX2_DIR" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSAILFORCE_BUILD_BENCHMARKS=ON \
-    -DSAILFORCE_BUILD_TESTS=OFF -DCMAKE_CXX_FLAGS=-DSAILFORCE_NO_AVX512_CLONES >/dev/null
-  cmake --build "$AVX2_DIR" --target bench_gridded >/dev/null
-fi
+# The other code paths of bench_gridded, each a build of its own: "name flag" (BENCH_SCALAR=1,
+# BENCH_AVX2=1 above), built here and timed with the others below.
+paths=()
+[[ "${BENCH_SCALAR:-0}" == 1 ]] && paths+=("scalar -DSAILFORCE_NO_SIMD_CLONES")
+[[ "${BENCH_AVX2:-0}" == 1 ]] && paths+=("avx2 -DSAILFORCE_NO_AVX512_CLONES")
+for path in ${paths[@]+"${paths[@]}"}; do
+  read -r name flag <<<"$path"
+  cmake -S . -B "${BUILD_DIR}-$name" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSAILFORCE_BUILD_BENCHMARKS=ON \
+    -DSAILFORCE_BUILD_TESTS=OFF -DCMAKE_CXX_FLAGS="$flag" >/dev/null
+  cmake --build "${BUILD_DIR}-$name" --target bench_gridded >/dev/null
+done
 
 out="$(mktemp -d)"
 trap 'rm -rf "$out"' EXIT
@@ -45,14 +44,11 @@ for b in "$BUILD_DIR"/bin/bench_*; do
   "$b" --benchmark_filter="$FILTER" --benchmark_repetitions="$REPS" --benchmark_format=json \
     >"$out/$(basename "$b").json" 2>/dev/null
 done
-if [[ "${BENCH_SCALAR:-0}" == 1 ]]; then
-  "$SCALAR_DIR/bin/bench_gridded" --benchmark_filter="$FILTER" --benchmark_repetitions="$REPS" \
-    --benchmark_format=json >"$out/bench_gridded_scalar.json" 2>/dev/null
-fi
-if [[ "${BENCH_AVX2:-0}" == 1 ]]; then
-  "$AVX2_DIR/bin/bench_gridded" --benchmark_filter="$FILTER" --benchmark_repetitions="$REPS" \
-    --benchmark_format=json >"$out/bench_gridded_avx2.json" 2>/dev/null
-fi
+for path in ${paths[@]+"${paths[@]}"}; do
+  read -r name _ <<<"$path"
+  "${BUILD_DIR}-$name/bin/bench_gridded" --benchmark_filter="$FILTER" --benchmark_repetitions="$REPS" \
+    --benchmark_format=json >"$out/bench_gridded_$name.json" 2>/dev/null
+done
 "$BUILD_DIR/bin/bench_radiation" --benchmark_filter='^BM_Srp$' --benchmark_repetitions="$REPS" \
   --benchmark_format=json >"$out/base1.json" 2>/dev/null
 

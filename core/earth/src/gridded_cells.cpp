@@ -225,7 +225,7 @@ void cells_pass(const CellFrame& f, const CellCircle& horizon, const CellCircle&
   line_crossings({&horizon, &plane, &term}, n_lines, line_cphi.data(), line_sphi.data(),
                  {q, q + n_lines, q + 2 * n_lines}, {d, d + n_lines, d + 2 * n_lines});
   if (g.horizon_ends) {
-    end_c.resize(24 * lines.size());
+    end_c.resize(2 * kHorizonEndWeights * lines.size());
     horizon_end_weights_lines(g, horizon.lam, n_lines, d, end_c.data());
   }
   for (int i = 0; i < n_lines; ++i) {

@@ -34,7 +34,6 @@ struct PointBatch {
   alignas(64) double walb[kBatch];  // albedo × weight [rad²]
   alignas(64) double x[kBatch];     // column coordinate of a Gauss point (cl, sl still to fill)
   int n = 0;
-  bool from_x = false;
 };
 
 // cos λ, sin λ of Gauss points at column coordinates x (λ = λ0 + x Δλ).
@@ -48,10 +47,7 @@ SAILFORCE_SIMD_CLONES void lon_sincos(int n, double lon0, double dlon, const dou
 // runs.
 SAILFORCE_SIMD_CLONES void node_values(const LineSource& src, long j0, int count, long nlon, double scale,
                                        double* __restrict out) {
-  // j0 lies within a turn or two of [0, nlon): subtractions, not two integer divisions per call.
-  long j = j0;
-  while (j < 0) j += nlon;
-  while (j >= nlon) j -= nlon;
+  long j = wrap_column(j0, nlon);
   int done = 0;
   while (done < count) {
     const int run = static_cast<int>(std::min<long>(count - done, nlon - j));
@@ -207,18 +203,18 @@ const HorizonEndTable& horizon_end_table() {
 // degree-5 polynomials each), from the crossings' column coordinates as the line computes them.
 SAILFORCE_SIMD_CLONES void horizon_end_weights_lines(const CellGrid& g, double lam_h, int n,
                                                      const double* __restrict d_h, double* __restrict out) {
+  static_assert(4 * kEndTerms == kHorizonEndWeights);
   const HorizonEndTable& table = horizon_end_table();
-  const double inv_d = 1.0 / g.dlon_rad, lon0 = g.lon0_rad;
   constexpr int kCoef = HorizonEndTable::kCoef;
   for (int h = 0; h < 2; ++h)
     for (int d = 0; d < 4; ++d)
       for (int k = 0; k < kEndTerms; ++k) {
         const std::array<double, kCoef>& a = table.poly[d][k];
-        double* __restrict o = out + static_cast<long>(12 * h + kEndTerms * d + k) * n;
+        double* __restrict o = out + static_cast<long>(kHorizonEndWeights * h + kEndTerms * d + k) * n;
 #pragma omp simd
         for (int i = 0; i < n; ++i) {
-          // θ = uh − ⌊uh⌋, uh = ±xh (the east end mirrored), xh = x_of(λh ∓ d) as in the line.
-          const double xh = ((h == 0 ? lam_h - d_h[i] : lam_h + d_h[i]) - lon0) * inv_d;
+          // θ = uh − ⌊uh⌋, uh = ±xh (the east end mirrored), xh at λh ∓ d as in the line.
+          const double xh = column_x(g, h == 0 ? lam_h - d_h[i] : lam_h + d_h[i]);
           const double uh = h == 0 ? xh : -xh, theta = uh - std::floor(uh);
           double y = a[kCoef - 1];
           for (int m = kCoef - 2; m >= 0; --m) y = a[m] + theta * y;
@@ -234,17 +230,12 @@ SAILFORCE_SIMD_CLONES void line_crossings(const std::array<const CellCircle*, 3>
                                           const double* __restrict cphi, const double* __restrict sphi,
                                           const std::array<double*, 3>& q_out, const std::array<double*, 3>& d_out) {
   for (int k = 0; k < 3; ++k) {
-    const double cc = circles[k]->c, az = circles[k]->az, rho = circles[k]->rho;
+    const CellCircle c = *circles[k];  // a local copy: its members stay loop invariants
     double* __restrict q_k = q_out[k];
     double* __restrict d_k = d_out[k];
 #pragma omp simd
     for (int i = 0; i < n; ++i) {
-      // crossing_cos() without branches (a division under a condition keeps the loop scalar): the
-      // two sides' ±2 where the line is on the circle's axis.
-      const double den = cphi[i] * rho, num = cc - sphi[i] * az;
-      const bool on_axis = !(den > 1e-15);
-      const double ratio = num / (on_axis ? 1.0 : den);
-      const double q = on_axis ? (num > 0.0 ? 2.0 : -2.0) : ratio;
+      const double q = crossing_cos(c, cphi[i], sphi[i]);
       q_k[i] = q;
       d_k[i] = fast_acos(q);
     }
@@ -257,15 +248,9 @@ SAILFORCE_SIMD_CLONES void integrate_cell_line(const CellFrame& f, const CellGri
                                                const CellCircle& plane, const CellCircle& terminator,
                                                const LineCrossings& cross, double cphi, double sphi, double w_line,
                                                const LineSource& ir, const LineSource& alb, CellSums& out) {
-  const double inv_d = 1.0 / g.dlon_rad;
-  const auto x_of = [&](double lam) { return (lam - g.lon0_rad) * inv_d; };  // column units
+  const auto x_of = [&](double lam) { return column_x(g, lam); };
   const long nlon = g.nlon;
-  // Indices here lie within a turn or two of [0, nlon): subtractions, not an integer division.
-  const auto wrap = [nlon](long j) {
-    while (j < 0) j += nlon;
-    while (j >= nlon) j -= nlon;
-    return j;
-  };
+  const auto wrap = [nlon](long j) { return wrap_column(j, nlon); };
 
   // Visible part of the line: P̂·r̂ > H, i.e. cos(λ − λr) > q.
   const double q = cross.q[0];
@@ -379,18 +364,17 @@ SAILFORCE_SIMD_CLONES void integrate_cell_line(const CellFrame& f, const CellGri
 
   PointBatch pb;
   const auto flush = [&]() {
-    if (pb.n > 0 && pb.from_x) lon_sincos(pb.n, g.lon0_rad, g.dlon_rad, pb.x, pb.cl, pb.sl);
+    if (pb.n > 0) lon_sincos(pb.n, g.lon0_rad, g.dlon_rad, pb.x, pb.cl, pb.sl);
     if (pb.n > 0) kernel_sum(f, cphi, sphi, pb.n, pb.cl, pb.sl, pb.wir, pb.walb, out);
     pb.n = 0;
   };
-  pb.from_x = true;
 
   // The end corrections: three points inside each corrected horizon crossing, weighted by the
   // four nodes' map values (the other end mirrored: x → −x keeps the hats and the stencil).
   for (int h = 0; h < 2; ++h) {
     if (!end_fix[h]) continue;
     const double sgn = h == 0 ? 1.0 : -1.0, xh = h == 0 ? xa : xb, uh = sgn * xh, cu = std::floor(uh);
-    const double* const c = cross.end_c + 12 * h * cross.end_stride;  // c[d][i] at (3 d + i)·stride
+    const double* const c = cross.end_c + kHorizonEndWeights * h * cross.end_stride;  // c[d][i]: (3 d + i)·stride
     std::array<double, kEndTerms> wi{}, wa{};
     for (int d = 0; d < 4; ++d) {
       double vi, va;

@@ -41,18 +41,24 @@ struct CellCircle {
 // Where the latitude line (cos φ, sin φ) meets the circle c: cos(λ − λa) = q; |q| ≥ 1, no
 // crossing (±2 for a line on the circle's axis: 2 when the whole line is on the side P̂·a < c).
 inline double crossing_cos(const CellCircle& c, double cphi, double sphi) {
-  const double den = cphi * c.rho;
-  if (!(den > 1e-15)) return c.c > sphi * c.az ? 2.0 : -2.0;
-  return (c.c - sphi * c.az) / den;
+  // Without branches (a division under a condition keeps line_crossings' vector loop scalar).
+  const double den = cphi * c.rho, num = c.c - sphi * c.az;
+  const bool on_axis = !(den > 1e-15);
+  const double ratio = num / (on_axis ? 1.0 : den);
+  return on_axis ? (num > 0.0 ? 2.0 : -2.0) : ratio;
 }
 
 // Where latitude lines meet the horizon, the sail plane's trace and the terminator (in that
 // order): q = crossing_cos() and d = acos q, the crossings at λa ± d when |q| < 1 (d unread
 // otherwise). line_crossings() fills them for a whole pass's lines in one vector loop.
+// The horizon end correction's weights per crossing: 4 nodes × 3 kernel points.
+inline constexpr int kHorizonEndWeights = 12;
+
 struct LineCrossings {
   std::array<double, 3> q, d;
   // The horizon end correction's weights c[d][i] of the line's west (h = 0) and east (h = 1)
-  // crossing at end_c[(12 h + 3 d + i)·end_stride] (horizon_end_weights_lines), or null.
+  // crossing at end_c[(kHorizonEndWeights h + 3 d + i)·end_stride] (horizon_end_weights_lines),
+  // or null.
   const double* end_c = nullptr;
   long end_stride = 0;
 };
@@ -89,8 +95,18 @@ struct CellGrid {
   int piece_n;
 };
 
-// The end correction's 24 weights of n lines whose horizon crossings are at λh ∓ d_h[i] (as
-// integrate_cell_line places them), into out[m·n + i], m = 12 h + 3 d + i.
+// Longitude [rad] as a column coordinate (column centres at integers).
+inline double column_x(const CellGrid& g, double lam_rad) { return (lam_rad - g.lon0_rad) * (1.0 / g.dlon_rad); }
+
+// A column index within a turn or two of [0, nlon), wrapped into it by subtractions.
+inline long wrap_column(long j, long nlon) {
+  while (j < 0) j += nlon;
+  while (j >= nlon) j -= nlon;
+  return j;
+}
+
+// The end correction's 2 × kHorizonEndWeights weights of n lines whose horizon crossings are at
+// λh ∓ d_h[i], into out[m·n + i], m = kHorizonEndWeights h + 3 d + i.
 void horizon_end_weights_lines(const CellGrid& g, double lam_h, int n, const double* d_h, double* out);
 
 // Adds ∫ M F dΩ along the latitude φ given by cphi = cos φ ≥ 0 and sphi = sin φ (line weight

@@ -15,11 +15,12 @@
 // baseline ISA. -DSAILFORCE_NO_AVX512_CLONES leaves the x86-64-v4 clones out: on an AVX-512 CPU
 // such a build runs what a CPU with AVX2 only runs (`BENCH_AVX2=1 scripts/bench.sh` times it).
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
-    !defined(SAILFORCE_NO_SIMD_CLONES) && defined(SAILFORCE_NO_AVX512_CLONES)
-#define SAILFORCE_SIMD_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
-#elif defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__) && \
     !defined(SAILFORCE_NO_SIMD_CLONES)
+#if defined(SAILFORCE_NO_AVX512_CLONES)
+#define SAILFORCE_SIMD_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
 #define SAILFORCE_SIMD_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#endif
 #else
 #define SAILFORCE_SIMD_CLONES
 #endif
