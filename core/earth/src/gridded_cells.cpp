@@ -49,10 +49,12 @@ CellCircle circle(const Eigen::Vector3d& axis, double c) {
 
 // Latitudes where a line's kink structure changes inside the cap (P̂·r̂ ≥ H): each circle's
 // extreme latitudes (tangent to a latitude line) and the points where two circles meet; a
-// tangent or meeting point behind the horizon changes nothing on the cap. All but the horizon's
-// own extremes are strong: near them the along-line integral L(φ) has a (φ − φs)^(3/2) term of
-// the kink's size (the sail plane or terminator nearly along the lines where the kernel is
-// large), whose high derivatives reach several rows out.
+// tangent or meeting point behind the horizon changes nothing on the cap. The tangents of the
+// sail plane and the terminator and their meeting points inside the cap are strong: near them
+// the along-line integral L(φ) has a (φ − φs)^(3/2) term of the kink's size (the sail plane or
+// terminator nearly along the lines where the kernel is large), whose high derivatives reach
+// several rows out. On the horizon (its extremes, and where another circle meets it) the kernel
+// vanishes, and with it the kink: those only split the row band.
 struct SpecialLatitudes {
   std::array<double, 16> lat{};
   std::array<bool, 16> strong{};
@@ -98,7 +100,7 @@ SpecialLatitudes special_latitudes(const std::array<const CellCircle*, 3>& cs, c
       const Eigen::Vector3d w = va.cross(vb), p0 = al * va + be * vb;
       for (double sgn : {-1.0, 1.0}) {
         const Eigen::Vector3d p = p0 + sgn * std::sqrt(g2) * w;
-        if (i == 0 || visible(p)) out.add(lat_of(p), true, j == 2);  // on the horizon when i = 0
+        if (i == 0 || visible(p)) out.add(lat_of(p), i != 0, j == 2);  // on the horizon when i = 0
       }
     }
   return out;
