@@ -30,6 +30,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -178,9 +179,12 @@ int main(int argc, char** argv) {
     long elements = 0;
     for (std::size_t i = 0; i < geo.size(); ++i) {
       const earth::GriddedPrp p = eval(geo[i], q);
-      err_mag.push_back(std::abs(p.acceleration_mps2.norm() - ref[i].norm()) / ref[i].norm());
+      // A non-finite result counts as an infinite error (std::max and std::sort would drop a NaN).
+      const double em = std::abs(p.acceleration_mps2.norm() - ref[i].norm()) / ref[i].norm();
+      err_mag.push_back(std::isfinite(em) ? em : std::numeric_limits<double>::infinity());
       if (std::abs(geo[i].pca_deg - 90.0) > 5.0) err_not90 = std::max(err_not90, err_mag.back());
-      const double ev = (p.acceleration_mps2 - ref[i]).norm() / ref[i].norm();
+      double ev = (p.acceleration_mps2 - ref[i]).norm() / ref[i].norm();
+      if (!std::isfinite(ev)) ev = std::numeric_limits<double>::infinity();
       if (ev > err_vec) worst = i;
       err_vec = std::max(err_vec, ev);
       elements += p.elements;

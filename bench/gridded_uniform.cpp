@@ -7,7 +7,8 @@
 //   gridded_uniform [rings|cells|cells-plain] (default cells; cells-plain: lat_order Gauss
 //                                             latitudes in every row band, special_rows = 0, shallow_slope = 0)
 //   SPECIAL_ROWS=k SPECIAL_ORDER=n SHALLOW=s gridded_uniform cells   the cell rule's special_rows,
-//                                             special_order, shallow_slope
+//                                             special_order, shallow_slope (also LAT_ORDER, LAT_SPLIT,
+//                                             PIECE_ORDER, STENCIL, HORIZON_ENDS, KINK_ENDS)
 //   GRIDDED_ORBIT=<stride> gridded_uniform …  the bench_gridded orbit on the shipped maps instead,
 //                                             every stride-th of 4096 states (a fixed workload
 //                                             for callgrind: valgrind --tool=callgrind
@@ -83,6 +84,8 @@ int main(int argc, char** argv) {
   if (const char* v = std::getenv("LAT_SPLIT")) rule.lat_split = std::atoi(v);
   if (const char* v = std::getenv("PIECE_ORDER")) rule.piece_order = std::atoi(v);
   if (const char* v = std::getenv("STENCIL")) rule.stencil = std::atoi(v) != 0;
+  if (const char* v = std::getenv("HORIZON_ENDS")) rule.horizon_ends = std::atoi(v) != 0;
+  if (const char* v = std::getenv("KINK_ENDS")) rule.kink_ends = std::atoi(v) != 0;
   const earth::GriddedQuadrature q(
       {16, 32}, scheme == "rings" ? earth::GriddedScheme::kRings : earth::GriddedScheme::kCells, rule);
   if (const char* o = std::getenv("GRIDDED_ORBIT")) return orbit_mode(q, std::max(1, std::atoi(o)));
@@ -105,10 +108,11 @@ int main(int argc, char** argv) {
     const double e = (a - b).norm() / std::max(b.norm(), 1e-3 * nadir);
     if (verbose && e > 1e-6) {
       const Vector3d rh = r.normalized();
-      std::printf("  %s e=%.2e lat %.2f alt %.0f km pca %.1f\n", cls[c], e, std::asin(rh.z()) / kDegToRad,
-                  (r.norm() - kEarthRadius_m) / 1e3, std::acos(std::abs(n.dot(rh))) / kDegToRad);
+      std::printf("  %s e=%.2e lat %.2f alt %.0f km pca %.1f  GEOMETRY=\"%.17g %.17g %.17g %.17g %.17g %.17g\"\n",
+                  cls[c], e, std::asin(rh.z()) / kDegToRad, (r.norm() - kEarthRadius_m) / 1e3,
+                  std::acos(std::abs(n.dot(rh))) / kDegToRad, r.x(), r.y(), r.z(), n.x(), n.y(), n.z());
     }
-    worst[c] = std::max(worst[c], e);
+    if (!(e <= worst[c])) worst[c] = e;  // a NaN stays (std::max would drop it)
   };
   const auto draw = [&]() { return gridded_bench::random_unit(rng, g); };
   if (const char* one = std::getenv("GEOMETRY")) {  // "rx ry rz nx ny nz" [m, 1]: that one only

@@ -268,6 +268,67 @@ TEST(GriddedCells, HorizonEndCorrectionAgreesWithGaussPiecesAtTheHorizon) {
   RecordProperty("worst_pair_ref", os.str());
 }
 
+// (b″) The kink correction (GriddedCellRule::kink_ends) against the Gauss pieces it replaces where
+// a line crosses the sail plane or the terminator, on the random maps of (b′), at random
+// geometries from 300 to 5000 km and with the sail plane through the sub-sail point (where the
+// kernel changes on the scale of the altitude, and the jump across the plane is largest) at 400
+// and 715 km, each with the Sun at 60° and 95° from the zenith (the terminator across the cap):
+// within 1e-4 of every cell by Gauss pieces (as (b′)), within 3e-5 of the Gauss pieces (measured
+// 1.1e-5 at 400 km, where both are ≈ 5e-5 from a converged evaluation, the corrected one mostly
+// the closer; 2e-4 when the correction is also used where the jump's Taylor series converges
+// slowly, kKinkEndMinRadius = 0), and fewer kernel evaluations.
+TEST(GriddedCells, KinkCorrectionAgreesWithGaussPiecesAtTheSailPlaneAndTerminator) {
+  std::mt19937_64 rng(29);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const RandomMaps maps = random_maps(rng);
+  const earth::PairedMonthMap polr(maps.olr, earth::SpatialInterpolation::kBilinear),
+      palb(maps.alb, earth::SpatialInterpolation::kBilinear);
+  earth::GriddedCellRule gauss_kinks;
+  gauss_kinks.kink_ends = false;
+  const earth::GriddedQuadrature pieces({16, 32}, earth::GriddedScheme::kCells, gauss_kinks);
+  const earth::GriddedQuadrature all_gauss({16, 32}, earth::GriddedScheme::kCells, {3, 2, 4, false});
+  const radiation::SailResponse resp = radiation::sail_response(radiation::optical_preset("acs3"));
+  earth::GriddedExitance ex;
+  ex.olr = &polr;
+  ex.albedo = &palb;
+  std::normal_distribution<double> nd;
+  const auto draw = [&]() { return random_unit(rng, nd); };
+  double worst_pair = 0.0, worst_ref = 0.0;
+  long elements_on = 0, elements_off = 0;
+  const auto check = [&](const Vector3d& r, const Vector3d& n, const std::string& what) {
+    const earth::GriddedPrp on = earth::gridded_prp(r, n, resp, kAc, ex, cells());
+    const earth::GriddedPrp off = earth::gridded_prp(r, n, resp, kAc, ex, pieces);
+    const Vector3d ref = earth::gridded_prp(r, n, resp, kAc, ex, all_gauss).acceleration_mps2;
+    const double pair = rel(on.acceleration_mps2, off.acceleration_mps2), e = rel(on.acceleration_mps2, ref);
+    worst_pair = std::max(worst_pair, pair);
+    worst_ref = std::max(worst_ref, e);
+    EXPECT_LT(pair, 3e-5) << what;
+    EXPECT_LT(e, 1e-4) << what;
+    elements_on += on.elements;
+    elements_off += off.elements;
+  };
+  for (int i = 0; i < 24; ++i) {
+    const double altitude_m = 300e3 * std::pow(5000.0 / 300.0, u(rng));
+    const Vector3d r = (kEarthRadius_m + altitude_m) * draw(), n = draw();
+    ex.sun_hat_gcrf = draw();
+    check(r, n, "random geometry " + std::to_string(i) + " at " + std::to_string(altitude_m / 1e3) + " km");
+  }
+  for (const double altitude_m : {400e3, 715e3})
+    for (const double pca : {80.0, 86.0, 89.0, 90.0})
+      for (const double sun_deg : {60.0, 95.0}) {
+        const Vector3d rh = unit_at(-1.2 + pca / 10, 40 + pca), x = rh.unitOrthogonal(), y = rh.cross(x);
+        const double a = pca * kDegToRad, s = sun_deg * kDegToRad;
+        ex.sun_hat_gcrf = std::cos(s) * rh + std::sin(s) * (0.6 * x + 0.8 * y);
+        check((kEarthRadius_m + altitude_m) * rh, std::cos(a) * rh + std::sin(a) * x,
+              "plane under the sail, α⊕ " + std::to_string(pca) + "° at " + std::to_string(altitude_m / 1e3) +
+                  " km, Sun at " + std::to_string(sun_deg) + "°");
+      }
+  EXPECT_LT(elements_on, elements_off);
+  std::ostringstream os;
+  os << std::scientific << worst_pair << " " << worst_ref;
+  RecordProperty("worst_pair_ref", os.str());
+}
+
 // (c) The cell-mean Earth: each 1° cell a uniform emitter (a rough random field, OLR and albedo,
 // a rotated Earth), against a brute-force 0.05° midpoint sum whose elements never straddle a
 // cell edge, with the map values from EarthMap::value_at (nearest cell).

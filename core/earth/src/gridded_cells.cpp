@@ -147,6 +147,7 @@ void cells_pass(const CellFrame& f, const CellCircle& horizon, const CellCircle&
              m.bilinear,
              rule.stencil,
              rule.horizon_ends && m.bilinear && rule.stencil,
+             rule.kink_ends && m.bilinear && rule.stencil,
              pm.column_cos().data(),
              pm.column_sin().data(),
              piece.t.data(),
@@ -165,7 +166,9 @@ void cells_pass(const CellFrame& f, const CellCircle& horizon, const CellCircle&
   thread_local std::vector<double> line_cphi, line_sphi;
   thread_local std::vector<double> cross_q, cross_d;  // [circle k][line i] at k·n + i
   thread_local std::vector<double> end_c;             // [weight m][line i] at m·n + i
+  thread_local KinkPoints kinks;
   lines.clear();
+  kinks.clear();
   line_cphi.clear();
   line_sphi.clear();
   // Row bands: bilinear, band k = [lat_k, lat_k+1] for k = −1 … nlat − 1 (the outer ones reach
@@ -239,8 +242,9 @@ void cells_pass(const CellFrame& f, const CellCircle& horizon, const CellCircle&
                               g.horizon_ends ? end_c.data() + i : nullptr,
                               n_lines};
     integrate_cell_line(f, g, horizon, plane, term, cross, line_cphi[static_cast<std::size_t>(i)],
-                        line_sphi[static_cast<std::size_t>(i)], l.w_line, si, sa, sums);
+                        line_sphi[static_cast<std::size_t>(i)], l.w_line, si, sa, kinks, sums);
   }
+  kink_sum(f, g, kinks, sums);
 }
 
 }  // namespace

@@ -122,27 +122,30 @@ inline long floor_l(double x) { return static_cast<long>(std::floor(x)); }
 constexpr int kEndTerms = 3;
 constexpr std::array<double, kEndTerms> kEndTau{0.5, 1.0, 1.5};
 
-// c[d][i] for the node c − 1 + d, d = 0 … 3, at θ = xh − c ∈ [0, 1), straight from the integrals.
-void horizon_end_weights_direct(double theta, double c[4][kEndTerms]) {
+// c[d][i] for the node c − 1 + d, d = 0 … 3, at θ = xh − c ∈ [0, 1), straight from the integrals,
+// for Kₑ = a₁t + … + a_Terms t^Terms fitted at t = tau.
+template <int Terms>
+void end_weights_direct(const std::array<double, Terms>& tau, double theta, double c[4][Terms]) {
+  static_assert(Terms <= 5);
   const std::array<double, 3>& s6 = kTentStencil6;
-  Eigen::Matrix<double, kEndTerms, kEndTerms> v;
-  for (int i = 0; i < kEndTerms; ++i)
-    for (int k = 0; k < kEndTerms; ++k) v(i, k) = std::pow(kEndTau[i], k + 1);
-  const Eigen::Matrix<double, kEndTerms, kEndTerms> v_inv = v.inverse();
-  const GaussRule<3> gauss;  // on [−1, 1]; exact for the hat times t^k up to k = 4
+  Eigen::Matrix<double, Terms, Terms> v;
+  for (int i = 0; i < Terms; ++i)
+    for (int k = 0; k < Terms; ++k) v(i, k) = std::pow(tau[i], k + 1);
+  const Eigen::Matrix<double, Terms, Terms> v_inv = v.inverse();
+  const GaussRule<4> gauss;  // on [−1, 1]; exact for the hat times t^k up to k = 6
   for (int d = 0; d < 4; ++d) {
     const double p = d - 1.0;  // the node, relative to c
-    std::array<double, kEndTerms> e{};
+    std::array<double, Terms> e{};
     // ∫ hat(x − p) t^k over x > θ: the hat's two linear pieces, each clipped at θ.
     for (const double side : {-1.0, 1.0}) {
       double lo = side < 0 ? p - 1.0 : p, hi = side < 0 ? p : p + 1.0;
       lo = std::max(lo, theta);
       if (!(hi > lo)) continue;
-      for (int q = 0; q < 3; ++q) {
+      for (int q = 0; q < 4; ++q) {
         const double x = lo + 0.5 * (hi - lo) * (1.0 + gauss.x[q]), t = x - theta;
         const double w = 0.5 * (hi - lo) * gauss.w[q] * (1.0 - std::abs(x - p));
         double tk = t;
-        for (int k = 0; k < kEndTerms; ++k, tk *= t) e[k] += w * tk;
+        for (int k = 0; k < Terms; ++k, tk *= t) e[k] += w * tk;
       }
     }
     for (int o = -2; o <= 2; ++o) {  // − Σ_o s_o t^k over the stencil's nodes inside
@@ -150,39 +153,41 @@ void horizon_end_weights_direct(double theta, double c[4][kEndTerms]) {
       if (!(t > 0.0)) continue;
       const double s = s6[o < 0 ? -o : o];
       double tk = t;
-      for (int k = 0; k < kEndTerms; ++k, tk *= t) e[k] -= s * tk;
+      for (int k = 0; k < Terms; ++k, tk *= t) e[k] -= s * tk;
     }
-    for (int i = 0; i < kEndTerms; ++i) {
+    for (int i = 0; i < Terms; ++i) {
       c[d][i] = 0.0;
-      for (int k = 0; k < kEndTerms; ++k) c[d][i] += e[k] * v_inv(k, i);
+      for (int k = 0; k < Terms; ++k) c[d][i] += e[k] * v_inv(k, i);
     }
   }
 }
 
-// On [0, 1) each c[d][i](θ) is a polynomial of degree ≤ kEndTerms + 2 (the clipped hat
-// integrals; the stencil's nodes inside do not change): its coefficients, interpolated once.
-struct HorizonEndTable {
-  static constexpr int kCoef = kEndTerms + 3;
-  std::array<std::array<std::array<double, kCoef>, kEndTerms>, 4> poly{};  // [d][i][power]
-  HorizonEndTable() {
+// On [0, 1) each c[d][i](θ) is a polynomial of degree ≤ Terms + 2 (the clipped hat integrals;
+// the stencil's nodes inside do not change): its coefficients, interpolated once.
+template <int Terms>
+struct EndTable {
+  static constexpr int kCoef = Terms + 3;
+  std::array<double, Terms> tau;
+  std::array<std::array<std::array<double, kCoef>, Terms>, 4> poly{};  // [d][i][power]
+  explicit EndTable(const std::array<double, Terms>& t) : tau(t) {
     Eigen::Matrix<double, kCoef, kCoef> v;
-    Eigen::Matrix<double, kCoef, 4 * kEndTerms> rhs;
+    Eigen::Matrix<double, kCoef, 4 * Terms> rhs;
     for (int q = 0; q < kCoef; ++q) {
       const double th = (q + 0.5) / kCoef;
       for (int k = 0; k < kCoef; ++k) v(q, k) = std::pow(th, k);
-      double c[4][kEndTerms];
-      horizon_end_weights_direct(th, c);
+      double c[4][Terms];
+      end_weights_direct<Terms>(tau, th, c);
       for (int d = 0; d < 4; ++d)
-        for (int i = 0; i < kEndTerms; ++i) rhs(q, kEndTerms * d + i) = c[d][i];
+        for (int i = 0; i < Terms; ++i) rhs(q, Terms * d + i) = c[d][i];
     }
-    const Eigen::Matrix<double, kCoef, 4 * kEndTerms> coef = v.fullPivLu().solve(rhs);
+    const Eigen::Matrix<double, kCoef, 4 * Terms> coef = v.fullPivLu().solve(rhs);
     for (int d = 0; d < 4; ++d)
-      for (int i = 0; i < kEndTerms; ++i)
-        for (int k = 0; k < kCoef; ++k) poly[d][i][k] = coef(k, kEndTerms * d + i);
+      for (int i = 0; i < Terms; ++i)
+        for (int k = 0; k < kCoef; ++k) poly[d][i][k] = coef(k, Terms * d + i);
   }
-  void weights(double theta, double c[4][kEndTerms]) const {
+  void weights(double theta, double c[4][Terms]) const {
     for (int d = 0; d < 4; ++d)
-      for (int i = 0; i < kEndTerms; ++i) {
+      for (int i = 0; i < Terms; ++i) {
         const std::array<double, kCoef>& a = poly[d][i];
         double y = a[kCoef - 1];
         for (int k = kCoef - 2; k >= 0; --k) y = a[k] + theta * y;
@@ -191,9 +196,22 @@ struct HorizonEndTable {
   }
 };
 
-// The correction is for bilinear maps (hats, kTentStencil6).
-const HorizonEndTable& horizon_end_table() {
-  static const HorizonEndTable table;
+// The corrections are for bilinear maps (hats, kTentStencil6).
+const EndTable<kEndTerms>& horizon_end_table() {
+  static const EndTable<kEndTerms> table(kEndTau);
+  return table;
+}
+
+// At a kink (the sail plane, the terminator) the same correction, for the jump D = K_right −
+// K_left, which vanishes on the kink. It is exact for a cubic D; what it leaves is the stencil's
+// error on [x > xk]·(D − that cubic), a function smooth to its third derivative only, so the
+// cubic must be close to D's Taylor polynomial at the kink, not a fit over the stencil's reach:
+// where the sail plane passes under the sail D changes on the scale of the altitude (6.4
+// columns at 715 km), and the points 0.5, 1, 1.5 of the horizon left 1.7e-5 of |a| on a uniform
+// Earth there, 0.25, 0.5, 0.75 4.6e-6 (closer points give the same; spread to 4 columns, worse).
+constexpr int kKinkTerms = 3;
+const EndTable<kKinkTerms>& kink_table() {
+  static const EndTable<kKinkTerms> table({0.25, 0.5, 0.75});
   return table;
 }
 
@@ -204,8 +222,8 @@ const HorizonEndTable& horizon_end_table() {
 SAILFORCE_SIMD_CLONES void horizon_end_weights_lines(const CellGrid& g, double lam_h, int n,
                                                      const double* __restrict d_h, double* __restrict out) {
   static_assert(4 * kEndTerms == kHorizonEndWeights);
-  const HorizonEndTable& table = horizon_end_table();
-  constexpr int kCoef = HorizonEndTable::kCoef;
+  const EndTable<kEndTerms>& table = horizon_end_table();
+  constexpr int kCoef = EndTable<kEndTerms>::kCoef;
   for (int h = 0; h < 2; ++h)
     for (int d = 0; d < 4; ++d)
       for (int k = 0; k < kEndTerms; ++k) {
@@ -221,6 +239,64 @@ SAILFORCE_SIMD_CLONES void horizon_end_weights_lines(const CellGrid& g, double l
           o[i] = y;
         }
       }
+}
+
+// The kink corrections' jumps (KinkPoints), all lines of a pass in one vector loop. Across the
+// sail plane the lit face changes: with |u| = s u on the face of sign s (front +1), the two
+// faces' smooth kernels differ by s_R wm u [(q_f + q_b) u + (d_f − d_b) + (e_f + e_b)] in the
+// normal sum and s_R wm u (t_f + t_b)/l in the transversal ones (s_R: the face right of the
+// kink); the irradiances do not change. Across the terminator the albedo kernel with cos ζ
+// unclamped on the lit side, zero on the dark one.
+SAILFORCE_SIMD_CLONES void kink_sum(const CellFrame& f, const CellGrid& g, const KinkPoints& p, CellSums& s) {
+  const int n = static_cast<int>(p.x.size());
+  if (n == 0) return;
+  const double inv_r = 1.0 / f.r;
+  const double qa = f.front.specular_normal - f.front.transversal, qb = f.back.specular_normal - f.back.transversal;
+  const double da = f.front.diffuse_normal, db = f.back.diffuse_normal;
+  const double ea = f.front.emission, eb = f.back.emission, ta = f.front.transversal, tb = f.back.transversal;
+  const double q_sum = qa + qb, d_diff = da - db, e_sum = ea + eb, t_sum = ta + tb;
+  const double rx = f.rx, ry = f.ry, rz = f.rz, nx = f.nx, ny = f.ny, nz = f.nz, sx = f.sx, sy = f.sy, sz = f.sz;
+  const double R = f.R, R2 = f.R2, rr2 = f.rr2, rn = f.rn, r = f.r, e_sun = f.e_sun;
+  const double lon0 = g.lon0_rad, dlon = g.dlon_rad;
+  const double* __restrict x = p.x.data(), * __restrict cphi = p.cphi.data(), * __restrict sphi = p.sphi.data();
+  const double* __restrict wir = p.wir.data(), * __restrict walb = p.walb.data();
+  const double* __restrict plane = p.plane.data(), * __restrict side = p.sign.data();
+  double s_n = 0, s_l = 0, s_x = 0, s_y = 0, s_z = 0, s_alb = 0;
+#pragma omp simd reduction(+ : s_n, s_l, s_x, s_y, s_z, s_alb)
+  for (int i = 0; i < n; ++i) {
+    double sl, cl;
+    fast_sincos(wrap_pi(lon0 + x[i] * dlon), sl, cl);
+    const double px = cphi[i] * cl, py = cphi[i] * sl, pz = sphi[i];
+    const double d = px * rx + py * ry + pz * rz;
+    const double il = 1.0 / std::sqrt(rr2 - 2.0 * R * d);
+    const double dom = (d - R) * R2 * il * il * il;  // not clamped at the horizon: the smooth kernel
+    const double u = (rn - R * (px * nx + py * ny + pz * nz)) * il;
+    const double cz = px * sx + py * sy + pz * sz;
+    const double pl = plane[i], sg = side[i];
+    // Sail plane: both faces' kernels at the lit fraction max(cos ζ, 0).
+    const double wm = (wir[i] + e_sun * std::max(cz, 0.0) * walb[i]) * dom;
+    const double n_plane = sg * wm * u * (q_sum * u + d_diff + e_sum), l_plane = sg * wm * u * t_sum * il;
+    // Terminator: the face that is lit there, the albedo weight at cos ζ itself.
+    const double front = u > 0.0 ? 1.0 : 0.0, au = std::abs(u);
+    const double quad = qb + front * (qa - qb), diff = db + front * (da - db);
+    const double emis = eb + front * (ea - eb), trans = tb + front * (ta - tb);
+    const double m_t = sg * e_sun * cz * walb[i] * dom;
+    const double n_term = m_t * (quad * u * au + diff * u + emis * au), l_term = trans * au * m_t * il;
+    const double fl = pl * l_plane + (1.0 - pl) * l_term;
+    s_n += pl * n_plane + (1.0 - pl) * n_term;
+    s_l += fl;
+    s_x += fl * px;
+    s_y += fl * py;
+    s_z += fl * pz;
+    s_alb += (1.0 - pl) * m_t * (r - R * d * inv_r) * il;
+  }
+  s.normal += s_n;
+  s.l_coef += s_l;
+  s.px += s_x;
+  s.py += s_y;
+  s.pz += s_z;
+  s.irr_alb += s_alb;
+  s.points += n;
 }
 
 // crossing_cos() and fast_acos() for every line of a pass at once: ≈ 150 lines × 3 circles per
@@ -247,7 +323,8 @@ SAILFORCE_SIMD_CLONES void line_crossings(const std::array<const CellCircle*, 3>
 SAILFORCE_SIMD_CLONES void integrate_cell_line(const CellFrame& f, const CellGrid& g, const CellCircle& horizon,
                                                const CellCircle& plane, const CellCircle& terminator,
                                                const LineCrossings& cross, double cphi, double sphi, double w_line,
-                                               const LineSource& ir, const LineSource& alb, CellSums& out) {
+                                               const LineSource& ir, const LineSource& alb, KinkPoints& kinks,
+                                               CellSums& out) {
   const auto x_of = [&](double lam) { return column_x(g, lam); };
   const long nlon = g.nlon;
   const auto wrap = [nlon](long j) { return wrap_column(j, nlon); };
@@ -258,47 +335,76 @@ SAILFORCE_SIMD_CLONES void integrate_cell_line(const CellFrame& f, const CellGri
   if (!partial && q >= 1.0) return;  // the whole line is behind the horizon
   const double xa = partial ? x_of(horizon.lam - cross.d[0]) : 0.0,
                xb = partial ? x_of(horizon.lam + cross.d[0]) : static_cast<double>(nlon);
+  // The kinks along the line: x, which circle (0 horizon, 1 sail plane, 2 terminator), and
+  // whether the side right of it (increasing λ) is inside the circle's arc around λa
+  // (P̂·a > c: the visible side of the horizon, the side of the sail plane from which P sees the
+  // sail's back face, l̂·n̂ < 0, the lit side of the terminator).
   std::array<double, kMaxBreaks> brk{};
+  std::array<int, kMaxBreaks> kind{};
+  std::array<bool, kMaxBreaks> right_in{};
   int nb = 0;
   if (partial) {
-    brk[nb++] = xa;
-    brk[nb++] = xb;
+    brk[nb] = xa, kind[nb] = 0, right_in[nb++] = true;
+    brk[nb] = xb, kind[nb] = 0, right_in[nb++] = false;
   }
   const auto add_cuts = [&](const CellCircle& c, int k) {
     if (!c.on || !(std::abs(cross.q[k]) < 1.0)) return;
-    for (const double lm : {c.lam - cross.d[k], c.lam + cross.d[k]}) {
-      double x = x_of(lm);
+    for (const double sgn : {-1.0, 1.0}) {  // λa − d (the arc on its right), λa + d
+      double x = x_of(c.lam + sgn * cross.d[k]);
       if (partial) {
         x -= nlon * std::floor((x - xa) / nlon);  // into [xa, xa + nlon)
         if (!(x > xa && x < xb)) continue;
       }
-      brk[nb++] = x;
+      brk[nb] = x, kind[nb] = k, right_in[nb++] = sgn < 0.0;
     }
   };
   add_cuts(plane, 1);
   if (alb.row0) add_cuts(terminator, 2);
-  // Horizon crossings clear of every other kink take the end correction (horizon_end_weights)
-  // instead of band nodes: brk[0] = xa and brk[1] = xb here, the other kinks lie between.
-  bool end_fix[2] = {false, false};
-  if (partial && g.horizon_ends && cross.end_c != nullptr && xb - xa > 2.0 * kHorizonEndClearance) {
-    for (int h = 0; h < 2; ++h) {
-      end_fix[h] = true;
-      for (int k = 2; k < nb; ++k) end_fix[h] = end_fix[h] && std::abs(brk[k] - brk[h]) > kHorizonEndClearance;
+  // Kinks clear of every other one (the horizon's two ends of each other by twice that) take a
+  // correction (horizon_end_weights, kink_sum) instead of band nodes; distances on a full
+  // circle go round it.
+  const auto gap = [&](double a, double b) {
+    double d = std::abs(a - b);
+    if (!partial) {
+      d = std::fmod(d, static_cast<double>(nlon));
+      d = std::min(d, nlon - d);
     }
+    return d;
+  };
+  // A kink's correction needs the jump's Taylor series to converge well over the stencil's
+  // reach: its radius is the distance to the kernel's nearest complex singularity, l = 0, where
+  // l² = A − B cos(λ − λr) vanishes, at λr ± i acosh(A/B) (λr the sub-sail longitude).
+  const double bxy = 2.0 * f.R * std::hypot(f.rx, f.ry) * cphi;
+  const double im_col =
+      bxy > 0.0 ? std::acosh(std::max(1.0, (f.rr2 - 2.0 * f.R * f.rz * sphi) / bxy)) / g.dlon_rad : 1e300;
+  const double x_sub = x_of(horizon.lam);
+  const auto smooth_enough = [&](double x) {
+    if (im_col >= kKinkEndMinRadius) return true;
+    const double dx = x - x_sub - nlon * std::nearbyint((x - x_sub) / nlon);
+    return im_col * im_col + dx * dx >= kKinkEndMinRadius * kKinkEndMinRadius;
+  };
+  std::array<bool, kMaxBreaks> fixed{};
+  for (int k = 0; k < nb; ++k) {
+    fixed[k] = kind[k] == 0
+                   ? partial && g.horizon_ends && cross.end_c != nullptr && xb - xa > 2.0 * kHorizonEndClearance
+                   : g.kink_ends && smooth_enough(brk[k]);
+    for (int m = 0; m < nb && fixed[k]; ++m)
+      if (m != k && !(kind[k] == 0 && kind[m] == 0)) fixed[k] = gap(brk[k], brk[m]) > kHorizonEndClearance;
   }
+  const bool end_fix[2] = {partial && fixed[0], partial && fixed[1]};
 
-  // The band: the nodes whose stencil a kink reaches (the four around it), sorted and unique (a
-  // full circle's indices wrapped into [0, nlon)), so that the cells two band nodes share are
-  // neighbours in the task list below. The all-Gauss mode (no stencil) needs no band.
+  // The band: the nodes whose stencil a kink without a correction reaches (the four around it),
+  // sorted and unique (a full circle's indices wrapped into [0, nlon)), so that the cells two
+  // band nodes share are neighbours in the task list below. The all-Gauss mode (no stencil)
+  // needs no band.
   std::array<long, kMaxBand> band{};
   int n_band = 0;
   const auto same = [&](long a, long b) { return partial ? a == b : wrap(a) == wrap(b); };
   if (g.stencil) {
-    sort_small(brk, 0, nb);  // the pieces below take the kinks in any order; xa, xb stay at the ends
-    for (int k = end_fix[0] ? 1 : 0; k < (end_fix[1] ? nb - 1 : nb); ++k)
+    for (int k = 0; k < nb; ++k) {
+      if (fixed[k]) continue;
       for (long o = -1; o <= 2; ++o) {
-        // Insertion: the runs come in order, so a node moves back only past an overlapping run
-        // (or, on a full circle, past the wrap).
+        // Insertion keeps the band sorted whatever order the kinks come in.
         const long j = partial ? floor_l(brk[k]) + o : wrap(floor_l(brk[k]) + o);
         int m = n_band;
         while (m > 0 && band[m - 1] > j) --m;
@@ -307,6 +413,7 @@ SAILFORCE_SIMD_CLONES void integrate_cell_line(const CellFrame& f, const CellGri
         band[m] = j;
         ++n_band;
       }
+    }
   }
   const bool ir_on = ir.row0 != nullptr, alb_on = alb.row0 != nullptr;
   const auto value = [&](long j, double& vi, double& va) {
@@ -391,6 +498,29 @@ SAILFORCE_SIMD_CLONES void integrate_cell_line(const CellFrame& f, const CellGri
       pb.walb[pb.n] = w_node * wa[i];
       if (++pb.n == kBatch) flush();
     }
+  }
+
+  // The kink corrections: the four nodes' map values against the weights at the kink's column
+  // position, for the jump at three points right of it (kink_sum evaluates it there).
+  for (int k = 0; k < nb && g.kink_ends; ++k) {
+    if (!fixed[k] || kind[k] == 0) continue;
+    const double cu = std::floor(brk[k]);
+    const EndTable<kKinkTerms>& table = kink_table();
+    double c[4][kKinkTerms];
+    table.weights(brk[k] - cu, c);
+    std::array<double, kKinkTerms> wi{}, wa{};
+    for (int d = 0; d < 4; ++d) {
+      double vi, va;
+      value(static_cast<long>(cu) + d - 1, vi, va);
+      for (int i = 0; i < kKinkTerms; ++i) {
+        wi[i] += vi * c[d][i];
+        wa[i] += va * c[d][i];
+      }
+    }
+    const bool is_plane = kind[k] == 1;
+    const double side = right_in[k] == is_plane ? -1.0 : 1.0;  // back face / dark side: −1
+    for (int i = 0; i < kKinkTerms; ++i)
+      kinks.push(brk[k] + table.tau[i], cphi, sphi, w_node * wi[i], w_node * wa[i], is_plane, side);
   }
 
   // Gauss pieces, split at the kinks and at the visible ends.

@@ -4,6 +4,7 @@
 #include <sailforce/radiation/flat_plate.hpp>
 
 #include <array>
+#include <vector>
 
 namespace sailforce::earth::detail {
 
@@ -90,6 +91,7 @@ struct CellGrid {
   bool tent;  // bilinear (the node's hat function) or cell mean (the cell's box)
   bool stencil;
   bool horizon_ends;                // GriddedCellRule::horizon_ends (bilinear maps only)
+  bool kink_ends;                   // GriddedCellRule::kink_ends (bilinear maps only)
   const double *col_cos, *col_sin;  // nlon + PairedMonthMap::kColumnTail entries
   const double *piece_t, *piece_w;
   int piece_n;
@@ -109,10 +111,33 @@ inline long wrap_column(long j, long nlon) {
 // λh ∓ d_h[i], into out[m·n + i], m = kHorizonEndWeights h + 3 d + i.
 void horizon_end_weights_lines(const CellGrid& g, double lam_h, int n, const double* d_h, double* out);
 
+// The kink corrections' points of a pass's lines, summed after the lines in one vector pass
+// (kink_sum): at each point the jump D = K_right − K_left of the kernel across its kink, the
+// smooth kernels of the kink's two sides both continued to the point. plane: 1 for the sail
+// plane (D from the two faces' coefficients), 0 for the terminator (D = ±(the albedo kernel
+// with cos ζ unclamped)); sign: the side right of the kink (increasing λ), +1 for the front face
+// or the lit side, −1 for the back face or the dark side.
+struct KinkPoints {
+  std::vector<double> x, cphi, sphi, wir, walb, plane, sign;
+  void clear() {
+    for (std::vector<double>* v : {&x, &cphi, &sphi, &wir, &walb, &plane, &sign}) v->clear();
+  }
+  void push(double x_col, double cp, double sp, double w_ir, double w_alb, bool is_plane, double side) {
+    x.push_back(x_col);
+    cphi.push_back(cp);
+    sphi.push_back(sp);
+    wir.push_back(w_ir);
+    walb.push_back(w_alb);
+    plane.push_back(is_plane ? 1.0 : 0.0);
+    sign.push_back(side);
+  }
+};
+void kink_sum(const CellFrame& f, const CellGrid& g, const KinkPoints& p, CellSums& s);
+
 // Adds ∫ M F dΩ along the latitude φ given by cphi = cos φ ≥ 0 and sphi = sin φ (line weight
 // w_line: Gauss weight × dφ × cos φ), whose crossings with the three circles are `cross`.
 void integrate_cell_line(const CellFrame& f, const CellGrid& g, const CellCircle& horizon, const CellCircle& plane,
                          const CellCircle& terminator, const LineCrossings& cross, double cphi, double sphi,
-                         double w_line, const LineSource& ir, const LineSource& alb, CellSums& out);
+                         double w_line, const LineSource& ir, const LineSource& alb, KinkPoints& kinks, CellSums& out);
 
 }  // namespace sailforce::earth::detail

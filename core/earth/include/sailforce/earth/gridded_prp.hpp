@@ -150,8 +150,17 @@ struct GriddedCellRule {
   /// the crossing is corrected from three kernel values inside (the kernel vanishes linearly at
   /// the horizon) instead of integrating those nodes' cells by Gauss pieces.
   bool horizon_ends = true;
+  /// Bilinear maps with the stencil: where a latitude line crosses the sail plane or the
+  /// terminator with no other crossing within kHorizonEndClearance columns, the same correction
+  /// from the kernel's jump across the kink (the difference of the smooth kernels of its two
+  /// sides, which vanishes on the kink) at three points beside it, instead of Gauss pieces.
+  bool kink_ends = true;
 };
 inline constexpr double kHorizonEndClearance = 5.0;
+/// A kink takes the correction only where the kernel's nearest complex singularity (the sail,
+/// l = 0) is at least this many columns away along its line: under the sail the kernel changes
+/// on the scale of the altitude, 6.4 columns at 715 km, 2.9 at 318 km.
+inline constexpr double kKinkEndMinRadius = 6.0;
 
 /// Node counts of the quadrature. n_beta Gauss nodes across the cap (in η) and n_psi
 /// azimuth nodes per full ring; when the cap or a ring is cut (file comment) the nodes are shared
