@@ -323,10 +323,24 @@ TEST(GriddedCells, KinkCorrectionAgreesWithGaussPiecesAtTheSailPlaneAndTerminato
               "plane under the sail, α⊕ " + std::to_string(pca) + "° at " + std::to_string(altitude_m / 1e3) +
                   " km, Sun at " + std::to_string(sun_deg) + "°");
       }
+  // The terminator alone across the cap (the sail plane clear of it, α⊕ = 0), lit on either
+  // side, where the albedo kernel vanishes linearly and the correction is small: the two
+  // treatments agree closely.
+  double worst_terminator = 0.0;
+  for (const double sun_deg : {70.0, 85.0, 90.0, 95.0, 110.0})
+    for (const double east : {1.0, -1.0}) {  // the lit side west or east of the terminator
+      const Vector3d rh = unit_at(35, 130), north = (Vector3d::UnitZ() - rh.z() * rh).normalized();
+      const double s = sun_deg * kDegToRad;
+      ex.sun_hat_gcrf = std::cos(s) * rh + std::sin(s) * (0.6 * north + 0.8 * east * rh.cross(north).normalized());
+      const Vector3d on = earth::gridded_prp(kR715 * rh, rh, resp, kAc, ex, cells()).acceleration_mps2;
+      const Vector3d off = earth::gridded_prp(kR715 * rh, rh, resp, kAc, ex, pieces).acceleration_mps2;
+      worst_terminator = std::max(worst_terminator, rel(on, off));
+    }
+  EXPECT_LT(worst_terminator, 3e-6);  // measured 9.3e-7; 1.6e-5 with the dark side's sign flipped
   EXPECT_LT(elements_on, elements_off);
   std::ostringstream os;
-  os << std::scientific << worst_pair << " " << worst_ref;
-  RecordProperty("worst_pair_ref", os.str());
+  os << std::scientific << worst_pair << " " << worst_ref << " " << worst_terminator;
+  RecordProperty("worst_pair_ref_terminator", os.str());
 }
 
 // (c) The cell-mean Earth: each 1° cell a uniform emitter (a rough random field, OLR and albedo,
