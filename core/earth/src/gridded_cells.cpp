@@ -148,6 +148,7 @@ void cells_pass(const CellFrame& f, const CellCircle& horizon, const CellCircle&
              rule.stencil,
              rule.horizon_ends && m.bilinear && rule.stencil,
              rule.kink_ends && m.bilinear && rule.stencil,
+             std::cosh(kKinkEndMinRadius * kDegToRad / m.inv_dlon),
              pm.column_cos().data(),
              pm.column_sin().data(),
              piece.t.data(),
@@ -272,10 +273,24 @@ GriddedPrp gridded_prp_cells(const Eigen::Vector3d& r_gcrf_m, const Eigen::Vecto
   const bool alb_on = exitance.albedo != nullptr && exitance.solar_flux_wpm2 > 0.0 && sv.dot(rh) > -std::sin(gamma_m);
   if (!ir_on && !alb_on) return out;
 
-  CellFrame f{rv.x(),         rv.y(),        rv.z(),     nv.x(), nv.y(),
-              nv.z(),         sv.x(),        sv.y(),     sv.z(), R,
-              R * R,          r * r + R * R, rv.dot(nv), r,      exitance.solar_flux_wpm2,
-              response.front, response.back};
+  CellFrame f{rv.x(),
+              rv.y(),
+              rv.z(),
+              nv.x(),
+              nv.y(),
+              nv.z(),
+              sv.x(),
+              sv.y(),
+              sv.z(),
+              R,
+              R * R,
+              r * r + R * R,
+              rv.dot(nv),
+              r,
+              std::hypot(rv.x(), rv.y()),
+              exitance.solar_flux_wpm2,
+              response.front,
+              response.back};
   const CellCircle horizon = circle(rh, H);             // P̂·r̂ = H
   const CellCircle plane = circle(nv, rv.dot(nv) / R);  // l̂·n̂ = 0 ⇔ P̂·n̂ = (r·n̂)/R
   CellCircle term = circle(sv, 0.0);                    // cos ζ = 0

@@ -347,8 +347,10 @@ SAILFORCE_SIMD_CLONES void integrate_cell_line(const CellFrame& f, const CellGri
     brk[nb] = xa, kind[nb] = 0, right_in[nb++] = true;
     brk[nb] = xb, kind[nb] = 0, right_in[nb++] = false;
   }
-  const auto add_cuts = [&](const CellCircle& c, int k) {
-    if (!c.on || !(std::abs(cross.q[k]) < 1.0)) return;
+  // (A loop, not a lambda called twice: GCC kept such a lambda out of line and out of the clones.)
+  for (int k = 1; k <= (alb.row0 ? 2 : 1); ++k) {
+    const CellCircle& c = k == 1 ? plane : terminator;
+    if (!c.on || !(std::abs(cross.q[k]) < 1.0)) continue;
     for (const double sgn : {-1.0, 1.0}) {  // λa − d (the arc on its right), λa + d
       double x = x_of(c.lam + sgn * cross.d[k]);
       if (partial) {
@@ -357,9 +359,7 @@ SAILFORCE_SIMD_CLONES void integrate_cell_line(const CellFrame& f, const CellGri
       }
       brk[nb] = x, kind[nb] = k, right_in[nb++] = sgn < 0.0;
     }
-  };
-  add_cuts(plane, 1);
-  if (alb.row0) add_cuts(terminator, 2);
+  }
   // Kinks clear of every other one (the horizon's two ends of each other by twice that) take a
   // correction (horizon_end_weights, kink_sum) instead of band nodes; distances on a full
   // circle go round it.
@@ -374,14 +374,12 @@ SAILFORCE_SIMD_CLONES void integrate_cell_line(const CellFrame& f, const CellGri
   // A kink's correction needs the jump's Taylor series to converge well over the stencil's
   // reach: its radius is the distance to the kernel's nearest complex singularity, l = 0, where
   // l² = A − B cos(λ − λr) vanishes, at λr ± i acosh(A/B) (λr the sub-sail longitude).
-  const double bxy = 2.0 * f.R * std::hypot(f.rx, f.ry) * cphi;
-  const double im_col =
-      bxy > 0.0 ? std::acosh(std::max(1.0, (f.rr2 - 2.0 * f.R * f.rz * sphi) / bxy)) / g.dlon_rad : 1e300;
-  const double x_sub = x_of(horizon.lam);
+  const double bxy = 2.0 * f.R * f.rxy * cphi, axy = f.rr2 - 2.0 * f.R * f.rz * sphi;
   const auto smooth_enough = [&](double x) {
-    if (im_col >= kKinkEndMinRadius) return true;
+    if (!(axy < bxy * g.kink_cosh)) return true;  // acosh(A/B) ≥ the radius: the whole line
+    const double im = std::acosh(std::max(1.0, axy / bxy)) / g.dlon_rad, x_sub = x_of(horizon.lam);
     const double dx = x - x_sub - nlon * std::nearbyint((x - x_sub) / nlon);
-    return im_col * im_col + dx * dx >= kKinkEndMinRadius * kKinkEndMinRadius;
+    return im * im + dx * dx >= kKinkEndMinRadius * kKinkEndMinRadius;
   };
   std::array<bool, kMaxBreaks> fixed{};
   for (int k = 0; k < nb; ++k) {

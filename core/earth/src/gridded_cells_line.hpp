@@ -21,6 +21,7 @@ struct CellFrame {
   double nx, ny, nz;         // n̂
   double sx, sy, sz;         // û_sun
   double R, R2, rr2, rn, r;  // R, R², r² + R², r·n̂, |r|
+  double rxy;                // √(rx² + ry²)
   double e_sun;              // E_sun [W/m²]
   radiation::FaceResponse front, back;
 };
@@ -92,6 +93,7 @@ struct CellGrid {
   bool stencil;
   bool horizon_ends;                // GriddedCellRule::horizon_ends (bilinear maps only)
   bool kink_ends;                   // GriddedCellRule::kink_ends (bilinear maps only)
+  double kink_cosh;                 // cosh(kKinkEndMinRadius Δλ)
   const double *col_cos, *col_sin;  // nlon + PairedMonthMap::kColumnTail entries
   const double *piece_t, *piece_w;
   int piece_n;
