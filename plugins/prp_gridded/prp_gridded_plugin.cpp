@@ -14,7 +14,7 @@
 //                             "maps/ceres_syn1deg_ed4a_albedo_monthly_1deg.sfmap.gz".
 //   quadrature                "rings" (default: n_beta × n_psi Gauss rings; up to 9e-3 per
 //                             evaluation on the 1° maps at 16 × 32) | "cells" (on the map's own
-//                             grid, cell by cell: 6.2e-6 per evaluation at worst, ≈ 13× the
+//                             grid, cell by cell: 2.8e-6 per evaluation at worst, ≈ 11× the
 //                             cost of 16 × 32 rings; docs/model.md §7).
 //   map_spatial_interpolation "bilinear" (default) | "cell" (each map cell a uniform emitter, a
 //                             different Earth) | "nearest" (the same Earth as "cell").

@@ -12,12 +12,13 @@
 //    centres (or constant per cell) and every crossing of a kink curve is known in closed form
 //    (cos(λ − λa) = q), so ∫ B K dλ is a node sum with the 6th-order stencil of the node's hat
 //    (or cell) function against a quintic K, except for the four nodes around each kink, whose
-//    supports are integrated by Gauss pieces split at the kinks, or, at a horizon crossing clear
-//    of the other kinks on a bilinear map, whose stencil error is corrected from three kernel
-//    values inside (the kernel vanishes linearly there; gridded_cells_line.cpp).
-// Cost: one kernel evaluation per map node in the cap per Gauss latitude, plus ≈ 12 per kink
-// crossing; no algebraic tail from the map's kinks (gridded_accuracy prints the refinement
-// study).
+//    supports are integrated by Gauss pieces split at the kinks, or, at a crossing clear of the
+//    other kinks on a bilinear map, whose stencil error is corrected from three values inside
+//    of the kernel (at the horizon, where it vanishes linearly) or of its jump across the kink
+//    (the sail plane, the terminator; gridded_cells_line.cpp).
+// Cost: one kernel evaluation per map node in the cap per Gauss latitude, plus 3 per corrected
+// crossing and ≈ 12 per other one; no algebraic tail from the map's kinks (gridded_accuracy
+// prints the refinement study).
 #include "gridded_cells.hpp"
 
 #include "gridded_cells_line.hpp"

@@ -3,7 +3,8 @@
 // M-weight × dΩ/dA × F(l̂), kinked only where the line crosses the horizon, the sail plane or the
 // terminator. Uncut nodes take a 6th-order node stencil (exact for B against a quintic K); the
 // nodes whose stencil a kink reaches are replaced by Gauss pieces split at the kinks, except at a
-// horizon crossing clear of the other kinks, where the stencil's error is corrected instead.
+// kink clear of the others, where the stencil's error is corrected instead (from the kernel at a
+// horizon crossing, from the kernel's jump at a sail-plane or terminator crossing).
 #include "gridded_cells_line.hpp"
 
 #include "gauss.hpp"
