@@ -44,25 +44,15 @@ SAILFORCE_SIMD_CLONES void lon_sincos(int n, double lon0, double dlon, const dou
   for (int i = 0; i < n; ++i) fast_sincos(wrap_pi(lon0 + x[i] * dlon), sl[i], cl[i]);
 }
 
-// Map values of the nodes j0 … j0 + count − 1 (wrapped) along a line times scale, in contiguous
-// runs.
-SAILFORCE_SIMD_CLONES void node_values(const LineSource& src, long j0, int count, long nlon, double scale,
+// Node weights of the nodes j0 … j0 + count − 1 (unwrapped, inside the rows' cached columns)
+// along a line times scale.
+SAILFORCE_SIMD_CLONES void node_values(const LineSource& src, long j0, int count, double scale,
                                        double* __restrict out) {
-  long j = wrap_column(j0, nlon);
-  int done = 0;
-  while (done < count) {
-    const int run = static_cast<int>(std::min<long>(count - done, nlon - j));
-    const float* __restrict a = src.row0 + 2 * j;
-    const float* __restrict b = src.row1 + 2 * j;
-    const double w = src.w_month, s = src.s_row;
+  const double* __restrict a = src.node0 + (j0 - src.start0);
+  const double* __restrict b = src.node1 + (j0 - src.start1);
+  const double s = src.s_row;
 #pragma omp simd
-    for (int i = 0; i < run; ++i) {
-      const double va = a[2 * i] + w * (a[2 * i + 1] - a[2 * i]), vb = b[2 * i] + w * (b[2 * i + 1] - b[2 * i]);
-      out[done + i] = scale * (va + s * (vb - va));
-    }
-    done += run;
-    j = 0;
-  }
+  for (int i = 0; i < count; ++i) out[i] = scale * (a[i] + s * (b[i] - a[i]));
 }
 
 // The kernel summed over a batch of points on one line (P = (cφ cλ, cφ sλ, sφ)).
@@ -298,6 +288,45 @@ SAILFORCE_SIMD_CLONES void kink_sum(const CellFrame& f, const CellGrid& g, const
   s.pz += s_z;
   s.irr_alb += s_alb;
   s.points += n;
+}
+
+SAILFORCE_SIMD_CLONES void fill_row_cache(RowCache& c, const float* filtered, int nlon, double lon0_rad,
+                                          double dlon_rad, double lam_rad, double w_month) {
+  const int nrows = static_cast<int>(c.reach.size());
+  c.start.assign(nrows, 0);
+  c.count.assign(nrows, 0);
+  c.offset.assign(nrows, 0);
+  long total = 0;
+  for (int r = 0; r < nrows; ++r) {
+    const double d = c.reach[r];
+    if (!(d >= 0.0) && !c.full[r]) continue;
+    long lo = nlon, hi = 0;  // [lo, hi): full circles number their nodes 0 … nlon − 1
+    if (c.full[r]) lo = 0, hi = nlon;
+    if (d >= 0.0) {  // a column each side beyond the lines' own ceil / floor of their crossings
+      const double x0 = (lam_rad - d - lon0_rad) / dlon_rad, x1 = (lam_rad + d - lon0_rad) / dlon_rad;
+      lo = std::min(lo, static_cast<long>(std::floor(x0)));
+      hi = std::max(hi, static_cast<long>(std::floor(x1)) + 2);
+    }
+    c.start[r] = lo;
+    c.count[r] = hi - lo;
+    c.offset[r] = total;
+    total += c.count[r];
+  }
+  c.values.resize(static_cast<std::size_t>(total));
+  for (int r = 0; r < nrows; ++r) {
+    if (c.count[r] == 0) continue;
+    const float* __restrict row = filtered + 2L * r * nlon;
+    double* __restrict out = c.values.data() + c.offset[r];
+    long j = wrap_column(c.start[r], nlon);
+    for (long done = 0; done < c.count[r];) {  // contiguous runs up to the seam
+      const long run = std::min<long>(c.count[r] - done, nlon - j);
+      const float* __restrict a = row + 2 * j;
+#pragma omp simd
+      for (long i = 0; i < run; ++i) out[done + i] = a[2 * i] + w_month * (a[2 * i + 1] - a[2 * i]);
+      done += run;
+      j = 0;
+    }
+  }
 }
 
 // crossing_cos() and fast_acos() for every line of a pass at once: ≈ 150 lines × 3 circles per
@@ -608,12 +637,8 @@ SAILFORCE_SIMD_CLONES void integrate_cell_line(const CellFrame& f, const CellGri
       const int n = static_cast<int>(std::min<long>(kBatch, n_nodes - k0));
       // The weights: the filtered rows' values × w_node (a source that is off keeps its zeros; an
       // edit's excess past the batch lands in the pads).
-      if (ir_on)
-        node_values({ir.filtered0, ir.filtered1, nullptr, nullptr, ir.w_month, ir.s_row}, j_lo + k0, n, nlon, w_node,
-                    wi);
-      if (alb_on)
-        node_values({alb.filtered0, alb.filtered1, nullptr, nullptr, alb.w_month, alb.s_row}, j_lo + k0, n, nlon,
-                    w_node, wa);
+      if (ir_on) node_values(ir, j_lo + k0, n, w_node, wi);
+      if (alb_on) node_values(alb, j_lo + k0, n, w_node, wa);
       for (int e = 0; e < n_edits; ++e) {
         const Edit& d = edits[e];
         const long p = d.k - k0;

@@ -69,13 +69,15 @@ void line_crossings(const std::array<const CellCircle*, 3>& circles, int n, cons
                     const std::array<double*, 3>& q, const std::array<double*, 3>& d);
 
 // One map on one latitude line: rows row0, row1 (float month pairs), blended by w_month in
-// time and s_row in latitude; both null: the source is off. filtered0/1 are the same rows
-// filtered in longitude (PairedMonthMap::lon_filtered_pair_data), the node weights.
+// time and s_row in latitude; both null: the source is off. node0/1 are the same rows filtered
+// in longitude (PairedMonthMap::lon_filtered_pair_data, the node weights), already blended in
+// time for the pass's columns (RowCache): node0[j − start0] is column j, unwrapped.
 struct LineSource {
   const float* row0 = nullptr;
   const float* row1 = nullptr;
-  const float* filtered0 = nullptr;
-  const float* filtered1 = nullptr;
+  const double* node0 = nullptr;
+  const double* node1 = nullptr;
+  long start0 = 0, start1 = 0;
   double w_month = 0, s_row = 0;
   double at(long j) const {
     const float* a = row0 + 2 * j;
@@ -84,6 +86,23 @@ struct LineSource {
     return va + s_row * (vb - va);
   }
 };
+
+// The node weights of a pass's rows, blended in time once per evaluation (a row serves the
+// Gauss lines of the two row bands beside it): for row r, the columns start[r] … start[r] +
+// count[r] − 1 (unwrapped) at values + offset[r].
+struct RowCache {
+  std::vector<double> values;
+  std::vector<long> start, count, offset;
+  // Per row, set before fill_row_cache: the largest half-width d [rad] of its partial lines'
+  // visible parts λ = lam ± d (−1: none), and whether a line of it sees the whole circle.
+  std::vector<double> reach;
+  std::vector<char> full;
+};
+// Fills c for the rows with a line (reach ≥ 0 or full) from the month-paired filtered rows
+// `filtered` (nlon columns per row) blended by w_month: the columns of partial lines as they
+// number them (around column_x(lam), unwrapped), and 0 … nlon − 1 for full circles.
+void fill_row_cache(RowCache& c, const float* filtered, int nlon, double lon0_rad, double dlon_rad, double lam_rad,
+                    double w_month);
 
 // The grid of one pass and the rule.
 struct CellGrid {
