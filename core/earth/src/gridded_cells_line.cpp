@@ -444,7 +444,7 @@ SAILFORCE_SIMD_CLONES void integrate_cell_line(const CellFrame& f, const CellGri
     }
   }
   const bool ir_on = ir.row0 != nullptr, alb_on = alb.row0 != nullptr;
-  const auto value = [&](long j, double& vi, double& va) {
+  const auto value = [&](long j, double& vi, double& va) SAILFORCE_INLINE_LAMBDA {
     const long jm = wrap(j);
     vi = ir_on ? ir.at(jm) : 0.0;
     va = alb_on ? alb.at(jm) : 0.0;
@@ -471,7 +471,7 @@ SAILFORCE_SIMD_CLONES void integrate_cell_line(const CellFrame& f, const CellGri
   };
   std::array<Task, 2 * kMaxBand> tasks;
   int n_tasks = 0;
-  const auto task = [&](long c, bool right, double vi, double va) {
+  const auto task = [&](long c, bool right, double vi, double va) SAILFORCE_INLINE_LAMBDA {
     // Nodes in ascending order ask for cells j − 1 and j: a cell asked for again is the last
     // task, or on a full circle the first (cell −1 ≡ nlon − 1).
     int m = -1;
@@ -498,7 +498,7 @@ SAILFORCE_SIMD_CLONES void integrate_cell_line(const CellFrame& f, const CellGri
   }
 
   PointBatch pb;
-  const auto flush = [&]() {
+  const auto flush = [&]() SAILFORCE_INLINE_LAMBDA {
     if (pb.n > 0) lon_sincos(pb.n, g.lon0_rad, g.dlon_rad, pb.x, pb.cl, pb.sl);
     if (pb.n > 0) kernel_sum(f, cphi, sphi, pb.n, pb.cl, pb.sl, pb.wir, pb.walb, out);
     pb.n = 0;

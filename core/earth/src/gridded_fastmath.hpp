@@ -25,6 +25,15 @@
 #define SAILFORCE_SIMD_CLONES
 #endif
 
+// For a lambda inside a function with SAILFORCE_SIMD_CLONES that GCC would keep out of line: an
+// out-of-line lambda is compiled once, for the baseline ISA, and called from every clone (the
+// line's map look-ups cost 7 % of a cell evaluation that way).
+#if defined(__GNUC__)
+#define SAILFORCE_INLINE_LAMBDA __attribute__((always_inline))
+#else
+#define SAILFORCE_INLINE_LAMBDA
+#endif
+
 // Hand-vectorised kernels for x86-64 CPUs with AVX2 and FMA, picked at run time, beside a
 // portable loop for every other CPU (GCC and Clang on x86-64).
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__)) && !defined(SAILFORCE_NO_SIMD_CLONES)
