@@ -222,6 +222,62 @@ TEST(GriddedCells, AccuracyProgramWithin1e4OfConverged) {
   RecordProperty("worst_rings", std::to_string(worst_rings));
 }
 
+// The default cell scheme against the same rule with one correction off (`off_rule`: Gauss
+// pieces where the default corrects) and against every cell by Gauss pieces, on maps whose every
+// cell is random (RandomMaps), at the geometries a test gives: the worst of either difference,
+// and the kernel evaluations of both.
+class AgainstGaussPieces {
+ public:
+  AgainstGaussPieces(unsigned seed, const earth::GriddedCellRule& off_rule)
+      : rng(seed), maps_(random_maps(rng)), pieces_({16, 32}, earth::GriddedScheme::kCells, off_rule) {
+    ex.olr = &polr_;
+    ex.albedo = &palb_;
+  }
+  Vector3d draw() { return random_unit(rng, nd_); }
+  // The corrected evaluation's difference to the one without the correction.
+  double pair(const Vector3d& r, const Vector3d& n) {
+    const earth::GriddedPrp on = earth::gridded_prp(r, n, resp_, kAc, ex, cells());
+    const earth::GriddedPrp off = earth::gridded_prp(r, n, resp_, kAc, ex, pieces_);
+    elements_on += on.elements;
+    elements_off += off.elements;
+    return rel(on.acceleration_mps2, off.acceleration_mps2);
+  }
+  // pair() within pair_bound and the corrected evaluation within 1e-4 of all Gauss pieces.
+  void check(const Vector3d& r, const Vector3d& n, double pair_bound, const std::string& what) {
+    const double p = pair(r, n);
+    const Vector3d on = earth::gridded_prp(r, n, resp_, kAc, ex, cells()).acceleration_mps2;
+    const double e = rel(on, earth::gridded_prp(r, n, resp_, kAc, ex, all_gauss_).acceleration_mps2);
+    worst_pair = std::max(worst_pair, p);
+    worst_ref = std::max(worst_ref, e);
+    EXPECT_LT(p, pair_bound) << what;
+    EXPECT_LT(e, 1e-4) << what;
+  }
+  // Random positions, attitudes and Sun directions from 300 to 5000 km (caps of 17° to 70°).
+  void check_random(int count, double pair_bound) {
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (int i = 0; i < count; ++i) {
+      const double altitude_m = 300e3 * std::pow(5000.0 / 300.0, u(rng));
+      const Vector3d r = (kEarthRadius_m + altitude_m) * draw(), n = draw();
+      ex.sun_hat_gcrf = draw();
+      check(r, n, pair_bound, "geometry " + std::to_string(i) + " at " + std::to_string(altitude_m / 1e3) + " km");
+    }
+  }
+
+  std::mt19937_64 rng;
+  earth::GriddedExitance ex;
+  double worst_pair = 0.0, worst_ref = 0.0;
+  long elements_on = 0, elements_off = 0;
+
+ private:
+  RandomMaps maps_;
+  earth::PairedMonthMap polr_{maps_.olr, earth::SpatialInterpolation::kBilinear};
+  earth::PairedMonthMap palb_{maps_.alb, earth::SpatialInterpolation::kBilinear};
+  earth::GriddedQuadrature pieces_;
+  earth::GriddedQuadrature all_gauss_{{16, 32}, earth::GriddedScheme::kCells, {3, 2, 4, false}};
+  radiation::SailResponse resp_ = radiation::sail_response(radiation::optical_preset("acs3"));
+  std::normal_distribution<double> nd_;
+};
+
 // (b′) The horizon end correction (GriddedCellRule::horizon_ends) against the Gauss pieces it
 // replaces, on maps whose every cell is random (OLR 150–300 W/m², albedo 0–0.7: the bilinear
 // kinks at full contrast right at the horizon), at random positions, attitudes and Sun
@@ -230,41 +286,13 @@ TEST(GriddedCells, AccuracyProgramWithin1e4OfConverged) {
 // pieces (as the uniform Earth's from 300 km: the scheme's own error grows as the altitude falls
 // towards the cell size), and the correction takes fewer kernel evaluations (it is in use).
 TEST(GriddedCells, HorizonEndCorrectionAgreesWithGaussPiecesAtTheHorizon) {
-  std::mt19937_64 rng(23);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  const RandomMaps maps = random_maps(rng);
-  const earth::PairedMonthMap polr(maps.olr, earth::SpatialInterpolation::kBilinear),
-      palb(maps.alb, earth::SpatialInterpolation::kBilinear);
   earth::GriddedCellRule gauss_ends;
   gauss_ends.horizon_ends = false;
-  const earth::GriddedQuadrature pieces({16, 32}, earth::GriddedScheme::kCells, gauss_ends);
-  const earth::GriddedQuadrature all_gauss({16, 32}, earth::GriddedScheme::kCells, {3, 2, 4, false});
-  const radiation::SailResponse resp = radiation::sail_response(radiation::optical_preset("acs3"));
-  earth::GriddedExitance ex;
-  ex.olr = &polr;
-  ex.albedo = &palb;
-  std::normal_distribution<double> nd;
-  const auto draw = [&]() { return random_unit(rng, nd); };
-  double worst_pair = 0.0, worst_ref = 0.0;
-  long elements_on = 0, elements_off = 0;
-  for (int i = 0; i < 24; ++i) {
-    const double altitude_m = 300e3 * std::pow(5000.0 / 300.0, u(rng));
-    const Vector3d r = (kEarthRadius_m + altitude_m) * draw(), n = draw();
-    ex.sun_hat_gcrf = draw();
-    const earth::GriddedPrp on = earth::gridded_prp(r, n, resp, kAc, ex, cells());
-    const earth::GriddedPrp off = earth::gridded_prp(r, n, resp, kAc, ex, pieces);
-    const Vector3d ref = earth::gridded_prp(r, n, resp, kAc, ex, all_gauss).acceleration_mps2;
-    const double pair = rel(on.acceleration_mps2, off.acceleration_mps2), e = rel(on.acceleration_mps2, ref);
-    worst_pair = std::max(worst_pair, pair);
-    worst_ref = std::max(worst_ref, e);
-    EXPECT_LT(pair, 3e-7) << "geometry " << i << " at " << altitude_m / 1e3 << " km";
-    EXPECT_LT(e, 1e-4) << "geometry " << i << " at " << altitude_m / 1e3 << " km";
-    elements_on += on.elements;
-    elements_off += off.elements;
-  }
-  EXPECT_LT(elements_on, elements_off);
+  AgainstGaussPieces t(23, gauss_ends);
+  t.check_random(24, 3e-7);
+  EXPECT_LT(t.elements_on, t.elements_off);
   std::ostringstream os;
-  os << std::scientific << worst_pair << " " << worst_ref;
+  os << std::scientific << t.worst_pair << " " << t.worst_ref;
   RecordProperty("worst_pair_ref", os.str());
 }
 
@@ -278,50 +306,19 @@ TEST(GriddedCells, HorizonEndCorrectionAgreesWithGaussPiecesAtTheHorizon) {
 // the closer; 2e-4 when the correction is also used where the jump's Taylor series converges
 // slowly, kKinkEndMinRadius = 0), and fewer kernel evaluations.
 TEST(GriddedCells, KinkCorrectionAgreesWithGaussPiecesAtTheSailPlaneAndTerminator) {
-  std::mt19937_64 rng(29);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  const RandomMaps maps = random_maps(rng);
-  const earth::PairedMonthMap polr(maps.olr, earth::SpatialInterpolation::kBilinear),
-      palb(maps.alb, earth::SpatialInterpolation::kBilinear);
   earth::GriddedCellRule gauss_kinks;
   gauss_kinks.kink_ends = false;
-  const earth::GriddedQuadrature pieces({16, 32}, earth::GriddedScheme::kCells, gauss_kinks);
-  const earth::GriddedQuadrature all_gauss({16, 32}, earth::GriddedScheme::kCells, {3, 2, 4, false});
-  const radiation::SailResponse resp = radiation::sail_response(radiation::optical_preset("acs3"));
-  earth::GriddedExitance ex;
-  ex.olr = &polr;
-  ex.albedo = &palb;
-  std::normal_distribution<double> nd;
-  const auto draw = [&]() { return random_unit(rng, nd); };
-  double worst_pair = 0.0, worst_ref = 0.0;
-  long elements_on = 0, elements_off = 0;
-  const auto check = [&](const Vector3d& r, const Vector3d& n, const std::string& what) {
-    const earth::GriddedPrp on = earth::gridded_prp(r, n, resp, kAc, ex, cells());
-    const earth::GriddedPrp off = earth::gridded_prp(r, n, resp, kAc, ex, pieces);
-    const Vector3d ref = earth::gridded_prp(r, n, resp, kAc, ex, all_gauss).acceleration_mps2;
-    const double pair = rel(on.acceleration_mps2, off.acceleration_mps2), e = rel(on.acceleration_mps2, ref);
-    worst_pair = std::max(worst_pair, pair);
-    worst_ref = std::max(worst_ref, e);
-    EXPECT_LT(pair, 3e-5) << what;
-    EXPECT_LT(e, 1e-4) << what;
-    elements_on += on.elements;
-    elements_off += off.elements;
-  };
-  for (int i = 0; i < 24; ++i) {
-    const double altitude_m = 300e3 * std::pow(5000.0 / 300.0, u(rng));
-    const Vector3d r = (kEarthRadius_m + altitude_m) * draw(), n = draw();
-    ex.sun_hat_gcrf = draw();
-    check(r, n, "random geometry " + std::to_string(i) + " at " + std::to_string(altitude_m / 1e3) + " km");
-  }
+  AgainstGaussPieces t(29, gauss_kinks);
+  t.check_random(24, 3e-5);
   for (const double altitude_m : {400e3, 715e3})
     for (const double pca : {80.0, 86.0, 89.0, 90.0})
       for (const double sun_deg : {60.0, 95.0}) {
         const Vector3d rh = unit_at(-1.2 + pca / 10, 40 + pca), x = rh.unitOrthogonal(), y = rh.cross(x);
         const double a = pca * kDegToRad, s = sun_deg * kDegToRad;
-        ex.sun_hat_gcrf = std::cos(s) * rh + std::sin(s) * (0.6 * x + 0.8 * y);
-        check((kEarthRadius_m + altitude_m) * rh, std::cos(a) * rh + std::sin(a) * x,
-              "plane under the sail, α⊕ " + std::to_string(pca) + "° at " + std::to_string(altitude_m / 1e3) +
-                  " km, Sun at " + std::to_string(sun_deg) + "°");
+        t.ex.sun_hat_gcrf = std::cos(s) * rh + std::sin(s) * (0.6 * x + 0.8 * y);
+        t.check((kEarthRadius_m + altitude_m) * rh, std::cos(a) * rh + std::sin(a) * x, 3e-5,
+                "plane under the sail, α⊕ " + std::to_string(pca) + "° at " + std::to_string(altitude_m / 1e3) +
+                    " km, Sun at " + std::to_string(sun_deg) + "°");
       }
   // The terminator alone across the cap (the sail plane clear of it, α⊕ = 0), lit on either
   // side, where the albedo kernel vanishes linearly and the correction is small: the two
@@ -331,15 +328,13 @@ TEST(GriddedCells, KinkCorrectionAgreesWithGaussPiecesAtTheSailPlaneAndTerminato
     for (const double east : {1.0, -1.0}) {  // the lit side west or east of the terminator
       const Vector3d rh = unit_at(35, 130), north = (Vector3d::UnitZ() - rh.z() * rh).normalized();
       const double s = sun_deg * kDegToRad;
-      ex.sun_hat_gcrf = std::cos(s) * rh + std::sin(s) * (0.6 * north + 0.8 * east * rh.cross(north).normalized());
-      const Vector3d on = earth::gridded_prp(kR715 * rh, rh, resp, kAc, ex, cells()).acceleration_mps2;
-      const Vector3d off = earth::gridded_prp(kR715 * rh, rh, resp, kAc, ex, pieces).acceleration_mps2;
-      worst_terminator = std::max(worst_terminator, rel(on, off));
+      t.ex.sun_hat_gcrf = std::cos(s) * rh + std::sin(s) * (0.6 * north + 0.8 * east * rh.cross(north).normalized());
+      worst_terminator = std::max(worst_terminator, t.pair(kR715 * rh, rh));
     }
   EXPECT_LT(worst_terminator, 3e-6);  // measured 9.3e-7; 1.6e-5 with the dark side's sign flipped
-  EXPECT_LT(elements_on, elements_off);
+  EXPECT_LT(t.elements_on, t.elements_off);
   std::ostringstream os;
-  os << std::scientific << worst_pair << " " << worst_ref << " " << worst_terminator;
+  os << std::scientific << t.worst_pair << " " << t.worst_ref << " " << worst_terminator;
   RecordProperty("worst_pair_ref_terminator", os.str());
 }
 
