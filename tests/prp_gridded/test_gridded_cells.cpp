@@ -117,6 +117,36 @@ TEST(GriddedCells, UniformEarthReproducesEq18) {
   RecordProperty("worst_300_5000km", std::to_string(worst_any));
 }
 
+// (a″) Grids other than 1°: the rule's thresholds are in columns (the corrections' clearance, the
+// kink correction's Taylor radius), so a uniform Earth on a 2° and a 0.5° grid, at random
+// positions and attitudes at 715 km (2°: the sail 3.2 columns up, the kinks under it by Gauss
+// pieces; 0.5°: 12.8, all corrected) and over the poles: within 1e-4 and 5e-6 of Eq. 18.
+TEST(GriddedCells, UniformEarthOnOtherGridsReproducesEq18) {
+  for (const double cell_deg : {2.0, 0.5}) {
+    const int nlat = static_cast<int>(180 / cell_deg), nlon = 2 * nlat;
+    const earth::EarthMap olr = make_map("olr", nlat, nlon, 1, [](int, double, double) { return 237.5; });
+    const earth::PairedMonthMap polr(olr, earth::SpatialInterpolation::kBilinear);
+    earth::GriddedExitance ex;
+    ex.olr = &polr;
+    const radiation::SailResponse resp = radiation::sail_response(radiation::optical_preset("acs3"));
+    std::mt19937_64 rng(17);
+    std::normal_distribution<double> g;
+    double worst = 0.0;
+    for (int i = 0; i < 40; ++i) {
+      const Vector3d rh = i < 36 ? random_unit(rng, g) : unit_at(i % 2 ? 88.0 : -89.5, 10.0 * i);
+      const Vector3d n = random_unit(rng, g);
+      const Vector3d a = earth::gridded_prp(kR715 * rh, n, resp, kAc, ex, cells()).acceleration_mps2;
+      const Vector3d b = radiation::spherical_prp(kR715 * rh, n, resp, 237.5, kAc).acceleration_mps2;
+      const double nadir = radiation::spherical_prp(kR715 * rh, rh, resp, 237.5, kAc).acceleration_mps2.norm();
+      const double e = (a - b).norm() / std::max(b.norm(), 1e-3 * nadir);
+      worst = std::max(worst, e);
+      // Measured 6.6e-5 (2°: the stencil's h⁶ term 64× the 1° one's) and 9.5e-7 (0.5°).
+      EXPECT_LT(e, cell_deg > 1.0 ? 1e-4 : 5e-6) << cell_deg << "° grid, geometry " << i;
+    }
+    RecordProperty(cell_deg > 1 ? "worst_2deg" : "worst_half_deg", std::to_string(worst));
+  }
+}
+
 // (a′) The same uniform Earth with the kinks on the map's seam: over the pole the latitude lines
 // are full circles, and the sail plane's trace crosses them next to the first and last columns
 // (lon0 = −179.5°, the seam at ±180°), where a line's band nodes wrap round (−1 ≡ nlon − 1).
