@@ -113,11 +113,12 @@ const float* filtered_rows(const PairedMonthMap& pm, const MapLookup& m) {
 }
 
 // Rows r0, r1 of one map for a line, with their node weights from the pass's cache.
-LineSource line_source(const MapLookup& m, const RowCache& c, int r0, int r1, double s_row) {
+LineSource line_source(const MapLookup& m, const RowCache& c, const std::vector<double>& values, int r0, int r1,
+                       double s_row) {
   return {m.d + 2L * r0 * m.nlon,
           m.d + 2L * r1 * m.nlon,
-          c.values.data() + c.offset[r0],
-          c.values.data() + c.offset[r1],
+          values.data() + c.offset[r0],
+          values.data() + c.offset[r1],
           c.start[r0],
           c.start[r1],
           m.w1,
@@ -246,31 +247,27 @@ void cells_pass(const CellFrame& f, const CellCircle& horizon, const CellCircle&
     horizon_end_weights_lines(g, horizon.lam, n_lines, d, end_c.data());
   }
   // The rows' node weights blended in time once, over the columns their lines can see.
-  thread_local RowCache cache_ir, cache_alb;
-  RowCache& first = olr ? cache_ir : cache_alb;
-  first.reach.assign(static_cast<std::size_t>(nlat), -1.0);
-  first.full.assign(static_cast<std::size_t>(nlat), 0);
+  thread_local RowCache rows;
+  rows.reach.assign(static_cast<std::size_t>(nlat), -1.0);
+  rows.full.assign(static_cast<std::size_t>(nlat), 0);
   for (int i = 0; i < n_lines; ++i) {
     if (!(q[i] < 1.0)) continue;  // behind the horizon
     const PassLine& l = lines[static_cast<std::size_t>(i)];
     for (const int r : {l.r0, l.r1}) {
       if (std::abs(q[i]) < 1.0) {
-        first.reach[r] = std::max(first.reach[r], d[i]);
+        rows.reach[r] = std::max(rows.reach[r], d[i]);
       } else {
-        first.full[r] = 1;
+        rows.full[r] = 1;
       }
     }
   }
-  if (olr)
-    fill_row_cache(cache_ir, filtered_rows(*olr_map, *olr), m.nlon, g.lon0_rad, g.dlon_rad, horizon.lam, olr->w1);
-  if (alb) {
-    if (olr) cache_alb.reach = cache_ir.reach, cache_alb.full = cache_ir.full;
-    fill_row_cache(cache_alb, filtered_rows(*alb_map, *alb), m.nlon, g.lon0_rad, g.dlon_rad, horizon.lam, alb->w1);
-  }
+  rows.layout(g, horizon.lam);
+  if (olr) fill_row_values(rows, filtered_rows(*olr_map, *olr), m.nlon, olr->w1, rows.ir);
+  if (alb) fill_row_values(rows, filtered_rows(*alb_map, *alb), m.nlon, alb->w1, rows.alb);
   for (int i = 0; i < n_lines; ++i) {
     const PassLine& l = lines[static_cast<std::size_t>(i)];
-    if (olr) si = line_source(*olr, cache_ir, l.r0, l.r1, l.s_row);
-    if (alb) sa = line_source(*alb, cache_alb, l.r0, l.r1, l.s_row);
+    if (olr) si = line_source(*olr, rows, rows.ir, l.r0, l.r1, l.s_row);
+    if (alb) sa = line_source(*alb, rows, rows.alb, l.r0, l.r1, l.s_row);
     const LineCrossings cross{{q[i], q[n_lines + i], q[2 * n_lines + i]},
                               {d[i], d[n_lines + i], d[2 * n_lines + i]},
                               g.horizon_ends ? end_c.data() + i : nullptr,

@@ -55,41 +55,88 @@ SAILFORCE_SIMD_CLONES void node_values(const LineSource& src, long j0, int count
   for (int i = 0; i < count; ++i) out[i] = scale * (a[i] + s * (b[i] - a[i]));
 }
 
+// The sail-frame constants of the per-point kernel, copied out of CellFrame so that they stay
+// loop invariants in the vector loops.
+struct KernelConstants {
+  double rx, ry, rz, nx, ny, nz, sx, sy, sz, R, R2, rr2, rn, r, inv_r, e_sun;
+  // The faces' coefficients: q = specular normal − transversal, d diffuse, e emission, t transversal.
+  double qa, qb, da, db, ea, eb, ta, tb;
+  explicit KernelConstants(const CellFrame& f)
+      : rx(f.rx),
+        ry(f.ry),
+        rz(f.rz),
+        nx(f.nx),
+        ny(f.ny),
+        nz(f.nz),
+        sx(f.sx),
+        sy(f.sy),
+        sz(f.sz),
+        R(f.R),
+        R2(f.R2),
+        rr2(f.rr2),
+        rn(f.rn),
+        r(f.r),
+        inv_r(1.0 / f.r),
+        e_sun(f.e_sun),
+        qa(f.front.specular_normal - f.front.transversal),
+        qb(f.back.specular_normal - f.back.transversal),
+        da(f.front.diffuse_normal),
+        db(f.back.diffuse_normal),
+        ea(f.front.emission),
+        eb(f.back.emission),
+        ta(f.front.transversal),
+        tb(f.back.transversal) {}
+};
+
+// The kernel's geometry at P = (px, py, pz): P·r, 1/l, dΩ/dA = cos ϑ/l² with cos ϑ = (P·r − R)/l
+// (not clamped at the horizon), u = l̂·n̂, cos ζ (not clamped at the terminator) and l̂·r̂.
+struct PointGeometry {
+  double d, il, dom, u, cz, lr;
+};
+inline PointGeometry point_geometry(const KernelConstants& k, double px, double py, double pz) {
+  PointGeometry p;
+  p.d = px * k.rx + py * k.ry + pz * k.rz;
+  p.il = 1.0 / std::sqrt(k.rr2 - 2.0 * k.R * p.d);
+  p.dom = (p.d - k.R) * k.R2 * p.il * p.il * p.il;
+  p.u = (k.rn - k.R * (px * k.nx + py * k.ny + pz * k.nz)) * p.il;
+  p.cz = px * k.sx + py * k.sy + pz * k.sz;
+  p.lr = (k.r - k.R * p.d * k.inv_r) * p.il;
+  return p;
+}
+
+// The coefficients of the face lit from l̂·n̂ = u (front for u > 0), blended branch-free (keeps
+// the loops one vector body).
+struct LitFace {
+  double quad, diff, emis, trans;
+};
+inline LitFace lit_face(const KernelConstants& k, double u) {
+  const double front = u > 0.0 ? 1.0 : 0.0;
+  return {k.qb + front * (k.qa - k.qb), k.db + front * (k.da - k.db), k.eb + front * (k.ea - k.eb),
+          k.tb + front * (k.ta - k.tb)};
+}
+
 // The kernel summed over a batch of points on one line (P = (cφ cλ, cφ sλ, sφ)).
 SAILFORCE_SIMD_CLONES void kernel_sum(const CellFrame& f, double cphi, double sphi, int n, const double* __restrict cl,
                                       const double* __restrict sl, const double* __restrict wir,
                                       const double* __restrict walb, CellSums& s) {
-  const double zr = sphi * f.rz, zn = sphi * f.nz, zs = sphi * f.sz, inv_r = 1.0 / f.r;
-  const double qa = f.front.specular_normal - f.front.transversal, qb = f.back.specular_normal - f.back.transversal;
-  const double da = f.front.diffuse_normal, db = f.back.diffuse_normal;
-  const double ea = f.front.emission, eb = f.back.emission, ta = f.front.transversal, tb = f.back.transversal;
-  const double rx = f.rx, ry = f.ry, nx = f.nx, ny = f.ny, sx = f.sx, sy = f.sy, R = f.R, R2 = f.R2, rr2 = f.rr2;
-  const double rn = f.rn, r = f.r, e_sun = f.e_sun;
+  const KernelConstants k(f);
   double s_n = 0, s_l = 0, s_x = 0, s_y = 0, s_ir = 0, s_alb = 0;
 #pragma omp simd reduction(+ : s_n, s_l, s_x, s_y, s_ir, s_alb)
   for (int i = 0; i < n; ++i) {
     const double px = cphi * cl[i], py = cphi * sl[i];
-    const double d = px * rx + py * ry + zr;  // P·r
-    const double il = 1.0 / std::sqrt(rr2 - 2.0 * R * d);
-    // dΩ/dA = cos ϑ/l² with cos ϑ = (P·r − R)/l; zero behind the horizon.
-    const double dom = std::max(d - R, 0.0) * R2 * il * il * il;
-    const double u = (rn - R * (px * nx + py * ny + zn)) * il;  // l̂·n̂
-    const double cz = std::max(px * sx + py * sy + zs, 0.0);
-    const double m_ir = wir[i] * dom, m_alb = e_sun * cz * walb[i] * dom;
+    const PointGeometry p = point_geometry(k, px, py, sphi);
+    const double dom = std::max(p.dom, 0.0);  // zero behind the horizon
+    const double m_ir = wir[i] * dom, m_alb = k.e_sun * std::max(p.cz, 0.0) * walb[i] * dom;
     const double wm = m_ir + m_alb;
-    // The lit face's coefficients, blended branch-free (keeps the loop one vector body).
-    const double front = u > 0.0 ? 1.0 : 0.0;
-    const double quad = qb + front * (qa - qb), diff = db + front * (da - db);
-    const double emis = eb + front * (ea - eb), trans = tb + front * (ta - tb);
-    const double au = std::abs(u);
-    const double fl = trans * au * wm * il;
-    s_n += wm * (quad * u * au + diff * u + emis * au);
+    const LitFace face = lit_face(k, p.u);
+    const double au = std::abs(p.u);
+    const double fl = face.trans * au * wm * p.il;
+    s_n += wm * (face.quad * p.u * au + face.diff * p.u + face.emis * au);
     s_l += fl;
     s_x += fl * px;
     s_y += fl * py;
-    const double lr = (r - R * d * inv_r) * il;  // l̂·r̂
-    s_ir += m_ir * lr;
-    s_alb += m_alb * lr;
+    s_ir += m_ir * p.lr;
+    s_alb += m_alb * p.lr;
   }
   s.normal += s_n;
   s.l_coef += s_l;
@@ -241,13 +288,8 @@ SAILFORCE_SIMD_CLONES void horizon_end_weights_lines(const CellGrid& g, double l
 SAILFORCE_SIMD_CLONES void kink_sum(const CellFrame& f, const CellGrid& g, const KinkPoints& p, CellSums& s) {
   const int n = static_cast<int>(p.x.size());
   if (n == 0) return;
-  const double inv_r = 1.0 / f.r;
-  const double qa = f.front.specular_normal - f.front.transversal, qb = f.back.specular_normal - f.back.transversal;
-  const double da = f.front.diffuse_normal, db = f.back.diffuse_normal;
-  const double ea = f.front.emission, eb = f.back.emission, ta = f.front.transversal, tb = f.back.transversal;
-  const double q_sum = qa + qb, d_diff = da - db, e_sum = ea + eb, t_sum = ta + tb;
-  const double rx = f.rx, ry = f.ry, rz = f.rz, nx = f.nx, ny = f.ny, nz = f.nz, sx = f.sx, sy = f.sy, sz = f.sz;
-  const double R = f.R, R2 = f.R2, rr2 = f.rr2, rn = f.rn, r = f.r, e_sun = f.e_sun;
+  const KernelConstants k(f);
+  const double q_sum = k.qa + k.qb, d_diff = k.da - k.db, e_sum = k.ea + k.eb, t_sum = k.ta + k.tb;
   const double lon0 = g.lon0_rad, dlon = g.dlon_rad;
   const double* __restrict x = p.x.data(), * __restrict cphi = p.cphi.data(), * __restrict sphi = p.sphi.data();
   const double* __restrict wir = p.wir.data(), * __restrict walb = p.walb.data();
@@ -258,28 +300,23 @@ SAILFORCE_SIMD_CLONES void kink_sum(const CellFrame& f, const CellGrid& g, const
     double sl, cl;
     fast_sincos(wrap_pi(lon0 + x[i] * dlon), sl, cl);
     const double px = cphi[i] * cl, py = cphi[i] * sl, pz = sphi[i];
-    const double d = px * rx + py * ry + pz * rz;
-    const double il = 1.0 / std::sqrt(rr2 - 2.0 * R * d);
-    const double dom = (d - R) * R2 * il * il * il;  // not clamped at the horizon: the smooth kernel
-    const double u = (rn - R * (px * nx + py * ny + pz * nz)) * il;
-    const double cz = px * sx + py * sy + pz * sz;
-    const double pl = plane[i], sg = side[i];
+    const PointGeometry pg = point_geometry(k, px, py, pz);  // dΩ/dA unclamped: the smooth kernel
+    const double u = pg.u, pl = plane[i], sg = side[i];
     // Sail plane: both faces' kernels at the lit fraction max(cos ζ, 0).
-    const double wm = (wir[i] + e_sun * std::max(cz, 0.0) * walb[i]) * dom;
-    const double n_plane = sg * wm * u * (q_sum * u + d_diff + e_sum), l_plane = sg * wm * u * t_sum * il;
+    const double wm = (wir[i] + k.e_sun * std::max(pg.cz, 0.0) * walb[i]) * pg.dom;
+    const double n_plane = sg * wm * u * (q_sum * u + d_diff + e_sum), l_plane = sg * wm * u * t_sum * pg.il;
     // Terminator: the face that is lit there, the albedo weight at cos ζ itself.
-    const double front = u > 0.0 ? 1.0 : 0.0, au = std::abs(u);
-    const double quad = qb + front * (qa - qb), diff = db + front * (da - db);
-    const double emis = eb + front * (ea - eb), trans = tb + front * (ta - tb);
-    const double m_t = sg * e_sun * cz * walb[i] * dom;
-    const double n_term = m_t * (quad * u * au + diff * u + emis * au), l_term = trans * au * m_t * il;
+    const LitFace face = lit_face(k, u);
+    const double au = std::abs(u), m_t = sg * k.e_sun * pg.cz * walb[i] * pg.dom;
+    const double n_term = m_t * (face.quad * u * au + face.diff * u + face.emis * au);
+    const double l_term = face.trans * au * m_t * pg.il;
     const double fl = pl * l_plane + (1.0 - pl) * l_term;
     s_n += pl * n_plane + (1.0 - pl) * n_term;
     s_l += fl;
     s_x += fl * px;
     s_y += fl * py;
     s_z += fl * pz;
-    s_alb += (1.0 - pl) * m_t * (r - R * d * inv_r) * il;
+    s_alb += (1.0 - pl) * m_t * pg.lr;
   }
   s.normal += s_n;
   s.l_coef += s_l;
@@ -290,33 +327,35 @@ SAILFORCE_SIMD_CLONES void kink_sum(const CellFrame& f, const CellGrid& g, const
   s.points += n;
 }
 
-SAILFORCE_SIMD_CLONES void fill_row_cache(RowCache& c, const float* filtered, int nlon, double lon0_rad,
-                                          double dlon_rad, double lam_rad, double w_month) {
-  const int nrows = static_cast<int>(c.reach.size());
-  c.start.assign(nrows, 0);
-  c.count.assign(nrows, 0);
-  c.offset.assign(nrows, 0);
-  long total = 0;
-  for (int r = 0; r < nrows; ++r) {
-    const double d = c.reach[r];
-    if (!(d >= 0.0) && !c.full[r]) continue;
-    long lo = nlon, hi = 0;  // [lo, hi): full circles number their nodes 0 … nlon − 1
-    if (c.full[r]) lo = 0, hi = nlon;
+void RowCache::layout(const CellGrid& g, double lam_rad) {
+  const std::size_t nrows = reach.size();
+  start.assign(nrows, 0);
+  count.assign(nrows, 0);
+  offset.assign(nrows, 0);
+  total = 0;
+  for (std::size_t r = 0; r < nrows; ++r) {
+    const double d = reach[r];
+    if (!(d >= 0.0) && !full[r]) continue;
+    long lo = g.nlon, hi = 0;  // [lo, hi)
+    if (full[r]) lo = 0, hi = g.nlon;
     if (d >= 0.0) {  // a column each side beyond the lines' own ceil / floor of their crossings
-      const double x0 = (lam_rad - d - lon0_rad) / dlon_rad, x1 = (lam_rad + d - lon0_rad) / dlon_rad;
-      lo = std::min(lo, static_cast<long>(std::floor(x0)));
-      hi = std::max(hi, static_cast<long>(std::floor(x1)) + 2);
+      lo = std::min(lo, static_cast<long>(std::floor(column_x(g, lam_rad - d))));
+      hi = std::max(hi, static_cast<long>(std::floor(column_x(g, lam_rad + d))) + 2);
     }
-    c.start[r] = lo;
-    c.count[r] = hi - lo;
-    c.offset[r] = total;
-    total += c.count[r];
+    start[r] = lo;
+    count[r] = hi - lo;
+    offset[r] = total;
+    total += count[r];
   }
-  c.values.resize(static_cast<std::size_t>(total));
-  for (int r = 0; r < nrows; ++r) {
+}
+
+SAILFORCE_SIMD_CLONES void fill_row_values(const RowCache& c, const float* filtered, long nlon, double w_month,
+                                           std::vector<double>& values) {
+  values.resize(static_cast<std::size_t>(c.total));
+  for (std::size_t r = 0; r < c.count.size(); ++r) {
     if (c.count[r] == 0) continue;
-    const float* __restrict row = filtered + 2L * r * nlon;
-    double* __restrict out = c.values.data() + c.offset[r];
+    const float* __restrict row = filtered + 2L * static_cast<long>(r) * nlon;
+    double* __restrict out = values.data() + c.offset[r];
     long j = wrap_column(c.start[r], nlon);
     for (long done = 0; done < c.count[r];) {  // contiguous runs up to the seam
       const long run = std::min<long>(c.count[r] - done, nlon - j);
@@ -504,6 +543,20 @@ SAILFORCE_SIMD_CLONES void integrate_cell_line(const CellFrame& f, const CellGri
     pb.n = 0;
   };
 
+  // A correction's point weights Σ_d B(node_d) c(d, i) over the four nodes node_d = first +
+  // step·d around its kink (horizon ends and kinks alike).
+  const auto correction_weights = [&](long first, long step, auto&& c, auto& wi, auto& wa) SAILFORCE_INLINE_LAMBDA {
+    for (int d = 0; d < 4; ++d) {
+      double vi, va;
+      value(first + step * d, vi, va);
+      for (std::size_t i = 0; i < wi.size(); ++i) {
+        const double w = c(d, static_cast<int>(i));
+        wi[i] += vi * w;
+        wa[i] += va * w;
+      }
+    }
+  };
+
   // The end corrections: three points inside each corrected horizon crossing, weighted by the
   // four nodes' map values (the other end mirrored: x → −x keeps the hats and the stencil).
   for (int h = 0; h < 2; ++h) {
@@ -511,15 +564,10 @@ SAILFORCE_SIMD_CLONES void integrate_cell_line(const CellFrame& f, const CellGri
     const double sgn = h == 0 ? 1.0 : -1.0, xh = h == 0 ? xa : xb, uh = sgn * xh, cu = std::floor(uh);
     const double* const c = cross.end_c + kHorizonEndWeights * h * cross.end_stride;  // c[d][i]: (3 d + i)·stride
     std::array<double, kEndTerms> wi{}, wa{};
-    for (int d = 0; d < 4; ++d) {
-      double vi, va;
-      value(static_cast<long>(sgn * (cu + d - 1.0)), vi, va);
-      for (int i = 0; i < kEndTerms; ++i) {
-        const double w = c[(kEndTerms * d + i) * cross.end_stride];
-        wi[i] += vi * w;
-        wa[i] += va * w;
-      }
-    }
+    const long step = h == 0 ? 1 : -1;
+    correction_weights(
+        step * (static_cast<long>(cu) - 1), step,
+        [&](int d, int i) { return c[(kEndTerms * d + i) * cross.end_stride]; }, wi, wa);
     for (int i = 0; i < kEndTerms; ++i) {
       pb.x[pb.n] = xh + sgn * kEndTau[i];
       pb.wir[pb.n] = w_node * wi[i];
@@ -537,14 +585,8 @@ SAILFORCE_SIMD_CLONES void integrate_cell_line(const CellFrame& f, const CellGri
     double c[4][kKinkTerms];
     table.weights(brk[k] - cu, c);
     std::array<double, kKinkTerms> wi{}, wa{};
-    for (int d = 0; d < 4; ++d) {
-      double vi, va;
-      value(static_cast<long>(cu) + d - 1, vi, va);
-      for (int i = 0; i < kKinkTerms; ++i) {
-        wi[i] += vi * c[d][i];
-        wa[i] += va * c[d][i];
-      }
-    }
+    correction_weights(
+        static_cast<long>(cu) - 1, 1, [&](int d, int i) { return c[d][i]; }, wi, wa);
     const bool is_plane = kind[k] == 1;
     const double side = right_in[k] == is_plane ? -1.0 : 1.0;  // back face / dark side: −1
     for (int i = 0; i < kKinkTerms; ++i)

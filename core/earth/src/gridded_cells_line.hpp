@@ -87,23 +87,6 @@ struct LineSource {
   }
 };
 
-// The node weights of a pass's rows, blended in time once per evaluation (a row serves the
-// Gauss lines of the two row bands beside it): for row r, the columns start[r] … start[r] +
-// count[r] − 1 (unwrapped) at values + offset[r].
-struct RowCache {
-  std::vector<double> values;
-  std::vector<long> start, count, offset;
-  // Per row, set before fill_row_cache: the largest half-width d [rad] of its partial lines'
-  // visible parts λ = lam ± d (−1: none), and whether a line of it sees the whole circle.
-  std::vector<double> reach;
-  std::vector<char> full;
-};
-// Fills c for the rows with a line (reach ≥ 0 or full) from the month-paired filtered rows
-// `filtered` (nlon columns per row) blended by w_month: the columns of partial lines as they
-// number them (around column_x(lam), unwrapped), and 0 … nlon − 1 for full circles.
-void fill_row_cache(RowCache& c, const float* filtered, int nlon, double lon0_rad, double dlon_rad, double lam_rad,
-                    double w_month);
-
 // The grid of one pass and the rule.
 struct CellGrid {
   double lon0_rad, dlon_rad;
@@ -127,6 +110,24 @@ inline long wrap_column(long j, long nlon) {
   while (j >= nlon) j -= nlon;
   return j;
 }
+
+// The node weights of a pass's rows, blended in time once per evaluation (a row serves the
+// Gauss lines of the two row bands beside it): the columns row r's lines can see, start[r] …
+// start[r] + count[r] − 1 (unwrapped, as partial lines number their nodes; 0 … nlon − 1 for
+// full circles), at offset[r] in each source's values. One layout for the pass's sources.
+struct RowCache {
+  // Set before layout(): per row, the largest half-width d [rad] of its partial lines' visible
+  // parts λ = lam ± d (−1: none), and whether a line of it sees the whole circle.
+  std::vector<double> reach;
+  std::vector<char> full;
+  std::vector<long> start, count, offset;
+  long total = 0;
+  std::vector<double> ir, alb;  // the values of each source (as the pass has them)
+  void layout(const CellGrid& g, double lam_rad);
+};
+// c's values of one map (`values`: c.ir or c.alb) from its month-paired filtered rows `filtered`
+// (nlon columns per row) blended by w_month.
+void fill_row_values(const RowCache& c, const float* filtered, long nlon, double w_month, std::vector<double>& values);
 
 // The end correction's 2 × kHorizonEndWeights weights of n lines whose horizon crossings are at
 // λh ∓ d_h[i], into out[m·n + i], m = kHorizonEndWeights h + 3 d + i.
