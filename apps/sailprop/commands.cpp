@@ -107,6 +107,7 @@ int cmd_run(const GlobalOptions& g, const fs::path& scenario_file, const fs::pat
   RunOptions opt;
   opt.progress = true;
   opt.stop = &g_stop;
+  opt.keep_trajectory = false;  // the files have it: memory stays flat however long the run
   g.logger->info("{}: {} model(s), law {}, {} days, {} at rel_tol {}", sc.name, models.forces.size(),
                  models.law->name(), sc.propagation.duration_s / 86400.0, to_string(sc.propagation.integrator),
                  sc.propagation.rel_tol);

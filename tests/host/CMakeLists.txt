@@ -32,6 +32,11 @@ sailforce_add_gtest(test_host_dependent SOURCES test_dependent.cpp LIBS sailforc
 target_compile_definitions(test_host_dependent PRIVATE SAILFORCE_TEST_PLUGIN_DIR="$<TARGET_FILE_DIR:gravity>"
   SAILFORCE_ALONG_TRACK_PLUGIN="$<TARGET_FILE:test_along_track>")
 add_dependencies(test_host_dependent gravity attitude_laws srp_optical prp_spherical_optical test_along_track)
+# The run's files as streamed to disk against their writers' replay of the result in memory.
+sailforce_add_gtest(test_host_streamed_outputs SOURCES test_streamed_outputs.cpp LIBS sailforce::sailforce)
+target_compile_definitions(test_host_streamed_outputs PRIVATE SAILFORCE_TEST_PLUGIN_DIR="$<TARGET_FILE_DIR:gravity>"
+  SAILFORCE_ALONG_TRACK_PLUGIN="$<TARGET_FILE:test_along_track>")
+add_dependencies(test_host_streamed_outputs gravity attitude_laws test_along_track)
 # The run's writers over a hand-built RunResult and the [output] formats key (no plugin loaded).
 sailforce_add_gtest(test_host_outputs SOURCES test_outputs.cpp LIBS sailforce::sailforce)
 # The output rows' number text (an internal header of the host's writers) against printf.

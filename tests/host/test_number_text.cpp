@@ -129,25 +129,3 @@ TEST(NumberText, AppendsWithoutTouchingWhatIsThere) {
   sailforce::host::detail::append_fixed(s, -1.25, 1);
   EXPECT_EQ(s, "x,-1.2");  // round half to even on the exact binary value (-1.25 is exact)
 }
-
-// reserve_rows: room for the rest of the run's rows after the first (span / step + 2 rows, 1/16
-// slack), nothing for a run without an output step or span, and never more than 256 MB ahead
-// however long the span (a span of 1e12 s at 1 ms would otherwise ask for 1e17 bytes).
-TEST(NumberText, ReserveRowsHoldsTheRunsRowsAndIsBounded) {
-  std::string text(100, 'x');
-  sailforce::host::detail::reserve_rows(text, 864000.0, 60.0, 228);  // 10 days at 60 s
-  EXPECT_GE(text.capacity(), 100u + 14402u * 228u);
-  EXPECT_LE(text.capacity(), 2 * (100u + 14402u * (228u + 14u)));
-  EXPECT_EQ(text, std::string(100, 'x'));
-
-  for (const double step : {0.0, -1.0, std::numeric_limits<double>::quiet_NaN()}) {
-    std::string t(10, 'y');
-    const std::size_t before = t.capacity();
-    sailforce::host::detail::reserve_rows(t, 864000.0, step, 228);
-    EXPECT_EQ(t.capacity(), before) << step;
-  }
-  std::string huge(10, 'z');
-  sailforce::host::detail::reserve_rows(huge, 1e12, 1e-3, 228);
-  EXPECT_GE(huge.capacity(), 256u * 1024 * 1024);
-  EXPECT_LE(huge.capacity(), 2u * (256u * 1024 * 1024 + 10u));
-}

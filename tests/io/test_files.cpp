@@ -110,6 +110,69 @@ TEST(IoFiles, AFailedWriteKeepsThePreviousFile) {
   EXPECT_EQ(slurp(d / "map.bin"), "good map");
 }
 
+// AtomicFile: the text in pieces, a fix of bytes already written, nothing visible under the
+// name before commit(), and an uncommitted object leaves the folder as it found it.
+TEST(IoFiles, AtomicFileWritesInPiecesAndCommitsAtOnce) {
+  const fs::path d = fresh_dir("pieces");
+  std::ofstream(d / "out.csv") << "previous";
+  {
+    sailforce::io::AtomicFile f(d / "out.csv");
+    f.append("header ????\n");
+    f.append(std::string(200000, 'r'));  // past any buffer
+    f.append("tail\n");
+    f.overwrite(7, "done");
+    EXPECT_EQ(f.size_bytes(), 12u + 200000u + 5u);
+    EXPECT_EQ(slurp(d / "out.csv"), "previous");  // not yet in place
+    EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator()), 2);
+    f.commit();
+  }
+  EXPECT_EQ(slurp(d / "out.csv"), "header done\n" + std::string(200000, 'r') + "tail\n");
+  EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator()), 1);
+  struct stat st {};
+  ASSERT_EQ(::stat((d / "out.csv").c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 0777, 0644u);
+}
+
+TEST(IoFiles, AnUncommittedAtomicFileLeavesNoTraceAndRefusesAFixPastItsText) {
+  const fs::path d = fresh_dir("abandon");
+  std::ofstream(d / "out.csv") << "previous";
+  {
+    sailforce::io::AtomicFile f(d / "out.csv");
+    f.append("abc");
+    EXPECT_THROW(f.overwrite(2, "xy"), std::out_of_range);  // [2, 4) reaches past the 3 bytes
+    EXPECT_THROW(f.overwrite(4, ""), std::out_of_range);
+    f.overwrite(3, "");  // empty, at the end: nothing to do
+  }
+  EXPECT_EQ(slurp(d / "out.csv"), "previous");
+  EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator()), 1);
+  {
+    sailforce::io::AtomicFile f(d / "new.csv");  // a name not there before stays absent
+    f.append("x");
+  }
+  EXPECT_FALSE(fs::exists(fs::symlink_status(d / "new.csv")));
+}
+
+// The temporaries of a process killed before commit(): only `.<name>.` and six letters or
+// digits, for the names asked, files or links (never followed), never a folder.
+TEST(IoFiles, RemovesStaleTemporariesOfTheNamesAskedOnly) {
+  const fs::path d = fresh_dir("stale");
+  std::ofstream(d / "victim") << "precious";
+  for (const char* f :
+       {".trajectory.csv.aB3xYz", ".summary.json.000000", "trajectory.csv", ".trajectory.csv.aB3xY",
+        ".trajectory.csv.aB3xYz1", ".trajectory.csv.aB-xYz", ".other.csv.aB3xYz", "x.trajectory.csv.aB3xYz"})
+    std::ofstream(d / f) << "t";
+  fs::create_symlink(d / "victim", d / ".events.csv.LINK00");
+  fs::create_directory(d / ".trajectory.oem.DIR000");
+  sailforce::io::remove_stale_temporaries(d, {"trajectory.csv", "summary.json", "events.csv", "trajectory.oem"});
+  for (const char* gone : {".trajectory.csv.aB3xYz", ".summary.json.000000", ".events.csv.LINK00"})
+    EXPECT_FALSE(fs::exists(fs::symlink_status(d / gone))) << gone;
+  for (const char* kept :
+       {"trajectory.csv", ".trajectory.csv.aB3xY", ".trajectory.csv.aB3xYz1", ".trajectory.csv.aB-xYz",
+        ".other.csv.aB3xYz", "x.trajectory.csv.aB3xYz", ".trajectory.oem.DIR000"})
+    EXPECT_TRUE(fs::exists(fs::symlink_status(d / kept))) << kept;
+  EXPECT_EQ(slurp(d / "victim"), "precious");
+}
+
 TEST(IoFiles, RemoveIfExistsRemovesALinkNotItsTarget) {
   const fs::path d = fresh_dir("remove");
   std::ofstream(d / "victim") << "precious";

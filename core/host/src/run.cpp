@@ -65,6 +65,11 @@ void prepare_run_folder(const fs::path& out_dir) {
   for (const std::string& f : run_output_files()) io::remove_if_exists(out_dir / f);
   io::remove_if_exists(out_dir / "dependent.csv");
   for (const std::string& f : run_plot_files()) io::remove_if_exists(out_dir / f);
+  // The run's files are temporaries beside their names while it goes on: a run killed half-way
+  // leaves them behind, the next one in the folder removes them.
+  std::vector<std::string> names = run_output_files();
+  names.emplace_back("dependent.csv");
+  io::remove_stale_temporaries(out_dir, names);
 }
 
 void remove_stale_summary(const fs::path& out_dir) noexcept {
@@ -76,6 +81,9 @@ void remove_stale_summary(const fs::path& out_dir) noexcept {
 }
 
 namespace {
+
+// A writer's pending text goes to its file once it holds this many bytes.
+constexpr std::size_t kStreamBytes = 64 * 1024;
 
 // The samples the mean elements need, in bounded memory: every sample of the first two
 // Keplerian periods (of the first sample's osculating a) and a sliding window of the last two
@@ -224,6 +232,19 @@ RunResult run_scenario(const Scenario& sc, ComposedModels& models, const fs::pat
   for (const auto& w : writers) w->begin(res.info);
   if (opt.write_files && sc.output.plots) require_gnuplot();
   if (opt.write_files) prepare_run_folder(out_dir);
+  // Each writer's file as a temporary beside its final name from the start: its text goes out in
+  // pieces of kStreamBytes as the run makes it (bounded memory, and a buffer whose pages are
+  // touched once: on the machines we measure a fresh page costs more than formatting its text).
+  std::vector<std::unique_ptr<io::AtomicFile>> files;
+  for (const auto& w : writers) files.push_back(std::make_unique<io::AtomicFile>(out_dir / w->file_name()));
+  const auto stream_pending = [&] {
+    for (std::size_t k = 0; k < writers.size(); ++k) {
+      std::string& text = writers[k]->pending();
+      if (text.size() < kStreamBytes) continue;
+      files[k]->append(text);
+      text.clear();
+    }
+  };
   Dynamics dyn(models.forces, *models.law, sc.environment, sc.t0_tt_s, sc.tt_minus_utc_s, sc.propagation.duration_s);
   std::optional<DependentRecorder> dependent;
   if (sc.output.dependent)
@@ -233,6 +254,7 @@ RunResult run_scenario(const Scenario& sc, ComposedModels& models, const fs::pat
   const auto send_dependent_rows = [&] {
     for (; rows_sent < res.dependent.t_s.size(); ++rows_sent)
       for (const auto& w : writers) w->dependent(res.dependent.t_s[rows_sent], res.dependent.rows[rows_sent]);
+    stream_pending();
   };
   // Every output sample feeds the eclipse search (geometry of the run's Sun ephemeris, whatever
   // the shadow model) and the mean elements.
@@ -255,6 +277,7 @@ RunResult run_scenario(const Scenario& sc, ComposedModels& models, const fs::pat
     samples.add(t, x);
     const RunSample s{t, x};
     for (const auto& w : writers) w->sample(s);
+    stream_pending();
     if (opt.keep_trajectory) res.trajectory.push_back(s);
   };
   const PropagationResult p = propagate(dyn, sc.orbit.state, sc.propagation, on_output, opt.stop);
@@ -286,7 +309,14 @@ RunResult run_scenario(const Scenario& sc, ComposedModels& models, const fs::pat
   res.eclipses = eclipses.totals();
   res.created_utc = now_utc_iso();
 
-  for (const auto& w : writers) write_file_atomic(out_dir / w->file_name(), w->end(res));
+  // In the writers' order, summary.json last: a summary on disk means every other file is.
+  for (std::size_t k = 0; k < writers.size(); ++k) {
+    RunWriter& w = *writers[k];
+    io::AtomicFile& f = *files[k];
+    f.append(w.end(res));
+    for (const TextPatch& p : w.patches()) f.overwrite(p.offset, p.bytes);
+    f.commit();
+  }
   if (opt.write_files && sc.output.plots) write_run_plots(out_dir);
   return res;
 }

@@ -5,9 +5,13 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
+#include <stdexcept>
 #include <string>
+#include <utility>
 
 namespace sailforce::io {
 namespace fs = std::filesystem;
@@ -97,25 +101,38 @@ std::string read_regular_file(const fs::path& path, std::size_t max_bytes, std::
   return f.read_all(max_bytes);
 }
 
-void write_file_atomic(const fs::path& file, std::string_view bytes) {
-  const fs::path dir = file.has_parent_path() ? file.parent_path() : fs::path(".");
+AtomicFile::AtomicFile(fs::path file) : file_(std::move(file)) {
+  const fs::path dir = file_.has_parent_path() ? file_.parent_path() : fs::path(".");
   std::string hidden = ".";  // appended: GCC 12 warns falsely (-Wrestrict) on "." + string&&
-  hidden += file.filename().string();
+  hidden += file_.filename().string();
   hidden += ".XXXXXX";
-  std::string templ = (dir / hidden).string();
+  temporary_ = (dir / hidden).string();
   // mkstemp creates the file with O_CREAT|O_EXCL: a link planted under any name
   // cannot be followed, and two writers never share a temporary.
-  const int fd = ::mkostemp(templ.data(), O_CLOEXEC);
-  if (fd < 0) fail(file, "output", "cannot create a temporary in " + dir.string() + ": " + errno_text(errno));
-  auto abandon = [&](const std::string& why) {
-    ::close(fd);
-    ::unlink(templ.c_str());
-    fail(file, "output", why);
-  };
+  fd_ = ::mkostemp(temporary_.data(), O_CLOEXEC);
+  if (fd_ < 0) fail(file_, "output", "cannot create a temporary in " + dir.string() + ": " + errno_text(errno));
+}
+
+AtomicFile::~AtomicFile() { discard(); }
+
+void AtomicFile::discard() noexcept {
+  if (fd_ < 0) return;
+  ::close(fd_);
+  ::unlink(temporary_.c_str());
+  fd_ = -1;
+}
+
+void AtomicFile::abandon(const std::string& why) {
+  discard();
+  fail(file_, "output", why);
+}
+
+void AtomicFile::append(std::string_view bytes) {
+  if (fd_ < 0) throw std::logic_error("AtomicFile::append after commit or failure: " + file_.string());
   const char* p = bytes.data();
   std::size_t left = bytes.size();
   while (left > 0) {
-    const ssize_t n = ::write(fd, p, left);
+    const ssize_t n = ::write(fd_, p, left);
     if (n < 0) {
       if (errno == EINTR) continue;
       abandon("write failed: " + errno_text(errno));
@@ -123,22 +140,72 @@ void write_file_atomic(const fs::path& file, std::string_view bytes) {
     p += n;
     left -= static_cast<std::size_t>(n);
   }
-  if (::fchmod(fd, 0644) != 0) abandon("cannot set permissions: " + errno_text(errno));
-  if (::fsync(fd) != 0) abandon("write failed: " + errno_text(errno));
+  size_ += bytes.size();
+}
+
+void AtomicFile::overwrite(std::uint64_t offset, std::string_view bytes) {
+  if (fd_ < 0) throw std::logic_error("AtomicFile::overwrite after commit or failure: " + file_.string());
+  if (offset > size_ || bytes.size() > size_ - offset)
+    throw std::out_of_range("AtomicFile::overwrite past the text written: " + file_.string());
+  const char* p = bytes.data();
+  std::size_t left = bytes.size();
+  auto at = static_cast<off_t>(offset);
+  while (left > 0) {
+    const ssize_t n = ::pwrite(fd_, p, left, at);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      abandon("write failed: " + errno_text(errno));
+    }
+    p += n;
+    at += n;
+    left -= static_cast<std::size_t>(n);
+  }
+}
+
+void AtomicFile::commit() {
+  if (fd_ < 0) throw std::logic_error("AtomicFile::commit after commit or failure: " + file_.string());
+  if (::fchmod(fd_, 0644) != 0) abandon("cannot set permissions: " + errno_text(errno));
+  if (::fsync(fd_) != 0) abandon("write failed: " + errno_text(errno));
+  const int fd = fd_;
+  fd_ = -1;
   if (::close(fd) != 0) {
-    ::unlink(templ.c_str());
-    fail(file, "output", "write failed: " + errno_text(errno));
-  }
-  if (::rename(templ.c_str(), file.c_str()) != 0) {
     const int e = errno;
-    ::unlink(templ.c_str());
-    fail(file, "output", "cannot rename the temporary into place: " + errno_text(e));
+    ::unlink(temporary_.c_str());
+    fail(file_, "output", "write failed: " + errno_text(e));
   }
+  if (::rename(temporary_.c_str(), file_.c_str()) != 0) {
+    const int e = errno;
+    ::unlink(temporary_.c_str());
+    fail(file_, "output", "cannot rename the temporary into place: " + errno_text(e));
+  }
+}
+
+void write_file_atomic(const fs::path& file, std::string_view bytes) {
+  AtomicFile f(file);
+  f.append(bytes);
+  f.commit();
 }
 
 void remove_if_exists(const fs::path& file) {
   if (::unlink(file.c_str()) == 0 || errno == ENOENT) return;
   fail(file, "output", "cannot remove the previous file: " + errno_text(errno));
+}
+
+void remove_stale_temporaries(const fs::path& dir, const std::vector<std::string>& names) {
+  std::error_code ec;
+  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string entry = it->path().filename().string();
+    for (const std::string& name : names) {
+      const std::size_t stem = 1 + name.size() + 1;  // ".<name>."
+      if (entry.size() != stem + 6 || entry[0] != '.' || entry.compare(1, name.size(), name) != 0 ||
+          entry[stem - 1] != '.')
+        continue;
+      const bool random_suffix = std::all_of(entry.begin() + static_cast<std::ptrdiff_t>(stem), entry.end(),
+                                             [](unsigned char c) { return std::isalnum(c) != 0; });
+      const fs::file_status st = it->symlink_status(ec);
+      if (random_suffix && !ec && (fs::is_regular_file(st) || fs::is_symlink(st))) remove_if_exists(it->path());
+    }
+  }
 }
 
 DirLock::DirLock(const fs::path& dir) {

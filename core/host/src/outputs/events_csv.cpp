@@ -11,16 +11,15 @@ class EventsWriter final : public RunWriter {
   std::string_view file_name() const override { return "events.csv"; }
   void begin(const RunInfo& info) override {
     info_ = info;
-    csv_ = "epoch_utc,t_s,event\n";
+    pending_ = "epoch_utc,t_s,event\n";
   }
   void event(const radiation::EclipseEvent& e) override {
-    csv_ += fmt::format("{},{:.3f},{}\n", info_.epoch_at(e.t_s), e.t_s, radiation::to_string(e.kind));
+    pending_ += fmt::format("{},{:.3f},{}\n", info_.epoch_at(e.t_s), e.t_s, radiation::to_string(e.kind));
   }
-  std::string end(const RunResult&) override { return std::move(csv_); }
+  std::string end(const RunResult&) override { return std::move(pending_); }
 
  private:
   RunInfo info_;
-  std::string csv_;
 };
 
 }  // namespace

@@ -15,18 +15,6 @@
 
 namespace sailforce::host::detail {
 
-/// Reserves, after a writer's first row (`row_bytes` long), room for the rest of the rows the run
-/// will give (span / output step) with 1/16 slack, so that a run's file text grows in one buffer
-/// instead of being copied at every doubling (each copy touching fresh pages). At most 256 MB is
-/// reserved ahead (longer runs grow as before); reserved pages that are never written cost no memory.
-inline void reserve_rows(std::string& text, double duration_s, double output_step_s, std::size_t row_bytes) {
-  if (!(output_step_s > 0.0) || !(duration_s > 0.0) || row_bytes == 0) return;
-  constexpr double kMaxAhead_bytes = 256.0 * 1024 * 1024;
-  const double rows = std::floor(duration_s / output_step_s) + 2.0;
-  const double ahead = std::min(kMaxAhead_bytes, rows * static_cast<double>(row_bytes + row_bytes / 16));
-  text.reserve(text.size() + static_cast<std::size_t>(ahead));
-}
-
 /// `value` with `digits` decimals appended to `out` through std::to_chars: exact for any double.
 inline void append_fixed_exact(std::string& out, double value, int digits) {
   char buf[400];  // |v| < 1.8e308: at most 309 integer digits, the point and the decimals

@@ -32,52 +32,69 @@ void check_header(const RunInfo& info) {
                                 "\": " + *problem);
 }
 
+// The header: the file's first lines, up to the comment before the data lines.
+std::string oem_header(const RunInfo& info, const std::string& created_utc, const std::string& stop_epoch,
+                       std::size_t samples) {
+  std::string oem;
+  oem += "CCSDS_OEM_VERS = 2.0\n";
+  oem += "CREATION_DATE = " + created_utc + "\n";
+  oem += "ORIGINATOR = sailforce\n\n";
+  oem += "META_START\n";
+  oem += "OBJECT_NAME = " + info.object_name + "\n";
+  oem += "OBJECT_ID = " + info.object_id + "\n";
+  oem += "CENTER_NAME = EARTH\n";
+  oem += "REF_FRAME = GCRF\n";
+  oem += "TIME_SYSTEM = UTC\n";
+  oem += "START_TIME = " + info.epoch_at(0.0) + "\n";
+  oem += "STOP_TIME = " + stop_epoch + "\n";
+  oem += "INTERPOLATION = HERMITE\n";
+  oem += "INTERPOLATION_DEGREE = " + std::to_string(oem_hermite_degree(samples)) + "\n";
+  oem += "META_STOP\n\n";
+  oem += "COMMENT position km, velocity km/s; propagated by sailprop (scenario " + info.scenario + ")\n";
+  return oem;
+}
+
 class OemWriter final : public RunWriter {
  public:
   std::string_view file_name() const override { return "trajectory.oem"; }
   void begin(const RunInfo& info) override {
     check_header(info);
     info_ = info;
+    // The rows follow the header as they come; three fields of the header are known only at
+    // the end (the creation date, STOP_TIME, the interpolation degree), so it goes out now with
+    // stand-ins of their widths (an epoch's text has one width, the degree one digit) and is
+    // replaced by patches() at the end.
+    pending_ = oem_header(info_, kCreationStandIn, info_.epoch_at(0.0), 3);
+    header_bytes_ = pending_.size();
   }
   void sample(const RunSample& s) override {
     const State& x = s.x;
     // "{} {:.9f} {:.9f} {:.9f} {:.12f} {:.12f} {:.12f}" (number_text.hpp), zeros without a sign.
-    lines_ += info_.epoch_at(s.t_s);
-    lines_ += ' ';
+    pending_ += info_.epoch_at(s.t_s);
+    pending_ += ' ';
     // The six numbers trajectory.csv prints for this sample (formatted once), space-separated.
-    const std::size_t at = lines_.size();
-    lines_ += detail::state_km_text(x);
-    std::replace(lines_.begin() + static_cast<std::ptrdiff_t>(at), lines_.end(), ',', ' ');
-    lines_ += '\n';
-    if (++samples_ == 1) detail::reserve_rows(lines_, info_.duration_requested_s, info_.output_step_s, lines_.size());
+    const std::size_t at = pending_.size();
+    pending_ += detail::state_km_text(x);
+    std::replace(pending_.begin() + static_cast<std::ptrdiff_t>(at), pending_.end(), ',', ' ');
+    pending_ += '\n';
+    ++samples_;
   }
   std::string end(const RunResult& r) override {
-    std::string oem;
-    oem += "CCSDS_OEM_VERS = 2.0\n";
-    oem += "CREATION_DATE = " + r.created_utc + "\n";
-    oem += "ORIGINATOR = sailforce\n\n";
-    oem += "META_START\n";
-    oem += "OBJECT_NAME = " + info_.object_name + "\n";
-    oem += "OBJECT_ID = " + info_.object_id + "\n";
-    oem += "CENTER_NAME = EARTH\n";
-    oem += "REF_FRAME = GCRF\n";
-    oem += "TIME_SYSTEM = UTC\n";
-    oem += "START_TIME = " + info_.epoch_at(0.0) + "\n";
-    oem += "STOP_TIME = " + info_.epoch_at(r.t_end_s) + "\n";
-    oem += "INTERPOLATION = HERMITE\n";
-    oem += "INTERPOLATION_DEGREE = " + std::to_string(oem_hermite_degree(samples_)) + "\n";
-    oem += "META_STOP\n\n";
-    oem += "COMMENT position km, velocity km/s; propagated by sailprop (scenario " + info_.scenario + ")\n";
-    // The header goes in front of the rows in their own buffer (reserved for it), not the rows
-    // copied behind a new header.
-    lines_.insert(0, oem);
-    return std::move(lines_);
+    std::string header = oem_header(info_, r.created_utc, info_.epoch_at(r.t_end_s), samples_);
+    if (header.size() != header_bytes_)  // not within the time scales' years (1960-2100)
+      throw std::logic_error("trajectory.oem: the header's final text (" + std::to_string(header.size()) +
+                             " bytes) is not as long as the one written first (" + std::to_string(header_bytes_) +
+                             "): creation date \"" + r.created_utc + "\"");
+    patches_ = {TextPatch{0, std::move(header)}};
+    return std::move(pending_);
   }
+  std::vector<TextPatch> patches() const override { return patches_; }
 
  private:
+  static constexpr const char* kCreationStandIn = "0000-00-00T00:00:00";  // now_utc_iso()'s width
   RunInfo info_;
-  std::string lines_;
-  std::size_t samples_ = 0;
+  std::size_t header_bytes_ = 0, samples_ = 0;
+  std::vector<TextPatch> patches_;
 };
 
 }  // namespace

@@ -11,7 +11,7 @@ class TrajectoryCsvWriter final : public RunWriter {
   std::string_view file_name() const override { return "trajectory.csv"; }
   void begin(const RunInfo& info) override {
     info_ = info;
-    csv_ +=
+    pending_ +=
         "epoch_utc,t_s,x_km,y_km,z_km,vx_km_s,vy_km_s,vz_km_s,a_km,e,i_deg,raan_deg,argp_deg,ta_deg,radial_altitude_"
         "km\n";
   }
@@ -20,29 +20,25 @@ class TrajectoryCsvWriter final : public RunWriter {
     const StateReport r = report_state(x);
     // Numbers appended in place (number_text.hpp): the digits of "{:.9f}" etc. without a format
     // string parsed per row, and without the sign of a number printed as zero.
-    const std::size_t row_start = csv_.size();
+    std::string& csv = pending_;
     const auto field = [&](double v, int decimals) {
-      csv_ += ',';
-      detail::append_fixed_unsigned_zero(csv_, v, decimals);
+      csv += ',';
+      detail::append_fixed_unsigned_zero(csv, v, decimals);
     };
-    csv_ += info_.epoch_at(s.t_s);
+    csv += info_.epoch_at(s.t_s);
     field(s.t_s, 3);
-    csv_ += ',';
-    csv_ += detail::state_km_text(x);  // shared with trajectory.oem's row
+    csv += ',';
+    csv += detail::state_km_text(x);  // shared with trajectory.oem's row
     field(r.a_km, 9);
-    csv_ += ',';
-    detail::append_scientific_unsigned_zero(csv_, r.e, 10);
+    csv += ',';
+    detail::append_scientific_unsigned_zero(csv, r.e, 10);
     for (const double v : {r.i_deg, r.raan_deg, r.argp_deg, r.ta_deg, r.radial_altitude_km}) field(v, 9);
-    csv_ += '\n';
-    if (++rows_ == 1)
-      detail::reserve_rows(csv_, info_.duration_requested_s, info_.output_step_s, csv_.size() - row_start);
+    csv += '\n';
   }
-  std::string end(const RunResult&) override { return std::move(csv_); }
+  std::string end(const RunResult&) override { return std::move(pending_); }
 
  private:
   RunInfo info_;
-  std::string csv_;
-  std::size_t rows_ = 0;
 };
 
 }  // namespace

@@ -56,7 +56,9 @@ std::string replay(const RunResult& r, RunWriter& w) {
   for (const RunSample& s : r.trajectory) w.sample(s);
   for (std::size_t k = 0; k < r.dependent.t_s.size(); ++k) w.dependent(r.dependent.t_s[k], r.dependent.rows[k]);
   for (const radiation::EclipseEvent& e : r.eclipse_events) w.event(e);
-  return w.end(r);
+  std::string text = w.end(r);
+  for (const TextPatch& p : w.patches()) text.replace(p.offset, p.bytes.size(), p.bytes);
+  return text;
 }
 
 }  // namespace sailforce::host

@@ -14,6 +14,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace sailforce::io {
 
@@ -85,9 +86,44 @@ std::string read_regular_file(const std::filesystem::path& path, std::size_t max
 /// the file and the reason.
 void write_file_atomic(const std::filesystem::path& file, std::string_view bytes);
 
+/// A file written in pieces and put in place at once, as write_file_atomic does for one
+/// string: the text goes to an exclusive temporary beside `file` as it is made (a long run's
+/// output never whole in memory), commit() flushes it to disk and renames it over `file`. An
+/// object destroyed uncommitted (an error, a stop) removes its temporary and leaves `file` as
+/// it was. Every failure throws a FileError naming `file` and the reason.
+class AtomicFile {
+ public:
+  /// Creates the temporary `.<name>.XXXXXX` in file's folder.
+  explicit AtomicFile(std::filesystem::path file);
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+  ~AtomicFile();
+
+  void append(std::string_view bytes);
+  /// Replaces bytes already appended, [offset, offset + bytes.size()), which must lie within
+  /// what was appended (std::out_of_range otherwise).
+  void overwrite(std::uint64_t offset, std::string_view bytes);
+  std::uint64_t size_bytes() const { return size_; }
+  /// Sets mode 0644, flushes to disk and renames into place; after it the object is inert.
+  void commit();
+
+ private:
+  [[noreturn]] void abandon(const std::string& why);
+  void discard() noexcept;
+  std::filesystem::path file_;
+  std::string temporary_;
+  int fd_ = -1;
+  std::uint64_t size_ = 0;
+};
+
 /// Removes `file` if it exists (a file or a symlink; never follows a link,
 /// never a folder). Throws FileError if it exists and cannot be removed.
 void remove_if_exists(const std::filesystem::path& file);
+
+/// Removes the temporaries an AtomicFile for `dir/<name>` leaves when its process is killed
+/// before it commits (`.<name>.XXXXXX`, six letters or digits), for each of `names`: files or
+/// links only, never followed. Throws FileError if one cannot be removed.
+void remove_stale_temporaries(const std::filesystem::path& dir, const std::vector<std::string>& names);
 
 /// An exclusive advisory lock (flock) on `dir/.lock`, held for the object's
 /// lifetime, so two processes cannot write into one output folder at once. The

@@ -1,0 +1,144 @@
+// The run's files as they reach the disk: written in pieces while the run goes on (the writers'
+// pending text, io::AtomicFile), with the OEM header's end-only fields fixed in place at the end.
+// Each file must be, byte for byte, what its writer makes of the finished result in memory
+// (replay()), for runs whose files span many pieces, a run that ends early, and a folder holding
+// the temporaries of a killed run.
+#include <sailforce/host/outputs.hpp>
+#include <sailforce/host/registry.hpp>
+#include <sailforce/host/run.hpp>
+#include <sailforce/host/scenario.hpp>
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#ifndef SAILFORCE_TEST_PLUGIN_DIR
+#error "SAILFORCE_TEST_PLUGIN_DIR must name the directory of the built plugins"
+#endif
+#ifndef SAILFORCE_ALONG_TRACK_PLUGIN
+#error "SAILFORCE_ALONG_TRACK_PLUGIN must name the built test_along_track plugin"
+#endif
+
+namespace {
+namespace fs = std::filesystem;
+using namespace sailforce;
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+class StreamedOutputs : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    tmp_ = fs::temp_directory_path() / ("sailforce-streamed-" + std::to_string(::getpid()) + "-" + info->name());
+    fs::remove_all(tmp_);
+    fs::create_directories(tmp_);
+    reg_.load(host::SearchPath{{fs::path(SAILFORCE_ALONG_TRACK_PLUGIN)}, {fs::path(SAILFORCE_TEST_PLUGIN_DIR)}});
+  }
+  void TearDown() override { fs::remove_all(tmp_); }
+
+  // Point-mass gravity and a constant along-track push; `orbit` and `extra` vary.
+  host::Scenario scenario(const std::string& orbit, const std::string& extra) {
+    std::ostringstream s;
+    s << "name = \"streamed\"\n[epoch]\nutc = \"2023-01-15T00:00:00\"\n"
+      << "[orbit]\n"
+      << orbit << "inclination_deg = 51.6\nraan_deg = 30.0\narg_perigee_deg = 10.0\ntrue_anomaly_deg = 20.0\n"
+      << "[spacecraft]\nname = \"t\"\ncharacteristic_acceleration_mm_s2 = 0.045\n"
+      << "[attitude]\nlaw = \"sun-pointing\"\n"
+      << "[[forces]]\nmodel = \"gravity\"\nmu_km3_s2 = 398600.4415\n"
+      << "[[forces]]\nmodel = \"test.along_track\"\na_mps2 = 2e-4\n"
+      << extra;
+    const fs::path p = tmp_ / "streamed.toml";
+    std::ofstream(p) << s.str();
+    return host::load_scenario(p);
+  }
+
+  host::RunResult run(const host::Scenario& sc, const fs::path& out) {
+    models_ = host::compose(sc, reg_, nullptr, {});
+    return host::run_scenario(sc, models_, out, host::RunOptions{});  // keeps the trajectory
+  }
+
+  // Every file of the run against its writer fed the result in memory.
+  void expect_files_are_their_replay(const host::Scenario& sc, const host::RunResult& r, const fs::path& out) {
+    std::size_t files = 0;
+    for (const auto& w : host::make_writers(sc.output)) {
+      const std::string name(w->file_name());
+      const std::string on_disk = slurp(out / name);
+      const std::string replayed = host::replay(r, *w);
+      EXPECT_EQ(on_disk.size(), replayed.size()) << name;
+      EXPECT_TRUE(on_disk == replayed) << name << " differs from its replay";
+      ++files;
+    }
+    // The files and nothing else: no temporary left beside them.
+    EXPECT_EQ(static_cast<std::size_t>(std::distance(fs::directory_iterator(out), fs::directory_iterator())), files);
+  }
+
+  fs::path tmp_;
+  host::PluginRegistry reg_;
+  host::ComposedModels models_;
+};
+
+constexpr const char* kCircular = "semi_major_axis_km = 7000.0\neccentricity = 0.001\n";
+
+// Two days at 10 s: ≈ 4 MB of trajectory.csv, dozens of pieces; the dependent rows too.
+TEST_F(StreamedOutputs, FilesOfManyPiecesAreTheirReplayByteForByte) {
+  const host::Scenario sc = scenario(kCircular,
+                                     "[propagation]\nduration_days = 2.0\noutput_step_s = 10.0\n"
+                                     "[output]\nformats = [\"csv\", \"oem\", \"events\", \"dependent\"]\n");
+  const fs::path out = tmp_ / "out";
+  const host::RunResult r = run(sc, out);
+  ASSERT_TRUE(r.completed()) << r.message;
+  EXPECT_GT(fs::file_size(out / "trajectory.csv"), 20u * 64u * 1024u);
+  expect_files_are_their_replay(sc, r, out);
+  // The OEM header's end-only fields as the end knows them.
+  const std::string oem = slurp(out / "trajectory.oem");
+  EXPECT_NE(oem.find("CREATION_DATE = " + r.created_utc + "\n"), std::string::npos);
+  EXPECT_NE(oem.find("STOP_TIME = 2023-01-17T00:00:00.000Z\n"), std::string::npos) << oem.substr(0, 600);
+  EXPECT_NE(oem.find("INTERPOLATION_DEGREE = 5\n"), std::string::npos);
+}
+
+// A run that ends early (impact at the first perigee below 500 km): STOP_TIME is the end's epoch,
+// not the planned one, although the header went to disk before the run began.
+TEST_F(StreamedOutputs, AnEarlyEndFixesTheOemStopTimeInPlace) {
+  const host::Scenario sc =
+      scenario("semi_major_axis_km = 7200.0\neccentricity = 0.08\n",
+               "[propagation]\nduration_days = 3.0\noutput_step_s = 5.0\nmin_altitude_km = 500.0\n");
+  const fs::path out = tmp_ / "out";
+  const host::RunResult r = run(sc, out);
+  ASSERT_EQ(r.status, host::RunStatus::kImpact) << r.message;
+  ASSERT_LT(r.t_end_s, 86400.0);
+  expect_files_are_their_replay(sc, r, out);
+  const std::string oem = slurp(out / "trajectory.oem");
+  EXPECT_EQ(oem.find("STOP_TIME = 2023-01-18"), std::string::npos);
+  EXPECT_NE(oem.find("STOP_TIME = 2023-01-15T"), std::string::npos);
+}
+
+// A run killed before its end leaves its temporaries (`.trajectory.csv.XXXXXX`); the next run in
+// the folder removes them with the earlier files, and leaves what is not its own.
+TEST_F(StreamedOutputs, ARunRemovesTheTemporariesOfAKilledOne) {
+  const fs::path out = tmp_ / "out";
+  fs::create_directories(out);
+  for (const char* f :
+       {".trajectory.csv.Ab12Cd", ".trajectory.oem.x0x0x0", ".summary.json.ZZZZZZ", ".dependent.csv.q1w2e3"})
+    std::ofstream(out / f) << "left by a killed run";
+  std::ofstream(out / "notes.txt") << "mine";
+  const host::Scenario sc = scenario(kCircular, "[propagation]\nduration_days = 0.05\noutput_step_s = 60.0\n");
+  const host::RunResult r = run(sc, out);
+  ASSERT_TRUE(r.completed()) << r.message;
+  for (const char* f :
+       {".trajectory.csv.Ab12Cd", ".trajectory.oem.x0x0x0", ".summary.json.ZZZZZZ", ".dependent.csv.q1w2e3"})
+    EXPECT_FALSE(fs::exists(fs::symlink_status(out / f))) << f;
+  EXPECT_EQ(slurp(out / "notes.txt"), "mine");
+  fs::remove(out / "notes.txt");
+  expect_files_are_their_replay(sc, r, out);
+}
+
+}  // namespace
