@@ -8,8 +8,13 @@
 #include <sailforce/host/run.hpp>
 #include <sailforce/host/scenario.hpp>
 
+#include <sailforce/io/files.hpp>
+
 #include <gtest/gtest.h>
+#include <sys/resource.h>
 #include <unistd.h>
+
+#include <csignal>
 
 #include <filesystem>
 #include <fstream>
@@ -139,6 +144,33 @@ TEST_F(StreamedOutputs, ARunRemovesTheTemporariesOfAKilledOne) {
   EXPECT_EQ(slurp(out / "notes.txt"), "mine");
   fs::remove(out / "notes.txt");
   expect_files_are_their_replay(sc, r, out);
+}
+
+// A file that cannot be written mid-run (here: a file-size limit, as a full disk would): the run
+// stops there, run_scenario reports the file and the reason, and the folder holds no summary
+// and no temporary.
+TEST_F(StreamedOutputs, AWriteFailureMidRunNamesTheFileAndLeavesNoTemporary) {
+  const host::Scenario sc = scenario(kCircular, "[propagation]\nduration_days = 2.0\noutput_step_s = 10.0\n");
+  const fs::path out = tmp_ / "out";
+  rlimit old{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old), 0);
+  const auto old_handler = std::signal(SIGXFSZ, SIG_IGN);  // write() then fails with EFBIG
+  rlimit small = old;
+  small.rlim_cur = 512 * 1024;
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  std::string message;
+  try {
+    (void)run(sc, out);
+  } catch (const io::FileError& e) {
+    message = e.what();
+  }
+  ::setrlimit(RLIMIT_FSIZE, &old);
+  std::signal(SIGXFSZ, old_handler);
+  EXPECT_NE(message.find("trajectory."), std::string::npos) << message;
+  EXPECT_NE(message.find("write failed"), std::string::npos) << message;
+  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  for (const auto& e : fs::directory_iterator(out))
+    EXPECT_NE(e.path().filename().string().front(), '.') << "temporary left: " << e.path();
 }
 
 }  // namespace

@@ -124,11 +124,19 @@ void AtomicFile::discard() noexcept {
 
 void AtomicFile::abandon(const std::string& why) {
   discard();
+  failure_ = why;
   fail(file_, "output", why);
 }
 
+void AtomicFile::check_usable(const char* call) const {
+  // A failed file reports its first failure again: the caller that went on (a run's end after
+  // an output failed mid-run) gets the reason, not a complaint about the order of calls.
+  if (!failure_.empty()) fail(file_, "output", failure_);
+  if (fd_ < 0) throw std::logic_error(std::string("AtomicFile::") + call + " after commit: " + file_.string());
+}
+
 void AtomicFile::append(std::string_view bytes) {
-  if (fd_ < 0) throw std::logic_error("AtomicFile::append after commit or failure: " + file_.string());
+  check_usable("append");
   const char* p = bytes.data();
   std::size_t left = bytes.size();
   while (left > 0) {
@@ -144,7 +152,7 @@ void AtomicFile::append(std::string_view bytes) {
 }
 
 void AtomicFile::overwrite(std::uint64_t offset, std::string_view bytes) {
-  if (fd_ < 0) throw std::logic_error("AtomicFile::overwrite after commit or failure: " + file_.string());
+  check_usable("overwrite");
   if (offset > size_ || bytes.size() > size_ - offset)
     throw std::out_of_range("AtomicFile::overwrite past the text written: " + file_.string());
   const char* p = bytes.data();
@@ -163,7 +171,7 @@ void AtomicFile::overwrite(std::uint64_t offset, std::string_view bytes) {
 }
 
 void AtomicFile::commit() {
-  if (fd_ < 0) throw std::logic_error("AtomicFile::commit after commit or failure: " + file_.string());
+  check_usable("commit");
   if (::fchmod(fd_, 0644) != 0) abandon("cannot set permissions: " + errno_text(errno));
   if (::fsync(fd_) != 0) abandon("write failed: " + errno_text(errno));
   const int fd = fd_;
@@ -171,12 +179,14 @@ void AtomicFile::commit() {
   if (::close(fd) != 0) {
     const int e = errno;
     ::unlink(temporary_.c_str());
-    fail(file_, "output", "write failed: " + errno_text(e));
+    failure_ = "write failed: " + errno_text(e);
+    fail(file_, "output", failure_);
   }
   if (::rename(temporary_.c_str(), file_.c_str()) != 0) {
     const int e = errno;
     ::unlink(temporary_.c_str());
-    fail(file_, "output", "cannot rename the temporary into place: " + errno_text(e));
+    failure_ = "cannot rename the temporary into place: " + errno_text(e);
+    fail(file_, "output", failure_);
   }
 }
 

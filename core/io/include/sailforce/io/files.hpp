@@ -90,7 +90,8 @@ void write_file_atomic(const std::filesystem::path& file, std::string_view bytes
 /// string: the text goes to an exclusive temporary beside `file` as it is made (a long run's
 /// output never whole in memory), commit() flushes it to disk and renames it over `file`. An
 /// object destroyed uncommitted (an error, a stop) removes its temporary and leaves `file` as
-/// it was. Every failure throws a FileError naming `file` and the reason.
+/// it was. Every failure throws a FileError naming `file` and the reason, and so does any call
+/// after one (the same reason).
 class AtomicFile {
  public:
   /// Creates the temporary `.<name>.XXXXXX` in file's folder.
@@ -109,9 +110,11 @@ class AtomicFile {
 
  private:
   [[noreturn]] void abandon(const std::string& why);
+  void check_usable(const char* call) const;
   void discard() noexcept;
   std::filesystem::path file_;
   std::string temporary_;
+  std::string failure_;  ///< the first failure, reported again by any later call
   int fd_ = -1;
   std::uint64_t size_ = 0;
 };
