@@ -45,8 +45,9 @@ struct RunOptions {
 const std::vector<std::string>& run_output_files();
 
 /// Makes `out_dir` ready for a run: created if missing, checked to be a writable directory, and
-/// every file of run_output_files() removed (never following a link). Throws io::FileError
-/// naming the folder or file.
+/// every file of run_output_files() removed (never following a link), with the temporaries of a
+/// run killed before its end (`.trajectory.csv.XXXXXX`, ...). Throws io::FileError naming the
+/// folder or file.
 void prepare_run_folder(const std::filesystem::path& out_dir);
 
 /// Removes `out_dir`/summary.json if it exists, ignoring errors: after a failed validation, an
@@ -55,9 +56,10 @@ void remove_stale_summary(const std::filesystem::path& out_dir) noexcept;
 
 /// Propagates a composed scenario into a RunResult. With write_files, first checks the chosen
 /// writers ([output] formats, host/outputs.hpp) and prepares `out_dir` (prepare_run_folder: before
-/// any propagation), then writes each file atomically (an exclusive temporary renamed: no planted
-/// link is followed); summary.json is written last, so a summary with "status": "completed"
-/// means a complete run. The dependent variables ([output] dependent) are in the result, files or not.
+/// any propagation), then writes each file atomically as the run makes it (an exclusive temporary
+/// filled in pieces and renamed at the end: no planted link is followed, memory stays flat);
+/// summary.json is written last, so a summary with "status": "completed" means a complete run. A
+/// write that fails mid-run stops the run, and run_scenario throws io::FileError naming the file. The dependent variables ([output] dependent) are in the result, files or not.
 RunResult run_scenario(const Scenario& sc, ComposedModels& models, const std::filesystem::path& out_dir,
                        const RunOptions& options);
 
