@@ -53,7 +53,7 @@ RunResult hand_built() {
   r.dependent.rows = {{-8.13, 1.0}, {-8.12, 0.25}};
   r.steps = 3;
   r.function_evaluations = 19;
-  r.created_utc = "2026-01-02T03:04:05";
+  r.info.created_utc = "2026-01-02T03:04:05";
   return r;
 }
 

@@ -14,7 +14,9 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <csignal>
+#include <vector>
 
 #include <filesystem>
 #include <fstream>
@@ -66,9 +68,9 @@ class StreamedOutputs : public ::testing::Test {
     return host::load_scenario(p);
   }
 
-  host::RunResult run(const host::Scenario& sc, const fs::path& out) {
+  host::RunResult run(const host::Scenario& sc, const fs::path& out, host::RunOptions opt = {}) {
     models_ = host::compose(sc, reg_, nullptr, {});
-    return host::run_scenario(sc, models_, out, host::RunOptions{});  // keeps the trajectory
+    return host::run_scenario(sc, models_, out, opt);  // by default keeps the trajectory
   }
 
   // Every file of the run against its writer fed the result in memory.
@@ -105,7 +107,7 @@ TEST_F(StreamedOutputs, FilesOfManyPiecesAreTheirReplayByteForByte) {
   expect_files_are_their_replay(sc, r, out);
   // The OEM header's end-only fields as the end knows them.
   const std::string oem = slurp(out / "trajectory.oem");
-  EXPECT_NE(oem.find("CREATION_DATE = " + r.created_utc + "\n"), std::string::npos);
+  EXPECT_NE(oem.find("CREATION_DATE = " + r.info.created_utc + "\n"), std::string::npos);
   EXPECT_NE(oem.find("STOP_TIME = 2023-01-17T00:00:00.000Z\n"), std::string::npos) << oem.substr(0, 600);
   EXPECT_NE(oem.find("INTERPOLATION_DEGREE = 5\n"), std::string::npos);
 }
@@ -126,24 +128,84 @@ TEST_F(StreamedOutputs, AnEarlyEndFixesTheOemStopTimeInPlace) {
   EXPECT_NE(oem.find("STOP_TIME = 2023-01-15T"), std::string::npos);
 }
 
-// A run killed before its end leaves its temporaries (`.trajectory.csv.XXXXXX`); the next run in
-// the folder removes them with the earlier files, and leaves what is not its own.
+// A run killed before its end leaves its temporaries (`.trajectory.csv.sailforce-XXXXXX`); the
+// next run in the folder removes them with the earlier files, and leaves what is not its own (a
+// user's `.trajectory.csv.backup` included).
 TEST_F(StreamedOutputs, ARunRemovesTheTemporariesOfAKilledOne) {
   const fs::path out = tmp_ / "out";
   fs::create_directories(out);
-  for (const char* f :
-       {".trajectory.csv.Ab12Cd", ".trajectory.oem.x0x0x0", ".summary.json.ZZZZZZ", ".dependent.csv.q1w2e3"})
-    std::ofstream(out / f) << "left by a killed run";
-  std::ofstream(out / "notes.txt") << "mine";
+  const std::vector<std::string> left = {".trajectory.csv.sailforce-Ab12Cd", ".trajectory.oem.sailforce-x0x0x0",
+                                         ".summary.json.sailforce-ZZZZZZ", ".dependent.csv.sailforce-q1w2e3",
+                                         ".plot.gp.sailforce-000000"};
+  for (const std::string& f : left) std::ofstream(out / f) << "left by a killed run";
+  const std::vector<std::string> mine = {"notes.txt", ".trajectory.csv.backup", ".summary.json.sailforce-1"};
+  for (const std::string& f : mine) std::ofstream(out / f) << "mine";
   const host::Scenario sc = scenario(kCircular, "[propagation]\nduration_days = 0.05\noutput_step_s = 60.0\n");
   const host::RunResult r = run(sc, out);
   ASSERT_TRUE(r.completed()) << r.message;
-  for (const char* f :
-       {".trajectory.csv.Ab12Cd", ".trajectory.oem.x0x0x0", ".summary.json.ZZZZZZ", ".dependent.csv.q1w2e3"})
-    EXPECT_FALSE(fs::exists(fs::symlink_status(out / f))) << f;
-  EXPECT_EQ(slurp(out / "notes.txt"), "mine");
-  fs::remove(out / "notes.txt");
+  for (const std::string& f : left) EXPECT_FALSE(fs::exists(fs::symlink_status(out / f))) << f;
+  for (const std::string& f : mine) {
+    EXPECT_EQ(slurp(out / f), "mine") << f;
+    fs::remove(out / f);
+  }
   expect_files_are_their_replay(sc, r, out);
+}
+
+// The text reaches the disk while the run goes on, not at its end: from the output callback the
+// trajectory's temporary is seen to grow, and a run that keeps nothing in memory (sailprop run's
+// options) still writes every row.
+TEST_F(StreamedOutputs, TheTextGoesToTheTemporaryDuringTheRun) {
+  const host::Scenario sc = scenario(kCircular,
+                                     "[propagation]\nduration_days = 1.0\noutput_step_s = 10.0\n"
+                                     "[output]\nformats = [\"csv\", \"dependent\"]\n");
+  const fs::path out = tmp_ / "out";
+  std::uintmax_t largest_seen = 0;
+  long samples = 0;
+  host::RunOptions opt;
+  opt.keep_trajectory = false;
+  opt.on_output = [&](double, const host::State&) {
+    if (++samples % 500 != 0) return;
+    for (const auto& e : fs::directory_iterator(out))
+      if (e.path().filename().string().rfind(".trajectory.csv.sailforce-", 0) == 0)
+        largest_seen = std::max(largest_seen, e.file_size());
+  };
+  const host::RunResult r = run(sc, out, opt);
+  ASSERT_TRUE(r.completed()) << r.message;
+  const std::uintmax_t final_size = fs::file_size(out / "trajectory.csv");
+  EXPECT_GT(largest_seen, final_size / 2) << "the temporary stayed small until the end";
+  EXPECT_TRUE(r.trajectory.empty());
+  EXPECT_TRUE(r.dependent.rows.empty());
+  // Every sample and every dependent row in the files, the lock file gone with the lock.
+  for (const char* f : {"trajectory.csv", "dependent.csv"}) {
+    const std::string text = slurp(out / f);
+    EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1 + 8641) << f;  // the header, t = 0 … 1 day
+  }
+  EXPECT_FALSE(fs::exists(out / ".lock"));
+}
+
+// A folder a run is writing into is its own: a second run there (here: its lock held) fails at
+// once, naming the folder, and touches nothing of it.
+TEST_F(StreamedOutputs, ASecondRunIntoABusyFolderFailsAtOnce) {
+  const fs::path out = tmp_ / "out";
+  fs::create_directories(out);
+  std::ofstream(out / "trajectory.csv") << "the first run's";
+  const host::Scenario sc = scenario(kCircular, "[propagation]\nduration_days = 0.05\noutput_step_s = 60.0\n");
+  std::string message;
+  {
+    const io::DirLock busy(out);
+    try {
+      (void)run(sc, out);
+    } catch (const io::FileError& e) {
+      message = e.what();
+    }
+  }
+  EXPECT_NE(message.find("in use by another run or sweep"), std::string::npos) << message;
+  EXPECT_NE(message.find(out.string()), std::string::npos) << message;
+  EXPECT_EQ(slurp(out / "trajectory.csv"), "the first run's");
+  fs::remove(out / ".lock");               // left by the test's own lock, which does not remove it
+  const host::RunResult r = run(sc, out);  // free again
+  EXPECT_TRUE(r.completed()) << r.message;
+  EXPECT_FALSE(fs::exists(out / ".lock"));
 }
 
 // A file that cannot be written mid-run (here: a file-size limit, as a full disk would): the run
@@ -159,8 +221,11 @@ TEST_F(StreamedOutputs, AWriteFailureMidRunNamesTheFileAndLeavesNoTemporary) {
   small.rlim_cur = 512 * 1024;
   ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
   std::string message;
+  long samples = 0;
+  host::RunOptions opt;
+  opt.on_output = [&](double, const host::State&) { ++samples; };
   try {
-    (void)run(sc, out);
+    (void)run(sc, out, opt);
   } catch (const io::FileError& e) {
     message = e.what();
   }
@@ -169,6 +234,7 @@ TEST_F(StreamedOutputs, AWriteFailureMidRunNamesTheFileAndLeavesNoTemporary) {
   EXPECT_NE(message.find("trajectory."), std::string::npos) << message;
   EXPECT_NE(message.find("write failed"), std::string::npos) << message;
   EXPECT_FALSE(fs::exists(out / "summary.json"));
+  EXPECT_LT(samples, 17281 / 4) << "the run went on past the failed write";  // ≈ 2 200 rows fill 512 KiB
   for (const auto& e : fs::directory_iterator(out))
     EXPECT_NE(e.path().filename().string().front(), '.') << "temporary left: " << e.path();
 }

@@ -152,25 +152,72 @@ TEST(IoFiles, AnUncommittedAtomicFileLeavesNoTraceAndRefusesAFixPastItsText) {
   EXPECT_FALSE(fs::exists(fs::symlink_status(d / "new.csv")));
 }
 
-// The temporaries of a process killed before commit(): only `.<name>.` and six letters or
-// digits, for the names asked, files or links (never followed), never a folder.
+// The temporaries of a process killed before commit(): only `.<name>.sailforce-` and six
+// letters or digits, for the names asked, files or links (never followed), never a folder.
 TEST(IoFiles, RemovesStaleTemporariesOfTheNamesAskedOnly) {
   const fs::path d = fresh_dir("stale");
   std::ofstream(d / "victim") << "precious";
-  for (const char* f :
-       {".trajectory.csv.aB3xYz", ".summary.json.000000", "trajectory.csv", ".trajectory.csv.aB3xY",
-        ".trajectory.csv.aB3xYz1", ".trajectory.csv.aB-xYz", ".other.csv.aB3xYz", "x.trajectory.csv.aB3xYz"})
+  for (const char* f : {".trajectory.csv.sailforce-aB3xYz", ".summary.json.sailforce-000000", "trajectory.csv",
+                        ".trajectory.csv.sailforce-aB3xY", ".trajectory.csv.sailforce-aB3xYz1",
+                        ".trajectory.csv.sailforce-aB-xYz", ".trajectory.csv.aB3xYz", ".trajectory.csv.backup",
+                        ".other.csv.sailforce-aB3xYz", "x.trajectory.csv.sailforce-aB3xYz"})
     std::ofstream(d / f) << "t";
-  fs::create_symlink(d / "victim", d / ".events.csv.LINK00");
-  fs::create_directory(d / ".trajectory.oem.DIR000");
+  fs::create_symlink(d / "victim", d / ".events.csv.sailforce-LINK00");
+  fs::create_directory(d / ".trajectory.oem.sailforce-DIR000");
   sailforce::io::remove_stale_temporaries(d, {"trajectory.csv", "summary.json", "events.csv", "trajectory.oem"});
-  for (const char* gone : {".trajectory.csv.aB3xYz", ".summary.json.000000", ".events.csv.LINK00"})
+  for (const char* gone :
+       {".trajectory.csv.sailforce-aB3xYz", ".summary.json.sailforce-000000", ".events.csv.sailforce-LINK00"})
     EXPECT_FALSE(fs::exists(fs::symlink_status(d / gone))) << gone;
   for (const char* kept :
-       {"trajectory.csv", ".trajectory.csv.aB3xY", ".trajectory.csv.aB3xYz1", ".trajectory.csv.aB-xYz",
-        ".other.csv.aB3xYz", "x.trajectory.csv.aB3xYz", ".trajectory.oem.DIR000"})
+       {"trajectory.csv", ".trajectory.csv.sailforce-aB3xY", ".trajectory.csv.sailforce-aB3xYz1",
+        ".trajectory.csv.sailforce-aB-xYz", ".trajectory.csv.aB3xYz", ".trajectory.csv.backup",
+        ".other.csv.sailforce-aB3xYz", "x.trajectory.csv.sailforce-aB3xYz", ".trajectory.oem.sailforce-DIR000"})
     EXPECT_TRUE(fs::exists(fs::symlink_status(d / kept))) << kept;
   EXPECT_EQ(slurp(d / "victim"), "precious");
+  const std::string m = message_of([&] { sailforce::io::remove_stale_temporaries(d / "missing", {"summary.json"}); });
+  EXPECT_NE(m.find("cannot list"), std::string::npos) << m;
+}
+
+// An AtomicFile's temporary is of the pattern the next run removes (a killed writer's leftovers).
+TEST(IoFiles, AnAtomicFilesTemporaryIsWhatTheStaleRemovalTakes) {
+  const fs::path d = fresh_dir("pattern");
+  sailforce::io::AtomicFile f(d / "trajectory.csv");  // alive, as a killed writer's would stay
+  f.append("rows");
+  ASSERT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator()), 1);
+  sailforce::io::remove_stale_temporaries(d, {"trajectory.csv"});
+  EXPECT_EQ(std::distance(fs::directory_iterator(d), fs::directory_iterator()), 0);
+}
+
+// After a failure every later call reports it again (the reason, the file), not an order error.
+TEST(IoFiles, AFailedAtomicFileReportsItsFirstFailureAgain) {
+  const fs::path d = fresh_dir("sticky");
+  sailforce::io::AtomicFile f(d / "out.csv");
+  f.append("abc");
+  // A rename into a folder that is gone fails at commit: the temporary is removed, the reason kept.
+  fs::create_directories(d / "sub");
+  sailforce::io::AtomicFile g(d / "sub" / "out.csv");
+  g.append("x");
+  fs::rename(d / "sub", d / "sub2");  // the temporary moves along; the target's folder is gone
+  const std::string first = message_of([&] { g.commit(); });
+  EXPECT_NE(first.find("cannot rename"), std::string::npos) << first;
+  EXPECT_EQ(message_of([&] { g.append("more"); }), first);
+  EXPECT_EQ(message_of([&] { g.commit(); }), first);
+  f.commit();
+  EXPECT_EQ(slurp(d / "out.csv"), "abc");
+}
+
+// A lock that removes its file: gone after release, and another holder can take it then.
+TEST(IoFiles, ARemovingDirLockLeavesNoFileAndExcludesASecondHolder) {
+  const fs::path d = fresh_dir("runlock");
+  {
+    const sailforce::io::DirLock run(d, true);
+    EXPECT_TRUE(fs::exists(d / ".lock"));
+    const std::string m = message_of([&] { sailforce::io::DirLock second(d, true); });
+    EXPECT_NE(m.find("in use by another run or sweep"), std::string::npos) << m;
+  }
+  EXPECT_FALSE(fs::exists(fs::symlink_status(d / ".lock")));
+  { const sailforce::io::DirLock again(d, true); }
+  EXPECT_FALSE(fs::exists(fs::symlink_status(d / ".lock")));
 }
 
 TEST(IoFiles, RemoveIfExistsRemovesALinkNotItsTarget) {

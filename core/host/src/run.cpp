@@ -69,6 +69,7 @@ void prepare_run_folder(const fs::path& out_dir) {
   // leaves them behind, the next one in the folder removes them.
   std::vector<std::string> names = run_output_files();
   names.emplace_back("dependent.csv");
+  for (const std::string& f : run_plot_files()) names.push_back(f);
   io::remove_stale_temporaries(out_dir, names);
 }
 
@@ -163,6 +164,13 @@ StateAt state_at(double t_s, const State& x, const std::optional<astro::MeanElem
   return s;
 }
 
+std::string now_utc_iso() {
+  const std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", std::gmtime(&t));
+  return buf;
+}
+
 RunInfo make_run_info(const Scenario& sc, const ComposedModels& models) {
   RunInfo info;
   info.scenario = sc.name;
@@ -180,17 +188,11 @@ RunInfo make_run_info(const Scenario& sc, const ComposedModels& models) {
   info.optics_preset = sc.craft.optics.preset;
   for (const auto& f : models.forces)
     info.plugins.push_back({f.model, f.plugin, f.plugin_version, fs::path(f.file).filename().string(), f.build_id});
+  info.created_utc = now_utc_iso();
   info.sun_ephemeris = to_string(sc.environment.sun_ephemeris);
   info.earth_rotation = to_string(sc.environment.earth_rotation);
   info.shadow = to_string(sc.environment.shadow);
   return info;
-}
-
-std::string now_utc_iso() {
-  const std::time_t t = std::time(nullptr);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%S", std::gmtime(&t));
-  return buf;
 }
 
 class ProgressBar {
@@ -231,7 +233,15 @@ RunResult run_scenario(const Scenario& sc, ComposedModels& models, const fs::pat
   if (opt.write_files) writers = make_writers(sc.output);
   for (const auto& w : writers) w->begin(res.info);
   if (opt.write_files && sc.output.plots) require_gnuplot();
-  if (opt.write_files) prepare_run_folder(out_dir);
+  // The folder is the run's alone while it runs (a second run or a sweep there fails at once,
+  // naming it): the temporaries below are its files until the end. The lock file goes with
+  // the lock.
+  std::optional<io::DirLock> lock;
+  if (opt.write_files) {
+    io::ensure_writable_dir(out_dir);
+    lock.emplace(out_dir, true);
+    prepare_run_folder(out_dir);
+  }
   // Each writer's file as a temporary beside its final name from the start: its text goes out in
   // pieces of kStreamBytes as the run makes it (bounded memory, and a buffer whose pages are
   // touched once: on the machines we measure a fresh page costs more than formatting its text).
@@ -250,11 +260,17 @@ RunResult run_scenario(const Scenario& sc, ComposedModels& models, const fs::pat
   if (sc.output.dependent)
     dependent.emplace(dyn, sc.output.dependent_step_s > 0 ? sc.output.dependent_step_s : sc.propagation.output_step_s,
                       res.dependent);
+  for (const auto& w : writers) w->dependent_columns(res.dependent.columns);
   std::size_t rows_sent = 0, events_sent = 0;
   const auto send_dependent_rows = [&] {
     for (; rows_sent < res.dependent.t_s.size(); ++rows_sent)
       for (const auto& w : writers) w->dependent(res.dependent.t_s[rows_sent], res.dependent.rows[rows_sent]);
     stream_pending();
+    if (opt.keep_trajectory) return;
+    // Sent and not kept: the files have them (memory flat in the run's length).
+    res.dependent.t_s.clear();
+    res.dependent.rows.clear();
+    rows_sent = 0;
   };
   // Every output sample feeds the eclipse search (geometry of the run's Sun ephemeris, whatever
   // the shadow model) and the mean elements.
@@ -307,7 +323,6 @@ RunResult run_scenario(const Scenario& sc, ComposedModels& models, const fs::pat
   res.run_time_s = p.wall_time_s;
   res.eclipse_events = eclipses.events();
   res.eclipses = eclipses.totals();
-  res.created_utc = now_utc_iso();
 
   // In the writers' order, summary.json last: a summary on disk means every other file is.
   for (std::size_t k = 0; k < writers.size(); ++k) {

@@ -20,6 +20,10 @@ namespace {
 
 std::string errno_text(int e) { return std::strerror(e); }
 
+// An AtomicFile's temporary is ".<name>" and this (mkstemp fills the X): distinctive, so that
+// the removal of a killed run's temporaries never takes a user's ".<name>.backup".
+constexpr const char* kTemporarySuffix = ".sailforce-XXXXXX";
+
 [[noreturn]] void fail(const fs::path& p, std::string_view what, const std::string& why) {
   throw FileError(p, what, why);
 }
@@ -103,10 +107,12 @@ std::string read_regular_file(const fs::path& path, std::size_t max_bytes, std::
 
 AtomicFile::AtomicFile(fs::path file) : file_(std::move(file)) {
   const fs::path dir = file_.has_parent_path() ? file_.parent_path() : fs::path(".");
-  std::string hidden = ".";  // appended: GCC 12 warns falsely (-Wrestrict) on "." + string&&
-  hidden += file_.filename().string();
-  hidden += ".XXXXXX";
-  temporary_ = (dir / hidden).string();
+  // Absolute from here on: a change of the working folder during a long write (another thread
+  // of the process) must not move where the file is renamed to or removed from.
+  std::error_code ec;
+  target_ = fs::absolute(file_, ec);
+  if (ec) fail(file_, "output", "cannot make the path absolute: " + ec.message());
+  temporary_ = (target_.parent_path() / (std::string(".") + file_.filename().string() + kTemporarySuffix)).string();
   // mkstemp creates the file with O_CREAT|O_EXCL: a link planted under any name
   // cannot be followed, and two writers never share a temporary.
   fd_ = ::mkostemp(temporary_.data(), O_CLOEXEC);
@@ -182,7 +188,7 @@ void AtomicFile::commit() {
     failure_ = "write failed: " + errno_text(e);
     fail(file_, "output", failure_);
   }
-  if (::rename(temporary_.c_str(), file_.c_str()) != 0) {
+  if (::rename(temporary_.c_str(), target_.c_str()) != 0) {
     const int e = errno;
     ::unlink(temporary_.c_str());
     failure_ = "cannot rename the temporary into place: " + errno_text(e);
@@ -201,40 +207,61 @@ void remove_if_exists(const fs::path& file) {
   fail(file, "output", "cannot remove the previous file: " + errno_text(errno));
 }
 
-void remove_stale_temporaries(const fs::path& dir, const std::vector<std::string>& names) {
+void remove_stale_temporaries(const fs::path& folder, const std::vector<std::string>& names) {
+  const fs::path dir = folder.empty() ? fs::path(".") : folder;
   std::error_code ec;
-  for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec)) {
+  fs::directory_iterator it(dir, ec);
+  for (const fs::directory_iterator end; !ec && it != end; it.increment(ec)) {
     const std::string entry = it->path().filename().string();
     for (const std::string& name : names) {
-      const std::size_t stem = 1 + name.size() + 1;  // ".<name>."
+      // ".<name>.sailforce-" and mkstemp's six letters or digits
+      const std::string_view mark(kTemporarySuffix, std::strlen(kTemporarySuffix) - 6);
+      const std::size_t stem = 1 + name.size() + mark.size();
       if (entry.size() != stem + 6 || entry[0] != '.' || entry.compare(1, name.size(), name) != 0 ||
-          entry[stem - 1] != '.')
+          entry.compare(1 + name.size(), mark.size(), mark) != 0)
         continue;
       const bool random_suffix = std::all_of(entry.begin() + static_cast<std::ptrdiff_t>(stem), entry.end(),
                                              [](unsigned char c) { return std::isalnum(c) != 0; });
       const fs::file_status st = it->symlink_status(ec);
       if (random_suffix && !ec && (fs::is_regular_file(st) || fs::is_symlink(st))) remove_if_exists(it->path());
+      ec.clear();
     }
   }
+  if (ec) fail(dir, "output folder", "cannot list it: " + ec.message());
 }
 
-DirLock::DirLock(const fs::path& dir) {
-  const fs::path lock = dir / ".lock";
-  fd_ = ::open(lock.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
-  if (fd_ < 0) fail(lock, "lock file", "cannot open: " + errno_text(errno));
-  if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
-    const int e = errno;
+DirLock::DirLock(const fs::path& dir, bool remove_when_released)
+    : lock_((dir.empty() ? fs::path(".") : dir) / ".lock"), remove_(remove_when_released) {
+  // A holder that removes the file unlinks it before it unlocks: a process that opened the old
+  // file and locked it after that holds a lock on a file no longer in the folder, so it checks
+  // that the name still refers to what it locked, and tries again if not.
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    fd_ = ::open(lock_.c_str(), O_RDWR | O_CREAT | O_NOFOLLOW | O_CLOEXEC, 0644);
+    if (fd_ < 0) fail(lock_, "lock file", "cannot open: " + errno_text(errno));
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      const int e = errno;
+      ::close(fd_);
+      fd_ = -1;
+      if (e == EWOULDBLOCK)
+        throw FileError("output folder " + lock_.parent_path().string() +
+                        " is in use by another run or sweep (it holds " + lock_.string() + ")");
+      fail(lock_, "lock file", "cannot lock: " + errno_text(e));
+    }
+    struct stat held {
+    }, named{};
+    if (::fstat(fd_, &held) == 0 && ::lstat(lock_.c_str(), &named) == 0 && held.st_dev == named.st_dev &&
+        held.st_ino == named.st_ino)
+      return;
     ::close(fd_);
     fd_ = -1;
-    if (e == EWOULDBLOCK)
-      throw FileError("output folder " + dir.string() + " is in use by another process (a sweep running there holds " +
-                      lock.string() + ")");
-    fail(lock, "lock file", "cannot lock: " + errno_text(e));
   }
+  fail(lock_, "lock file", "removed and created again by other processes 100 times in a row");
 }
 
 DirLock::~DirLock() {
-  if (fd_ >= 0) ::close(fd_);  // closing releases the flock
+  if (fd_ < 0) return;
+  if (remove_) ::unlink(lock_.c_str());  // before the unlock (see the constructor)
+  ::close(fd_);                          // closing releases the flock
 }
 
 }  // namespace sailforce::io

@@ -3,6 +3,8 @@
 
 #include <fmt/format.h>
 
+#include <iterator>
+
 namespace sailforce::host {
 namespace {
 
@@ -10,25 +12,22 @@ class DependentWriter final : public RunWriter {
  public:
   std::string_view file_name() const override { return "dependent.csv"; }
   void begin(const RunInfo& info) override { info_ = info; }
+  // The header once the columns are known (the models are composed into the run's Dynamics
+  // after begin(), which runs before the output folder is prepared), then the rows as they come.
+  void dependent_columns(const std::vector<std::string>& columns) override {
+    pending_ = "epoch_utc,t_s";
+    for (const std::string& c : columns) pending_ += "," + c;
+    pending_ += '\n';
+  }
   void dependent(double t_s, const std::vector<double>& values) override {
-    fmt::memory_buffer row;
-    fmt::format_to(fmt::appender(row), "{},{:.3f}", info_.epoch_at(t_s), t_s);
-    for (const double v : values) fmt::format_to(fmt::appender(row), ",{:.12e}", v);
-    row.push_back('\n');
-    rows_.append(row.data(), row.size());
+    fmt::format_to(std::back_inserter(pending_), "{},{:.3f}", info_.epoch_at(t_s), t_s);
+    for (const double v : values) fmt::format_to(std::back_inserter(pending_), ",{:.12e}", v);
+    pending_ += '\n';
   }
-  // The column names come with the result: the models are composed into the run's Dynamics
-  // after begin() (which runs before the output folder is prepared).
-  std::string end(const RunResult& r) override {
-    std::string csv = "epoch_utc,t_s";
-    for (const std::string& c : r.dependent.columns) csv += "," + c;
-    csv += '\n';
-    return csv + rows_;
-  }
+  std::string end(const RunResult&) override { return std::move(pending_); }
 
  private:
   RunInfo info_;
-  std::string rows_;
 };
 
 }  // namespace

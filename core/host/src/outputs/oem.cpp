@@ -33,11 +33,10 @@ void check_header(const RunInfo& info) {
 }
 
 // The header: the file's first lines, up to the comment before the data lines.
-std::string oem_header(const RunInfo& info, const std::string& created_utc, const std::string& stop_epoch,
-                       std::size_t samples) {
+std::string oem_header(const RunInfo& info, const std::string& stop_epoch, std::size_t samples) {
   std::string oem;
   oem += "CCSDS_OEM_VERS = 2.0\n";
-  oem += "CREATION_DATE = " + created_utc + "\n";
+  oem += "CREATION_DATE = " + info.created_utc + "\n";
   oem += "ORIGINATOR = sailforce\n\n";
   oem += "META_START\n";
   oem += "OBJECT_NAME = " + info.object_name + "\n";
@@ -60,11 +59,11 @@ class OemWriter final : public RunWriter {
   void begin(const RunInfo& info) override {
     check_header(info);
     info_ = info;
-    // The rows follow the header as they come; three fields of the header are known only at
-    // the end (the creation date, STOP_TIME, the interpolation degree), so it goes out now with
-    // stand-ins of their widths (an epoch's text has one width, the degree one digit) and is
-    // replaced by patches() at the end.
-    pending_ = oem_header(info_, kCreationStandIn, info_.epoch_at(0.0), 3);
+    // The rows follow the header as they come; two fields of the header are known only at the
+    // end (STOP_TIME, the interpolation degree), so it goes out now with stand-ins of their
+    // widths (an epoch's text has one width within the time scales, the degree one digit) and
+    // is replaced by patches() at the end.
+    pending_ = oem_header(info_, info_.epoch_at(0.0), 3);
     header_bytes_ = pending_.size();
   }
   void sample(const RunSample& s) override {
@@ -80,18 +79,16 @@ class OemWriter final : public RunWriter {
     ++samples_;
   }
   std::string end(const RunResult& r) override {
-    std::string header = oem_header(info_, r.created_utc, info_.epoch_at(r.t_end_s), samples_);
-    if (header.size() != header_bytes_)  // not within the time scales' years (1960-2100)
+    std::string header = oem_header(info_, info_.epoch_at(r.t_end_s), samples_);
+    if (header.size() != header_bytes_)  // not reached: the epochs of the time scales' years
       throw std::logic_error("trajectory.oem: the header's final text (" + std::to_string(header.size()) +
-                             " bytes) is not as long as the one written first (" + std::to_string(header_bytes_) +
-                             "): creation date \"" + r.created_utc + "\"");
+                             " bytes) is not as long as the one written first (" + std::to_string(header_bytes_) + ")");
     patches_ = {TextPatch{0, std::move(header)}};
     return std::move(pending_);
   }
   std::vector<TextPatch> patches() const override { return patches_; }
 
  private:
-  static constexpr const char* kCreationStandIn = "0000-00-00T00:00:00";  // now_utc_iso()'s width
   RunInfo info_;
   std::size_t header_bytes_ = 0, samples_ = 0;
   std::vector<TextPatch> patches_;

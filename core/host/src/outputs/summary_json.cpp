@@ -79,7 +79,7 @@ nlohmann::json summary_json(const RunResult& r) {
   j["plugins"] = plugins;
   j["environment"] = {
       {"sun_ephemeris", info.sun_ephemeris}, {"earth_rotation", info.earth_rotation}, {"shadow", info.shadow}};
-  j["created_utc"] = r.created_utc;
+  j["created_utc"] = r.info.created_utc;
   j["sailforce_version"] = SAILFORCE_VERSION;
   return j;
 }

@@ -54,6 +54,7 @@ std::vector<std::unique_ptr<RunWriter>> make_writers(const Scenario::Output& out
 std::string replay(const RunResult& r, RunWriter& w) {
   w.begin(r.info);
   for (const RunSample& s : r.trajectory) w.sample(s);
+  w.dependent_columns(r.dependent.columns);
   for (std::size_t k = 0; k < r.dependent.t_s.size(); ++k) w.dependent(r.dependent.t_s[k], r.dependent.rows[k]);
   for (const radiation::EclipseEvent& e : r.eclipse_events) w.event(e);
   std::string text = w.end(r);

@@ -34,6 +34,8 @@ class RunWriter {
   /// over several lines, ...) throws here, before the output folder is touched.
   virtual void begin(const RunInfo& info) { (void)info; }
   virtual void sample(const RunSample& s) { (void)s; }
+  /// The dependent variables' column names (RunResult::dependent.columns), before their rows.
+  virtual void dependent_columns(const std::vector<std::string>& columns) { (void)columns; }
   virtual void dependent(double t_s, const std::vector<double>& row) { (void)t_s, (void)row; }
   virtual void event(const radiation::EclipseEvent& e) { (void)e; }
   /// After the propagation: the rest of the file's text, everything not yet taken from

@@ -34,7 +34,9 @@ struct RunOptions {
   bool write_files = true;
   bool progress = false;  ///< progress bar on stderr
   const std::atomic<bool>* stop = nullptr;
-  /// Keep every output sample in RunResult::trajectory (a sweep, which reads only the end, does not).
+  /// Keep every output sample in RunResult::trajectory and every dependent row in
+  /// RunResult::dependent (a sweep, which reads only the end, and `sailprop run`, whose files
+  /// have them, do not).
   bool keep_trajectory = true;
   /// Called at every output sample (t = 0, each output step, the end; a repeated end time
   /// included), files or not: in-memory consumers such as the Python API take the trajectory here.
@@ -59,7 +61,8 @@ void remove_stale_summary(const std::filesystem::path& out_dir) noexcept;
 /// any propagation), then writes each file atomically as the run makes it (an exclusive temporary
 /// filled in pieces and renamed at the end: no planted link is followed, memory stays flat);
 /// summary.json is written last, so a summary with "status": "completed" means a complete run. A
-/// write that fails mid-run stops the run, and run_scenario throws io::FileError naming the file. The dependent variables ([output] dependent) are in the result, files or not.
+/// write that fails mid-run stops the run, and run_scenario throws io::FileError naming the file. The dependent
+/// variables ([output] dependent) are in the result, files or not.
 RunResult run_scenario(const Scenario& sc, ComposedModels& models, const std::filesystem::path& out_dir,
                        const RunOptions& options);
 

@@ -71,6 +71,8 @@ struct RunInfo {
   };
   std::vector<Plugin> plugins;
   std::string sun_ephemeris, earth_rotation, shadow;
+  /// When the run started, UTC "YYYY-MM-DDTHH:MM:SS" (summary created_utc, OEM CREATION_DATE).
+  std::string created_utc;
 
   /// ISO-8601 UTC (ms) of t_s seconds from the start.
   std::string epoch_at(double t_s) const;
@@ -98,7 +100,6 @@ struct RunResult {
 
   std::vector<RunSample> trajectory;  ///< every output sample (RunOptions::keep_trajectory)
   DependentSamples dependent;         ///< empty unless [output] dependent
-  std::string created_utc;            ///< when the run ended (summary created_utc, OEM CREATION_DATE)
 
   bool completed() const { return status == RunStatus::kCompleted; }
 };

@@ -94,7 +94,7 @@ void write_file_atomic(const std::filesystem::path& file, std::string_view bytes
 /// after one (the same reason).
 class AtomicFile {
  public:
-  /// Creates the temporary `.<name>.XXXXXX` in file's folder.
+  /// Creates the temporary `.<name>.sailforce-XXXXXX` in file's folder.
   explicit AtomicFile(std::filesystem::path file);
   AtomicFile(const AtomicFile&) = delete;
   AtomicFile& operator=(const AtomicFile&) = delete;
@@ -112,9 +112,10 @@ class AtomicFile {
   [[noreturn]] void abandon(const std::string& why);
   void check_usable(const char* call) const;
   void discard() noexcept;
-  std::filesystem::path file_;
-  std::string temporary_;
-  std::string failure_;  ///< the first failure, reported again by any later call
+  std::filesystem::path file_;    ///< as given, for messages
+  std::filesystem::path target_;  ///< absolute
+  std::string temporary_;         ///< absolute
+  std::string failure_;           ///< the first failure, reported again by any later call
   int fd_ = -1;
   std::uint64_t size_ = 0;
 };
@@ -124,23 +125,29 @@ class AtomicFile {
 void remove_if_exists(const std::filesystem::path& file);
 
 /// Removes the temporaries an AtomicFile for `dir/<name>` leaves when its process is killed
-/// before it commits (`.<name>.XXXXXX`, six letters or digits), for each of `names`: files or
-/// links only, never followed. Throws FileError if one cannot be removed.
+/// before it commits (`.<name>.sailforce-XXXXXX`, six letters or digits), for each of `names`:
+/// files or links only, never followed. `dir` empty: the current folder. Throws FileError if
+/// the folder cannot be listed or a temporary cannot be removed.
 void remove_stale_temporaries(const std::filesystem::path& dir, const std::vector<std::string>& names);
 
 /// An exclusive advisory lock (flock) on `dir/.lock`, held for the object's
-/// lifetime, so two processes cannot write into one output folder at once. The
-/// lock file is created exclusively or opened without following a link.
+/// lifetime, so two processes (or two runs of one process) cannot write into one
+/// output folder at once. The lock file is created exclusively or opened without
+/// following a link. With `remove_when_released` the file goes when the lock does
+/// (a run's folder keeps only its outputs): the lock is taken on the file the name
+/// still refers to, so a holder that removes it never leaves two holders.
 class DirLock {
  public:
-  /// Throws FileError if another process holds the lock (naming the folder) or
+  /// Throws FileError if another holder has the lock (naming the folder) or
   /// the lock file cannot be created.
-  explicit DirLock(const std::filesystem::path& dir);
+  explicit DirLock(const std::filesystem::path& dir, bool remove_when_released = false);
   ~DirLock();
   DirLock(const DirLock&) = delete;
   DirLock& operator=(const DirLock&) = delete;
 
  private:
+  std::filesystem::path lock_;
+  bool remove_ = false;
   int fd_ = -1;
 };
 
