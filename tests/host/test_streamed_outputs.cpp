@@ -209,8 +209,8 @@ TEST_F(StreamedOutputs, ASecondRunIntoABusyFolderFailsAtOnce) {
 }
 
 // A file that cannot be written mid-run (here: a file-size limit, as a full disk would): the run
-// stops there, run_scenario reports the file and the reason, and the folder holds no summary
-// and no temporary.
+// stops there, run_scenario reports the file and the reason, and the folder holds none of the
+// run's files and no temporary.
 TEST_F(StreamedOutputs, AWriteFailureMidRunNamesTheFileAndLeavesNoTemporary) {
   const host::Scenario sc = scenario(kCircular, "[propagation]\nduration_days = 2.0\noutput_step_s = 10.0\n");
   const fs::path out = tmp_ / "out";
@@ -233,7 +233,8 @@ TEST_F(StreamedOutputs, AWriteFailureMidRunNamesTheFileAndLeavesNoTemporary) {
   std::signal(SIGXFSZ, old_handler);
   EXPECT_NE(message.find("trajectory."), std::string::npos) << message;
   EXPECT_NE(message.find("write failed"), std::string::npos) << message;
-  EXPECT_FALSE(fs::exists(out / "summary.json"));
+  // None of the run's files (events.csv, first in order, fits the limit but is not put in place).
+  EXPECT_EQ(std::distance(fs::directory_iterator(out), fs::directory_iterator()), 0);
   EXPECT_LT(samples, 17281 / 4) << "the run went on past the failed write";  // ≈ 2 200 rows fill 512 KiB
   for (const auto& e : fs::directory_iterator(out))
     EXPECT_NE(e.path().filename().string().front(), '.') << "temporary left: " << e.path();

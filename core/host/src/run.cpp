@@ -324,14 +324,14 @@ RunResult run_scenario(const Scenario& sc, ComposedModels& models, const fs::pat
   res.eclipse_events = eclipses.events();
   res.eclipses = eclipses.totals();
 
-  // In the writers' order, summary.json last: a summary on disk means every other file is.
+  // Every file finished before any is put in place (a write that failed mid-run, or fails now,
+  // leaves none of this run's files), then in the writers' order, summary.json last: a summary
+  // on disk means every other file is.
   for (std::size_t k = 0; k < writers.size(); ++k) {
-    RunWriter& w = *writers[k];
-    io::AtomicFile& f = *files[k];
-    f.append(w.end(res));
-    for (const TextPatch& p : w.patches()) f.overwrite(p.offset, p.bytes);
-    f.commit();
+    files[k]->append(writers[k]->end(res));
+    for (const TextPatch& p : writers[k]->patches()) files[k]->overwrite(p.offset, p.bytes);
   }
+  for (const auto& f : files) f->commit();
   if (opt.write_files && sc.output.plots) write_run_plots(out_dir);
   return res;
 }
