@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <csignal>
 #include <vector>
 
@@ -126,6 +127,28 @@ TEST_F(StreamedOutputs, AnEarlyEndFixesTheOemStopTimeInPlace) {
   const std::string oem = slurp(out / "trajectory.oem");
   EXPECT_EQ(oem.find("STOP_TIME = 2023-01-18"), std::string::npos);
   EXPECT_NE(oem.find("STOP_TIME = 2023-01-15T"), std::string::npos);
+}
+
+// A run stopped between two output instants (here: interrupted after 700 samples): the OEM's
+// STOP_TIME is its last data line's epoch, not the integrator's time past it.
+TEST_F(StreamedOutputs, AnInterruptedRunsOemStopsAtItsLastDataLine) {
+  const host::Scenario sc = scenario(kCircular, "[propagation]\nduration_days = 1.0\noutput_step_s = 60.0\n");
+  const fs::path out = tmp_ / "out";
+  std::atomic<bool> stop{false};
+  long samples = 0;
+  host::RunOptions opt;
+  opt.stop = &stop;
+  opt.on_output = [&](double, const host::State&) {
+    if (++samples == 700) stop = true;
+  };
+  const host::RunResult r = run(sc, out, opt);
+  ASSERT_EQ(r.status, host::RunStatus::kInterrupted) << r.message;
+  expect_files_are_their_replay(sc, r, out);
+  const std::string oem = slurp(out / "trajectory.oem");
+  const std::size_t last_line = oem.rfind('\n', oem.size() - 2) + 1;
+  const std::string last_epoch = oem.substr(last_line, oem.find(' ', last_line) - last_line);
+  EXPECT_NE(oem.find("STOP_TIME = " + last_epoch + "\n"), std::string::npos) << last_epoch;
+  EXPECT_EQ(last_epoch.size(), 24u) << last_epoch;  // "2023-01-15T11:39:00.000Z"
 }
 
 // A run killed before its end leaves its temporaries (`.trajectory.csv.sailforce-XXXXXX`); the

@@ -77,9 +77,12 @@ class OemWriter final : public RunWriter {
     std::replace(pending_.begin() + static_cast<std::ptrdiff_t>(at), pending_.end(), ',', ' ');
     pending_ += '\n';
     ++samples_;
+    last_t_s_ = s.t_s;
   }
   std::string end(const RunResult& r) override {
-    std::string header = oem_header(info_, info_.epoch_at(r.t_end_s), samples_);
+    // STOP_TIME is the last data line's epoch: a run stopped between output instants
+    // (interrupted, max_steps, an error) ends after its last sample.
+    std::string header = oem_header(info_, info_.epoch_at(samples_ > 0 ? last_t_s_ : r.t_end_s), samples_);
     if (header.size() != header_bytes_)  // not reached: the epochs of the time scales' years
       throw std::logic_error("trajectory.oem: the header's final text (" + std::to_string(header.size()) +
                              " bytes) is not as long as the one written first (" + std::to_string(header_bytes_) + ")");
@@ -91,6 +94,7 @@ class OemWriter final : public RunWriter {
  private:
   RunInfo info_;
   std::size_t header_bytes_ = 0, samples_ = 0;
+  double last_t_s_ = 0.0;
   std::vector<TextPatch> patches_;
 };
 
