@@ -58,7 +58,9 @@ SAILFORCE_SIMD_CLONES void node_values(const LineSource& src, long j0, int count
 // The sail-frame constants of the per-point kernel, copied out of CellFrame so that they stay
 // loop invariants in the vector loops.
 struct KernelConstants {
-  double rx, ry, rz, nx, ny, nz, sx, sy, sz, R, R2, rr2, rn, r, inv_r, e_sun;
+  // The Sun direction comes scaled by E_sun (cos ζ·E_sun is all the kernels read of it), and the
+  // factor R² of dΩ/dA is applied to the sums, not to each point (every sum is linear in it).
+  double rx, ry, rz, nx, ny, nz, esx, esy, esz, R, R2, rr2, rn, r, R_over_r;
   // The faces' coefficients: q = specular normal − transversal, d diffuse, e emission, t transversal.
   double qa, qb, da, db, ea, eb, ta, tb;
   explicit KernelConstants(const CellFrame& f)
@@ -68,16 +70,15 @@ struct KernelConstants {
         nx(f.nx),
         ny(f.ny),
         nz(f.nz),
-        sx(f.sx),
-        sy(f.sy),
-        sz(f.sz),
+        esx(f.e_sun * f.sx),
+        esy(f.e_sun * f.sy),
+        esz(f.e_sun * f.sz),
         R(f.R),
         R2(f.R2),
         rr2(f.rr2),
         rn(f.rn),
         r(f.r),
-        inv_r(1.0 / f.r),
-        e_sun(f.e_sun),
+        R_over_r(f.R / f.r),
         qa(f.front.specular_normal - f.front.transversal),
         qb(f.back.specular_normal - f.back.transversal),
         da(f.front.diffuse_normal),
@@ -88,31 +89,32 @@ struct KernelConstants {
         tb(f.back.transversal) {}
 };
 
-// The kernel's geometry at P = (px, py, pz): P·r, 1/l, dΩ/dA = cos ϑ/l² with cos ϑ = (P·r − R)/l
-// (not clamped at the horizon), u = l̂·n̂, cos ζ (not clamped at the terminator) and l̂·r̂.
+// The kernel's geometry at P = (px, py, pz): P·r, 1/l, dΩ/dA / R² = cos ϑ/(l² R²) with cos ϑ =
+// (P·r − R)/l (not clamped at the horizon), u = l̂·n̂, E_sun cos ζ (not clamped at the
+// terminator) and l̂·r̂.
 struct PointGeometry {
-  double d, il, dom, u, cz, lr;
+  double d, il, dom, u, cze, lr;
 };
 inline PointGeometry point_geometry(const KernelConstants& k, double px, double py, double pz) {
   PointGeometry p;
   p.d = px * k.rx + py * k.ry + pz * k.rz;
   p.il = 1.0 / std::sqrt(k.rr2 - 2.0 * k.R * p.d);
-  p.dom = (p.d - k.R) * k.R2 * p.il * p.il * p.il;
+  p.dom = (p.d - k.R) * (p.il * p.il * p.il);
   p.u = (k.rn - k.R * (px * k.nx + py * k.ny + pz * k.nz)) * p.il;
-  p.cz = px * k.sx + py * k.sy + pz * k.sz;
-  p.lr = (k.r - k.R * p.d * k.inv_r) * p.il;
+  p.cze = px * k.esx + py * k.esy + pz * k.esz;
+  p.lr = (k.r - k.R_over_r * p.d) * p.il;
   return p;
 }
 
-// The coefficients of the face lit from l̂·n̂ = u (front for u > 0), blended branch-free (keeps
-// the loops one vector body).
+// The face lit from l̂·n̂ = u (front for u > 0), as signed coefficients: with them the normal
+// term q|u|u + d u + e|u| is u (q' u + d') and the transversal t|u| is t' u (q' = q, d' = d + e,
+// t' = t for the front; −q, d − e, −t for the back), chosen branch-free (one vector body).
 struct LitFace {
-  double quad, diff, emis, trans;
+  double quad, lin, trans;
 };
 inline LitFace lit_face(const KernelConstants& k, double u) {
-  const double front = u > 0.0 ? 1.0 : 0.0;
-  return {k.qb + front * (k.qa - k.qb), k.db + front * (k.da - k.db), k.eb + front * (k.ea - k.eb),
-          k.tb + front * (k.ta - k.tb)};
+  const bool front = u > 0.0;
+  return {front ? k.qa : -k.qb, front ? k.da + k.ea : k.db - k.eb, front ? k.ta : -k.tb};
 }
 
 // The kernel summed over a batch of points on one line (P = (cφ cλ, cφ sλ, sφ)).
@@ -126,25 +128,25 @@ SAILFORCE_SIMD_CLONES void kernel_sum(const CellFrame& f, double cphi, double sp
     const double px = cphi * cl[i], py = cphi * sl[i];
     const PointGeometry p = point_geometry(k, px, py, sphi);
     const double dom = std::max(p.dom, 0.0);  // zero behind the horizon
-    const double m_ir = wir[i] * dom, m_alb = k.e_sun * std::max(p.cz, 0.0) * walb[i] * dom;
-    const double wm = m_ir + m_alb;
+    const double m_ir = wir[i] * dom, m_alb = std::max(p.cze, 0.0) * walb[i] * dom;
+    const double wmu = (m_ir + m_alb) * p.u;
     const LitFace face = lit_face(k, p.u);
-    const double au = std::abs(p.u);
-    const double fl = face.trans * au * wm * p.il;
-    s_n += wm * (face.quad * p.u * au + face.diff * p.u + face.emis * au);
+    const double fl = face.trans * wmu * p.il;
+    s_n += wmu * (face.quad * p.u + face.lin);
     s_l += fl;
     s_x += fl * px;
     s_y += fl * py;
     s_ir += m_ir * p.lr;
     s_alb += m_alb * p.lr;
   }
-  s.normal += s_n;
-  s.l_coef += s_l;
-  s.px += s_x;
-  s.py += s_y;
-  s.pz += sphi * s_l;
-  s.irr_ir += s_ir;
-  s.irr_alb += s_alb;
+  const double R2 = k.R2;  // dΩ/dA's factor, applied once
+  s.normal += R2 * s_n;
+  s.l_coef += R2 * s_l;
+  s.px += R2 * s_x;
+  s.py += R2 * s_y;
+  s.pz += R2 * (sphi * s_l);
+  s.irr_ir += R2 * s_ir;
+  s.irr_alb += R2 * s_alb;
   s.points += n;
 }
 
@@ -303,13 +305,13 @@ SAILFORCE_SIMD_CLONES void kink_sum(const CellFrame& f, const CellGrid& g, const
     const PointGeometry pg = point_geometry(k, px, py, pz);  // dΩ/dA unclamped: the smooth kernel
     const double u = pg.u, pl = plane[i], sg = side[i];
     // Sail plane: both faces' kernels at the lit fraction max(cos ζ, 0).
-    const double wm = (wir[i] + k.e_sun * std::max(pg.cz, 0.0) * walb[i]) * pg.dom;
+    const double wm = (wir[i] + std::max(pg.cze, 0.0) * walb[i]) * pg.dom;
     const double n_plane = sg * wm * u * (q_sum * u + d_diff + e_sum), l_plane = sg * wm * u * t_sum * pg.il;
     // Terminator: the face that is lit there, the albedo weight at cos ζ itself.
     const LitFace face = lit_face(k, u);
-    const double au = std::abs(u), m_t = sg * k.e_sun * pg.cz * walb[i] * pg.dom;
-    const double n_term = m_t * (face.quad * u * au + face.diff * u + face.emis * au);
-    const double l_term = face.trans * au * m_t * pg.il;
+    const double m_t = sg * pg.cze * walb[i] * pg.dom;
+    const double n_term = m_t * u * (face.quad * u + face.lin);
+    const double l_term = face.trans * u * m_t * pg.il;
     const double fl = pl * l_plane + (1.0 - pl) * l_term;
     s_n += pl * n_plane + (1.0 - pl) * n_term;
     s_l += fl;
@@ -318,12 +320,13 @@ SAILFORCE_SIMD_CLONES void kink_sum(const CellFrame& f, const CellGrid& g, const
     s_z += fl * pz;
     s_alb += (1.0 - pl) * m_t * pg.lr;
   }
-  s.normal += s_n;
-  s.l_coef += s_l;
-  s.px += s_x;
-  s.py += s_y;
-  s.pz += s_z;
-  s.irr_alb += s_alb;
+  const double R2 = k.R2;  // dΩ/dA's factor, applied once
+  s.normal += R2 * s_n;
+  s.l_coef += R2 * s_l;
+  s.px += R2 * s_x;
+  s.py += R2 * s_y;
+  s.pz += R2 * s_z;
+  s.irr_alb += R2 * s_alb;
   s.points += n;
 }
 
