@@ -11,6 +11,7 @@
 
 #include <gtest/gtest.h>
 #include <unistd.h>
+#include <run_test_support.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -19,13 +20,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#ifndef SAILFORCE_TEST_PLUGIN_DIR
-#error "SAILFORCE_TEST_PLUGIN_DIR must name the directory of the built plugins"
-#endif
-#ifndef SAILFORCE_ALONG_TRACK_PLUGIN
-#error "SAILFORCE_ALONG_TRACK_PLUGIN must name the built test_along_track plugin"
-#endif
 
 namespace {
 namespace fs = std::filesystem;
@@ -36,12 +30,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kMu_m3ps2 = 398600.4415e9;  // written into the scenario: not the plugin's default
 constexpr double kA_mps2 = 2.0e-4;           // test.along_track's acceleration
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string slurp(const fs::path& p) { return test::file_text(p); }
 
 struct Table {
   std::vector<std::string> header;

@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <sys/resource.h>
 #include <unistd.h>
+#include <run_test_support.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -24,23 +25,11 @@
 #include <sstream>
 #include <string>
 
-#ifndef SAILFORCE_TEST_PLUGIN_DIR
-#error "SAILFORCE_TEST_PLUGIN_DIR must name the directory of the built plugins"
-#endif
-#ifndef SAILFORCE_ALONG_TRACK_PLUGIN
-#error "SAILFORCE_ALONG_TRACK_PLUGIN must name the built test_along_track plugin"
-#endif
-
 namespace {
 namespace fs = std::filesystem;
 using namespace sailforce;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+std::string slurp(const fs::path& p) { return test::file_text(p); }
 
 class StreamedOutputs : public ::testing::Test {
  protected:
