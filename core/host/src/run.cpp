@@ -58,19 +58,19 @@ const std::vector<std::string>& run_output_files() {
   return files;
 }
 
-void prepare_run_folder(const fs::path& out_dir) {
+std::unique_ptr<io::DirLock> prepare_run_folder(const fs::path& out_dir) {
   io::ensure_writable_dir(out_dir);
+  // The folder is the run's alone while it runs: its files are temporaries there until the end.
+  auto lock = std::make_unique<io::DirLock>(out_dir, true);
   // Whatever this run does not write (csv = false, ...) must not survive from an earlier run
-  // beside the new summary; summary.json goes first, so a run stopped half-way leaves none.
-  for (const std::string& f : run_output_files()) io::remove_if_exists(out_dir / f);
-  io::remove_if_exists(out_dir / "dependent.csv");
-  for (const std::string& f : run_plot_files()) io::remove_if_exists(out_dir / f);
-  // The run's files are temporaries beside their names while it goes on: a run killed half-way
-  // leaves them behind, the next one in the folder removes them.
+  // beside the new summary; summary.json goes first, so a run stopped half-way leaves none. A
+  // run killed half-way leaves its temporaries beside these names: they go too.
   std::vector<std::string> names = run_output_files();
   names.emplace_back("dependent.csv");
   for (const std::string& f : run_plot_files()) names.push_back(f);
+  for (const std::string& f : names) io::remove_if_exists(out_dir / f);
   io::remove_stale_temporaries(out_dir, names);
+  return lock;
 }
 
 void remove_stale_summary(const fs::path& out_dir) noexcept {
@@ -233,15 +233,8 @@ RunResult run_scenario(const Scenario& sc, ComposedModels& models, const fs::pat
   if (opt.write_files) writers = make_writers(sc.output);
   for (const auto& w : writers) w->begin(res.info);
   if (opt.write_files && sc.output.plots) require_gnuplot();
-  // The folder is the run's alone while it runs (a second run or a sweep there fails at once,
-  // naming it): the temporaries below are its files until the end. The lock file goes with
-  // the lock.
-  std::optional<io::DirLock> lock;
-  if (opt.write_files) {
-    io::ensure_writable_dir(out_dir);
-    lock.emplace(out_dir, true);
-    prepare_run_folder(out_dir);
-  }
+  std::unique_ptr<io::DirLock> lock;  // held until the files are in place
+  if (opt.write_files) lock = prepare_run_folder(out_dir);
   // Each writer's file as a temporary beside its final name from the start: its text goes out in
   // pieces of kStreamBytes as the run makes it (bounded memory, and a buffer whose pages are
   // touched once: on the machines we measure a fresh page costs more than formatting its text).

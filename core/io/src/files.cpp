@@ -141,26 +141,7 @@ void AtomicFile::check_usable(const char* call) const {
   if (fd_ < 0) throw std::logic_error(std::string("AtomicFile::") + call + " after commit: " + file_.string());
 }
 
-void AtomicFile::append(std::string_view bytes) {
-  check_usable("append");
-  const char* p = bytes.data();
-  std::size_t left = bytes.size();
-  while (left > 0) {
-    const ssize_t n = ::write(fd_, p, left);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      abandon("write failed: " + errno_text(errno));
-    }
-    p += n;
-    left -= static_cast<std::size_t>(n);
-  }
-  size_ += bytes.size();
-}
-
-void AtomicFile::overwrite(std::uint64_t offset, std::string_view bytes) {
-  check_usable("overwrite");
-  if (offset > size_ || bytes.size() > size_ - offset)
-    throw std::out_of_range("AtomicFile::overwrite past the text written: " + file_.string());
+void AtomicFile::write_at(std::uint64_t offset, std::string_view bytes) {
   const char* p = bytes.data();
   std::size_t left = bytes.size();
   auto at = static_cast<off_t>(offset);
@@ -176,24 +157,33 @@ void AtomicFile::overwrite(std::uint64_t offset, std::string_view bytes) {
   }
 }
 
+void AtomicFile::append(std::string_view bytes) {
+  check_usable("append");
+  write_at(size_, bytes);
+  size_ += bytes.size();
+}
+
+void AtomicFile::overwrite(std::uint64_t offset, std::string_view bytes) {
+  check_usable("overwrite");
+  if (offset > size_ || bytes.size() > size_ - offset)
+    throw std::out_of_range("AtomicFile::overwrite past the text written: " + file_.string());
+  write_at(offset, bytes);
+}
+
 void AtomicFile::commit() {
   check_usable("commit");
   if (::fchmod(fd_, 0644) != 0) abandon("cannot set permissions: " + errno_text(errno));
   if (::fsync(fd_) != 0) abandon("write failed: " + errno_text(errno));
   const int fd = fd_;
-  fd_ = -1;
-  if (::close(fd) != 0) {
-    const int e = errno;
+  fd_ = -1;  // closed below whatever happens: a failure from here on only removes the temporary
+  const auto give_up = [&](const std::string& why) {
     ::unlink(temporary_.c_str());
-    failure_ = "write failed: " + errno_text(e);
-    fail(file_, "output", failure_);
-  }
-  if (::rename(temporary_.c_str(), target_.c_str()) != 0) {
-    const int e = errno;
-    ::unlink(temporary_.c_str());
-    failure_ = "cannot rename the temporary into place: " + errno_text(e);
-    fail(file_, "output", failure_);
-  }
+    failure_ = why;
+    fail(file_, "output", why);
+  };
+  if (::close(fd) != 0) give_up("write failed: " + errno_text(errno));
+  if (::rename(temporary_.c_str(), target_.c_str()) != 0)
+    give_up("cannot rename the temporary into place: " + errno_text(errno));
 }
 
 void write_file_atomic(const fs::path& file, std::string_view bytes) {
@@ -210,12 +200,12 @@ void remove_if_exists(const fs::path& file) {
 void remove_stale_temporaries(const fs::path& folder, const std::vector<std::string>& names) {
   const fs::path dir = folder.empty() ? fs::path(".") : folder;
   std::error_code ec;
+  // ".<name>.sailforce-" and mkstemp's six letters or digits
+  const std::string_view mark(kTemporarySuffix, std::strlen(kTemporarySuffix) - 6);
   fs::directory_iterator it(dir, ec);
   for (const fs::directory_iterator end; !ec && it != end; it.increment(ec)) {
     const std::string entry = it->path().filename().string();
     for (const std::string& name : names) {
-      // ".<name>.sailforce-" and mkstemp's six letters or digits
-      const std::string_view mark(kTemporarySuffix, std::strlen(kTemporarySuffix) - 6);
       const std::size_t stem = 1 + name.size() + mark.size();
       if (entry.size() != stem + 6 || entry[0] != '.' || entry.compare(1, name.size(), name) != 0 ||
           entry.compare(1 + name.size(), mark.size(), mark) != 0)
@@ -247,8 +237,8 @@ DirLock::DirLock(const fs::path& dir, bool remove_when_released)
                         " is in use by another run or sweep (it holds " + lock_.string() + ")");
       fail(lock_, "lock file", "cannot lock: " + errno_text(e));
     }
-    struct stat held {
-    }, named{};
+    struct stat held {};
+    struct stat named {};
     if (::fstat(fd_, &held) == 0 && ::lstat(lock_.c_str(), &named) == 0 && held.st_dev == named.st_dev &&
         held.st_ino == named.st_ino)
       return;

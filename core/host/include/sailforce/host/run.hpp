@@ -18,6 +18,10 @@
 #include <string_view>
 #include <vector>
 
+namespace sailforce::io {
+class DirLock;
+}  // namespace sailforce::io
+
 namespace sailforce::host {
 
 /// The scenario's models and law, created through the registry.
@@ -46,11 +50,13 @@ struct RunOptions {
 /// The files a run may write into its output folder (whichever outputs are enabled).
 const std::vector<std::string>& run_output_files();
 
-/// Makes `out_dir` ready for a run: created if missing, checked to be a writable directory, and
-/// every file of run_output_files() removed (never following a link), with the temporaries of a
-/// run killed before its end (`.trajectory.csv.XXXXXX`, ...). Throws io::FileError naming the
-/// folder or file.
-void prepare_run_folder(const std::filesystem::path& out_dir);
+/// Makes `out_dir` ready for a run and holds it: created if missing, checked to be a writable
+/// directory, locked (io::DirLock on `out_dir/.lock`, the file removed with the lock: a second
+/// run or a sweep there fails at once, naming the folder), and every file of run_output_files()
+/// removed (never following a link), with the temporaries of a run killed before its end
+/// (`.trajectory.csv.sailforce-XXXXXX`, ...). Returns the lock, to hold until the run's files
+/// are in place. Throws io::FileError naming the folder or file.
+std::unique_ptr<io::DirLock> prepare_run_folder(const std::filesystem::path& out_dir);
 
 /// Removes `out_dir`/summary.json if it exists, ignoring errors: after a failed validation, an
 /// earlier summary must not claim success for this run.

@@ -111,6 +111,7 @@ class AtomicFile {
  private:
   [[noreturn]] void abandon(const std::string& why);
   void check_usable(const char* call) const;
+  void write_at(std::uint64_t offset, std::string_view bytes);
   void discard() noexcept;
   std::filesystem::path file_;    ///< as given, for messages
   std::filesystem::path target_;  ///< absolute
