@@ -30,7 +30,7 @@ constexpr double kPi = 3.14159265358979323846;
 constexpr double kMu_m3ps2 = 398600.4415e9;  // written into the scenario: not the plugin's default
 constexpr double kA_mps2 = 2.0e-4;           // test.along_track's acceleration
 
-std::string slurp(const fs::path& p) { return test::file_text(p); }
+using test::read_file;
 
 struct Table {
   std::vector<std::string> header;
@@ -46,7 +46,7 @@ struct Table {
 
 Table read_csv(const fs::path& p) {
   Table t;
-  std::istringstream in(slurp(p));
+  std::istringstream in(read_file(p));
   std::string line;
   while (std::getline(in, line)) {
     std::vector<std::string> f;
@@ -64,10 +64,7 @@ Table read_csv(const fs::path& p) {
 class Dependent : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    tmp_ = fs::temp_directory_path() / ("sailforce-dependent-" + std::to_string(::getpid()) + "-" + info->name());
-    fs::remove_all(tmp_);
-    fs::create_directories(tmp_);
+    tmp_ = test::fresh_test_folder("sailforce-dependent");
     reg_.load(host::SearchPath{{fs::path(SAILFORCE_ALONG_TRACK_PLUGIN)}, {fs::path(SAILFORCE_TEST_PLUGIN_DIR)}});
   }
   void TearDown() override { fs::remove_all(tmp_); }

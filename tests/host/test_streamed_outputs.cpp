@@ -29,15 +29,12 @@ namespace {
 namespace fs = std::filesystem;
 using namespace sailforce;
 
-std::string slurp(const fs::path& p) { return test::file_text(p); }
+using test::read_file;
 
 class StreamedOutputs : public ::testing::Test {
  protected:
   void SetUp() override {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    tmp_ = fs::temp_directory_path() / ("sailforce-streamed-" + std::to_string(::getpid()) + "-" + info->name());
-    fs::remove_all(tmp_);
-    fs::create_directories(tmp_);
+    tmp_ = test::fresh_test_folder("sailforce-streamed");
     reg_.load(host::SearchPath{{fs::path(SAILFORCE_ALONG_TRACK_PLUGIN)}, {fs::path(SAILFORCE_TEST_PLUGIN_DIR)}});
   }
   void TearDown() override { fs::remove_all(tmp_); }
@@ -68,7 +65,7 @@ class StreamedOutputs : public ::testing::Test {
     std::size_t files = 0;
     for (const auto& w : host::make_writers(sc.output)) {
       const std::string name(w->file_name());
-      const std::string on_disk = slurp(out / name);
+      const std::string on_disk = read_file(out / name);
       const std::string replayed = host::replay(r, *w);
       EXPECT_EQ(on_disk.size(), replayed.size()) << name;
       EXPECT_TRUE(on_disk == replayed) << name << " differs from its replay";
@@ -96,7 +93,7 @@ TEST_F(StreamedOutputs, FilesOfManyPiecesAreTheirReplayByteForByte) {
   EXPECT_GT(fs::file_size(out / "trajectory.csv"), 20u * 64u * 1024u);
   expect_files_are_their_replay(sc, r, out);
   // The OEM header's end-only fields as the end knows them.
-  const std::string oem = slurp(out / "trajectory.oem");
+  const std::string oem = read_file(out / "trajectory.oem");
   EXPECT_NE(oem.find("CREATION_DATE = " + r.info.created_utc + "\n"), std::string::npos);
   EXPECT_NE(oem.find("STOP_TIME = 2023-01-17T00:00:00.000Z\n"), std::string::npos) << oem.substr(0, 600);
   EXPECT_NE(oem.find("INTERPOLATION_DEGREE = 5\n"), std::string::npos);
@@ -113,7 +110,7 @@ TEST_F(StreamedOutputs, AnEarlyEndFixesTheOemStopTimeInPlace) {
   ASSERT_EQ(r.status, host::RunStatus::kImpact) << r.message;
   ASSERT_LT(r.t_end_s, 86400.0);
   expect_files_are_their_replay(sc, r, out);
-  const std::string oem = slurp(out / "trajectory.oem");
+  const std::string oem = read_file(out / "trajectory.oem");
   EXPECT_EQ(oem.find("STOP_TIME = 2023-01-18"), std::string::npos);
   EXPECT_NE(oem.find("STOP_TIME = 2023-01-15T"), std::string::npos);
 }
@@ -133,7 +130,7 @@ TEST_F(StreamedOutputs, AnInterruptedRunsOemStopsAtItsLastDataLine) {
   const host::RunResult r = run(sc, out, opt);
   ASSERT_EQ(r.status, host::RunStatus::kInterrupted) << r.message;
   expect_files_are_their_replay(sc, r, out);
-  const std::string oem = slurp(out / "trajectory.oem");
+  const std::string oem = read_file(out / "trajectory.oem");
   const std::size_t last_line = oem.rfind('\n', oem.size() - 2) + 1;
   const std::string last_epoch = oem.substr(last_line, oem.find(' ', last_line) - last_line);
   EXPECT_NE(oem.find("STOP_TIME = " + last_epoch + "\n"), std::string::npos) << last_epoch;
@@ -157,7 +154,7 @@ TEST_F(StreamedOutputs, ARunRemovesTheTemporariesOfAKilledOne) {
   ASSERT_TRUE(r.completed()) << r.message;
   for (const std::string& f : left) EXPECT_FALSE(fs::exists(fs::symlink_status(out / f))) << f;
   for (const std::string& f : mine) {
-    EXPECT_EQ(slurp(out / f), "mine") << f;
+    EXPECT_EQ(read_file(out / f), "mine") << f;
     fs::remove(out / f);
   }
   expect_files_are_their_replay(sc, r, out);
@@ -189,7 +186,7 @@ TEST_F(StreamedOutputs, TheTextGoesToTheTemporaryDuringTheRun) {
   EXPECT_TRUE(r.dependent.rows.empty());
   // Every sample and every dependent row in the files, the lock file gone with the lock.
   for (const char* f : {"trajectory.csv", "dependent.csv"}) {
-    const std::string text = slurp(out / f);
+    const std::string text = read_file(out / f);
     EXPECT_EQ(std::count(text.begin(), text.end(), '\n'), 1 + 8641) << f;  // the header, t = 0 … 1 day
   }
   EXPECT_FALSE(fs::exists(out / ".lock"));
@@ -213,7 +210,7 @@ TEST_F(StreamedOutputs, ASecondRunIntoABusyFolderFailsAtOnce) {
   }
   EXPECT_NE(message.find("in use by another run or sweep"), std::string::npos) << message;
   EXPECT_NE(message.find(out.string()), std::string::npos) << message;
-  EXPECT_EQ(slurp(out / "trajectory.csv"), "the first run's");
+  EXPECT_EQ(read_file(out / "trajectory.csv"), "the first run's");
   fs::remove(out / ".lock");               // left by the test's own lock, which does not remove it
   const host::RunResult r = run(sc, out);  // free again
   EXPECT_TRUE(r.completed()) << r.message;
